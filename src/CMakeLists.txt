@@ -17,6 +17,7 @@ add_library(skein_core
   tools/plane/plane_tool.cpp
   session/session.cpp
   io/json_reader.cpp
+  io/text_file.cpp
   io/json_vec.cpp
   io/camera_json.cpp
   io/mesh_source.cpp

@@ -3,6 +3,7 @@
 // [...]}. One event alone, in the same JSON form, is also a line of the crash journal.
 
 #include "skein/io/json_reader.h"
+#include "skein/io/text_file.h"
 #include "skein/session/event.h"
 #include "skein/session/scene_spec.h"
 
@@ -42,13 +43,5 @@ session::SceneSpec rebaseMeshPaths(const session::SceneSpec& scene,
                                    const std::filesystem::path& fromDir,
                                    const std::filesystem::path& toDir);
 
-// Writes a text file atomically: to "<path>.tmp", then renamed over `path`, so that the old file
-// is never left half-written. Throws Error naming the file on failure.
-void writeTextFileAtomically(const std::filesystem::path& path, const std::string& text);
-
-// Reads a whole text file; throws InputError naming it when it cannot be read.
-std::string readTextFile(const std::filesystem::path& path);
-// Parses JSON text; throws InputError "<name>: invalid JSON at line L, column C: ...".
-nlohmann::json parseJsonText(const std::string& text, const std::string& name);
 
 }  // namespace skein::io

@@ -1,0 +1,20 @@
+#pragma once
+// Reading and writing whole text files, and parsing JSON text with errors that name the place.
+
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <string>
+
+namespace skein::io {
+
+// Writes a text file atomically: to "<path>.tmp", then renamed over `path`, so that the old file
+// is never left half-written. Throws Error naming the file on failure.
+void writeTextFileAtomically(const std::filesystem::path& path, const std::string& text);
+
+// Reads a whole text file; throws InputError naming it when it cannot be read.
+std::string readTextFile(const std::filesystem::path& path);
+// Parses JSON text; throws InputError "<name>: invalid JSON at line L, column C: ...".
+nlohmann::json parseJsonText(const std::string& text, const std::string& name);
+
+}  // namespace skein::io

@@ -1,0 +1,65 @@
+#include "skein/io/text_file.h"
+
+#include "skein/error.h"
+
+#include <fstream>
+#include <sstream>
+
+namespace skein::io {
+
+std::string readTextFile(const std::filesystem::path& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    throw InputError(path.string() + ": file not found");
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    throw InputError(path.string() + ": cannot open for reading");
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+nlohmann::json parseJsonText(const std::string& text, const std::string& name) {
+  try {
+    return nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    std::size_t line = 1;
+    std::size_t column = 1;
+    for (std::size_t i = 0; i + 1 < e.byte && i < text.size(); ++i) {
+      if (text[i] == '\n') {
+        ++line;
+        column = 1;
+      } else {
+        ++column;
+      }
+    }
+    std::string what = e.what();
+    if (const auto pos = what.find(": syntax error"); pos != std::string::npos) {
+      what = what.substr(pos + 2);
+    }
+    throw InputError(name + ": invalid JSON at line " + std::to_string(line) + ", column " +
+                     std::to_string(column) + ": " + what);
+  } catch (const nlohmann::json::exception& e) {  // e.g. a number too large for a double
+    throw InputError(name + ": invalid JSON: " + e.what());
+  }
+}
+
+void writeTextFileAtomically(const std::filesystem::path& path, const std::string& text) {
+  const std::filesystem::path tmp = path.string() + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    out << text;
+    if (!out.flush()) {
+      throw Error(tmp.string() + ": cannot write");
+    }
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) {
+    throw Error(path.string() + ": cannot replace the file: " + ec.message());
+  }
+}
+
+}  // namespace skein::io
