@@ -8,7 +8,7 @@ namespace {
 
 constexpr double kFrameMs = 16.0;
 
-MouseButton buttonFrom(const io::JsonReader& r) {
+MouseButton buttonFrom(const json::JsonReader& r) {
   const std::string name = r.string("button", "left");
   if (name == "left") {
     return MouseButton::Left;
@@ -22,12 +22,12 @@ MouseButton buttonFrom(const io::JsonReader& r) {
   r["button"].fail(R"("left", "right" or "middle")");
 }
 
-Modifiers modifiersFrom(const io::JsonReader& r) {
+Modifiers modifiersFrom(const json::JsonReader& r) {
   Modifiers m;
   if (!r.has("mods")) {
     return m;
   }
-  const io::JsonReader mods = r["mods"];
+  const json::JsonReader mods = r["mods"];
   for (std::size_t i = 0; i < mods.size(); ++i) {
     const std::string name = mods.at(i).string();
     if (name == "shift") {
@@ -55,13 +55,13 @@ std::vector<ScriptFrame> readInputScript(const std::filesystem::path& path) {
     frames.push_back({e});
   };
   try {
-    const io::JsonReader r(root, "");
+    const json::JsonReader r(root, "");
     if (!r.has("skein_input") || r["skein_input"].integer() != 1) {
       r.fail(R"({"skein_input": 1, "events": [...]})");
     }
-    const io::JsonReader events = r["events"];
+    const json::JsonReader events = r["events"];
     for (std::size_t i = 0; i < events.size(); ++i) {
-      const io::JsonReader e = events.at(i);
+      const json::JsonReader e = events.at(i);
       const std::string type = e["type"].string();
       InputEvent in;
       in.modifiers = modifiersFrom(e);

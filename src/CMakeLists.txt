@@ -1,6 +1,8 @@
 # skein_core: geometry and sketch engines. No OpenGL, no window, no ImGui.
 add_library(skein_core
   error.cpp
+  json/json_reader.cpp
+  json/json_vec.cpp
   geometry/plane.cpp
   geometry/plane_grid.cpp
   view/camera.cpp
@@ -15,12 +17,10 @@ add_library(skein_core
   document/edit.cpp
   tools/tool_registry.cpp
   tools/plane/plane_tool.cpp
+  session/mesh_source.cpp
   session/session.cpp
-  io/json_reader.cpp
   io/text_file.cpp
-  io/json_vec.cpp
   io/camera_json.cpp
-  io/mesh_source.cpp
   io/session_json.cpp
   io/model_json.cpp
   io/obj_export.cpp

@@ -1,9 +1,11 @@
 #include "skein/io/camera_json.h"
 
 #include "skein/error.h"
-#include "skein/io/json_vec.h"
+#include "skein/json/json_vec.h"
 
 namespace skein::io {
+
+using json::toJson;
 
 view::Camera cameraFromJson(const JsonReader& r) {
   r.requireObject();

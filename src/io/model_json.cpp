@@ -1,11 +1,13 @@
 #include "skein/io/model_json.h"
 
 #include "skein/error.h"
-#include "skein/io/json_vec.h"
+#include "skein/json/json_vec.h"
 
 #include <fstream>
 
 namespace skein::io {
+
+using json::toJson;
 
 nlohmann::json modelToJson(const document::Document& doc) {
   nlohmann::json curves = nlohmann::json::array();

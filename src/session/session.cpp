@@ -1,8 +1,8 @@
 #include "skein/session/session.h"
 
 #include "skein/error.h"
-#include "skein/io/json_reader.h"
-#include "skein/io/mesh_source.h"
+#include "skein/json/json_reader.h"
+#include "skein/session/mesh_source.h"
 
 #include <chrono>
 #include <string>
@@ -34,7 +34,7 @@ Session::Session(SceneSpec scene, std::filesystem::path baseDir,
       mesh::MeshReport report;
       document::SceneMesh sceneMesh;
       try {
-        *loaded = io::loadMesh(spec, baseDir_);
+        *loaded = session::loadMesh(spec, baseDir_);
         report = mesh::validateMesh(*loaded);
         sceneMesh.sceneObject = rayScene_->add(loaded);
       } catch (const InputError& e) {
@@ -149,7 +149,7 @@ void Session::commit(document::Edit edit) {
 }
 
 void Session::applyCommand(const CommandEvent& e) {
-  const io::JsonReader args(e.args, "args");
+  const json::JsonReader args(e.args, "args");
   if (e.name == "undo") {
     if (!done_.empty()) {
       document::revertEdit(document_, done_.back());
@@ -162,7 +162,7 @@ void Session::applyCommand(const CommandEvent& e) {
       undone_.pop_back();
     }
   } else if (e.name == "delete") {
-    const io::JsonReader ids = args["ids"];
+    const json::JsonReader ids = args["ids"];
     document::Edit edit;
     edit.label = "delete";
     for (std::size_t i = 0; i < ids.size(); ++i) {

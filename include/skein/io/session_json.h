@@ -2,7 +2,7 @@
 // The session file format (docs/formats.md): {"skein_session": 1, "layers": [...], "events":
 // [...]}. One event alone, in the same JSON form, is also a line of the crash journal.
 
-#include "skein/io/json_reader.h"
+#include "skein/json/json_reader.h"
 #include "skein/io/text_file.h"
 #include "skein/session/event.h"
 #include "skein/session/scene_spec.h"
@@ -11,6 +11,8 @@
 #include <vector>
 
 namespace skein::io {
+
+using json::JsonReader;
 
 // A session as read from a file.
 struct SessionFile {

@@ -1,7 +1,7 @@
 #include "skein/tools/plane/plane_tool.h"
 
 #include "skein/error.h"
-#include "skein/io/json_reader.h"
+#include "skein/json/json_reader.h"
 
 #include <chrono>
 #include <string>
@@ -36,8 +36,8 @@ Vec3 viewPlanePoint(const ToolContext& context, const ViewPlaneToolOptions& opti
 }  // namespace
 
 PlaneToolOptions parsePlaneToolOptions(const nlohmann::json& options) {
-  const io::JsonReader plane = io::JsonReader(options, "")["plane"];
-  const io::JsonReader normal = plane["normal"];
+  const json::JsonReader plane = json::JsonReader(options, "")["plane"];
+  const json::JsonReader normal = plane["normal"];
   if (normal.vec3().norm() < 1e-12) {
     normal.fail("a non-zero normal");
   }
@@ -45,7 +45,7 @@ PlaneToolOptions parsePlaneToolOptions(const nlohmann::json& options) {
 }
 
 ViewPlaneToolOptions parseViewPlaneToolOptions(const nlohmann::json& options) {
-  const io::JsonReader r(options, "");
+  const json::JsonReader r(options, "");
   ViewPlaneToolOptions out;
   if (r.has("point")) {
     out.point = r["point"].vec3();

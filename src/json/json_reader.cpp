@@ -1,11 +1,11 @@
-#include "skein/io/json_reader.h"
+#include "skein/json/json_reader.h"
 
 #include "skein/error.h"
 
 #include <cmath>
 #include <limits>
 
-namespace skein::io {
+namespace skein::json {
 
 std::string describeJson(const nlohmann::json& value) {
   std::string text = value.dump();
@@ -147,4 +147,4 @@ Vec3 JsonReader::vec3(std::string_view key, const Vec3& fallback) const {
   return has(key) ? (*this)[key].vec3() : fallback;
 }
 
-}  // namespace skein::io
+}  // namespace skein::json

@@ -1,7 +1,7 @@
-#include "skein/io/mesh_source.h"
+#include "skein/session/mesh_source.h"
 
 #include "skein/error.h"
-#include "skein/io/json_reader.h"
+#include "skein/json/json_reader.h"
 #include "skein/mesh/mesh_import.h"
 #include "skein/mesh/primitives.h"
 
@@ -9,8 +9,10 @@
 #include <initializer_list>
 #include <string_view>
 
-namespace skein::io {
+namespace skein::session {
 namespace {
+
+using json::JsonReader;
 
 constexpr std::string_view kBuiltinPrefix = "builtin:";
 
@@ -108,4 +110,4 @@ mesh::TriangleMesh loadMesh(const session::MeshSpec& spec, const std::filesystem
   return m;
 }
 
-}  // namespace skein::io
+}  // namespace skein::session

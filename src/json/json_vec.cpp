@@ -1,6 +1,6 @@
-#include "skein/io/json_vec.h"
+#include "skein/json/json_vec.h"
 
-namespace skein::io {
+namespace skein::json {
 
 nlohmann::json toJson(const std::vector<Vec3>& points) {
   nlohmann::json a = nlohmann::json::array();
@@ -18,4 +18,4 @@ nlohmann::json toJson(const std::vector<Vec3i>& triangles) {
   return a;
 }
 
-}  // namespace skein::io
+}  // namespace skein::json

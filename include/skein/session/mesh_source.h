@@ -5,7 +5,7 @@
 
 #include <filesystem>
 
-namespace skein::io {
+namespace skein::session {
 
 // Loads the mesh a MeshSpec names, in world space: a built-in primitive ("builtin:sphere", with
 // its parameters from spec.params) or a file (relative paths against baseDir), then applies the
@@ -15,4 +15,4 @@ mesh::TriangleMesh loadMesh(const session::MeshSpec& spec, const std::filesystem
 // The names of the built-in primitives ("sphere", "torus", ...).
 std::vector<std::string> builtinPrimitiveNames();
 
-}  // namespace skein::io
+}  // namespace skein::session

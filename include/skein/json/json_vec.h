@@ -6,7 +6,7 @@
 
 #include <vector>
 
-namespace skein::io {
+namespace skein::json {
 
 // [x, y, z]
 inline nlohmann::json toJson(const Vec3& v) {
@@ -17,4 +17,4 @@ nlohmann::json toJson(const std::vector<Vec3>& points);
 // [[a, b, c], ...]
 nlohmann::json toJson(const std::vector<Vec3i>& triangles);
 
-}  // namespace skein::io
+}  // namespace skein::json

@@ -9,7 +9,7 @@
 #include <string>
 #include <string_view>
 
-namespace skein::io {
+namespace skein::json {
 
 class JsonReader {
  public:
@@ -55,4 +55,4 @@ class JsonReader {
 // A short description of a JSON value for error messages: "a string \"abc\"", "null", ...
 std::string describeJson(const nlohmann::json& value);
 
-}  // namespace skein::io
+}  // namespace skein::json
