@@ -138,11 +138,11 @@ void drawPanel(DocumentController& doc, InputController& input, std::array<char,
   }
 
   ImGui::Separator();
-  ImGui::TextUnformatted("Sketch on  [1-4]");
-  for (const SketchTool t :
-       {SketchTool::ViewPlane, SketchTool::PlaneXY, SketchTool::PlaneYZ, SketchTool::PlaneZX}) {
-    if (ImGui::RadioButton(toolLabel(t), input.tool() == t)) {
-      input.setTool(t);
+  ImGui::TextUnformatted("Sketch with  [1-9]");
+  const std::vector<ToolChoice> choices = input.toolChoices();
+  for (std::size_t i = 0; i < choices.size(); ++i) {
+    if (ImGui::RadioButton(choices[i].label.c_str(), input.choiceIndex() == i)) {
+      input.setChoice(i);
     }
   }
   ImGui::TextDisabled("planes pass through the scene centre");
@@ -163,7 +163,7 @@ void drawPanel(DocumentController& doc, InputController& input, std::array<char,
   if (s.document().layers.size() > 1 && ImGui::BeginCombo("layer", s.activeLayer().c_str())) {
     for (const document::Layer& l : s.document().layers) {
       if (ImGui::Selectable(l.name.c_str(), l.name == s.activeLayer())) {
-        doc.submit(session::CommandEvent{"set_layer", {{"name", l.name}}});
+        doc.submit(session::CommandEvent{"set_layer", {{"layer", l.name}}});
       }
     }
     ImGui::EndCombo();
@@ -271,7 +271,14 @@ int runApp(const AppOptions& options) {
         overlay.guides = input.sketchGuides();
         if (std::vector<Vec2> pixels = input.strokePixels(); !pixels.empty()) {
           overlay.strokes2d.push_back(std::move(pixels));
-          overlay.previewCurves.push_back(input.strokePreview());
+          const tools::Preview preview = input.strokePreview();
+          overlay.previewCurves = preview.curvesOf(tools::PreviewRole::Result);
+          for (Polyline3& c : preview.curvesOf(tools::PreviewRole::Construction)) {
+            overlay.previewCurves.push_back(std::move(c));
+          }
+          for (Polyline3& c : preview.curvesOf(tools::PreviewRole::Guide)) {
+            overlay.guides.push_back(std::move(c));
+          }
         }
         glBindFramebuffer(GL_FRAMEBUFFER, 0);
         renderer.draw(doc.session().document(), input.viewCamera(), style, overlay);

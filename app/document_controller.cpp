@@ -134,9 +134,21 @@ DocumentController::DocumentController(const std::optional<std::filesystem::path
   }
 }
 
-bool DocumentController::submit(const session::Event& event) {
+bool DocumentController::beginStroke(const session::StrokeEvent& header,
+                                     const view::Camera& camera,
+                                     std::unique_ptr<session::LiveStroke>& live) {
   try {
-    session_->apply(event);
+    live = session_->beginStroke(header, camera);
+  } catch (const InputError& e) {
+    status_ = e.what();
+    return false;
+  }
+  return true;
+}
+
+bool DocumentController::submit(const session::Event& event, session::LiveStroke* live) {
+  try {
+    session_->apply(event, live);
   } catch (const InputError& e) {
     status_ = e.what();
     return false;

@@ -22,8 +22,12 @@ class DocumentController {
                      const std::optional<std::filesystem::path>& journal = std::nullopt);
 
   // Applies an event and journals it. A bad event is not applied: status() says why; returns
-  // false.
-  bool submit(const session::Event& event);
+  // false. `live` is the app's operation for this stroke event (see Session::apply).
+  bool submit(const session::Event& event, session::LiveStroke* live = nullptr);
+  // Begins a live stroke into `live` (Session::beginStroke); on InputError, status() says why
+  // and it returns false.
+  bool beginStroke(const session::StrokeEvent& header, const view::Camera& camera,
+                   std::unique_ptr<session::LiveStroke>& live);
 
   // Writes the session file (atomically) to documentPath(); status() reports the result.
   bool save();

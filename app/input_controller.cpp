@@ -1,6 +1,6 @@
 #include "input_controller.h"
 
-#include "skein/geometry/plane_grid.h"
+#include "skein/error.h"
 #include "skein/view/framing.h"
 #include "skein/view/navigation.h"
 
@@ -21,27 +21,7 @@ std::vector<std::string> modifierNames(const Modifiers& m) {
   return names;
 }
 
-nlohmann::json planeThrough(const Vec3& point, const Vec3& normal) {
-  return {{"plane",
-           {{"point", {point.x(), point.y(), point.z()}},
-            {"normal", {normal.x(), normal.y(), normal.z()}}}}};
-}
-
 }  // namespace
-
-const char* toolLabel(SketchTool tool) {
-  switch (tool) {
-    case SketchTool::ViewPlane:
-      return "View plane";
-    case SketchTool::PlaneXY:
-      return "XY plane";
-    case SketchTool::PlaneYZ:
-      return "YZ plane";
-    case SketchTool::PlaneZX:
-      return "ZX plane";
-  }
-  return "?";
-}
 
 InputController::InputController(DocumentController& document) : document_(document) {
   const session::Session& s = document_.session();
@@ -67,62 +47,64 @@ bool InputController::syncCamera() {
   return document_.submit(session::CameraEvent{camera_});
 }
 
-std::optional<geometry::Plane> InputController::sketchPlane() const {
-  // Through the scene centre; through the origin in an empty scene, so that panning does not
-  // move the plane.
-  const geometry::BoundingBox box = document_.session().rayScene().bounds();
-  const Vec3 centre = box.empty() ? Vec3::Zero() : box.center();
-  switch (tool_) {
-    case SketchTool::ViewPlane:
-      return std::nullopt;
-    case SketchTool::PlaneXY:
-      return geometry::Plane{centre, Vec3::UnitZ()};
-    case SketchTool::PlaneYZ:
-      return geometry::Plane{centre, Vec3::UnitX()};
-    case SketchTool::PlaneZX:
-      return geometry::Plane{centre, Vec3::UnitY()};
+std::vector<ToolChoice> InputController::toolChoices() const {
+  const session::Session& s = document_.session();
+  const tools::ToolContext context = s.toolContext(camera_);
+  std::vector<ToolChoice> out;
+  for (const tools::Tool* tool : s.tools().tools()) {
+    for (const tools::ToolPreset& p : tool->presets(context)) {
+      out.push_back({std::string(tool->name()), p.label, p.options});
+    }
   }
-  return std::nullopt;
+  return out;
+}
+
+ToolChoice InputController::choice() const {
+  const std::vector<ToolChoice> all = toolChoices();
+  return choice_ < all.size() ? all[choice_] : ToolChoice{};
+}
+
+void InputController::setChoice(std::size_t index) {
+  if (index < toolChoices().size()) {
+    choice_ = index;
+  }
 }
 
 std::vector<Polyline3> InputController::sketchGuides() const {
-  const std::optional<geometry::Plane> plane = sketchPlane();
-  if (!plane) {
+  const ToolChoice c = choice();
+  const session::Session& s = document_.session();
+  try {
+    const tools::Tool& tool = s.tools().get(c.tool);
+    return tool.guides(s.toolContext(camera_), *tools::parseToolOptions(tool, c.options));
+  } catch (const InputError&) {
     return {};
   }
-  const geometry::BoundingBox box = document_.session().rayScene().bounds();
-  const double halfSize = box.empty() ? 1.0 : 0.6 * box.diagonal();
-  return geometry::gridOnPlane(*plane, plane->point, halfSize, 12);
 }
 
-session::StrokeEvent InputController::strokeEvent() const {
+session::StrokeEvent InputController::strokeHeader(const std::vector<std::string>& modifiers) const {
+  const ToolChoice c = choice();
   session::StrokeEvent e;
-  e.stroke = stroke_;
-  if (const std::optional<geometry::Plane> plane = sketchPlane()) {
-    e.tool = "plane";
-    e.options = planeThrough(plane->point, plane->normal);
-  } else {
-    e.tool = "view_plane";
-  }
+  e.tool = c.tool;
+  e.options = c.options;
+  e.stroke.modifiers = modifiers;
   return e;
 }
 
 std::vector<Vec2> InputController::strokePixels() const {
   std::vector<Vec2> pixels;
-  if (drag_ == Drag::Stroke) {
-    for (const document::StrokePoint& p : stroke_.points) {
+  if (drag_ == Drag::Stroke && live_) {
+    for (const document::StrokePoint& p : live_->event().stroke.points) {
       pixels.push_back(p.position);
     }
   }
   return pixels;
 }
 
-Polyline3 InputController::strokePreview() const {
-  if (drag_ != Drag::Stroke) {
+tools::Preview InputController::strokePreview() const {
+  if (drag_ != Drag::Stroke || !live_) {
     return {};
   }
-  // Previews use the view camera, which the session may not have seen yet.
-  return document_.session().preview(strokeEvent(), viewCamera());
+  return live_->preview();
 }
 
 void InputController::undo() {
@@ -147,10 +129,14 @@ void InputController::handle(const InputEvent& e) {
       last_ = e.position;
       if (e.button == MouseButton::Left && !e.modifiers.alt) {
         drag_ = Drag::Stroke;
-        stroke_ = document::Stroke{};
-        stroke_.modifiers = modifierNames(e.modifiers);
         strokeStartMs_ = e.timeMs;
-        stroke_.points.push_back({e.position, 0.0, 1.0});
+        // The tool previews the stroke as it is drawn, seen by the camera the user looks through.
+        if (!document_.beginStroke(strokeHeader(modifierNames(e.modifiers)), camera_, live_)) {
+          drag_ = Drag::None;  // the tool cannot start here; the status line says why
+          break;
+        }
+        const document::StrokePoint first{e.position, 0.0, 1.0};
+        live_->extend(std::span(&first, 1));
       } else if (e.button == MouseButton::Middle ||
                  (e.button == MouseButton::Right && e.modifiers.shift)) {
         drag_ = Drag::Pan;
@@ -161,8 +147,9 @@ void InputController::handle(const InputEvent& e) {
     case Kind::MouseMove: {
       const Vec2 delta = e.position - last_;
       last_ = e.position;
-      if (drag_ == Drag::Stroke) {
-        stroke_.points.push_back({e.position, std::max(0.0, e.timeMs - strokeStartMs_), 1.0});
+      if (drag_ == Drag::Stroke && live_) {
+        const document::StrokePoint p{e.position, std::max(0.0, e.timeMs - strokeStartMs_), 1.0};
+        live_->extend(std::span(&p, 1));
       } else if (drag_ == Drag::Orbit) {
         camera_ = view::orbit(camera_, delta.x(), delta.y());
       } else if (drag_ == Drag::Pan) {
@@ -174,9 +161,11 @@ void InputController::handle(const InputEvent& e) {
       if (drag_ == Drag::Stroke) {
         drag_ = Drag::None;
         // A click is not a stroke; a stroke is drawn in the camera the user sees, or not at all.
-        if (stroke_.distinctPositions().size() >= 2 && syncCamera()) {
-          document_.submit(strokeEvent());
+        if (live_ && live_->event().stroke.distinctPositions().size() >= 2 && syncCamera()) {
+          const session::StrokeEvent event = live_->event();
+          document_.submit(event, live_.get());
         }
+        live_.reset();
       } else if (drag_ != Drag::None) {
         drag_ = Drag::None;
         syncCamera();
@@ -193,8 +182,8 @@ void InputController::handle(const InputEvent& e) {
         undo();
       } else if (e.modifiers.ctrl && e.key == 's') {
         document_.save();
-      } else if (!e.modifiers.ctrl && e.key >= '1' && e.key <= '4') {
-        tool_ = static_cast<SketchTool>(e.key - '1');
+      } else if (!e.modifiers.ctrl && e.key >= '1' && e.key <= '9') {
+        setChoice(static_cast<std::size_t>(e.key - '1'));
       }
       break;
   }

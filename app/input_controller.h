@@ -1,29 +1,29 @@
 #pragma once
 // Turns input into session events: a left drag draws a stroke with the current sketch tool;
 // right drag (or Alt + left) orbits, middle drag (or Shift + right) pans, the wheel dollies;
-// Ctrl+Z / Ctrl+Shift+Z / Ctrl+Y undo and redo, Ctrl+S saves, 1-4 pick the sketch tool.
+// Ctrl+Z / Ctrl+Shift+Z / Ctrl+Y undo and redo, Ctrl+S saves, 1-9 pick a tool choice. The tools
+// and their presets come from the session's tool registry; the controller builds no options.
 // The view camera follows navigation live; a camera event is submitted when a navigation
 // gesture ends and before any stroke drawn in a camera the session has not seen.
 
 #include "document_controller.h"
 #include "input_event.h"
 
-#include "skein/geometry/plane.h"
 #include "skein/view/camera.h"
 
+#include <memory>
 #include <optional>
-
 #include <string>
 #include <vector>
 
 namespace skein::app {
 
-// The sketch surfaces the app offers for now (ILoveSketch's orthographic planes and the view
-// plane), all through the centre of the scene.
-enum class SketchTool { ViewPlane, PlaneXY, PlaneYZ, PlaneZX };
-
-// A display name for the tool ("XY plane").
-const char* toolLabel(SketchTool tool);
+// One choice of the tool menu: a tool of the registry with one of its presets.
+struct ToolChoice {
+  std::string tool;
+  std::string label;
+  nlohmann::json options = nlohmann::json::object();
+};
 
 class InputController {
  public:
@@ -33,8 +33,13 @@ class InputController {
   void setViewport(int width, int height);
   void handle(const InputEvent& event);
 
-  SketchTool tool() const { return tool_; }
-  void setTool(SketchTool tool) { tool_ = tool; }
+  // Every tool of the registry with each of its presets, in registry order.
+  std::vector<ToolChoice> toolChoices() const;
+  // The current choice (an index into toolChoices()) and its entry.
+  std::size_t choiceIndex() const { return choice_; }
+  ToolChoice choice() const;
+  // Picks a choice; out-of-range indices are ignored.
+  void setChoice(std::size_t index);
   void undo();
   void redo();
 
@@ -42,26 +47,25 @@ class InputController {
   view::Camera viewCamera() const;
   // The stroke being drawn, in pixels (empty when none).
   std::vector<Vec2> strokePixels() const;
-  // A preview of the stroke being drawn, in world space.
-  Polyline3 strokePreview() const;
-  // The plane strokes land on with the current tool; nullopt for the view plane, which faces
-  // whatever camera the stroke is drawn in.
-  std::optional<geometry::Plane> sketchPlane() const;
-  // A faint grid of the sketch plane around the scene, for drawing (empty for the view plane).
+  // The tool's preview of the stroke being drawn (empty when none).
+  tools::Preview strokePreview() const;
+  // The current tool's guides for its options (a plane's grid), for drawing; empty for the view
+  // plane, which faces whatever camera the stroke is drawn in.
   std::vector<Polyline3> sketchGuides() const;
 
  private:
   enum class Drag { None, Stroke, Orbit, Pan };
-  session::StrokeEvent strokeEvent() const;
+  // The start of a stroke event for the current choice (tool, options, modifiers; no points).
+  session::StrokeEvent strokeHeader(const std::vector<std::string>& modifiers) const;
   // Submits the view camera if the session has not seen it; false when it was rejected.
   bool syncCamera();
 
   DocumentController& document_;
   view::Camera camera_;
-  SketchTool tool_ = SketchTool::ViewPlane;
+  std::size_t choice_ = 0;
   Drag drag_ = Drag::None;
   Vec2 last_ = Vec2::Zero();
-  document::Stroke stroke_;
+  std::unique_ptr<session::LiveStroke> live_;  // the stroke being drawn
   double strokeStartMs_ = 0.0;
 };
 

@@ -5,6 +5,7 @@ add_library(skein_core
   json/json_vec.cpp
   geometry/plane.cpp
   geometry/plane_grid.cpp
+  geometry/silhouette.cpp
   view/camera.cpp
   view/framing.cpp
   view/navigation.cpp
@@ -15,6 +16,11 @@ add_library(skein_core
   document/stroke.cpp
   document/document.cpp
   document/edit.cpp
+  document/engine_data.cpp
+  cache/derived_cache.cpp
+  tools/tool.cpp
+  tools/preview.cpp
+  tools/stroke_operation.cpp
   tools/tool_registry.cpp
   tools/plane/plane_tool.cpp
   session/mesh_source.cpp

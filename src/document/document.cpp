@@ -109,6 +109,45 @@ const Curve* Document::findCurve(const Id& id) const {
   return nullptr;
 }
 
+const Surface* Document::findSurface(const Id& id) const {
+  for (const Layer& l : layers) {
+    for (const Surface& x : l.surfaces) {
+      if (x.id == id) {
+        return &x;
+      }
+    }
+  }
+  return nullptr;
+}
+
+const Volume* Document::findVolume(const Id& id) const {
+  for (const Layer& l : layers) {
+    for (const Volume& x : l.volumes) {
+      if (x.id == id) {
+        return &x;
+      }
+    }
+  }
+  return nullptr;
+}
+
+const Layer* Document::layerOf(const Id& id) const {
+  auto has = [&id](const auto& list) {
+    return std::ranges::any_of(list, [&id](const auto& x) { return x.id == id; });
+  };
+  for (const Layer& l : layers) {
+    if (has(l.curves) || has(l.surfaces) || has(l.volumes)) {
+      return &l;
+    }
+  }
+  return nullptr;
+}
+
+std::size_t Document::layerIndex(const std::string& name) const {
+  const Layer& l = layer(name);
+  return static_cast<std::size_t>(&l - layers.data());
+}
+
 std::size_t Document::curveCount() const {
   std::size_t n = 0;
   for (const Layer& l : layers) {
@@ -150,7 +189,19 @@ void Document::validate() const {
       checkTriangles(v.vertices, v.triangles, v.id);
     }
   }
+  auto checkRefs = [this](const std::vector<Id>& refs, const std::string& owner) {
+    for (const Id& r : refs) {
+      if (layerOf(r) == nullptr) {
+        throw std::logic_error("document: " + owner + " refers to unknown item '" + r + "'");
+      }
+    }
+  };
   for (const Layer& l : layers) {
+    for (const Curve& c : l.curves) {
+      for (const auto& [key, value] : c.data.values()) {
+        checkRefs(value->references(), "curve '" + c.id + "' data '" + key + "'");
+      }
+    }
     for (const Surface& s : l.surfaces) {
       for (const Id& b : s.boundary) {
         if (findCurve(b) == nullptr) {
@@ -159,6 +210,17 @@ void Document::validate() const {
         }
       }
     }
+    for (const Volume& v : l.volumes) {
+      for (const Id& b : v.surfaces) {
+        if (findSurface(b) == nullptr) {
+          throw std::logic_error("document: volume '" + v.id + "' is made from unknown surface '" +
+                                 b + "'");
+        }
+      }
+    }
+  }
+  for (const auto& [key, value] : toolState.values()) {
+    checkRefs(value->references(), "tool state '" + key + "'");
   }
 }
 

@@ -44,7 +44,8 @@ bool looksLikeJournal(const std::string& text) {
   return first.find("\"skein_journal\"") != std::string::npos;
 }
 
-JournalContents parseJournal(const std::string& text, const std::filesystem::path& baseDir) {
+JournalContents parseJournal(const std::string& text, const std::filesystem::path& baseDir,
+                             const tools::ToolRegistry& tools) {
   // Non-empty lines with their 1-based line numbers in the file.
   std::vector<std::pair<std::size_t, std::string>> lines;
   std::istringstream in(text);
@@ -68,14 +69,19 @@ JournalContents parseJournal(const std::string& text, const std::filesystem::pat
   session.erase("skein_journal");
   session["skein_session"] = 1;
   JournalContents contents;
-  contents.session = parseSession(session, baseDir);
+  contents.session = parseSession(session, baseDir, tools);
   const bool endsWithNewline = !text.empty() && text.back() == '\n';
   for (std::size_t i = 1; i < lines.size(); ++i) {
     const std::string name = "journal line " + std::to_string(lines[i].first);
     const bool last = i + 1 == lines.size();
     try {
       const nlohmann::json event = parseJsonText(lines[i].second, name);
-      contents.session.events.push_back(eventFromJson(JsonReader(event, name)));
+      const JsonReader r(event, name);
+      if (std::optional<std::string> w = legacyEventWarning(r)) {
+        contents.session.warnings.push_back(*w);
+        continue;
+      }
+      contents.session.events.push_back(eventFromJson(r, tools));
     } catch (const InputError&) {
       if (last && !endsWithNewline) {
         contents.droppedTail = true;  // cut short by a crash while writing

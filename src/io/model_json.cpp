@@ -9,6 +9,19 @@ namespace skein::io {
 
 using json::toJson;
 
+namespace {
+
+// {"<key>": {"kind": K, "value": V}, ...}
+nlohmann::json dataToJson(const document::DataMap& data) {
+  nlohmann::json out = nlohmann::json::object();
+  for (const auto& [key, value] : data.values()) {
+    out[key] = {{"kind", std::string(value->kind())}, {"value", value->toJson()}};
+  }
+  return out;
+}
+
+}  // namespace
+
 nlohmann::json modelToJson(const document::Document& doc) {
   nlohmann::json curves = nlohmann::json::array();
   nlohmann::json surfaces = nlohmann::json::array();
@@ -16,13 +29,17 @@ nlohmann::json modelToJson(const document::Document& doc) {
   nlohmann::json meshes = nlohmann::json::array();
   for (const document::Layer& layer : doc.layers) {
     for (const document::Curve& c : layer.curves) {
-      curves.push_back({{"id", c.id},
-                        {"layer", layer.name},
-                        {"tool", c.tool},
-                        {"type", c.type},
-                        {"points", toJson(c.points)},
-                        {"closed", c.closed},
-                        {"stroke_count", c.strokes.size()}});
+      nlohmann::json curve = {{"id", c.id},
+                              {"layer", layer.name},
+                              {"tool", c.tool},
+                              {"type", c.type},
+                              {"points", toJson(c.points)},
+                              {"closed", c.closed},
+                              {"stroke_count", c.strokes.size()}};
+      if (!c.data.empty()) {
+        curve["data"] = dataToJson(c.data);
+      }
+      curves.push_back(std::move(curve));
     }
     for (const document::Surface& s : layer.surfaces) {
       surfaces.push_back({{"id", s.id},
@@ -36,7 +53,8 @@ nlohmann::json modelToJson(const document::Document& doc) {
                          {"layer", layer.name},
                          {"vertices", toJson(v.vertices)},
                          {"triangles", toJson(v.triangles)},
-                         {"closed", v.closed}});
+                         {"closed", v.closed},
+                         {"surfaces", v.surfaces}});
     }
     for (const document::SceneMesh& m : layer.meshes) {
       meshes.push_back({{"id", m.id},
@@ -46,11 +64,13 @@ nlohmann::json modelToJson(const document::Document& doc) {
                         {"triangle_count", m.mesh->triangles.size()}});
     }
   }
-  return {{"skein_model", 1},
-          {"curves", curves},
-          {"surfaces", surfaces},
-          {"volumes", volumes},
-          {"meshes", meshes}};
+  nlohmann::json layers = nlohmann::json::array();
+  for (const document::Layer& layer : doc.layers) {
+    layers.push_back(layer.name);
+  }
+  return {{"skein_model", 1},          {"layers", layers},   {"curves", curves},
+          {"surfaces", surfaces},      {"volumes", volumes}, {"meshes", meshes},
+          {"tool_state", dataToJson(doc.toolState)}};
 }
 
 nlohmann::json modelToJson(const document::Document& doc,
@@ -62,7 +82,10 @@ nlohmann::json modelToJson(const document::Document& doc,
     for (const auto& [name, ms] : t.stages) {
       stages[name] = ms;
     }
-    events.push_back({{"index", t.index}, {"ms", t.wallMs}, {"stages", stages}});
+    events.push_back({{"index", t.index},
+                      {"ms", t.wallMs},
+                      {"stages", stages},
+                      {"reused_live_stroke", t.reusedLiveStroke}});
   }
   j["events"] = events;
   return j;

@@ -11,9 +11,6 @@
 namespace skein::io {
 namespace {
 
-// Stroke-event members that are not the tool's options.
-constexpr std::array<std::string_view, 5> kStrokeKeys = {"type", "tool", "points", "modifiers",
-                                                         "layer"};
 
 session::MeshSpec meshFromJson(const JsonReader& r) {
   r.requireObject();
@@ -57,10 +54,14 @@ document::StrokePoint pointFromJson(const JsonReader& r) {
   return p;
 }
 
-session::StrokeEvent strokeFromJson(const JsonReader& r) {
+session::StrokeEvent strokeFromJson(const JsonReader& r, const tools::ToolRegistry& tools) {
   session::StrokeEvent e;
   e.tool = r["tool"].string();
   e.layer = r.string("layer", "");
+  e.toolVersion = r.integer("tool_version", 0);
+  if (e.toolVersion < 0) {
+    r["tool_version"].fail("a positive version");
+  }
   const JsonReader points = r["points"];
   for (std::size_t i = 0; i < points.size(); ++i) {
     e.stroke.points.push_back(pointFromJson(points.at(i)));
@@ -71,8 +72,9 @@ session::StrokeEvent strokeFromJson(const JsonReader& r) {
       e.stroke.modifiers.push_back(mods.at(i).string());
     }
   }
+  const std::vector<std::string>& reserved = tools::reservedStrokeKeys();
   for (const auto& [key, value] : r.value().items()) {
-    if (std::find(kStrokeKeys.begin(), kStrokeKeys.end(), key) == kStrokeKeys.end()) {
+    if (std::find(reserved.begin(), reserved.end(), key) == reserved.end()) {
       e.options[key] = value;
     }
   }
@@ -82,12 +84,35 @@ session::StrokeEvent strokeFromJson(const JsonReader& r) {
   } catch (const InputError& err) {
     throw withContext(r.path() + ".points", err);
   }
+  // Parse the options once, here, so that an unknown or bad option is an error naming the field.
+  const tools::Tool* tool = nullptr;
+  try {
+    tool = &tools.get(e.tool);
+  } catch (const InputError& err) {
+    throw withContext(r["tool"].path(), err);
+  }
+  try {
+    e.parsed = tools::parseToolOptions(*tool, e.options);
+  } catch (const InputError& err) {
+    throw withContext(r.path(), err);
+  }
   return e;
 }
 
 }  // namespace
 
-session::Event eventFromJson(const JsonReader& r) {
+std::optional<std::string> legacyEventWarning(const JsonReader& r) {
+  // Before command arguments were nested under "args", set_layer's layer name was written as
+  // "name" and overwritten by the command name: such an event no longer says which layer.
+  if (r.value().is_object() && r.value().value("type", "") == "command" &&
+      r.value().value("name", "") == "set_layer" && !r.has("args") && !r.has("layer")) {
+    return r.path() + ": a set_layer command written by an older Skein lost its layer name; it "
+                      "was left out (strokes after it go to the layer active before it)";
+  }
+  return std::nullopt;
+}
+
+session::Event eventFromJson(const JsonReader& r, const tools::ToolRegistry& tools) {
   r.requireObject();
   const JsonReader typeField = r["type"];
   const std::string type = typeField.string();
@@ -95,14 +120,21 @@ session::Event eventFromJson(const JsonReader& r) {
     return session::CameraEvent{cameraFromJson(r)};
   }
   if (type == "stroke") {
-    return strokeFromJson(r);
+    return strokeFromJson(r, tools);
   }
   if (type == "command") {
     session::CommandEvent c;
     c.name = r["name"].string();
-    for (const auto& [key, value] : r.value().items()) {
-      if (key != "type" && key != "name") {
-        c.args[key] = value;
+    if (r.has("args")) {
+      r.requireKnownKeys({"type", "name", "args"}, "a command event", "member");
+      r["args"].requireObject();
+      c.args = r["args"].value();
+    } else {
+      // The older form: arguments as members of the event.
+      for (const auto& [key, value] : r.value().items()) {
+        if (key != "type" && key != "name") {
+          c.args[key] = value;
+        }
       }
     }
     return c;
@@ -131,17 +163,23 @@ nlohmann::json eventToJson(const session::Event& event) {
           }
           j["points"] = std::move(points);
           j["modifiers"] = e.stroke.modifiers;
+          if (e.toolVersion != 0) {
+            j["tool_version"] = e.toolVersion;
+          }
         } else {
-          j = e.args;
           j["type"] = "command";
           j["name"] = e.name;
+          if (!e.args.empty()) {
+            j["args"] = e.args;
+          }
         }
         return j;
       },
       event);
 }
 
-SessionFile parseSession(const nlohmann::json& root, const std::filesystem::path& baseDir) {
+SessionFile parseSession(const nlohmann::json& root, const std::filesystem::path& baseDir,
+                         const tools::ToolRegistry& tools) {
   const JsonReader r(root, "");
   r.requireObject();
   if (!r.has("skein_session")) {
@@ -170,7 +208,11 @@ SessionFile parseSession(const nlohmann::json& root, const std::filesystem::path
   if (r.has("events")) {
     const JsonReader events = r["events"];
     for (std::size_t i = 0; i < events.size(); ++i) {
-      file.events.push_back(eventFromJson(events.at(i)));
+      if (std::optional<std::string> w = legacyEventWarning(events.at(i))) {
+        file.warnings.push_back(*w);
+        continue;
+      }
+      file.events.push_back(eventFromJson(events.at(i), tools));
     }
   }
   return file;
@@ -178,11 +220,11 @@ SessionFile parseSession(const nlohmann::json& root, const std::filesystem::path
 
 
 
-SessionFile readSessionFile(const std::filesystem::path& path) {
+SessionFile readSessionFile(const std::filesystem::path& path, const tools::ToolRegistry& tools) {
   const std::string text = readTextFile(path);
   if (looksLikeJournal(text)) {
     try {
-      SessionFile file = parseJournal(text, path.parent_path()).session;
+      SessionFile file = parseJournal(text, path.parent_path(), tools).session;
       file.fromJournal = true;
       return file;
     } catch (const InputError& e) {
@@ -191,7 +233,7 @@ SessionFile readSessionFile(const std::filesystem::path& path) {
   }
   const nlohmann::json root = parseJsonText(text, path.string());
   try {
-    return parseSession(root, path.parent_path());
+    return parseSession(root, path.parent_path(), tools);
   } catch (const InputError& e) {
     throw withContext(path.string(), e);
   }

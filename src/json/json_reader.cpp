@@ -2,6 +2,7 @@
 
 #include "skein/error.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -36,6 +37,23 @@ JsonReader::JsonReader(const nlohmann::json& value, std::string path)
 void JsonReader::fail(const std::string& expected) const {
   throw InputError((path_.empty() ? std::string("(root)") : path_) + ": expected " + expected +
                    ", found " + describeJson(*value_));
+}
+
+void JsonReader::requireKnownKeys(const std::vector<std::string>& known, const std::string& owner,
+                                  const std::string& noun) const {
+  requireObject();
+  for (const auto& [key, value] : value_->items()) {
+    if (std::find(known.begin(), known.end(), key) != known.end()) {
+      continue;
+    }
+    std::string list;
+    for (const std::string& k : known) {
+      list += (list.empty() ? "" : ", ") + k;
+    }
+    const std::string child = path_.empty() ? key : path_ + "." + key;
+    throw InputError(child + ": " + owner + " has no " + noun + " '" + key + "'; its " + noun +
+                     "s are: " + (list.empty() ? "(none)" : list));
+  }
 }
 
 bool JsonReader::has(std::string_view key) const {

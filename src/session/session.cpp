@@ -5,6 +5,7 @@
 #include "skein/session/mesh_source.h"
 
 #include <chrono>
+#include <set>
 #include <string>
 
 namespace skein::session {
@@ -58,7 +59,22 @@ Session::Session(SceneSpec scene, std::filesystem::path baseDir,
   activeLayer_ = document_.layers.back().name;
 }
 
-void Session::apply(const Event& event) {
+LiveStroke::~LiveStroke() = default;
+
+void LiveStroke::extend(std::span<const document::StrokePoint> samples) {
+  event_.stroke.points.insert(event_.stroke.points.end(), samples.begin(), samples.end());
+  operation_->extend(samples);
+}
+
+const tools::Preview& LiveStroke::preview() const {
+  return operation_->preview();
+}
+
+tools::ToolContext Session::toolContext(const view::Camera& camera) const {
+  return tools::ToolContext{document_, *rayScene_, camera, cache_};
+}
+
+void Session::apply(const Event& event, LiveStroke* live) {
   EventTiming timing;
   timing.index = events_.size();
   const auto start = std::chrono::steady_clock::now();
@@ -68,11 +84,14 @@ void Session::apply(const Event& event) {
         using T = std::decay_t<decltype(e)>;
         if constexpr (std::is_same_v<T, CameraEvent>) {
           e.camera.validate();
+          if (!hasCamera_ || !(camera_ == e.camera)) {
+            cache_.invalidateCamera();
+          }
           camera_ = e.camera;
           hasCamera_ = true;
         } else if constexpr (std::is_same_v<T, StrokeEvent>) {
           isStroke = true;
-          applyStroke(e, timing);
+          applyStroke(e, timing, live);
         } else {
           applyCommand(e);
         }
@@ -96,7 +115,38 @@ void Session::applyAll(const std::vector<Event>& events, std::size_t firstIndex)
   }
 }
 
-void Session::applyStroke(const StrokeEvent& e, EventTiming& timing) {
+std::unique_ptr<LiveStroke> Session::beginStroke(const StrokeEvent& header,
+                                                 const view::Camera& camera) const {
+  camera.validate();
+  const tools::Tool* tool = nullptr;
+  try {
+    tool = &tools_->get(header.tool);
+  } catch (const InputError& err) {
+    throw withContext("tool", err);
+  }
+  auto live = std::unique_ptr<LiveStroke>(new LiveStroke());
+  live->event_ = header;
+  live->event_.stroke.points.clear();
+  live->event_.toolVersion = tool->version();
+  if (live->event_.layer.empty()) {
+    live->event_.layer = activeLayer_;
+  }
+  document_.layer(live->event_.layer);  // throws for an unknown layer
+  if (!live->event_.parsed) {
+    live->event_.parsed = tools::parseToolOptions(*tool, header.options);
+  }
+  live->camera_ = std::make_unique<view::Camera>(camera);
+  const tools::ToolContext context = toolContext(*live->camera_);
+  if (const std::optional<std::string> why = tool->poll(context)) {
+    throw InputError("tool '" + header.tool + "' cannot be used now: " + *why);
+  }
+  live->operation_ = tool->begin(
+      context, tools::StrokeStart{live->event_.parsed, live->event_.layer, header.stroke.modifiers});
+  live->revision_ = revision_;
+  return live;
+}
+
+void Session::applyStroke(const StrokeEvent& e, EventTiming& timing, LiveStroke* live) {
   if (!hasCamera_) {
     throw InputError("stroke: expected a camera event before the first stroke, found none");
   }
@@ -117,10 +167,54 @@ void Session::applyStroke(const StrokeEvent& e, EventTiming& timing) {
   } catch (const InputError& err) {
     throw withContext("points", err);
   }
-  const tools::ToolContext context{document_, *rayScene_, camera_};
-  const tools::ToolRequest request{e.stroke, e.options, layer};
-  document::Edit edit = tool->apply(context, request, timing.stages);
+  tools::OptionsPtr options = e.parsed;
+  if (!options) {
+    options = tools::parseToolOptions(*tool, e.options);
+  }
+  const tools::ToolContext context = toolContext();
+  if (const std::optional<std::string> why = tool->poll(context)) {
+    throw InputError("tool '" + e.tool + "' cannot be used now: " + *why);
+  }
+  document::Edit edit;
+  const bool reuse = live != nullptr && live->revision_ == revision_ &&
+                     *live->camera_ == camera_ && live->event_.tool == e.tool &&
+                     live->event_.options == e.options && live->event_.layer == layer &&
+                     live->event_.stroke == e.stroke;
+  if (reuse) {
+    edit = live->operation_->finish(timing.stages);
+    timing.reusedLiveStroke = true;
+  } else {
+    edit = tool->apply(context, tools::ToolRequest{e.stroke, *options, layer}, timing.stages);
+  }
+  if (e.toolVersion != 0 && e.toolVersion != tool->version()) {
+    warnings_.push_back("events[" + std::to_string(timing.index) + "]: drawn with " + e.tool +
+                        " version " + std::to_string(e.toolVersion) + ", replayed with version " +
+                        std::to_string(tool->version()) + "; the result may differ");
+  }
   commit(std::move(edit));
+}
+
+document::AppliedEdit Session::applyAndTrack(const document::Edit& edit) {
+  document::AppliedEdit applied = document::applyEdit(document_, edit);
+  ++revision_;
+  invalidate(applied);
+  return applied;
+}
+
+void Session::revertAndTrack(const document::AppliedEdit& applied) {
+  document::revertEdit(document_, applied);
+  ++revision_;
+  invalidate(applied);
+}
+
+void Session::invalidate(const document::AppliedEdit& applied) {
+  std::set<std::string> layers;
+  for (const auto* list : {&applied.added, &applied.replaced, &applied.removed}) {
+    for (const document::PlacedItem& p : *list) {
+      layers.insert(p.layer);
+    }
+  }
+  cache_.invalidateLayers(layers, !applied.edit.addedLayers.empty());
 }
 
 void Session::commit(document::Edit edit) {
@@ -140,7 +234,7 @@ void Session::commit(document::Edit edit) {
         added.item);
   }
   try {
-    done_.push_back(document::applyEdit(document_, edit));
+    done_.push_back(applyAndTrack(edit));
   } catch (const InputError&) {
     document_.restoreIdCounters(counters);  // keep the strong guarantee: ids as before
     throw;
@@ -150,54 +244,85 @@ void Session::commit(document::Edit edit) {
 
 void Session::applyCommand(const CommandEvent& e) {
   const json::JsonReader args(e.args, "args");
+  args.requireObject();
+  auto only = [&args, &e](const std::vector<std::string>& names) {
+    args.requireKnownKeys(names, "command '" + e.name + "'", "argument");
+  };
   if (e.name == "undo") {
+    only({});
     if (!done_.empty()) {
-      document::revertEdit(document_, done_.back());
+      revertAndTrack(done_.back());
       undone_.push_back(std::move(done_.back()));
       done_.pop_back();
     }
   } else if (e.name == "redo") {
+    only({});
     if (!undone_.empty()) {
-      done_.push_back(document::applyEdit(document_, undone_.back().edit));
+      done_.push_back(applyAndTrack(undone_.back().edit));
       undone_.pop_back();
     }
   } else if (e.name == "delete") {
+    only({"ids"});
     const json::JsonReader ids = args["ids"];
-    document::Edit edit;
-    edit.label = "delete";
+    std::vector<document::Id> named;
     for (std::size_t i = 0; i < ids.size(); ++i) {
-      edit.removals.push_back(ids.at(i).string());
+      named.push_back(ids.at(i).string());
     }
-    if (edit.removals.empty()) {
+    if (named.empty()) {
       ids.fail("at least one id");
     }
+    for (std::size_t i = 0; i < named.size(); ++i) {
+      if (document_.layerOf(named[i]) == nullptr) {
+        throw InputError(ids.at(i).path() + ": no curve, surface or volume with id '" +
+                         named[i] + "'");
+      }
+    }
+    document::Edit edit;
+    edit.label = "delete";
+    // Deleting an item deletes what is built on it (a curve's surfaces and their volumes) and
+    // clears tool state that names it.
+    edit.removals = document::withDependents(document_, named);
+    edit.stateChanges = document::clearStateReferring(document_, edit.removals);
     try {
       commit(std::move(edit));
     } catch (const InputError& err) {
       throw withContext("ids", err);
     }
   } else if (e.name == "set_layer") {
-    const std::string name = args["name"].string();
-    document_.layer(name);  // throws for an unknown layer
+    only({"layer"});
+    const std::string name = args["layer"].string();
+    try {
+      document_.layer(name);
+    } catch (const InputError& err) {
+      throw withContext(args["layer"].path(), err);
+    }
     activeLayer_ = name;
+  } else if (e.name == "add_layer") {
+    only({"layer"});
+    document::Edit edit;
+    edit.label = "add layer";
+    edit.addedLayers.push_back(args["layer"].string());
+    try {
+      commit(std::move(edit));
+    } catch (const InputError& err) {
+      throw withContext(args["layer"].path(), err);
+    }
+  } else if (const tools::Tool* owner = tools_->commandOwner(e.name)) {
+    for (const tools::CommandSpec& spec : owner->commands()) {
+      if (spec.name == e.name) {
+        only(spec.args);
+      }
+    }
+    commit(owner->command(toolContext(), e.name, args));
   } else {
-    throw InputError("command: unknown command '" + e.name +
-                     "'; known commands: undo, redo, delete, set_layer");
-  }
-}
-
-Polyline3 Session::preview(const StrokeEvent& stroke,
-                           const std::optional<view::Camera>& camera) const {
-  if (!camera && !hasCamera_) {
-    return {};
-  }
-  try {
-    const tools::Tool& tool = tools_->get(stroke.tool);
-    const std::string& layer = stroke.layer.empty() ? activeLayer_ : stroke.layer;
-    const tools::ToolContext context{document_, *rayScene_, camera ? *camera : camera_};
-    return tool.preview(context, tools::ToolRequest{stroke.stroke, stroke.options, layer});
-  } catch (const InputError&) {
-    return {};
+    std::string known;
+    for (const std::string& n : tools::ToolRegistry::reservedCommands()) {
+      known += (known.empty() ? "" : ", ") + n;
+    }
+    for (const std::string& n : tools_->commandNames()) {
+      known += ", " + n;
+    }
+    throw InputError("command: unknown command '" + e.name + "'; known commands: " + known);
   }
 }
 

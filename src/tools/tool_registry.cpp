@@ -3,25 +3,53 @@
 #include "skein/error.h"
 #include "skein/tools/plane/plane_tool.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace skein::tools {
+namespace {
+
+bool contains(const std::vector<std::string>& list, std::string_view name) {
+  return std::find(list.begin(), list.end(), name) != list.end();
+}
+
+}  // namespace
 
 std::shared_ptr<const ToolRegistry> ToolRegistry::builtin() {
   static const std::shared_ptr<const ToolRegistry> registry = [] {
     auto r = std::make_shared<ToolRegistry>();
-    r->add(std::make_unique<plane::PlaneTool>());
+    // The default sketch surface first: the app offers tools in this order.
     r->add(std::make_unique<plane::ViewPlaneTool>());
+    r->add(std::make_unique<plane::PlaneTool>());
     return r;
   }();
   return registry;
 }
 
+const std::vector<std::string>& ToolRegistry::reservedCommands() {
+  static const std::vector<std::string> names = {"undo", "redo", "delete", "set_layer",
+                                                 "add_layer"};
+  return names;
+}
+
 void ToolRegistry::add(std::unique_ptr<Tool> tool) {
+  const std::string name(tool->name());
   for (const auto& t : tools_) {
     if (t->name() == tool->name()) {
-      throw std::invalid_argument("ToolRegistry: tool '" + std::string(tool->name()) +
-                                  "' is already registered");
+      throw std::invalid_argument("ToolRegistry: tool '" + name + "' is already registered");
+    }
+  }
+  for (const std::string& option : tool->optionNames()) {
+    if (contains(reservedStrokeKeys(), option)) {
+      throw std::invalid_argument("ToolRegistry: tool '" + name + "' has an option '" + option +
+                                  "', which is a member of every stroke event");
+    }
+  }
+  const std::vector<std::string> taken = commandNames();
+  for (const CommandSpec& c : tool->commands()) {
+    if (contains(reservedCommands(), c.name) || contains(taken, c.name)) {
+      throw std::invalid_argument("ToolRegistry: tool '" + name + "' defines command '" + c.name +
+                                  "', which is taken");
     }
   }
   tools_.push_back(std::move(tool));
@@ -40,10 +68,39 @@ const Tool& ToolRegistry::get(std::string_view name) const {
   throw InputError("unknown tool '" + std::string(name) + "'; known tools: " + known);
 }
 
+const Tool* ToolRegistry::commandOwner(std::string_view command) const {
+  for (const auto& t : tools_) {
+    for (const CommandSpec& c : t->commands()) {
+      if (c.name == command) {
+        return t.get();
+      }
+    }
+  }
+  return nullptr;
+}
+
 std::vector<std::string> ToolRegistry::names() const {
   std::vector<std::string> out;
   for (const auto& t : tools_) {
     out.emplace_back(t->name());
+  }
+  return out;
+}
+
+std::vector<std::string> ToolRegistry::commandNames() const {
+  std::vector<std::string> out;
+  for (const auto& t : tools_) {
+    for (const CommandSpec& c : t->commands()) {
+      out.push_back(c.name);
+    }
+  }
+  return out;
+}
+
+std::vector<const Tool*> ToolRegistry::tools() const {
+  std::vector<const Tool*> out;
+  for (const auto& t : tools_) {
+    out.push_back(t.get());
   }
   return out;
 }

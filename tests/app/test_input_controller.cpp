@@ -58,7 +58,7 @@ TEST_F(AppLogic, ALeftDragBecomesACurveOnTheViewPlaneThroughTheSceneCentre) {
         mouse(InputEvent::Kind::MouseMove, {700.0 + 20 * i, 600.0 - 5 * i}, 1000 + 8 * i));
     EXPECT_EQ(input_->strokePixels().size(), static_cast<std::size_t>(i + 1));
   }
-  EXPECT_EQ(input_->strokePreview().size(), 11U);
+  EXPECT_EQ(input_->strokePreview().curvesOf(tools::PreviewRole::Result).front().size(), 11U);
   input_->handle(mouse(InputEvent::Kind::MouseUp, {900, 550}, 1100));
   EXPECT_TRUE(input_->strokePixels().empty());
   const session::Session& s = doc_->session();
@@ -66,7 +66,9 @@ TEST_F(AppLogic, ALeftDragBecomesACurveOnTheViewPlaneThroughTheSceneCentre) {
   const document::Curve& c = s.document().layers[0].curves[0];
   EXPECT_EQ(c.tool, "view_plane");
   // Times are relative to the stroke start; the plane passes through the scene centre.
-  EXPECT_EQ(c.strokes[0].points[3].timeMs, 24.0);
+  EXPECT_EQ(c.strokes[0].stroke.points[3].timeMs, 24.0);
+  EXPECT_EQ(c.strokes[0].camera, s.camera());  // the stroke keeps the camera it was drawn in
+  EXPECT_TRUE(s.timings().back().reusedLiveStroke);  // the preview's work was reused
   const Vec3 centre = s.rayScene().bounds().center();
   const Vec3 n = s.camera().forward();
   for (const Vec3& p : c.points) {
@@ -130,7 +132,9 @@ TEST_F(AppLogic, SavedCamerasKeepTheDefaultClipRangeForTheRendererToFit) {
 
 TEST_F(AppLogic, PrincipalPlaneToolsShowTheirPlaneAsAGrid) {
   EXPECT_TRUE(input_->sketchGuides().empty());  // the view plane has no fixed plane
-  input_->setTool(SketchTool::PlaneXY);
+  ASSERT_EQ(input_->toolChoices().size(), 4U);  // the view plane, then XY, YZ, ZX
+  EXPECT_EQ(input_->toolChoices()[1].label, "XY plane");
+  input_->setChoice(1);
   const Vec3 centre = doc_->session().rayScene().bounds().center();
   const std::vector<Polyline3> grid = input_->sketchGuides();
   ASSERT_FALSE(grid.empty());
@@ -145,7 +149,7 @@ TEST_F(AppLogic, ScriptedInputDrawsUndoesAndRedoes) {
   feed(readInputScript(fs::path(SKEIN_TEST_DATA_DIR) / "app_draw_stroke.json"));
   const session::Session& s = doc_->session();
   ASSERT_EQ(s.document().curveCount(), 2U);
-  EXPECT_EQ(input_->tool(), SketchTool::PlaneYZ);
+  EXPECT_EQ(input_->choice().label, "YZ plane");
   const document::Curve& second = s.document().layers[0].curves[1];
   EXPECT_EQ(second.tool, "plane");
   const Vec3 centre = s.rayScene().bounds().center();

@@ -137,7 +137,7 @@ TEST_F(Cli, BadInputExitsWithCode2AndNamesTheProblem) {
        "events[1].points: stroke: expected at least 2 points, found 1"},
       {"tool.json",
        withStroke(R"({"type": "stroke", "tool": "lasso", "points": [[1, 2], [3, 4]]})"),
-       "events[1]: tool: unknown tool 'lasso'"},
+       "events[1].tool: unknown tool 'lasso'"},
       {"normal.json",
        withStroke(
            R"({"type": "stroke", "tool": "plane", "plane": {"point": [0,0,0], "normal": [0,0,0]}, "points": [[1, 2], [3, 4]]})"),

@@ -1,1 +1,1 @@
-# tests for document
+skein_add_test(test_document SOURCES test_edit.cpp)

@@ -181,6 +181,10 @@ TEST(Session, BadEventsLeaveTheSessionUnchanged) {
 class FailingEditTool final : public tools::Tool {
  public:
   std::string_view name() const override { return "failing"; }
+  std::vector<std::string> optionNames() const override { return {"plane"}; }
+  tools::OptionsPtr parseOptions(const json::JsonReader& /*options*/) const override {
+    return std::make_shared<const tools::ToolOptions>();
+  }
   document::Edit apply(const tools::ToolContext&, const tools::ToolRequest& request,
                        tools::StageTimes&) const override {
     document::Curve c;
@@ -189,9 +193,6 @@ class FailingEditTool final : public tools::Tool {
     e.additions.push_back({request.layer, 0, c});
     e.removals.push_back("c999");
     return e;
-  }
-  Polyline3 preview(const tools::ToolContext&, const tools::ToolRequest&) const override {
-    return {};
   }
 };
 
@@ -220,7 +221,7 @@ TEST(Session, StrokesGoToTheActiveOrNamedLayer) {
   s.apply(CameraEvent{view::Camera::lookAt({0, 2, 6}, {0, 0, 0}, {0, 1, 0}, 40, 640, 480)});
   auto stroke = strokeThrough({{10, 300}, {300, 310}}, "plane", planeOptions({0, 0, 0}, {0, 1, 0}));
   s.apply(stroke);
-  s.apply(CommandEvent{"set_layer", {{"name", "base"}}});
+  s.apply(CommandEvent{"set_layer", {{"layer", "base"}}});
   s.apply(stroke);
   stroke.layer = "shell";
   s.apply(stroke);

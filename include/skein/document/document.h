@@ -2,9 +2,11 @@
 // The sketch model: ordered layers, each holding scene meshes and the curves, surfaces and volumes
 // sketched on it. Every item has a stable id ("c1", "s1", "v1", "m1") that is never reused.
 
+#include "skein/document/engine_data.h"
 #include "skein/document/stroke.h"
 #include "skein/mesh/triangle_mesh.h"
 #include "skein/types.h"
+#include "skein/view/camera.h"
 
 #include <array>
 #include <cstdint>
@@ -14,7 +16,13 @@
 
 namespace skein::document {
 
-using Id = std::string;
+// A stroke as it was drawn: the pen samples and the camera they were drawn in.
+struct DrawnStroke {
+  Stroke stroke;
+  view::Camera camera;
+
+  bool operator==(const DrawnStroke&) const = default;
+};
 
 // A 3D curve: a world-space polyline plus the strokes it came from and how it was made.
 struct Curve {
@@ -23,7 +31,8 @@ struct Curve {
   bool closed = false;
   std::string tool;  // the tool that made it ("plane", "view_plane", ...)
   std::string type;  // the inferred curve type ("planar", ...)
-  std::vector<Stroke> strokes;
+  std::vector<DrawnStroke> strokes;
+  DataMap data;  // the engine's typed data ("ink.spline", "shell.heights", ...)
 
   bool operator==(const Curve&) const = default;
 };
@@ -38,12 +47,13 @@ struct Surface {
   bool operator==(const Surface&) const = default;
 };
 
-// A solid bounded by a triangle mesh, world space.
+// A solid bounded by a triangle mesh, world space, with the ids of the surfaces it was made from.
 struct Volume {
   Id id;
   std::vector<Vec3> vertices;
   std::vector<Vec3i> triangles;
   bool closed = true;
+  std::vector<Id> surfaces;
 
   bool operator==(const Volume&) const = default;
 };
@@ -77,6 +87,8 @@ enum class ItemKind { Curve, Surface, Volume, Mesh };
 class Document {
  public:
   std::vector<Layer> layers;
+  // Per-tool engine state, undoable like the items: keys "<tool>.<name>" ("ink.wet_curve").
+  DataMap toolState;
 
   // The layer with this name; throws InputError naming the layer and listing the known ones.
   Layer& layer(const std::string& name);
@@ -92,14 +104,21 @@ class Document {
   IdCounters idCounters() const { return nextId_; }
   void restoreIdCounters(const IdCounters& counters) { nextId_ = counters; }
 
-  // The curve with this id, or nullptr.
+  // The curve (surface, volume) with this id, or nullptr.
   const Curve* findCurve(const Id& id) const;
+  const Surface* findSurface(const Id& id) const;
+  const Volume* findVolume(const Id& id) const;
+  // The layer holding the curve, surface or volume with this id, or nullptr.
+  const Layer* layerOf(const Id& id) const;
+  // The index of a layer (bottom = 0); throws InputError like layer().
+  std::size_t layerIndex(const std::string& name) const;
   // Total counts over all layers.
   std::size_t curveCount() const;
 
   // Throws std::logic_error when an invariant is broken: duplicate layer names or item ids, an id
   // without its kind's prefix or beyond the id counter, a curve with fewer than 2 points or a
-  // non-finite point, a surface/volume index out of range, a boundary id that is not a curve.
+  // non-finite point, a surface/volume index out of range, a reference to a missing item (a
+  // surface's boundary curves, a volume's surfaces, the ids engine data and tool state refer to).
   void validate() const;
 
   bool operator==(const Document&) const = default;

@@ -1,6 +1,12 @@
 #pragma once
-// An edit is the undoable change a tool or command makes to a document: items to add to layers
-// and ids of items to remove. Applying an edit returns what it needs to be reverted exactly.
+// An edit is the undoable change a tool or command makes to a document: layers to add, items to
+// add, items to replace in place (same id, same position), items to remove, and tool state to
+// set. Applying an edit returns what it needs to be reverted exactly.
+//
+// References are checked: an edit that would leave a surface bounded by a removed curve, a volume
+// made from a removed surface, or engine data / tool state naming a removed item is rejected.
+// The delete command first widens its removals with withDependents(), so deleting a curve also
+// deletes the surfaces it bounds and the volumes made from them, and clears state naming them.
 
 #include "skein/document/document.h"
 
@@ -19,22 +25,40 @@ struct PlacedItem {
   Item item;
 };
 
+// A tool-state value to set; a null value erases the key.
+struct StateChange {
+  std::string key;
+  EngineDataPtr value;
+};
+
 struct Edit {
-  std::string label;                  // what the user did, for the undo history ("plane stroke")
-  std::vector<PlacedItem> additions;  // index is ignored: items are appended in this order
-  std::vector<Id> removals;           // ids of curves, surfaces or volumes to remove
+  std::string label;                    // what the user did, for the undo history ("plane stroke")
+  std::vector<std::string> addedLayers;  // appended on top, in this order, before the items
+  std::vector<PlacedItem> additions;     // index is ignored: items are appended in this order
+  std::vector<Item> replacements;        // each replaces the item with its id, where it is
+  std::vector<Id> removals;              // ids of curves, surfaces or volumes to remove
+  std::vector<StateChange> stateChanges;  // applied in order
+
+  // True when the edit changes nothing.
+  bool empty() const {
+    return addedLayers.empty() && additions.empty() && replacements.empty() && removals.empty() &&
+           stateChanges.empty();
+  }
 };
 
 // What applyEdit() did, enough to revert it.
 struct AppliedEdit {
   Edit edit;
-  std::vector<PlacedItem> added;    // where each addition went
-  std::vector<PlacedItem> removed;  // what was removed and from where, in removal order
+  std::vector<PlacedItem> added;     // where each addition went
+  std::vector<PlacedItem> replaced;  // the old values, where they were, in replacement order
+  std::vector<PlacedItem> removed;   // what was removed and from where, in removal order
+  std::vector<StateChange> oldState;  // the previous values of the changed keys, in change order
 };
 
-// Applies an edit: ids in additions must be set (Document::allocateId), unused and distinct;
-// removals must name distinct existing curves, surfaces or volumes. Throws InputError (document
-// unchanged) otherwise.
+// Applies an edit. Ids in additions must be set (Document::allocateId), unused and distinct; a
+// replacement must name an existing item of the same kind; removals must name distinct existing
+// items; no id may be both replaced and removed; added layer names must be new; and every
+// reference must hold afterwards. Throws InputError (document unchanged) otherwise.
 AppliedEdit applyEdit(Document& doc, const Edit& edit);
 
 // Undoes an applied edit, restoring the document to exactly its state before applyEdit().
@@ -43,5 +67,15 @@ void revertEdit(Document& doc, const AppliedEdit& applied);
 
 // The id of an item.
 const Id& itemId(const Item& item);
+// The ids an item refers to: a surface's boundary curves, a volume's surfaces, and the
+// references of a curve's engine data.
+std::vector<Id> itemReferences(const Item& item);
+
+// `ids` plus every item that refers to one of them, transitively (a surface bounded by a removed
+// curve, a volume made from a removed surface), in a deterministic order: `ids` first, then
+// dependents in document order.
+std::vector<Id> withDependents(const Document& doc, const std::vector<Id>& ids);
+// State changes that erase every tool-state key whose value refers to one of `ids`.
+std::vector<StateChange> clearStateReferring(const Document& doc, const std::vector<Id>& ids);
 
 }  // namespace skein::document

@@ -36,6 +36,7 @@ struct JournalContents {
   SessionFile session;
   bool droppedTail = false;
 };
-JournalContents parseJournal(const std::string& text, const std::filesystem::path& baseDir);
+JournalContents parseJournal(const std::string& text, const std::filesystem::path& baseDir,
+                             const tools::ToolRegistry& tools = *tools::ToolRegistry::builtin());
 
 }  // namespace skein::io

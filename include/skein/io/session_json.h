@@ -6,8 +6,11 @@
 #include "skein/io/text_file.h"
 #include "skein/session/event.h"
 #include "skein/session/scene_spec.h"
+#include "skein/tools/tool_registry.h"
 
 #include <filesystem>
+#include <optional>
+#include <string>
 #include <vector>
 
 namespace skein::io {
@@ -23,13 +26,21 @@ struct SessionFile {
   bool fromJournal = false;           // read from a crash journal rather than a session file
 };
 
-// Parses a session document; errors name the field ("events[3].points[2]: ...").
-SessionFile parseSession(const nlohmann::json& root, const std::filesystem::path& baseDir);
+// Parses a session document; errors name the field ("events[3].points[2]: ..."). Stroke options
+// are parsed by their tools in `tools`, so an unknown tool or option is an error here.
+SessionFile parseSession(const nlohmann::json& root, const std::filesystem::path& baseDir,
+                         const tools::ToolRegistry& tools = *tools::ToolRegistry::builtin());
 // Reads and parses a session file or a journal (see journal.h); errors start with the file name.
-SessionFile readSessionFile(const std::filesystem::path& path);
+SessionFile readSessionFile(const std::filesystem::path& path,
+                            const tools::ToolRegistry& tools = *tools::ToolRegistry::builtin());
 
-// One event in file form, and back.
-session::Event eventFromJson(const JsonReader& r);
+// One event in file form, and back. Commands are written {"type": "command", "name": N,
+// "args": {...}}; the older form with the arguments as members is read too.
+session::Event eventFromJson(const JsonReader& r,
+                             const tools::ToolRegistry& tools = *tools::ToolRegistry::builtin());
+// A warning when `r` is an event of an older format that can no longer be applied and is left
+// out (a set_layer command that lost its layer name), else nullopt.
+std::optional<std::string> legacyEventWarning(const JsonReader& r);
 nlohmann::json eventToJson(const session::Event& event);
 
 // A whole session document (scene and events).

@@ -8,6 +8,7 @@
 
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace skein::json {
 
@@ -43,6 +44,11 @@ class JsonReader {
   int integer(std::string_view key, int fallback) const;
   std::string string(std::string_view key, const std::string& fallback) const;
   Vec3 vec3(std::string_view key, const Vec3& fallback) const;
+
+  // Throws InputError when this object has a member not in `known`: "<path>.bogus: <owner> has
+  // no <noun> 'bogus'; its <noun>s are: a, b" ("(none)" when `known` is empty).
+  void requireKnownKeys(const std::vector<std::string>& known, const std::string& owner,
+                        const std::string& noun) const;
 
   // Throws InputError "<path>: expected <expected>, found <what this value is>".
   [[noreturn]] void fail(const std::string& expected) const;

@@ -3,6 +3,7 @@
 // document, bit for bit.
 
 #include "skein/document/stroke.h"
+#include "skein/tools/tool_options.h"
 #include "skein/view/camera.h"
 
 #include <nlohmann/json.hpp>
@@ -25,11 +26,19 @@ struct StrokeEvent {
   nlohmann::json options = nlohmann::json::object();  // the tool's options, as written
   std::string layer;                                  // target layer; "" = the active layer
   document::Stroke stroke;
+  int toolVersion = 0;  // the tool's version when the stroke was drawn; 0 = not recorded
+  // `options` parsed by the tool (tools::parseToolOptions) when the event was read; the session
+  // parses them when this is null. Derived from `options`, so not part of equality.
+  tools::OptionsPtr parsed;
 
-  bool operator==(const StrokeEvent&) const = default;
+  bool operator==(const StrokeEvent& o) const {
+    return tool == o.tool && options == o.options && layer == o.layer && stroke == o.stroke &&
+           toolVersion == o.toolVersion;
+  }
 };
 
-// A command: "undo", "redo", "delete" {"ids": [...]}, "set_layer" {"name": ...}.
+// A command: the session's own (undo, redo, delete {"ids"}, set_layer {"layer"}, add_layer
+// {"layer"}) or one a tool defines; `args` are its arguments by name.
 struct CommandEvent {
   std::string name;
   nlohmann::json args = nlohmann::json::object();

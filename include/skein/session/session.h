@@ -2,14 +2,17 @@
 // An event-sourced sketching session: a scene plus a list of events, and the document they make.
 // The app, the CLI, undo/redo, the journal and the tests all go through Session::apply().
 
+#include "skein/cache/derived_cache.h"
 #include "skein/document/document.h"
 #include "skein/document/edit.h"
 #include "skein/scene/ray_scene.h"
 #include "skein/session/event.h"
+#include "skein/session/live_stroke.h"
 #include "skein/session/scene_spec.h"
 #include "skein/tools/tool.h"
 #include "skein/tools/tool_registry.h"
 
+#include <cstdint>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -23,6 +26,7 @@ struct EventTiming {
   std::size_t index = 0;     // position in events()
   double wallMs = 0.0;       // whole apply() call
   tools::StageTimes stages;  // as reported by the tool
+  bool reusedLiveStroke = false;  // the edit came from the stroke operation of the app's drawing
 };
 
 class Session {
@@ -34,21 +38,30 @@ class Session {
       std::shared_ptr<const tools::ToolRegistry> tools = tools::ToolRegistry::builtin());
 
   // Applies one event and records it. On InputError the session is unchanged and the event is
-  // not recorded (strong guarantee).
-  void apply(const Event& event);
+  // not recorded (strong guarantee). With `live` (from beginStroke, for this very stroke event,
+  // begun on the current document and camera), the stroke's edit comes from the live operation
+  // instead of Tool::apply(); the result is the same.
+  void apply(const Event& event, LiveStroke* live = nullptr);
   // Applies events in order; an error is rethrown as "events[i]: ..." with i counted from
   // `firstIndex` (the event's position in its file).
   void applyAll(const std::vector<Event>& events, std::size_t firstIndex = 0);
 
-  // A preview of a stroke still being drawn, seen by `camera` (default: the session's current
-  // camera; none yet gives an empty preview); never throws.
-  Polyline3 preview(const StrokeEvent& stroke,
-                    const std::optional<view::Camera>& camera = std::nullopt) const;
+  // Begins a stroke for `header` (tool, options, layer and modifiers; its points are ignored),
+  // seen by `camera`. Throws InputError for an unknown tool, bad options, an unknown layer, a
+  // degenerate camera, or a tool whose poll() says it cannot apply now.
+  std::unique_ptr<LiveStroke> beginStroke(const StrokeEvent& header,
+                                          const view::Camera& camera) const;
+
+  // The context tools see for `camera` (default: the session's camera).
+  tools::ToolContext toolContext(const view::Camera& camera) const;
+  tools::ToolContext toolContext() const { return toolContext(camera_); }
 
   const document::Document& document() const { return document_; }
   const SceneSpec& scene() const { return scene_; }
   const std::filesystem::path& baseDir() const { return baseDir_; }
   const scene::RayScene& rayScene() const { return *rayScene_; }
+  const tools::ToolRegistry& tools() const { return *tools_; }
+  cache::DerivedCache& cache() const { return cache_; }
   const std::vector<Event>& events() const { return events_; }
   const std::vector<EventTiming>& timings() const { return timings_; }
   // The current camera; hasCamera() is false until the first camera event.
@@ -58,22 +71,31 @@ class Session {
   const std::string& activeLayer() const { return activeLayer_; }
   bool canUndo() const { return !done_.empty(); }
   bool canRedo() const { return !undone_.empty(); }
-  // Warnings found while loading the scene (degenerate triangles, unreferenced vertices).
+  // Counts document changes (edits, undo, redo); a live stroke is valid for one revision.
+  std::uint64_t revision() const { return revision_; }
+  // Warnings found while loading the scene (degenerate triangles, unreferenced vertices) and
+  // while replaying (an event made by another version of its tool).
   const std::vector<std::string>& warnings() const { return warnings_; }
 
  private:
-  void applyStroke(const StrokeEvent& e, EventTiming& timing);
+  void applyStroke(const StrokeEvent& e, EventTiming& timing, LiveStroke* live);
   void applyCommand(const CommandEvent& e);
   void commit(document::Edit edit);
+  // Applies or reverts an edit and updates the cache and the revision.
+  document::AppliedEdit applyAndTrack(const document::Edit& edit);
+  void revertAndTrack(const document::AppliedEdit& applied);
+  void invalidate(const document::AppliedEdit& applied);
 
   SceneSpec scene_;
   std::filesystem::path baseDir_;
   std::shared_ptr<const tools::ToolRegistry> tools_;
   std::unique_ptr<scene::RayScene> rayScene_;
   document::Document document_;
+  mutable cache::DerivedCache cache_;  // derived data: logically const
   view::Camera camera_;
   bool hasCamera_ = false;
   std::string activeLayer_;
+  std::uint64_t revision_ = 0;
   std::vector<document::AppliedEdit> done_;
   std::vector<document::AppliedEdit> undone_;
   std::vector<Event> events_;

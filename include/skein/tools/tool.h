@@ -1,40 +1,38 @@
 #pragma once
 // The one interface every way of turning a stroke into geometry implements. A tool is a pure
-// function from (document, scene, camera, stroke, options) to an edit, plus a cheap preview of a
-// stroke that is still being drawn. Engines (inking, sketch surfaces, layered curves, Skippy)
-// live in folders of their own under tools/ and register here.
+// function from (document, scene, camera, stroke, options) to an edit, plus an incremental stroke
+// operation that previews the stroke while it is drawn, plus the commands the engine defines.
+// Engines (inking, sketch surfaces, layered curves, Skippy) live in folders of their own under
+// tools/ and register in ToolRegistry::builtin().
 
-#include "skein/document/document.h"
 #include "skein/document/edit.h"
-#include "skein/document/stroke.h"
-#include "skein/scene/ray_scene.h"
-#include "skein/view/camera.h"
+#include "skein/json/json_reader.h"
+#include "skein/tools/preview.h"
+#include "skein/tools/stroke_operation.h"
+#include "skein/tools/tool_context.h"
+#include "skein/tools/tool_options.h"
 
 #include <nlohmann/json.hpp>
 
+#include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
-#include <utility>
 #include <vector>
 
 namespace skein::tools {
 
-// Wall times of a tool's stages in milliseconds, in the order they ran ("project", 0.3).
-using StageTimes = std::vector<std::pair<std::string, double>>;
-
-// What a tool may read.
-struct ToolContext {
-  const document::Document& document;
-  const scene::RayScene& scene;
-  const view::Camera& camera;
+// A command an engine defines ("skip_depth"), with the argument names it takes.
+struct CommandSpec {
+  std::string name;
+  std::vector<std::string> args;
+  std::string help;  // one line for the app and for error messages
 };
 
-// One stroke to turn into geometry, with the tool's options as written in the event and the
-// layer the result goes into (always an existing layer).
-struct ToolRequest {
-  const document::Stroke& stroke;
-  const nlohmann::json& options;
-  const std::string& layer;
+// A ready-made choice of options the app offers ("XY plane"); `options` as in a stroke event.
+struct ToolPreset {
+  std::string label;
+  nlohmann::json options = nlohmann::json::object();
 };
 
 class Tool {
@@ -46,16 +44,52 @@ class Tool {
 
   // The name events use for this tool ("plane").
   virtual std::string_view name() const = 0;
+  // The version of the tool's algorithm; stroke events record it, and replaying an event made by
+  // another version warns that the result may differ. Bump it when results change.
+  virtual int version() const { return 1; }
+  // A display name ("Plane").
+  virtual std::string label() const { return std::string(name()); }
 
-  // Turns a finished stroke into an edit whose items have no ids yet (the session assigns them).
-  // Precondition: request.stroke.validate() passes (the session checks it). Deterministic.
+  // The option names the tool knows; any other member of a stroke event is an error.
+  virtual std::vector<std::string> optionNames() const = 0;
+  // Parses options (only known names; see parseToolOptions) into the tool's options struct.
+  // Throws InputError naming the field.
+  virtual OptionsPtr parseOptions(const json::JsonReader& options) const = 0;
+  // The choices the app offers for this tool in the current document (default: one, no options).
+  virtual std::vector<ToolPreset> presets(const ToolContext& context) const;
+  // Why the tool cannot apply now (nothing selected, no base geometry), or nullopt when it can.
+  virtual std::optional<std::string> poll(const ToolContext& context) const;
+  // What the sketch surface looks like for these options (a plane's grid), for the app to draw
+  // while no stroke is drawn; world polylines.
+  virtual std::vector<Polyline3> guides(const ToolContext& context,
+                                        const ToolOptions& options) const;
+
+  // Turns a finished stroke into an edit whose new items have no ids yet (the session assigns
+  // them). Precondition: request.stroke.validate() passes (the session checks it). Deterministic.
   // Throws InputError naming the option or stroke point that is wrong.
   virtual document::Edit apply(const ToolContext& context, const ToolRequest& request,
                                StageTimes& stages) const = 0;
+  // A preview of a partial stroke (possibly one point), for ReplayOperation; never throws for
+  // bad strokes, returns an empty preview instead. Default: empty.
+  virtual Preview preview(const ToolContext& context, const ToolRequest& request) const;
+  // Begins a stroke operation. Default: a ReplayOperation over preview() and apply(); engines
+  // override it to preview incrementally and to reuse the work in finish().
+  virtual std::unique_ptr<StrokeOperation> begin(const ToolContext& context,
+                                                 StrokeStart start) const;
 
-  // A cheap world-space preview of a partial stroke (possibly one point); never throws for bad
-  // strokes or options, returns an empty polyline instead.
-  virtual Polyline3 preview(const ToolContext& context, const ToolRequest& request) const = 0;
+  // The commands this engine defines (none by default). Names are unique across tools.
+  virtual std::vector<CommandSpec> commands() const { return {}; }
+  // Turns one of commands() into an edit. `args` holds only names from its CommandSpec (the
+  // session checks). Throws InputError naming the argument that is wrong.
+  virtual document::Edit command(const ToolContext& context, const std::string& name,
+                                 const json::JsonReader& args) const;
 };
+
+// Parses a stroke event's options for `tool`: an unknown name is an InputError naming it and
+// listing the known ones ("bogus: tool 'plane' has no option 'bogus'; its options are: plane").
+OptionsPtr parseToolOptions(const Tool& tool, const nlohmann::json& options);
+
+// Stroke-event members that are the event's own, never a tool's option.
+const std::vector<std::string>& reservedStrokeKeys();
 
 }  // namespace skein::tools

@@ -32,6 +32,14 @@ session::Session sessionWithCamera(const view::Camera& camera) {
   return s;
 }
 
+// The result polyline of the live preview of a stroke fed all at once (empty when none).
+Polyline3 previewPoints(const session::Session& s, const session::StrokeEvent& e) {
+  const auto live = s.beginStroke(e, s.camera());
+  live->extend(e.stroke.points);
+  const std::vector<Polyline3> result = live->preview().curvesOf(PreviewRole::Result);
+  return result.empty() ? Polyline3{} : result.front();
+}
+
 double sceneSize(const std::vector<Vec3>& pts) {
   geometry::BoundingBox b;
   for (const Vec3& p : pts) {
@@ -117,13 +125,13 @@ TEST(PlaneTool, RaysMissingThePlaneAreAClearError) {
   ortho.projection = view::Projection::Orthographic;
   EXPECT_THROW(projectOntoPlane(ortho, {{10, 10}}, {{0, 0, 0}, {0, 1, 0}}), InputError);
   // The preview of the same stroke is empty rather than an error.
-  EXPECT_TRUE(s.preview(stroke).empty());
+  EXPECT_TRUE(previewPoints(s, stroke).empty());
 }
 
 TEST(PlaneTool, BadOptionsNameTheField) {
   auto expectError = [](const nlohmann::json& options, const std::string& fragment) {
     try {
-      parsePlaneToolOptions(options);
+      parsePlaneToolOptions(json::JsonReader(options, ""));
       FAIL() << "expected an InputError mentioning " << fragment;
     } catch (const InputError& e) {
       EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
@@ -140,10 +148,118 @@ TEST(PlaneTool, PreviewOfAPartialStrokeFollowsThePlane) {
   const view::Camera camera = view::Camera::lookAt({0, 3, 5}, {0, 0, 0}, {0, 1, 0}, 40, 640, 480);
   session::Session s = sessionWithCamera(camera);
   auto stroke = strokeThrough({{320, 240}}, "plane", planeOptions({0, 0, 0}, {0, 1, 0}));
-  const Polyline3 one = s.preview(stroke);  // a single point is fine for a preview
+  const Polyline3 one = previewPoints(s, stroke);  // a single point is fine for a preview
   ASSERT_EQ(one.size(), 1U);
   EXPECT_NEAR(one[0].y(), 0.0, 1e-12);
   EXPECT_LE(one[0].norm(), 1e-9);  // the centre pixel looks at the target
+}
+
+TEST(PlaneTool, TheLiveOperationFedInPiecesGivesTheEditOfApply) {
+  // Fed sample by sample, in uneven chunks, the operation's preview grows by the new samples
+  // only, and its finished edit is the very edit that replaying the event gives.
+  const view::Camera camera = view::Camera::lookAt({1, 3, 5}, {0, 0, 0}, {0, 1, 0}, 40, 640, 480);
+  for (const std::string tool : {"plane", "view_plane"}) {
+    session::Session live = sessionWithCamera(camera);
+    session::Session replayed = sessionWithCamera(camera);
+    const std::vector<Vec3> truth = curveInPlane({0, 0, 0}, {1, 0, 0}, {0, 0, 1}, 40);
+    session::StrokeEvent e = strokeThrough(projectAll(camera, truth), tool,
+                                           tool == "plane" ? planeOptions({0, 0, 0}, {0, 1, 0})
+                                                           : nlohmann::json::object());
+    e.stroke.points.insert(e.stroke.points.begin() + 5, e.stroke.points[5]);  // a repeated pixel
+    for (std::size_t i = 6; i < e.stroke.points.size(); ++i) {
+      e.stroke.points[i].timeMs += 8.0;
+    }
+    const auto stroke = live.beginStroke(e, camera);
+    std::size_t fed = 0;
+    for (std::size_t chunk = 1; fed < e.stroke.points.size(); chunk = chunk % 3 + 1) {
+      const std::size_t n = std::min(chunk, e.stroke.points.size() - fed);
+      const Polyline3 before = stroke->preview().curvesOf(PreviewRole::Result).front();
+      stroke->extend(std::span(e.stroke.points).subspan(fed, n));
+      fed += n;
+      const Polyline3 after = stroke->preview().curvesOf(PreviewRole::Result).front();
+      ASSERT_GE(after.size(), before.size());
+      EXPECT_TRUE(std::equal(before.begin(), before.end(), after.begin()));  // only appended
+    }
+    EXPECT_EQ(stroke->event().stroke, e.stroke);
+    live.apply(stroke->event(), stroke.get());
+    replayed.apply(e);
+    ASSERT_TRUE(live.timings().back().reusedLiveStroke);
+    EXPECT_FALSE(replayed.timings().back().reusedLiveStroke);
+    EXPECT_EQ(live.document(), replayed.document()) << tool;
+    EXPECT_EQ(live.document().layers[0].curves[0].points.size(), truth.size());
+    EXPECT_EQ(live.document().layers[0].curves[0].strokes[0].camera, camera);
+  }
+}
+
+TEST(PlaneTool, ALiveStrokeBegunBeforeAnEditIsNotReused) {
+  const view::Camera camera = view::Camera::lookAt({0, 3, 5}, {0, 0, 0}, {0, 1, 0}, 40, 640, 480);
+  session::Session s = sessionWithCamera(camera);
+  const auto e = strokeThrough({{100, 300}, {300, 320}, {500, 300}}, "plane",
+                               planeOptions({0, 0, 0}, {0, 1, 0}));
+  const auto stale = s.beginStroke(e, camera);
+  stale->extend(e.stroke.points);
+  s.apply(e);  // the document changed since the live stroke began
+  s.apply(stale->event(), stale.get());
+  EXPECT_FALSE(s.timings().back().reusedLiveStroke);
+  EXPECT_EQ(s.document().curveCount(), 2U);
+}
+
+TEST(PlaneTool, APlaneThroughTheEyeIsAnError) {
+  const view::Camera camera = view::Camera::lookAt({0, 0, 5}, {0, 0, 0}, {0, 1, 0}, 40, 640, 480);
+  session::Session s = sessionWithCamera(camera);
+  // The plane y = 0 contains the eye (0, 0, 5): every ray meets it at the eye.
+  const auto e = strokeThrough({{100, 300}, {300, 320}}, "plane",
+                               planeOptions({0, 0, 0}, {0, 1, 0}));
+  try {
+    s.apply(e);
+    FAIL() << "expected an InputError";
+  } catch (const InputError& err) {
+    EXPECT_NE(std::string(err.what()).find("passes through the camera's eye"), std::string::npos)
+        << err.what();
+  }
+  const auto live = s.beginStroke(e, camera);
+  live->extend(e.stroke.points);
+  tools::StageTimes stages;
+  EXPECT_THROW(s.apply(live->event(), live.get()), InputError);
+  EXPECT_EQ(s.document().curveCount(), 0U);
+}
+
+TEST(PlaneTool, AnUnknownOptionIsAnErrorListingTheKnownOnes) {
+  const view::Camera camera = view::Camera::lookAt({0, 3, 5}, {0, 0, 0}, {0, 1, 0}, 40, 640, 480);
+  session::Session s = sessionWithCamera(camera);
+  nlohmann::json options = planeOptions({0, 0, 0}, {0, 1, 0});
+  options["bogus"] = 1;
+  try {
+    s.apply(strokeThrough({{100, 300}, {300, 320}}, "plane", options));
+    FAIL() << "expected an InputError";
+  } catch (const InputError& err) {
+    const std::string what = err.what();
+    EXPECT_NE(what.find("bogus: tool 'plane' has no option 'bogus'; its options are: plane"),
+              std::string::npos)
+        << what;
+  }
+  EXPECT_THROW(s.apply(strokeThrough({{100, 300}, {300, 320}}, "view_plane", {{"plane", 1}})),
+               InputError);
+}
+
+TEST(PlaneTool, PresetsAndGuidesComeFromTheTool) {
+  session::SceneSpec scene;
+  scene.layers.push_back(
+      {"base", {{"builtin:sphere", {{"center", {1, 2, 3}}}, Mat4::Identity()}}});
+  session::Session s(scene);
+  const auto context = s.toolContext(view::Camera{});
+  const PlaneTool tool;
+  const std::vector<ToolPreset> presets = tool.presets(context);
+  ASSERT_EQ(presets.size(), 3U);
+  EXPECT_EQ(presets[0].label, "XY plane");
+  const OptionsPtr xy = parseToolOptions(tool, presets[0].options);
+  EXPECT_TRUE(optionsAs<PlaneToolOptions>(*xy).plane.normal.isApprox(Vec3::UnitZ()));
+  for (const Polyline3& line : tool.guides(context, *xy)) {
+    for (const Vec3& p : line) {
+      EXPECT_NEAR(p.z(), 3.0, 1e-9);  // the grid lies in z = 3, through the sphere's centre
+    }
+  }
+  EXPECT_TRUE(ViewPlaneTool().guides(context, ViewPlaneToolOptions{}).empty());
 }
 
 }  // namespace

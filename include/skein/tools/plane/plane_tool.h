@@ -10,18 +10,19 @@
 namespace skein::tools::plane {
 
 // Options of the "plane" tool: {"plane": {"point": [x, y, z], "normal": [x, y, z]}}.
-struct PlaneToolOptions {
+struct PlaneToolOptions final : ToolOptions {
   geometry::Plane plane;  // required; the normal need not be unit length in the file
 };
 
 // Options of the "view_plane" tool: {"point": [x, y, z]}; the plane faces the camera.
-struct ViewPlaneToolOptions {
+struct ViewPlaneToolOptions final : ToolOptions {
   std::optional<Vec3> point;  // default: the centre of the scene's bounds (camera target if empty)
 };
 
-// Parses options as written in a stroke event; throws InputError naming the field.
-PlaneToolOptions parsePlaneToolOptions(const nlohmann::json& options);
-ViewPlaneToolOptions parseViewPlaneToolOptions(const nlohmann::json& options);
+// Parses options as written in a stroke event (known names only); throws InputError naming the
+// field.
+PlaneToolOptions parsePlaneToolOptions(const json::JsonReader& options);
+ViewPlaneToolOptions parseViewPlaneToolOptions(const json::JsonReader& options);
 
 // Where sketch planes pass by default: the centre of the scene's bounds, or the camera's target
 // when the scene is empty.
@@ -30,31 +31,44 @@ Vec3 defaultPlanePoint(const scene::RayScene& scene, const view::Camera& camera)
 // The plane through `point` facing the camera (normal = -camera.forward()).
 geometry::Plane viewPlane(const view::Camera& camera, const Vec3& point);
 
-// Intersects the viewing ray of each pixel with the plane. Throws InputError naming the first
+// Intersects the viewing ray of each pixel with the plane. Throws InputError when the plane
+// passes through a perspective camera's eye (every ray would meet it there), or naming the first
 // stroke point whose ray is parallel to the plane or meets it behind the camera.
 Polyline3 projectOntoPlane(const view::Camera& camera, const std::vector<Vec2>& pixels,
                            const geometry::Plane& plane);
 
-// As projectOntoPlane, but skips pixels whose rays miss; for previews.
-Polyline3 projectOntoPlaneLenient(const view::Camera& camera, const std::vector<Vec2>& pixels,
-                                  const geometry::Plane& plane);
+// The point where one pixel's viewing ray meets the plane, or nullopt (see projectOntoPlane).
+std::optional<Vec3> projectPixel(const view::Camera& camera, const Vec2& pixel,
+                                 const geometry::Plane& plane);
 
-// Tool "plane": projects the stroke onto the plane given in the options.
+// Tool "plane": projects the stroke onto the plane given in the options. Its presets are the
+// principal planes (XY, YZ, ZX) through the scene centre (the origin when the scene is empty).
 class PlaneTool final : public Tool {
  public:
   std::string_view name() const override { return "plane"; }
+  std::string label() const override { return "Plane"; }
+  std::vector<std::string> optionNames() const override { return {"plane"}; }
+  OptionsPtr parseOptions(const json::JsonReader& options) const override;
+  std::vector<ToolPreset> presets(const ToolContext& context) const override;
+  std::vector<Polyline3> guides(const ToolContext& context,
+                                const ToolOptions& options) const override;
   document::Edit apply(const ToolContext& context, const ToolRequest& request,
                        StageTimes& stages) const override;
-  Polyline3 preview(const ToolContext& context, const ToolRequest& request) const override;
+  std::unique_ptr<StrokeOperation> begin(const ToolContext& context,
+                                         StrokeStart start) const override;
 };
 
 // Tool "view_plane": projects the stroke onto the plane facing the camera through a point.
 class ViewPlaneTool final : public Tool {
  public:
   std::string_view name() const override { return "view_plane"; }
+  std::string label() const override { return "View plane"; }
+  std::vector<std::string> optionNames() const override { return {"point"}; }
+  OptionsPtr parseOptions(const json::JsonReader& options) const override;
   document::Edit apply(const ToolContext& context, const ToolRequest& request,
                        StageTimes& stages) const override;
-  Polyline3 preview(const ToolContext& context, const ToolRequest& request) const override;
+  std::unique_ptr<StrokeOperation> begin(const ToolContext& context,
+                                         StrokeStart start) const override;
 };
 
 }  // namespace skein::tools::plane

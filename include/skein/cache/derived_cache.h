@@ -1,0 +1,101 @@
+#pragma once
+// Data derived from the document and the camera, computed on demand and kept until an edit or a
+// camera event that affects it (geometry-central's `require` style). The session owns one cache
+// and passes it to tools in their context; tools never keep derived data of their own.
+//
+// Ready-made entries: ray queries restricted to the layers up to a base layer (scene meshes plus,
+// optionally, the sketched surfaces and volumes there, as ray-queryable triangles), and the
+// occluding contours of those layers' meshes per camera. Engines add their own (a distance field
+// per object, ...) with require(), naming what the value depends on.
+
+#include "skein/document/document.h"
+#include "skein/scene/ray_scene.h"
+#include "skein/view/camera.h"
+
+#include <cstddef>
+#include <functional>
+#include <map>
+#include <memory>
+#include <set>
+#include <string>
+#include <typeindex>
+#include <vector>
+
+namespace skein::cache {
+
+// What a derived value depends on. An edit that changes any item of one of these layers, or a
+// layer list change, drops it; with `camera`, every camera event drops it too.
+struct Dependencies {
+  std::vector<std::string> layers;  // layer names whose content the value reads
+  bool camera = false;              // the value is for the current camera only
+};
+
+// Which geometry a restricted ray scene holds.
+struct LayerSceneSpec {
+  std::string baseLayer;         // layers from the bottom up to and including this one
+  bool sketchedGeometry = true;  // also the surfaces and volumes sketched on those layers
+};
+
+// What the cache did, for tests and benchmarks.
+struct CacheStats {
+  std::size_t computed = 0;     // values computed
+  std::size_t reused = 0;       // require() calls answered from the cache
+  std::size_t invalidated = 0;  // values dropped by edits and camera events
+};
+
+class DerivedCache {
+ public:
+  // The value under `key`, computing it with `compute()` when absent. The key must always name
+  // the same type T (std::logic_error otherwise). The reference stays valid until the value is
+  // invalidated (the next edit or camera event that affects it), so do not keep it across events.
+  template <typename T>
+  const T& require(const std::string& key, const Dependencies& deps,
+                   const std::function<T()>& compute) {
+    if (auto it = entries_.find(key); it != entries_.end()) {
+      checkType(key, it->second.type, typeid(T));
+      ++stats_.reused;
+      return *static_cast<const T*>(it->second.value.get());
+    }
+    auto value = std::make_shared<T>(compute());
+    ++stats_.computed;
+    const T& ref = *value;
+    entries_.insert_or_assign(key, Entry{std::move(value), std::type_index(typeid(T)), deps});
+    return ref;
+  }
+
+  // Ray queries on the layers up to spec.baseLayer (see LayerSceneSpec); the layer must exist.
+  const scene::RayScene& layerScene(const document::Document& doc, const LayerSceneSpec& spec);
+  // The occluding contours (geometry::occludingContours) of every scene mesh on the layers up to
+  // `baseLayer`, seen by `camera`, in layer and mesh order.
+  const std::vector<Polyline3>& occludingContours(const document::Document& doc,
+                                                  const std::string& baseLayer,
+                                                  const view::Camera& camera);
+
+  // Drops the values that depend on any of these layers, and everything when `layerListChanged`.
+  void invalidateLayers(const std::set<std::string>& layers, bool layerListChanged);
+  // Drops the values that depend on the camera.
+  void invalidateCamera();
+  // Drops everything.
+  void clear();
+
+  std::size_t size() const { return entries_.size(); }
+  bool contains(const std::string& key) const { return entries_.count(key) != 0; }
+  const CacheStats& stats() const { return stats_; }
+
+ private:
+  struct Entry {
+    std::shared_ptr<const void> value;
+    std::type_index type;
+    Dependencies deps;
+  };
+  static void checkType(const std::string& key, std::type_index stored, std::type_index wanted);
+
+  std::map<std::string, Entry> entries_;
+  std::map<std::string, view::Camera> contourCamera_;  // the camera of each contour entry
+  CacheStats stats_;
+};
+
+// The layers from the bottom up to and including `baseLayer` (throws InputError when unknown).
+std::vector<std::string> layersUpTo(const document::Document& doc, const std::string& baseLayer);
+
+}  // namespace skein::cache

@@ -1,0 +1,40 @@
+#pragma once
+// What a tool may read when it turns a stroke or a command into an edit.
+
+#include "skein/cache/derived_cache.h"
+#include "skein/document/document.h"
+#include "skein/document/stroke.h"
+#include "skein/scene/ray_scene.h"
+#include "skein/tools/tool_options.h"
+#include "skein/view/camera.h"
+
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace skein::tools {
+
+// Wall times of a tool's stages in milliseconds, in the order they ran ("project", 0.3).
+using StageTimes = std::vector<std::pair<std::string, double>>;
+
+// The document, every scene mesh as ray-queryable geometry, the camera of the stroke, and the
+// session's derived-data cache (restricted ray scenes, contours, distance fields, ...).
+struct ToolContext {
+  const document::Document& document;
+  const scene::RayScene& scene;
+  const view::Camera& camera;
+  cache::DerivedCache& cache;
+};
+
+// One stroke to turn into geometry, with the tool's parsed options and the layer the result goes
+// into (always an existing layer).
+struct ToolRequest {
+  const document::Stroke& stroke;
+  const ToolOptions& options;
+  const std::string& layer;
+};
+
+// The stroke as the document keeps it: the samples and the camera they were drawn in.
+document::DrawnStroke drawnStroke(const ToolContext& context, const ToolRequest& request);
+
+}  // namespace skein::tools

@@ -1,0 +1,129 @@
+#include "skein/cache/derived_cache.h"
+
+#include "skein/geometry/silhouette.h"
+
+#include <stdexcept>
+
+namespace skein::cache {
+namespace {
+
+// A surface or volume of the document as a mesh for ray queries; nullptr when it has none.
+std::shared_ptr<const mesh::TriangleMesh> asMesh(const std::vector<Vec3>& vertices,
+                                                 const std::vector<Vec3i>& triangles) {
+  if (vertices.empty() || triangles.empty()) {
+    return nullptr;
+  }
+  auto m = std::make_shared<mesh::TriangleMesh>();
+  m->vertices = vertices;
+  m->triangles = triangles;
+  return m;
+}
+
+}  // namespace
+
+std::vector<std::string> layersUpTo(const document::Document& doc, const std::string& baseLayer) {
+  const std::size_t last = doc.layerIndex(baseLayer);
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i <= last; ++i) {
+    out.push_back(doc.layers[i].name);
+  }
+  return out;
+}
+
+void DerivedCache::checkType(const std::string& key, std::type_index stored,
+                             std::type_index wanted) {
+  if (stored != wanted) {
+    throw std::logic_error("DerivedCache: key '" + key + "' holds a " + stored.name() +
+                           ", not a " + wanted.name());
+  }
+}
+
+const scene::RayScene& DerivedCache::layerScene(const document::Document& doc,
+                                                const LayerSceneSpec& spec) {
+  const std::vector<std::string> layers = layersUpTo(doc, spec.baseLayer);
+  const std::string key =
+      std::string("cache.layer_scene:") + (spec.sketchedGeometry ? "all:" : "meshes:") + spec.baseLayer;
+  const std::function<scene::RayScene()> build = [&doc, &layers, &spec] {
+    scene::RayScene rays;
+    for (const std::string& name : layers) {
+      const document::Layer& l = doc.layer(name);
+      for (const document::SceneMesh& m : l.meshes) {
+        rays.add(m.mesh);
+      }
+      if (!spec.sketchedGeometry) {
+        continue;
+      }
+      for (const document::Surface& s : l.surfaces) {
+        if (auto m = asMesh(s.vertices, s.triangles)) {
+          rays.add(std::move(m));
+        }
+      }
+      for (const document::Volume& v : l.volumes) {
+        if (auto m = asMesh(v.vertices, v.triangles)) {
+          rays.add(std::move(m));
+        }
+      }
+    }
+    return rays;
+  };
+  return require<scene::RayScene>(key, Dependencies{layers, false}, build);
+}
+
+const std::vector<Polyline3>& DerivedCache::occludingContours(const document::Document& doc,
+                                                               const std::string& baseLayer,
+                                                               const view::Camera& camera) {
+  const std::vector<std::string> layers = layersUpTo(doc, baseLayer);
+  const std::function<std::vector<Polyline3>()> build = [&doc, &layers, &camera] {
+    std::vector<Polyline3> out;
+    for (const std::string& name : layers) {
+      for (const document::SceneMesh& m : doc.layer(name).meshes) {
+        std::vector<Polyline3> c = geometry::occludingContours(*m.mesh, camera);
+        out.insert(out.end(), std::make_move_iterator(c.begin()), std::make_move_iterator(c.end()));
+      }
+    }
+    return out;
+  };
+  // One value per base layer, for the camera it was computed for: a preview camera that is not
+  // the session's replaces it.
+  const std::string key = "cache.contours:" + baseLayer;
+  if (auto it = contourCamera_.find(key); it != contourCamera_.end() && !(it->second == camera)) {
+    if (entries_.erase(key) != 0) {
+      ++stats_.invalidated;
+    }
+  }
+  contourCamera_[key] = camera;
+  return require<std::vector<Polyline3>>(key, Dependencies{layers, true}, build);
+}
+
+void DerivedCache::invalidateLayers(const std::set<std::string>& layers, bool layerListChanged) {
+  for (auto it = entries_.begin(); it != entries_.end();) {
+    bool drop = layerListChanged;
+    for (const std::string& l : it->second.deps.layers) {
+      drop = drop || layers.count(l) != 0;
+    }
+    if (drop) {
+      ++stats_.invalidated;
+      it = entries_.erase(it);
+    } else {
+      ++it;
+    }
+  }
+}
+
+void DerivedCache::invalidateCamera() {
+  for (auto it = entries_.begin(); it != entries_.end();) {
+    if (it->second.deps.camera) {
+      ++stats_.invalidated;
+      it = entries_.erase(it);
+    } else {
+      ++it;
+    }
+  }
+}
+
+void DerivedCache::clear() {
+  stats_.invalidated += entries_.size();
+  entries_.clear();
+}
+
+}  // namespace skein::cache
