@@ -1,6 +1,8 @@
 # skein_core: geometry and sketch engines. No OpenGL, no window, no ImGui.
 add_library(skein_core
   error.cpp
+  file_access.cpp
+  json/json_depth.cpp
   json/json_reader.cpp
   json/json_vec.cpp
   geometry/plane.cpp

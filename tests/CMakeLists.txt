@@ -10,12 +10,15 @@ function(skein_add_test name)
   target_link_libraries(${name} PRIVATE skein_core GTest::gtest_main ${ARG_LIBS})
   target_compile_definitions(${name} PRIVATE
     SKEIN_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
-    SKEIN_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+    SKEIN_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+    # Tests write only here, in the build tree: never into the source tree or /tmp.
+    SKEIN_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test_output/${name}")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${ARG_LABELS}")
 endfunction()
 
 add_subdirectory(geometry)
 add_subdirectory(view)
+add_subdirectory(json)
 add_subdirectory(mesh)
 add_subdirectory(scene)
 add_subdirectory(document)

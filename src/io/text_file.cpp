@@ -1,27 +1,19 @@
 #include "skein/io/text_file.h"
 
 #include "skein/error.h"
+#include "skein/file_access.h"
+#include "skein/json/json_depth.h"
 
 #include <fstream>
-#include <sstream>
 
 namespace skein::io {
 
 std::string readTextFile(const std::filesystem::path& path) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) {
-    throw InputError(path.string() + ": file not found");
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    throw InputError(path.string() + ": cannot open for reading");
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
+  return readWholeFile(path, kMaxTextFileBytes);
 }
 
 nlohmann::json parseJsonText(const std::string& text, const std::string& name) {
+  json::requireJsonDepth(text, name);  // before nlohmann, whose parse and dump recurse
   try {
     return nlohmann::json::parse(text);
   } catch (const nlohmann::json::parse_error& e) {

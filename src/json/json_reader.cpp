@@ -7,10 +7,51 @@
 
 namespace skein::json {
 
+namespace {
+
+constexpr std::size_t kShownChars = 40;
+
+// A scalar as JSON text, a string cut to kShownChars first (so a huge string costs nothing), and
+// an array or object only as "[...]" or "{...}": nothing here recurses into a container.
+std::string scalarText(const nlohmann::json& value) {
+  if (value.is_array()) {
+    return value.empty() ? "[]" : "[...]";
+  }
+  if (value.is_object()) {
+    return value.empty() ? "{}" : "{...}";
+  }
+  if (value.is_string()) {
+    const auto& s = value.get_ref<const std::string&>();
+    const nlohmann::json cut = s.size() > kShownChars ? s.substr(0, kShownChars) : s;
+    return cut.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+  }
+  return value.dump();
+}
+
+// One level of a value: scalars as JSON, containers with their members one level deep.
+std::string shallowText(const nlohmann::json& value) {
+  if (!value.is_array() && !value.is_object()) {
+    return scalarText(value);
+  }
+  std::string text = value.is_array() ? "[" : "{";
+  bool first = true;
+  for (auto it = value.begin(); it != value.end() && text.size() <= kShownChars; ++it) {
+    text += first ? "" : ", ";
+    first = false;
+    if (value.is_object()) {
+      text += scalarText(nlohmann::json(it.key())) + ": ";
+    }
+    text += scalarText(*it);
+  }
+  return text + (value.is_array() ? "]" : "}");
+}
+
+}  // namespace
+
 std::string describeJson(const nlohmann::json& value) {
-  std::string text = value.dump();
-  if (text.size() > 40) {
-    text = text.substr(0, 37) + "...";
+  std::string text = shallowText(value);
+  if (text.size() > kShownChars) {
+    text = text.substr(0, kShownChars - 3) + "...";
   }
   switch (value.type()) {
     case nlohmann::json::value_t::null:

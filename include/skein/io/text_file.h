@@ -12,9 +12,11 @@ namespace skein::io {
 // is never left half-written. Throws Error naming the file on failure.
 void writeTextFileAtomically(const std::filesystem::path& path, const std::string& text);
 
-// Reads a whole text file; throws InputError naming it when it cannot be read.
+// Reads a whole text file of at most kMaxTextFileBytes (1 GiB); throws InputError naming it when
+// it is missing, not a regular file (saying what it is), too large, or cannot be read.
 std::string readTextFile(const std::filesystem::path& path);
-// Parses JSON text; throws InputError "<name>: invalid JSON at line L, column C: ...".
+// Parses JSON text; throws InputError "<name>: invalid JSON at line L, column C: ...", or
+// "<name>: JSON nesting is deeper than the limit of 256 levels ..." (checked before parsing).
 nlohmann::json parseJsonText(const std::string& text, const std::string& name);
 
 }  // namespace skein::io

@@ -1,0 +1,1 @@
+skein_add_test(test_json SOURCES test_json_depth.cpp)
