@@ -12,6 +12,7 @@ add_library(skein_core
   view/navigation.cpp
   mesh/triangle_mesh.cpp
   mesh/primitives.cpp
+  mesh/mesh_file_check.cpp
   mesh/mesh_import.cpp
   scene/ray_scene.cpp
   document/stroke.cpp

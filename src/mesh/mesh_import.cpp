@@ -2,6 +2,8 @@
 #include "skein/mesh/mesh_import.h"
 
 #include "skein/error.h"
+#include "skein/file_access.h"
+#include "skein/mesh/mesh_file_check.h"
 
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
@@ -32,15 +34,28 @@ bool isMeshFile(const std::filesystem::path& path) {
   return std::find(kExtensions.begin(), kExtensions.end(), ext) != kExtensions.end();
 }
 
-TriangleMesh importMesh(const std::filesystem::path& path) {
+TriangleMesh importMesh(const std::filesystem::path& path, std::vector<std::string>* warnings) {
   const std::string name = path.string();
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) {
-    throw InputError(name + ": mesh file not found");
-  }
+  requireRegularFile(path, "mesh file");
   if (!isMeshFile(path)) {
     throw InputError(name + ": unsupported mesh format '" + lowerExtension(path) +
                      "'; expected .obj, .ply, .stl, .off, .gltf or .glb");
+  }
+  // What assimp cannot be trusted with (hangs, deep recursion, huge allocations) is refused here.
+  const MeshFileCheck check = checkMeshFile(path);
+  if (warnings != nullptr) {
+    for (const std::string& w : check.warnings) {
+      warnings->push_back(name + ": " + w);
+    }
+  }
+  if (lowerExtension(path) == ".off") {  // read here: assimp would clamp bad indices
+    TriangleMesh mesh = readOff(path);
+    try {
+      mesh.validate();
+    } catch (const InputError& e) {
+      throw withContext(name, e);
+    }
+    return mesh;
   }
 
   Assimp::Importer importer;
@@ -57,7 +72,11 @@ TriangleMesh importMesh(const std::filesystem::path& path) {
                          aiProcess_SortByPType | aiProcess_ValidateDataStructure;
   const aiScene* scene = importer.ReadFile(name, flags);
   if (scene == nullptr) {
-    throw InputError(name + ": cannot read mesh: " + importer.GetErrorString());
+    std::string signs;  // a truncated file often explains what assimp says
+    for (const std::string& w : check.warnings) {
+      signs += "; " + w;
+    }
+    throw InputError(name + ": cannot read mesh: " + importer.GetErrorString() + signs);
   }
 
   TriangleMesh mesh;
