@@ -4,6 +4,7 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <numbers>
@@ -247,6 +248,45 @@ TriangleMesh plane(const PlaneOptions& o) {
     }
   }
   return mesh;
+}
+
+// The counts follow revolve(): each row of the profile between two rings gives 2 triangles per
+// segment, and a row that ends at a pole gives 1 (its other triangle would be degenerate).
+
+std::size_t sphereTriangleCount(const SphereOptions& o) {
+  requireResolution(o.resolution, 3);
+  const auto segments = static_cast<std::size_t>(o.resolution);
+  const auto rings = static_cast<std::size_t>(std::max(2, o.resolution / 2));
+  return 2 * segments * (rings - 2) + 2 * segments;  // rings rows, two of them at poles
+}
+
+std::size_t torusTriangleCount(const TorusOptions& o) {
+  requireResolution(o.resolution, 3);
+  const auto segments = static_cast<std::size_t>(o.resolution);
+  return 2 * segments * static_cast<std::size_t>(std::max(3, o.resolution / 2));
+}
+
+std::size_t cylinderTriangleCount(const CylinderOptions& o) {
+  requireResolution(o.resolution, 3);
+  return 4 * static_cast<std::size_t>(o.resolution);  // two caps (1 each) and the side (2)
+}
+
+std::size_t capsuleTriangleCount(const CylinderOptions& o) {
+  requireResolution(o.resolution, 3);
+  const auto capRings = static_cast<std::size_t>(std::max(2, o.resolution / 4));
+  return 4 * static_cast<std::size_t>(o.resolution) * capRings;  // 2 capRings + 1 rows, 2 poles
+}
+
+std::size_t boxTriangleCount(const BoxOptions& o) {
+  requireResolution(o.resolution, 1, 1024);
+  const auto n = static_cast<std::size_t>(o.resolution);
+  return 12 * n * n;
+}
+
+std::size_t planeTriangleCount(const PlaneOptions& o) {
+  requireResolution(o.resolution, 1, 2048);
+  const auto n = static_cast<std::size_t>(o.resolution);
+  return 2 * n * n;
 }
 
 }  // namespace skein::mesh

@@ -18,6 +18,10 @@ Session::Session(SceneSpec scene, std::filesystem::path baseDir,
   if (scene_.layers.empty()) {
     scene_.layers.push_back(LayerSpec{"base", {}});
   }
+  // Refuse a scene over the triangle budget before building anything; files that do not declare
+  // their counts are checked as they load.
+  session::requireSceneWithinTriangleBudget(scene_, baseDir_);
+  std::uint64_t triangles = 0;
   for (std::size_t l = 0; l < scene_.layers.size(); ++l) {
     const LayerSpec& layerSpec = scene_.layers[l];
     const std::string layerPath = "layers[" + std::to_string(l) + "]";
@@ -33,12 +37,18 @@ Session::Session(SceneSpec scene, std::filesystem::path baseDir,
       auto loaded = std::make_shared<mesh::TriangleMesh>();
       mesh::MeshReport report;
       document::SceneMesh sceneMesh;
+      std::vector<std::string> fileWarnings;
       try {
-        *loaded = session::loadMesh(spec, baseDir_);
+        *loaded = session::loadMesh(spec, baseDir_, &fileWarnings);
+        triangles += loaded->triangles.size();
+        session::requireWithinTriangleBudget(triangles);
         report = mesh::validateMesh(*loaded);
         sceneMesh.sceneObject = rayScene_->add(loaded);
       } catch (const InputError& e) {
         throw withContext(where, e);
+      }
+      for (const std::string& w : fileWarnings) {
+        warnings_.push_back(where + ": " + w);
       }
       if (report.degenerateTriangles > 0) {
         warnings_.push_back(where + ": " + std::to_string(report.degenerateTriangles) + " of " +

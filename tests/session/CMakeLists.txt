@@ -1,1 +1,2 @@
 skein_add_test(test_session SOURCES test_session.cpp)
+skein_add_test(test_session_inputs SOURCES test_session_inputs.cpp)

@@ -4,6 +4,8 @@
 
 #include "skein/mesh/triangle_mesh.h"
 
+#include <cstddef>
+
 namespace skein::mesh {
 
 struct SphereOptions {
@@ -49,5 +51,14 @@ TriangleMesh cylinder(const CylinderOptions& options);
 TriangleMesh capsule(const CylinderOptions& options);
 TriangleMesh box(const BoxOptions& options);
 TriangleMesh plane(const PlaneOptions& options);
+
+// The exact triangle count each primitive above makes, from its resolution alone, without
+// building it; throws InputError as the primitive does when the resolution is out of range.
+std::size_t sphereTriangleCount(const SphereOptions& options);
+std::size_t torusTriangleCount(const TorusOptions& options);
+std::size_t cylinderTriangleCount(const CylinderOptions& options);
+std::size_t capsuleTriangleCount(const CylinderOptions& options);
+std::size_t boxTriangleCount(const BoxOptions& options);
+std::size_t planeTriangleCount(const PlaneOptions& options);
 
 }  // namespace skein::mesh
