@@ -221,6 +221,11 @@ MeshFileCheck checkPly(const std::filesystem::path& path, const std::string& nam
       check.declaredTriangles = e.count;
     }
     if (least == 0) {
+      if (e.count > 0) {  // nothing to read, and nothing to bound a parser's allocation by
+        throw InputError(where + " line " + std::to_string(e.line) + ": element '" + e.name +
+                         "' declares " + std::to_string(e.count) +
+                         " records, but no properties for them");
+      }
       continue;
     }
     if (e.count > (body - std::min(needed, body)) / least) {
