@@ -3,6 +3,8 @@
 #include "skein/error.h"
 #include "skein/io/session_json.h"
 
+#include <string>
+
 namespace skein::app {
 namespace {
 
@@ -43,6 +45,16 @@ Modifiers modifiersFrom(const json::JsonReader& r) {
   return m;
 }
 
+// An integer member in [minimum, kMaxScriptSteps] (`fallback` when absent).
+int boundedSteps(const json::JsonReader& e, const char* key, int fallback, int minimum) {
+  const double n = e.has(key) ? e[key].number() : fallback;
+  if (n < minimum || n > kMaxScriptSteps) {
+    e[key].fail("an integer in [" + std::to_string(minimum) + ", " +
+                std::to_string(kMaxScriptSteps) + "]");
+  }
+  return e.integer(key, fallback);
+}
+
 }  // namespace
 
 std::vector<ScriptFrame> readInputScript(const std::filesystem::path& path) {
@@ -63,6 +75,15 @@ std::vector<ScriptFrame> readInputScript(const std::filesystem::path& path) {
     for (std::size_t i = 0; i < events.size(); ++i) {
       const json::JsonReader e = events.at(i);
       const std::string type = e["type"].string();
+      const std::size_t needed =
+          type == "drag"   ? 2 + static_cast<std::size_t>(boundedSteps(e, "steps", 20, 1))
+          : type == "wait" ? static_cast<std::size_t>(boundedSteps(e, "frames", 1, 0))
+                           : 1;
+      if (frames.size() + needed > kMaxScriptFrames) {
+        throw InputError(
+            e.path() + ": the script would take " + std::to_string(frames.size() + needed) +
+            " frames with this event, more than the limit of " + std::to_string(kMaxScriptFrames));
+      }
       InputEvent in;
       in.modifiers = modifiersFrom(e);
       in.button = buttonFrom(e);
@@ -75,10 +96,7 @@ std::vector<ScriptFrame> readInputScript(const std::filesystem::path& path) {
       } else if (type == "drag") {
         const Vec2 from = e["from"].vec2();
         const Vec2 to = e["to"].vec2();
-        const int steps = e.integer("steps", 20);
-        if (steps < 1) {
-          e["steps"].fail("a positive number of steps");
-        }
+        const int steps = boundedSteps(e, "steps", 20, 1);
         in.kind = InputEvent::Kind::MouseDown;
         in.position = from;
         single(in);
@@ -105,7 +123,7 @@ std::vector<ScriptFrame> readInputScript(const std::filesystem::path& path) {
         in.key = key[0];
         single(in);
       } else if (type == "wait") {
-        const int n = e.integer("frames", 1);
+        const int n = boundedSteps(e, "frames", 1, 0);
         for (int k = 0; k < n; ++k) {
           time += kFrameMs;
           frames.emplace_back();

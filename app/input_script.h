@@ -9,6 +9,7 @@
 
 #include "input_event.h"
 
+#include <cstddef>
 #include <filesystem>
 #include <vector>
 
@@ -17,7 +18,13 @@ namespace skein::app {
 // One frame's worth of script: input events (possibly none, for a wait).
 using ScriptFrame = std::vector<InputEvent>;
 
-// Reads an input script; throws InputError naming the file and field.
+// The most frames one `wait` may take and the most moves one `drag` may have.
+constexpr int kMaxScriptSteps = 100'000;
+// The most frames a whole script may take (about 4.4 hours at 16 ms a frame).
+constexpr std::size_t kMaxScriptFrames = 1'000'000;
+
+// Reads an input script; throws InputError naming the file and field, also when a wait or drag
+// exceeds kMaxScriptSteps or the script would take more than kMaxScriptFrames frames.
 std::vector<ScriptFrame> readInputScript(const std::filesystem::path& path);
 
 }  // namespace skein::app
