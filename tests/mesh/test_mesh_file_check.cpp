@@ -56,6 +56,13 @@ TEST(MeshFileCheck, AnAbsurdPlyCountSaysSoInsteadOfBadAlloc) {
   EXPECT_TRUE(contains(importError(overflow),
                        "expected a count (a non-negative integer), found "
                        "'99999999999999999999999'"));
+  // An element without properties has no bytes to bound its count by.
+  const auto empty = skein::testing::writeBytes(
+      dir / "empty_element.ply",
+      "ply\nformat ascii 1.0\nelement vertex 999999999999\nend_header\n");
+  EXPECT_TRUE(contains(importError(empty),
+                       "element 'vertex' declares 999999999999 records, but "
+                       "no properties for them"));
 }
 
 TEST(MeshFileCheck, ADeeplyNestedGltfIsAnErrorNotACrash) {
