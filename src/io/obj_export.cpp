@@ -30,25 +30,41 @@ void writeFaces(std::ostream& out, const std::vector<Vec3i>& triangles, std::siz
 
 }  // namespace
 
+std::string objName(const std::string& name) {
+  std::string out;
+  out.reserve(name.size());
+  for (const char ch : name) {
+    const auto c = static_cast<unsigned char>(ch);
+    if (c <= 0x20 || c == 0x7F || c == '%' || c == '#' || c == '\\') {
+      std::array<char, 4> hex{};
+      std::snprintf(hex.data(), hex.size(), "%%%02X", c);
+      out += hex.data();
+    } else {
+      out += ch;
+    }
+  }
+  return out;
+}
+
 void writeObj(const document::Document& doc, std::ostream& out) {
   out << "# Skein model export\n";
   std::size_t next = 1;
   for (const document::Layer& layer : doc.layers) {
-    out << "g " << layer.name << '\n';
+    out << "g " << objName(layer.name) << '\n';
     for (const document::SceneMesh& m : layer.meshes) {
-      out << "o " << m.id << '\n';
+      out << "o " << objName(m.id) << '\n';
       writeFaces(out, m.mesh->triangles, writeVertices(out, m.mesh->vertices, next));
     }
     for (const document::Surface& s : layer.surfaces) {
-      out << "o " << s.id << '\n';
+      out << "o " << objName(s.id) << '\n';
       writeFaces(out, s.triangles, writeVertices(out, s.vertices, next));
     }
     for (const document::Volume& v : layer.volumes) {
-      out << "o " << v.id << '\n';
+      out << "o " << objName(v.id) << '\n';
       writeFaces(out, v.triangles, writeVertices(out, v.vertices, next));
     }
     for (const document::Curve& c : layer.curves) {
-      out << "o " << c.id << '\n';
+      out << "o " << objName(c.id) << '\n';
       const std::size_t first = writeVertices(out, c.points, next);
       out << 'l';
       for (std::size_t i = 0; i < c.points.size(); ++i) {
