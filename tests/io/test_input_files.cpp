@@ -51,6 +51,10 @@ TEST(InputFiles, DeeplyNestedJournalLinesAreErrorsNamingTheLine) {
   const std::string what = inputErrorOf([&] { parseJournal(header + "\n" + deep + "\n{}\n", {}); });
   EXPECT_TRUE(contains(what, "journal line 2: JSON nesting is deeper than the limit")) << what;
   EXPECT_TRUE(contains(inputErrorOf([&] { parseJsonText(deep, "x.json"); }), "x.json: JSON"));
+  // A million levels overflow nlohmann's recursive dump() on an 8 MB stack even in a release
+  // build; the scan refuses them before nlohmann sees them.
+  const std::string million = std::string(1000000, '[') + std::string(1000000, ']');
+  EXPECT_TRUE(contains(inputErrorOf([&] { parseJsonText(million, "m.json"); }), "m.json: JSON"));
 }
 
 TEST(InputFiles, NestingWithinTheLimitAndBracketsInStringsAreFine) {

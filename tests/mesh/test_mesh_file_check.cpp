@@ -67,9 +67,12 @@ TEST(MeshFileCheck, AnAbsurdPlyCountSaysSoInsteadOfBadAlloc) {
 
 TEST(MeshFileCheck, ADeeplyNestedGltfIsAnErrorNotACrash) {
   const auto dir = skein::testing::freshOutputDir("gltf");
+  // 200,000 levels in a node's extras make assimp's recursive JSON parser overflow its stack.
+  const std::size_t levels = 200000;
   const auto path = skein::testing::writeBytes(
-      dir / "deep.gltf", R"({"asset": {"version": "2.0"}, "extras": )" + std::string(60000, '[') +
-                             std::string(60000, ']') + "}");
+      dir / "deep.gltf", R"({"asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0]}], )"
+                         R"("nodes": [{"name": "a", "extras": )" +
+                             std::string(levels, '[') + std::string(levels, ']') + "}]}");
   const std::string what = importError(path);
   EXPECT_TRUE(contains(what, "deep.gltf: JSON nesting is deeper than the limit of 256")) << what;
 }
