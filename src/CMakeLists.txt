@@ -1,6 +1,8 @@
 # skein_core: geometry and sketch engines. No OpenGL, no window, no ImGui.
 add_library(skein_core
   error.cpp
+  file_access.cpp
+  json/json_depth.cpp
   json/json_reader.cpp
   json/json_vec.cpp
   geometry/plane.cpp
@@ -11,6 +13,7 @@ add_library(skein_core
   view/navigation.cpp
   mesh/triangle_mesh.cpp
   mesh/primitives.cpp
+  mesh/mesh_file_check.cpp
   mesh/mesh_import.cpp
   scene/ray_scene.cpp
   document/stroke.cpp
