@@ -66,7 +66,8 @@ struct SceneMesh {
   std::uint32_t sceneObject = 0;  // its object id in the session's scene::RayScene
 
   bool operator==(const SceneMesh& o) const {
-    return id == o.id && source == o.source && mesh == o.mesh && sceneObject == o.sceneObject;
+    const bool sameMesh = mesh == o.mesh || (mesh && o.mesh && *mesh == *o.mesh);  // by value
+    return id == o.id && source == o.source && sameMesh && sceneObject == o.sceneObject;
   }
 };
 
