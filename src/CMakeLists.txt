@@ -1,45 +1,75 @@
 # skein_core: geometry and sketch engines. No OpenGL, no window, no ImGui.
-add_library(skein_core
-  error.cpp
-  file_access.cpp
-  json/json_depth.cpp
-  json/json_reader.cpp
-  json/json_vec.cpp
-  geometry/plane.cpp
-  geometry/plane_grid.cpp
-  geometry/silhouette.cpp
-  view/camera.cpp
-  view/framing.cpp
-  view/navigation.cpp
-  mesh/triangle_mesh.cpp
-  mesh/primitives.cpp
-  mesh/mesh_file_check.cpp
-  mesh/mesh_import.cpp
-  scene/ray_scene.cpp
-  document/stroke.cpp
-  document/document.cpp
-  document/edit.cpp
-  document/engine_data.cpp
-  cache/derived_cache.cpp
-  tools/tool.cpp
-  tools/preview.cpp
-  tools/stroke_operation.cpp
-  tools/tool_registry.cpp
-  tools/plane/plane_tool.cpp
-  session/mesh_source.cpp
-  session/session.cpp
-  io/text_file.cpp
-  io/camera_json.cpp
-  io/session_json.cpp
-  io/model_json.cpp
-  io/obj_export.cpp
-  io/session_replay.cpp
-  io/journal.cpp
-)
-target_include_directories(skein_core PUBLIC ${PROJECT_SOURCE_DIR}/include)
-target_compile_options(skein_core PRIVATE ${SKEIN_WARNINGS})
-target_link_libraries(skein_core
-  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE embree assimp::assimp TBB::tbb)
+#
+# It is made of one static library per area (skein_<area>), each compiled against a view of
+# include/ that holds only its own headers and those of the areas below it, so a wrong-way
+# include ("skein/io/..." from geometry/) fails to build. The areas, bottom up:
+#   base (error.h, types.h, file_access.h) < json < geometry < view < mesh < scene < document
+#   < cache < tools < session < io
+# skein_core is the whole core, with the full include/ tree, for the app, the CLI and the tests.
+
+set(SKEIN_INCLUDE_VIEWS ${CMAKE_CURRENT_BINARY_DIR}/include_views)
+
+# skein_area(<area> SOURCES <files...> [DEPENDS <areas...>] [PRIVATE_LIBS <targets...>])
+# DEPENDS lists the areas directly below it; what they depend on comes along.
+function(skein_area area)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPENDS;PRIVATE_LIBS" ${ARGN})
+  set(closure ${ARG_DEPENDS})
+  foreach(dep IN LISTS ARG_DEPENDS)
+    get_property(below GLOBAL PROPERTY SKEIN_AREA_CLOSURE_${dep})
+    list(APPEND closure ${below})
+  endforeach()
+  list(REMOVE_DUPLICATES closure)
+  set_property(GLOBAL PROPERTY SKEIN_AREA_CLOSURE_${area} ${closure})
+
+  # The include view: skein/<area>/ and skein/<below>/ for every area below, plus the base headers.
+  set(view ${SKEIN_INCLUDE_VIEWS}/${area})
+  file(REMOVE_RECURSE ${view})
+  file(MAKE_DIRECTORY ${view}/skein)
+  foreach(header error.h types.h file_access.h)
+    file(CREATE_LINK ${PROJECT_SOURCE_DIR}/include/skein/${header} ${view}/skein/${header} SYMBOLIC)
+  endforeach()
+  foreach(visible IN LISTS area closure)
+    if(IS_DIRECTORY ${PROJECT_SOURCE_DIR}/include/skein/${visible})
+      file(CREATE_LINK ${PROJECT_SOURCE_DIR}/include/skein/${visible} ${view}/skein/${visible}
+           SYMBOLIC)
+    endif()
+  endforeach()
+
+  add_library(skein_${area} STATIC ${ARG_SOURCES})
+  target_include_directories(skein_${area} PRIVATE ${view})
+  target_compile_options(skein_${area} PRIVATE ${SKEIN_WARNINGS})
+  set(links Eigen3::Eigen nlohmann_json::nlohmann_json)
+  foreach(dep IN LISTS ARG_DEPENDS)
+    list(APPEND links skein_${dep})
+  endforeach()
+  target_link_libraries(skein_${area} PUBLIC ${links} PRIVATE ${ARG_PRIVATE_LIBS})
+endfunction()
+
+skein_area(base SOURCES error.cpp file_access.cpp)
+skein_area(json SOURCES json/json_depth.cpp json/json_reader.cpp json/json_vec.cpp DEPENDS base)
+skein_area(geometry SOURCES geometry/plane.cpp geometry/plane_grid.cpp DEPENDS base)
+skein_area(view SOURCES view/camera.cpp view/framing.cpp view/navigation.cpp DEPENDS geometry)
+skein_area(mesh
+  SOURCES mesh/triangle_mesh.cpp mesh/primitives.cpp mesh/mesh_file_check.cpp mesh/mesh_import.cpp
+  DEPENDS geometry json
+  PRIVATE_LIBS assimp::assimp)
+skein_area(scene SOURCES scene/ray_scene.cpp scene/silhouette.cpp DEPENDS mesh view
+  PRIVATE_LIBS embree TBB::tbb)
+skein_area(document SOURCES document/stroke.cpp document/document.cpp document/edit.cpp
+  document/engine_data.cpp DEPENDS mesh view)
+skein_area(cache SOURCES cache/derived_cache.cpp DEPENDS document scene)
+skein_area(tools
+  SOURCES tools/tool.cpp tools/preview.cpp tools/stroke_operation.cpp tools/tool_registry.cpp
+          tools/plane/plane_tool.cpp
+  DEPENDS cache json)
+skein_area(session SOURCES session/mesh_source.cpp session/session.cpp DEPENDS tools)
+skein_area(io
+  SOURCES io/text_file.cpp io/camera_json.cpp io/session_json.cpp io/model_json.cpp
+          io/obj_export.cpp io/session_replay.cpp io/journal.cpp
+  DEPENDS session)
+
+add_library(skein_core INTERFACE)
+target_include_directories(skein_core INTERFACE ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(skein_core INTERFACE skein_io)
 
 add_subdirectory(render)

@@ -1,6 +1,6 @@
 #include "skein/cache/derived_cache.h"
 
-#include "skein/geometry/silhouette.h"
+#include "skein/scene/silhouette.h"
 
 #include <stdexcept>
 
@@ -77,7 +77,7 @@ const std::vector<Polyline3>& DerivedCache::occludingContours(const document::Do
     std::vector<Polyline3> out;
     for (const std::string& name : layers) {
       for (const document::SceneMesh& m : doc.layer(name).meshes) {
-        std::vector<Polyline3> c = geometry::occludingContours(*m.mesh, camera);
+        std::vector<Polyline3> c = scene::occludingContours(*m.mesh, camera);
         out.insert(out.end(), std::make_move_iterator(c.begin()), std::make_move_iterator(c.end()));
       }
     }

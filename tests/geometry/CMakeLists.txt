@@ -1,1 +1,1 @@
-skein_add_test(test_geometry SOURCES test_plane.cpp test_silhouette.cpp)
+skein_add_test(test_geometry SOURCES test_plane.cpp)

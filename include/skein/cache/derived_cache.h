@@ -65,7 +65,7 @@ class DerivedCache {
 
   // Ray queries on the layers up to spec.baseLayer (see LayerSceneSpec); the layer must exist.
   const scene::RayScene& layerScene(const document::Document& doc, const LayerSceneSpec& spec);
-  // The occluding contours (geometry::occludingContours) of every scene mesh on the layers up to
+  // The occluding contours (scene::occludingContours) of every scene mesh on the layers up to
   // `baseLayer`, seen by `camera`, in layer and mesh order.
   const std::vector<Polyline3>& occludingContours(const document::Document& doc,
                                                   const std::string& baseLayer,

@@ -1,10 +1,10 @@
-#include "skein/geometry/silhouette.h"
+#include "skein/scene/silhouette.h"
 
 #include <algorithm>
 #include <cstdint>
 #include <utility>
 
-namespace skein::geometry {
+namespace skein::scene {
 namespace {
 
 using Edge = std::pair<int, int>;  // (smaller, larger) vertex index
@@ -122,4 +122,4 @@ std::vector<Polyline3> occludingContours(const mesh::TriangleMesh& mesh,
   return out;
 }
 
-}  // namespace skein::geometry
+}  // namespace skein::scene

@@ -9,11 +9,11 @@
 
 #include <vector>
 
-namespace skein::geometry {
+namespace skein::scene {
 
 // The contour polylines of `mesh` (world space) for `camera`, perspective or orthographic. Each
 // polyline follows mesh edges; a closed loop repeats its first point at the end. Deterministic:
 // the same mesh and camera give the same polylines in the same order.
 std::vector<Polyline3> occludingContours(const mesh::TriangleMesh& mesh, const view::Camera& camera);
 
-}  // namespace skein::geometry
+}  // namespace skein::scene

@@ -1,11 +1,11 @@
-#include "skein/geometry/silhouette.h"
+#include "skein/scene/silhouette.h"
 #include "skein/mesh/primitives.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-namespace skein::geometry {
+namespace skein::scene {
 namespace {
 
 TEST(Silhouette, ASphereSeenOrthographicallyOutlinesItsGreatCircle) {
@@ -57,4 +57,4 @@ TEST(Silhouette, AnOpenPlaneIsOutlinedByItsBoundary) {
 }
 
 }  // namespace
-}  // namespace skein::geometry
+}  // namespace skein::scene
