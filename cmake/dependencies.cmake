@@ -6,6 +6,11 @@ find_package(Threads REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(assimp REQUIRED)
+# OpenVDB's own find module (Debian's libopenvdb-dev ships it beside the library).
+list(APPEND CMAKE_MODULE_PATH /usr/lib/x86_64-linux-gnu/cmake/OpenVDB)
+# Its find module sets BUILD_SHARED_LIBS; our libraries say STATIC explicitly anyway.
+find_package(OpenVDB REQUIRED)
+unset(BUILD_SHARED_LIBS)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
 pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)

@@ -53,8 +53,9 @@ skein_area(mesh
   SOURCES mesh/triangle_mesh.cpp mesh/primitives.cpp mesh/mesh_file_check.cpp mesh/mesh_import.cpp
   DEPENDS geometry json
   PRIVATE_LIBS assimp::assimp)
-skein_area(scene SOURCES scene/ray_scene.cpp scene/silhouette.cpp DEPENDS mesh view
-  PRIVATE_LIBS embree TBB::tbb)
+skein_area(scene SOURCES scene/ray_scene.cpp scene/silhouette.cpp scene/distance_field.cpp
+  DEPENDS mesh view
+  PRIVATE_LIBS embree TBB::tbb OpenVDB::openvdb)
 skein_area(document SOURCES document/stroke.cpp document/document.cpp document/edit.cpp
   document/engine_data.cpp DEPENDS mesh view)
 skein_area(cache SOURCES cache/derived_cache.cpp DEPENDS document scene)

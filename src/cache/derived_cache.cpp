@@ -1,5 +1,6 @@
 #include "skein/cache/derived_cache.h"
 
+#include "skein/error.h"
 #include "skein/scene/silhouette.h"
 
 #include <stdexcept>
@@ -66,7 +67,7 @@ const scene::RayScene& DerivedCache::layerScene(const document::Document& doc,
     }
     return rays;
   };
-  return require<scene::RayScene>(key, Dependencies{layers, false}, build);
+  return require<scene::RayScene>(key, Dependencies{layers, false, false, {}}, build);
 }
 
 const std::vector<Polyline3>& DerivedCache::occludingContours(const document::Document& doc,
@@ -92,14 +93,39 @@ const std::vector<Polyline3>& DerivedCache::occludingContours(const document::Do
     }
   }
   contourCamera_[key] = camera;
-  return require<std::vector<Polyline3>>(key, Dependencies{layers, true}, build);
+  return require<std::vector<Polyline3>>(key, Dependencies{layers, true, false, {}}, build);
 }
 
-void DerivedCache::invalidateLayers(const std::set<std::string>& layers, bool layerListChanged) {
+const scene::DistanceField& DerivedCache::distanceField(const document::Document& doc,
+                                                        const document::Id& meshId) {
+  const document::SceneMesh* found = nullptr;
+  for (const document::Layer& l : doc.layers) {
+    for (const document::SceneMesh& m : l.meshes) {
+      if (m.id == meshId) {
+        found = &m;
+      }
+    }
+  }
+  if (found == nullptr) {
+    throw InputError("distance field: no scene mesh with id '" + meshId + "'");
+  }
+  const std::function<scene::DistanceField()> build = [found] {
+    return scene::DistanceField(*found->mesh);
+  };
+  return require<scene::DistanceField>("cache.distance_field:" + meshId,
+                                       Dependencies{{}, false, false, {meshId}}, build);
+}
+
+void DerivedCache::invalidate(const DocumentChange& change) {
   for (auto it = entries_.begin(); it != entries_.end();) {
-    bool drop = layerListChanged;
-    for (const std::string& l : it->second.deps.layers) {
-      drop = drop || layers.count(l) != 0;
+    const Dependencies& deps = it->second.deps;
+    bool drop = change.layerList && !deps.layers.empty();
+    for (const std::string& l : deps.layers) {
+      drop = drop || change.geometryLayers.count(l) != 0 ||
+             (deps.curves && change.curveLayers.count(l) != 0);
+    }
+    for (const document::Id& id : deps.items) {
+      drop = drop || change.items.count(id) != 0;
     }
     if (drop) {
       ++stats_.invalidated;

@@ -1,6 +1,6 @@
 # skein_render: the OpenGL 3.3 core renderer (shared by the app and headless PNG output). All GL and
 # EGL use stays inside this library.
-add_library(skein_render
+add_library(skein_render STATIC
   image.cpp
   headless_context.cpp
   renderer.cpp

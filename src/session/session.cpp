@@ -218,13 +218,16 @@ void Session::revertAndTrack(const document::AppliedEdit& applied) {
 }
 
 void Session::invalidate(const document::AppliedEdit& applied) {
-  std::set<std::string> layers;
+  cache::DocumentChange change;
   for (const auto* list : {&applied.added, &applied.replaced, &applied.removed}) {
     for (const document::PlacedItem& p : *list) {
-      layers.insert(p.layer);
+      change.items.insert(document::itemId(p.item));
+      (std::holds_alternative<document::Curve>(p.item) ? change.curveLayers : change.geometryLayers)
+          .insert(p.layer);
     }
   }
-  cache_.invalidateLayers(layers, !applied.edit.addedLayers.empty());
+  change.layerList = !applied.edit.addedLayers.empty();
+  cache_.invalidate(change);
 }
 
 void Session::commit(document::Edit edit) {

@@ -1,1 +1,1 @@
-skein_add_test(test_scene SOURCES test_ray_scene.cpp test_silhouette.cpp)
+skein_add_test(test_scene SOURCES test_ray_scene.cpp test_silhouette.cpp test_distance_field.cpp)

@@ -76,10 +76,19 @@ class ProbeTool final : public tools::Tool {
   std::vector<tools::CommandSpec> commands() const override {
     return {{"pin", {"curve"}, "pin a curve"},
             {"raise", {"curve", "by"}, "move a curve up"},
-            {"lock", {}, "stop the probe"}};
+            {"lock", {}, "stop the probe"},
+            {"patch", {}, "add a triangle on the bottom layer"}};
   }
   document::Edit command(const tools::ToolContext& context, const std::string& name,
                          const json::JsonReader& args) const override {
+    if (name == "patch") {
+      document::Surface tri;
+      tri.vertices = {{-1, 5, -1}, {1, 5, -1}, {0, 5, 1}};
+      tri.triangles = {{0, 2, 1}};
+      document::Edit patch;
+      patch.additions.push_back({context.document.layers.front().name, 0, tri});
+      return patch;
+    }
     if (name == "lock") {
       document::Edit lock;
       lock.stateChanges.push_back({"probe.locked", document::makeData("probe.locked", true)});
@@ -155,7 +164,7 @@ TEST(EnginePlatform, CommandsAreRoutedToTheToolThatDefinesThem) {
 
   const std::string unknown = errorOf(s, CommandEvent{"explode", nlohmann::json::object()});
   EXPECT_NE(unknown.find("unknown command 'explode'; known commands: undo, redo, delete, "
-                         "set_layer, add_layer, pin, raise, lock"),
+                         "set_layer, add_layer, pin, raise, lock, patch"),
             std::string::npos)
       << unknown;
   const std::string badArg = errorOf(s, CommandEvent{"pin", {{"curve", "c1"}, {"colour", 1}}});
@@ -397,19 +406,30 @@ TEST(DerivedCache, LayerScenesAreReusedUntilAnEditTouchesTheirLayers) {
   const std::size_t computed = cache.stats().computed;
   cache.layerScene(s.document(), {"base", true});
   EXPECT_EQ(cache.stats().computed, computed);  // reused
-  // A stroke on "top" leaves the base scene alone; one on "base" drops it.
-  StrokeEvent onTop = probeStroke(0.0);
-  onTop.layer = "top";
-  s.apply(onTop);
-  EXPECT_TRUE(cache.contains("cache.layer_scene:all:base"));
-  EXPECT_FALSE(cache.contains("cache.layer_scene:all:top"));
+  // Curves are no ray geometry: strokes leave the scene alone, but not a value that reads curves.
+  int calls = 0;
+  const std::function<int()> countCurves = [&calls] { return ++calls; };
+  cache.require<int>("probe.curves", {{"base"}, false, true, {}}, countCurves);
   StrokeEvent onBase = probeStroke(0.0);
   onBase.layer = "base";
   s.apply(onBase);
+  EXPECT_TRUE(cache.contains("cache.layer_scene:all:base"));
+  EXPECT_FALSE(cache.contains("probe.curves"));
+  // A surface on "base" drops the scenes of "base" and of the layers above, not the mesh's field.
+  const scene::DistanceField& field = cache.distanceField(s.document(), "m1");
+  EXPECT_NEAR(field.distance({0, 0, 1.2}), 0.2, 2 * field.voxelSize());
+  s.apply(CommandEvent{"patch", nlohmann::json::object()});
   EXPECT_FALSE(cache.contains("cache.layer_scene:all:base"));
+  EXPECT_FALSE(cache.contains("cache.layer_scene:all:top"));
+  EXPECT_TRUE(cache.contains("cache.distance_field:m1"));
+  const geometry::Ray down{{0, 9, -0.2}, {0, -1, 0}};
+  EXPECT_NEAR(cache.layerScene(s.document(), {"base", true}).firstHit(down)->t, 4.0, 1e-6);
   // Undo is an edit too.
-  cache.layerScene(s.document(), {"base", true});
   s.apply(CommandEvent{"undo", nlohmann::json::object()});
+  EXPECT_FALSE(cache.contains("cache.layer_scene:all:base"));
+  EXPECT_NEAR(cache.layerScene(s.document(), {"base", true}).firstHit(down)->t, 8.0, 0.05);
+  // A new layer drops every layer-dependent value.
+  s.apply(CommandEvent{"add_layer", {{"layer", "shell"}}});
   EXPECT_FALSE(cache.contains("cache.layer_scene:all:base"));
 }
 

@@ -4,11 +4,12 @@
 // and passes it to tools in their context; tools never keep derived data of their own.
 //
 // Ready-made entries: ray queries restricted to the layers up to a base layer (scene meshes plus,
-// optionally, the sketched surfaces and volumes there, as ray-queryable triangles), and the
-// occluding contours of those layers' meshes per camera. Engines add their own (a distance field
-// per object, ...) with require(), naming what the value depends on.
+// optionally, the sketched surfaces and volumes there, as ray-queryable triangles), the occluding
+// contours of those layers' meshes per camera, and a distance field per scene mesh. Engines add
+// their own with require(), naming what the value depends on.
 
 #include "skein/document/document.h"
+#include "skein/scene/distance_field.h"
 #include "skein/scene/ray_scene.h"
 #include "skein/view/camera.h"
 
@@ -23,11 +24,23 @@
 
 namespace skein::cache {
 
-// What a derived value depends on. An edit that changes any item of one of these layers, or a
-// layer list change, drops it; with `camera`, every camera event drops it too.
+// What a derived value depends on. An edit that changes what it reads drops it: an item it names,
+// the geometry (meshes, surfaces, volumes) of one of its layers, or, with `curves`, the curves of
+// one of its layers; a change of the layer list drops every value that names layers. With
+// `camera`, every camera event drops it too.
 struct Dependencies {
   std::vector<std::string> layers;  // layer names whose content the value reads
   bool camera = false;              // the value is for the current camera only
+  bool curves = true;               // it reads the curves of `layers`, not only their geometry
+  std::vector<document::Id> items;  // single items it reads (a mesh, a surface)
+};
+
+// What an edit changed, for invalidation.
+struct DocumentChange {
+  std::set<std::string> curveLayers;     // layers whose curves changed
+  std::set<std::string> geometryLayers;  // layers whose meshes, surfaces or volumes changed
+  std::set<document::Id> items;          // every added, replaced or removed item
+  bool layerList = false;                // layers were added or removed
 };
 
 // Which geometry a restricted ray scene holds.
@@ -71,8 +84,13 @@ class DerivedCache {
                                                   const std::string& baseLayer,
                                                   const view::Camera& camera);
 
-  // Drops the values that depend on any of these layers, and everything when `layerListChanged`.
-  void invalidateLayers(const std::set<std::string>& layers, bool layerListChanged);
+  // The distance field of one scene mesh (by its id), built once; see scene::DistanceField.
+  // Throws InputError when there is no such mesh.
+  const scene::DistanceField& distanceField(const document::Document& doc,
+                                            const document::Id& meshId);
+
+  // Drops the values that depend on what the change touched.
+  void invalidate(const DocumentChange& change);
   // Drops the values that depend on the camera.
   void invalidateCamera();
   // Drops everything.

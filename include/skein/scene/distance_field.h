@@ -1,0 +1,54 @@
+#pragma once
+// The Euclidean distance to a triangle mesh, sampled on a sparse voxel grid around it (OpenVDB's
+// narrow-band unsigned distance field, built on the CPU). One field per object, so adding or
+// removing an object rebuilds only that object's field. Queries are trilinear, const, and safe
+// to call from several threads at once.
+
+#include "skein/geometry/bounding_box.h"
+#include "skein/mesh/triangle_mesh.h"
+#include "skein/types.h"
+
+#include <cstddef>
+#include <memory>
+
+namespace skein::scene {
+
+struct DistanceFieldOptions {
+  double voxelSize = 0.0;  // world units; 0 = the mesh's bounding-box diagonal / 128
+  double bandWidth = 0.0;  // world units of valid distances around the surface; 0 = 16 voxels
+  std::size_t maxVoxels = 200'000'000;  // refuse a field whose band would hold more (memory)
+};
+
+class DistanceField {
+ public:
+  // Builds the field of a validated world-space mesh. Throws InputError when the options are not
+  // finite and positive (0 picks the default), or when the estimated voxel count exceeds
+  // maxVoxels (naming both numbers).
+  explicit DistanceField(const mesh::TriangleMesh& mesh, const DistanceFieldOptions& options = {});
+  ~DistanceField();
+  DistanceField(DistanceField&&) noexcept;
+  DistanceField& operator=(DistanceField&&) noexcept;
+  DistanceField(const DistanceField&) = delete;
+  DistanceField& operator=(const DistanceField&) = delete;
+
+  // The distance from p to the mesh, accurate to about a voxel; bandWidth() for points farther
+  // than the band.
+  double distance(const Vec3& p) const;
+  // True when p lies within the band, where distance() is a real distance.
+  bool inBand(const Vec3& p) const { return distance(p) < bandWidth(); }
+  // The gradient of the distance at p by central differences over one voxel (unit length near
+  // the surface, zero outside the band).
+  Vec3 gradient(const Vec3& p) const;
+
+  double voxelSize() const;
+  double bandWidth() const;
+  // Active voxels and the memory the grid uses, in bytes.
+  std::size_t activeVoxels() const;
+  std::size_t memoryBytes() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace skein::scene

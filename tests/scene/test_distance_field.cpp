@@ -1,0 +1,56 @@
+#include "skein/error.h"
+#include "skein/mesh/primitives.h"
+#include "skein/scene/distance_field.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+namespace skein::scene {
+namespace {
+
+TEST(DistanceField, ASpheresFieldIsTheDistanceToTheSphere) {
+  // Ground truth: | |p| - r |, up to the tessellation (a 96-gon is within 0.06 % of r) and the
+  // trilinear sampling error of about a voxel.
+  const mesh::TriangleMesh sphere = mesh::sphere({1.0, Vec3::Zero(), 96});
+  const DistanceField field(sphere, {0.02, 0.3});
+  EXPECT_EQ(field.voxelSize(), 0.02);
+  EXPECT_EQ(field.bandWidth(), 0.3);
+  std::mt19937 rng(3);
+  std::normal_distribution<double> gauss;
+  std::uniform_real_distribution<double> radius(0.75, 1.25);
+  for (int i = 0; i < 200; ++i) {
+    const Vec3 dir = Vec3(gauss(rng), gauss(rng), gauss(rng)).normalized();
+    const double r = radius(rng);
+    const Vec3 p = r * dir;
+    EXPECT_NEAR(field.distance(p), std::abs(r - 1.0), 0.02) << p.transpose();
+    EXPECT_TRUE(field.inBand(p));
+    if (std::abs(r - 1.0) > 0.05) {
+      const Vec3 g = field.gradient(p);
+      EXPECT_GT(g.normalized().dot(r > 1 ? dir : Vec3(-dir)), 0.95);  // points away from it
+    }
+  }
+  EXPECT_EQ(field.distance({0, 0, 3}), 0.3);  // beyond the band: the band width
+  EXPECT_FALSE(field.inBand({0, 0, 3}));
+  EXPECT_GT(field.activeVoxels(), 1000U);
+  EXPECT_GT(field.memoryBytes(), 0U);
+}
+
+TEST(DistanceField, DefaultsFollowTheMeshSize) {
+  const mesh::TriangleMesh box = mesh::box({Vec3(2, 2, 2), Vec3::Zero(), 1});
+  const DistanceField field(box);
+  EXPECT_NEAR(field.voxelSize(), std::sqrt(12.0) / 128.0, 1e-12);
+  EXPECT_NEAR(field.bandWidth(), 16 * field.voxelSize(), 1e-12);
+  EXPECT_NEAR(field.distance({0, 0, 1.1}), 0.1, field.voxelSize());
+}
+
+TEST(DistanceField, AbsurdResolutionsAreRefusedBeforeAllocating) {
+  const mesh::TriangleMesh sphere = mesh::sphere({1.0, Vec3::Zero(), 16});
+  EXPECT_THROW(DistanceField(sphere, {1e-5, 0.5}), InputError);
+  EXPECT_THROW(DistanceField(sphere, {std::nan(""), 0.0}), InputError);
+  EXPECT_THROW(DistanceField(sphere, {-1.0, 0.0}), InputError);
+}
+
+}  // namespace
+}  // namespace skein::scene
