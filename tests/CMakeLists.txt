@@ -10,7 +10,8 @@ function(skein_add_test name)
   target_link_libraries(${name} PRIVATE skein_core GTest::gtest_main ${ARG_LIBS})
   target_compile_definitions(${name} PRIVATE
     SKEIN_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
-    SKEIN_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+    SKEIN_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+    SKEIN_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test_output")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${ARG_LABELS}")
 endfunction()
 

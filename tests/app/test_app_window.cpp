@@ -2,6 +2,8 @@
 // rendered to PNG, and the app exits cleanly leaving a replayable journal.
 #include "skein/io/session_replay.h"
 
+#include "support/test_output.h"
+
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
@@ -17,8 +19,7 @@ namespace fs = std::filesystem;
 TEST(AppWindow, DrawsFromSyntheticInputUnderXvfbAndExitsCleanly) {
   ASSERT_EQ(std::system("command -v xvfb-run >/dev/null"), 0)
       << "xvfb-run is missing: run scripts/install_deps.sh";
-  const fs::path dir = fs::temp_directory_path() / ("skein_window_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
+  const fs::path dir = skein::testing::freshTestDir();
   const fs::path png = dir / "frame.png";
   const fs::path journal = dir / "session.journal.jsonl";
   const std::string command =

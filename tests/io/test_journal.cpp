@@ -3,6 +3,8 @@
 #include "skein/io/model_json.h"
 #include "skein/io/session_replay.h"
 
+#include "support/test_output.h"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -14,16 +16,14 @@ namespace {
 const std::filesystem::path kSessions = std::filesystem::path(SKEIN_TEST_DATA_DIR) / "sessions";
 
 std::filesystem::path tempPath(const std::string& name) {
-  return std::filesystem::temp_directory_path() /
-         ("skein_test_" + std::to_string(::getpid()) + "_" + name);
+  return skein::testing::freshTestDir() / name;
 }
 
 TEST(Journal, AJournalReplaysToTheSameModelAsTheSession) {
   const SessionFile f = readSessionFile(kSessions / "plane_basic.json");
-  const std::filesystem::path journal =
-      kSessions / ("test_" + std::to_string(::getpid()) + ".journal.jsonl");
+  const std::filesystem::path journal = skein::testing::freshTestDir() / "test.journal.jsonl";
   {
-    JournalWriter w(journal, f.scene);
+    JournalWriter w(journal, rebaseMeshPaths(f.scene, f.baseDir, journal.parent_path()));
     for (const session::Event& e : f.events) {
       w.append(e);
     }
@@ -31,8 +31,15 @@ TEST(Journal, AJournalReplaysToTheSameModelAsTheSession) {
   const auto fromSession = replaySessionFile(kSessions / "plane_basic.json");
   const auto fromJournal = replaySessionFile(journal);
   std::filesystem::remove(journal);
-  EXPECT_EQ(modelToJson(fromJournal->document()).dump(),
-            modelToJson(fromSession->document()).dump());
+  // The same model; only the spelling of the mesh path differs (relative to another folder).
+  nlohmann::json a = modelToJson(fromJournal->document());
+  nlohmann::json b = modelToJson(fromSession->document());
+  for (nlohmann::json* m : {&a, &b}) {
+    for (nlohmann::json& mesh : (*m)["meshes"]) {
+      mesh.erase("source");
+    }
+  }
+  EXPECT_EQ(a.dump(), b.dump());
   EXPECT_EQ(fromJournal->document().curveCount(), 3U);
 }
 

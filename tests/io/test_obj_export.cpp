@@ -2,6 +2,8 @@
 #include "skein/mesh/mesh_import.h"
 #include "skein/mesh/primitives.h"
 
+#include "support/test_output.h"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -29,8 +31,7 @@ TEST(ObjExport, WritesMeshesAndCurvesThatReadBack) {
   // 8 box vertices come first, so the curve's vertices are 9..11 and the loop closes on 9.
   EXPECT_NE(text.find("\nl 9 10 11 9\n"), std::string::npos) << text;
   // The triangles read back as the same box.
-  const auto path = std::filesystem::temp_directory_path() /
-                    ("skein_export_" + std::to_string(::getpid()) + ".obj");
+  const auto path = skein::testing::freshTestDir() / "export.obj";
   writeObjFile(doc, path);
   const mesh::TriangleMesh back = mesh::importMesh(path);
   std::filesystem::remove(path);

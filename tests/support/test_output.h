@@ -1,0 +1,32 @@
+#pragma once
+// Where tests write files: a folder of their own inside the build tree (SKEIN_TEST_OUTPUT_DIR),
+// never the system's temporary folder.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+
+namespace skein::testing {
+
+// A fresh, empty folder for the running test, <build>/test_output/<Suite>.<Test>[-<tag>]; what
+// an earlier run left there is removed first. Left in place afterwards, for a look.
+inline std::filesystem::path freshTestDir(const std::string& tag = "") {
+  const ::testing::TestInfo* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  std::string name = info == nullptr ? std::string("no_test")
+                                     : std::string(info->test_suite_name()) + "." + info->name();
+  if (!tag.empty()) {
+    name += "-" + tag;
+  }
+  for (char& c : name) {
+    if (c == '/') {
+      c = '_';  // parameterised tests
+    }
+  }
+  const std::filesystem::path dir = std::filesystem::path(SKEIN_TEST_OUTPUT_DIR) / name;
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+}  // namespace skein::testing
