@@ -1,4 +1,5 @@
 #include "skein/error.h"
+#include "skein/io/atomic_file.h"
 #include "skein/io/model_json.h"
 #include "skein/io/obj_export.h"
 #include "skein/io/session_replay.h"
@@ -8,6 +9,7 @@
 #include "verbs.h"
 
 #include <iostream>
+#include <vector>
 
 namespace skein::cli {
 namespace {
@@ -22,9 +24,10 @@ std::unique_ptr<session::Session> replayAndWarn(const std::filesystem::path& pat
   return s;
 }
 
-void renderPng(const session::Session& s, const std::filesystem::path& out, std::optional<int> w,
-               std::optional<int> h) {
-  render::writePng(render::renderToImage(s.document(), io::finalCamera(s, w, h)), out);
+std::string pngBytes(const session::Session& s, const std::filesystem::path& out,
+                     std::optional<int> w, std::optional<int> h) {
+  return render::encodePng(render::renderToImage(s.document(), io::finalCamera(s, w, h)),
+                           "PNG " + out.string());
 }
 
 void checkSize(std::optional<int> v, const char* name) {
@@ -34,17 +37,76 @@ void checkSize(std::optional<int> v, const char* name) {
   }
 }
 
+// The path as it will be once written, for comparing paths that may be spelled differently.
+std::filesystem::path resolved(const std::filesystem::path& p) {
+  std::error_code ec;
+  std::filesystem::path r = std::filesystem::weakly_canonical(p, ec);
+  return ec ? std::filesystem::absolute(p).lexically_normal() : r;
+}
+
+// An output named as the input, or as another output, would destroy the input or one of the
+// results: refused before anything is read or written.
+void checkDistinct(const std::filesystem::path& input,
+                   const std::vector<std::pair<std::string, std::filesystem::path>>& outputs) {
+  for (std::size_t i = 0; i < outputs.size(); ++i) {
+    const auto& [option, path] = outputs[i];
+    if (resolved(path) == resolved(input)) {
+      throw InputError(option + " " + path.string() +
+                       ": expected a file other than the input session, found the input itself");
+    }
+    for (std::size_t j = 0; j < i; ++j) {
+      if (resolved(path) == resolved(outputs[j].second)) {
+        throw InputError(option + " " + path.string() + ": expected a file other than " +
+                         outputs[j].first + "'s, found the same file");
+      }
+    }
+  }
+}
+
+// Writes every output or none: all are staged (written to temporary files) first, then renamed
+// into place. If a rename fails, the outputs already renamed by this run are removed again.
+void writeAll(const std::vector<std::pair<std::filesystem::path, std::string>>& outputs) {
+  std::vector<io::StagedFile> staged;
+  staged.reserve(outputs.size());
+  for (const auto& [path, bytes] : outputs) {
+    staged.emplace_back(path, bytes);
+  }
+  for (std::size_t i = 0; i < staged.size(); ++i) {
+    try {
+      staged[i].commit();
+    } catch (const Error&) {
+      for (std::size_t j = 0; j < i; ++j) {
+        std::error_code ec;
+        std::filesystem::remove(staged[j].path(), ec);
+      }
+      throw;
+    }
+  }
+}
+
 }  // namespace
 
 int runReplay(const ReplayArgs& args) {
-  const auto s = replayAndWarn(args.session);
-  io::writeJsonFile(args.out, io::modelToJson(s->document(), s->timings()));
+  std::vector<std::pair<std::string, std::filesystem::path>> names{{"--out", args.out}};
   if (args.exportObj) {
-    io::writeObjFile(s->document(), *args.exportObj);
+    names.emplace_back("--export", *args.exportObj);
   }
   if (args.renderPng) {
-    renderPng(*s, *args.renderPng, std::nullopt, std::nullopt);
+    names.emplace_back("--render", *args.renderPng);
   }
+  checkDistinct(args.session, names);
+  const auto s = replayAndWarn(args.session);
+  // Everything is computed before anything is written: a failure leaves no partial output.
+  std::vector<std::pair<std::filesystem::path, std::string>> outputs;
+  outputs.emplace_back(args.out, io::modelToJson(s->document(), s->timings()).dump(1) + "\n");
+  if (args.exportObj) {
+    outputs.emplace_back(*args.exportObj, io::objText(s->document()));
+  }
+  if (args.renderPng) {
+    outputs.emplace_back(*args.renderPng,
+                         pngBytes(*s, *args.renderPng, std::nullopt, std::nullopt));
+  }
+  writeAll(outputs);
   std::cout << "replayed " << s->events().size() << " events: " << s->document().curveCount()
             << " curves -> " << args.out.string() << '\n';
   return 0;
@@ -53,13 +115,15 @@ int runReplay(const ReplayArgs& args) {
 int runRender(const RenderArgs& args) {
   checkSize(args.width, "width");
   checkSize(args.height, "height");
+  checkDistinct(args.session, {{"--out", args.out}});
   const auto s = replayAndWarn(args.session);
-  renderPng(*s, args.out, args.width, args.height);
+  io::writeFileAtomically(args.out, pngBytes(*s, args.out, args.width, args.height));
   std::cout << "rendered " << args.out.string() << '\n';
   return 0;
 }
 
 int runExport(const ExportArgs& args) {
+  checkDistinct(args.session, {{"--out", args.out}});
   const auto s = replayAndWarn(args.session);
   io::writeObjFile(s->document(), args.out);
   std::cout << "exported " << args.out.string() << '\n';

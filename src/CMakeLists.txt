@@ -19,6 +19,7 @@ add_library(skein_core
   tools/plane/plane_tool.cpp
   session/mesh_source.cpp
   session/session.cpp
+  io/atomic_file.cpp
   io/text_file.cpp
   io/camera_json.cpp
   io/session_json.cpp

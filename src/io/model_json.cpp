@@ -1,9 +1,7 @@
 #include "skein/io/model_json.h"
 
-#include "skein/error.h"
+#include "skein/io/atomic_file.h"
 #include "skein/json/json_vec.h"
-
-#include <fstream>
 
 namespace skein::io {
 
@@ -69,14 +67,7 @@ nlohmann::json modelToJson(const document::Document& doc,
 }
 
 void writeJsonFile(const std::filesystem::path& path, const nlohmann::json& json) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out) {
-    throw Error(path.string() + ": cannot open for writing");
-  }
-  out << json.dump(1) << '\n';
-  if (!out.flush()) {
-    throw Error(path.string() + ": write failed");
-  }
+  writeFileAtomically(path, json.dump(1) + "\n");
 }
 
 }  // namespace skein::io

@@ -1,10 +1,10 @@
 #include "skein/io/obj_export.h"
 
-#include "skein/error.h"
+#include "skein/io/atomic_file.h"
 
 #include <array>
 #include <cstdio>
-#include <fstream>
+#include <sstream>
 
 namespace skein::io {
 namespace {
@@ -62,15 +62,14 @@ void writeObj(const document::Document& doc, std::ostream& out) {
   }
 }
 
-void writeObjFile(const document::Document& doc, const std::filesystem::path& path) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out) {
-    throw Error(path.string() + ": cannot open for writing");
-  }
+std::string objText(const document::Document& doc) {
+  std::ostringstream out;
   writeObj(doc, out);
-  if (!out.flush()) {
-    throw Error(path.string() + ": write failed");
-  }
+  return out.str();
+}
+
+void writeObjFile(const document::Document& doc, const std::filesystem::path& path) {
+  writeFileAtomically(path, objText(doc));
 }
 
 }  // namespace skein::io

@@ -1,6 +1,7 @@
 #include "skein/io/text_file.h"
 
 #include "skein/error.h"
+#include "skein/io/atomic_file.h"
 
 #include <fstream>
 #include <sstream>
@@ -47,19 +48,7 @@ nlohmann::json parseJsonText(const std::string& text, const std::string& name) {
 }
 
 void writeTextFileAtomically(const std::filesystem::path& path, const std::string& text) {
-  const std::filesystem::path tmp = path.string() + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out << text;
-    if (!out.flush()) {
-      throw Error(tmp.string() + ": cannot write");
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    throw Error(path.string() + ": cannot replace the file: " + ec.message());
-  }
+  writeFileAtomically(path, text);
 }
 
 }  // namespace skein::io

@@ -1,6 +1,8 @@
 // The skein executable's verbs, run as a user would run them: exit codes, messages, outputs.
 #include "skein/io/session_json.h"
 
+#include "support/test_output.h"
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -24,8 +26,9 @@ struct Result {
   std::string output;  // stdout and stderr
 };
 
-Result run(const std::string& args) {
-  const std::string command = std::string(SKEIN_EXE) + " " + args + " 2>&1";
+// Runs skein with `args`; `shell` is put before it (e.g. "ulimit -f 2; "), in /bin/sh.
+Result run(const std::string& args, const std::string& shell = "") {
+  const std::string command = shell + std::string(SKEIN_EXE) + " " + args + " 2>&1";
   Result r;
   FILE* pipe = popen(command.c_str(), "r");
   if (pipe == nullptr) {
@@ -43,12 +46,7 @@ Result run(const std::string& args) {
 
 class Cli : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("skein_cli_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-  }
+  void SetUp() override { dir_ = skein::testing::freshTestDir(); }
   void TearDown() override { fs::remove_all(dir_); }
   // Writes a session file into the test folder.
   fs::path write(const std::string& name, const std::string& text) {
@@ -233,6 +231,90 @@ TEST_F(Cli, RenderWritesAPngOfTheRequestedSize) {
                        png.string() + " --width 320 --height 200");
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_EQ(pngSize(png), std::make_pair(320, 200));
+}
+
+std::string fileText(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// A disk that is full after 1 KiB, for the run: writes fail with EFBIG ("File too large").
+const std::string kFullDisk = "trap '' XFSZ; ulimit -f 2; ";
+
+TEST_F(Cli, AFullDiskLeavesTheOldOutputsAndFailsWithTheReason) {
+  const std::string session = (kSessions / "plane_basic.json").string();
+  const fs::path model = write("model.json", "the old model\n");
+  const Result r = run("replay " + session + " --out " + model.string(), kFullDisk);
+  EXPECT_EQ(r.code, 1) << r.output;
+  EXPECT_NE(r.output.find("model.json: cannot write (File too large)"), std::string::npos)
+      << r.output;
+  EXPECT_EQ(fileText(model), "the old model\n");
+  // render no longer reports success for a truncated PNG.
+  const fs::path png = write("view.png", "the old picture\n");
+  const Result rendered = run("render " + session + " --out " + png.string(), kFullDisk);
+  EXPECT_EQ(rendered.code, 1) << rendered.output;
+  EXPECT_EQ(rendered.output.find("rendered"), std::string::npos) << rendered.output;
+  EXPECT_EQ(fileText(png), "the old picture\n");
+  const Result exported = run("export " + session + " --out /dev/full");
+  EXPECT_EQ(exported.code, 1) << exported.output;
+  EXPECT_NE(exported.output.find("/dev/full: cannot write (No space left on device)"),
+            std::string::npos)
+      << exported.output;
+  // Nothing else was left in the folder: no temporary files.
+  std::size_t files = 0;
+  for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir_)) {
+    ++files;
+  }
+  EXPECT_EQ(files, 2U);
+}
+
+TEST_F(Cli, AFailedExportLeavesNoneOfTheOutputs) {
+  const std::string session = (kSessions / "plane_basic.json").string();
+  const fs::path model = dir_ / "model.json";
+  const fs::path png = dir_ / "view.png";
+  for (const std::string& failing : {std::string(" --export /dev/full --render ") + png.string(),
+                                     " --render /dev/full --export " + (dir_ / "m.obj").string(),
+                                     " --export " + (dir_ / "no" / "such" / "m.obj").string()}) {
+    SCOPED_TRACE(failing);
+    const Result r = run("replay " + session + " --out " + model.string() + failing);
+    EXPECT_EQ(r.code, 1) << r.output;
+    EXPECT_FALSE(fs::exists(model)) << r.output;
+    EXPECT_FALSE(fs::exists(png));
+    EXPECT_FALSE(fs::exists(dir_ / "m.obj"));
+    EXPECT_TRUE(fs::is_empty(dir_)) << "temporary files were left behind";
+  }
+}
+
+TEST_F(Cli, AnOutputThatIsTheInputOrAnotherOutputIsRefused) {
+  const fs::path session = write("s.json", fileText(kSessions / "plane_basic.json"));
+  fs::create_directories(dir_ / "sub");
+  const std::string original = fileText(session);
+  const std::string mesh = (fs::path(SKEIN_TEST_DATA_DIR) / "meshes").string();
+  struct Case {
+    std::string args;
+    std::string expected;
+  };
+  const std::vector<Case> cases = {
+      {"replay " + session.string() + " --out " + session.string(), "the input itself"},
+      {"replay " + session.string() + " --out " + (dir_ / "sub" / ".." / "s.json").string(),
+       "the input itself"},
+      {"render " + session.string() + " --out " + session.string(), "the input itself"},
+      {"export " + session.string() + " --out " + session.string(), "the input itself"},
+      {"replay " + session.string() + " --out " + (dir_ / "m.json").string() + " --export " +
+           (dir_ / "." / "m.json").string(),
+       "--export " + (dir_ / "." / "m.json").string() + ": expected a file other than --out's"},
+      {"replay " + session.string() + " --out " + (dir_ / "m.json").string() + " --render " +
+           (dir_ / "m.json").string(),
+       "--render"},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.args);
+    const Result r = run(c.args);
+    EXPECT_EQ(r.code, 2) << r.output;
+    EXPECT_NE(r.output.find(c.expected), std::string::npos) << r.output;
+  }
+  EXPECT_EQ(fileText(session), original);
+  EXPECT_FALSE(fs::exists(dir_ / "m.json"));
 }
 
 }  // namespace

@@ -1,1 +1,2 @@
-skein_add_test(test_io SOURCES test_session_json.cpp test_journal.cpp test_obj_export.cpp)
+skein_add_test(test_io SOURCES test_session_json.cpp test_journal.cpp test_obj_export.cpp
+  test_atomic_file.cpp)

@@ -7,6 +7,8 @@
 #include "skein/render/image.h"
 #include "skein/render/renderer.h"
 
+#include "support/test_output.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -466,8 +468,7 @@ TEST(HeadlessRender, WritePngWritesAPngFile) {
   overlay.strokes2d.push_back({{30, 180}, {60, 170}, {90, 176}, {120, 165}});
   const Image image = renderToImage(doc, camera, {}, overlay);
 
-  const std::filesystem::path path =
-      std::filesystem::path(::testing::TempDir()) / "skein_render_sample.png";
+  const std::filesystem::path path = skein::testing::freshTestDir() / "render_sample.png";
   writePng(image, path);
   std::ifstream file(path, std::ios::binary);
   char signature[8] = {};
@@ -476,8 +477,18 @@ TEST(HeadlessRender, WritePngWritesAPngFile) {
   EXPECT_EQ(std::string(signature, 8), std::string("\x89PNG\r\n\x1a\n", 8));
   std::cout << "sample picture: " << path.string() << "\n";
 
+  const auto written = std::filesystem::file_size(path);
   EXPECT_THROW(writePng(Image{2, 2, {}}, path), Error);
   EXPECT_THROW(writePng(image, path / "no" / "such" / "dir.png"), Error);
+  // A full disk is a failure with the reason, not a truncated PNG reported as written; the old
+  // picture stays.
+  try {
+    writePng(image, "/dev/full");
+    FAIL() << "writing to /dev/full succeeded";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("No space left on device"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(std::filesystem::file_size(path), written) << "a failed write replaced the picture";
 }
 
 }  // namespace

@@ -18,7 +18,8 @@ nlohmann::json modelToJson(const document::Document& doc);
 // The model with the timings of each stroke event.
 nlohmann::json modelToJson(const document::Document& doc,
                            const std::vector<session::EventTiming>& timings);
-// Writes JSON text to a file; throws Error naming it on failure.
+// Writes JSON text to a file atomically (io::writeFileAtomically); throws Error naming it and the
+// OS reason on failure, leaving the old file as it was.
 void writeJsonFile(const std::filesystem::path& path, const nlohmann::json& json);
 
 }  // namespace skein::io

@@ -8,8 +8,9 @@
 
 namespace skein::io {
 
-// Writes a text file atomically: to "<path>.tmp", then renamed over `path`, so that the old file
-// is never left half-written. Throws Error naming the file on failure.
+// Writes a text file atomically (io::writeFileAtomically: a temporary file beside it, synced, then
+// renamed over `path`), so that the old file is never left half-written. Throws Error naming the
+// file and the OS reason on failure.
 void writeTextFileAtomically(const std::filesystem::path& path, const std::string& text);
 
 // Reads a whole text file; throws InputError naming it when it cannot be read.

@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <string>
 #include <vector>
 
 namespace skein::render {
@@ -15,8 +16,13 @@ struct Image {
   std::vector<std::uint8_t> rgba;
 };
 
-// Writes the image as a PNG file, replacing any existing file. Throws Error when the image is
-// inconsistent (size does not match width x height) or the file cannot be written.
+// The image encoded as PNG bytes. Throws Error when the image is inconsistent (size does not
+// match width x height) or cannot be encoded; `name` goes in the message.
+std::string encodePng(const Image& image, const std::string& name = "PNG");
+
+// Writes the image as a PNG file atomically (io::writeFileAtomically), replacing any existing
+// file. Throws Error when the image is inconsistent or the file cannot be written (with the OS
+// reason); the old file is then left as it was.
 void writePng(const Image& image, const std::filesystem::path& path);
 
 }  // namespace skein::render
