@@ -1,6 +1,7 @@
 #pragma once
 // Owns the open document: its session, its file, its journal. Every change goes through submit(),
-// which applies the event and appends it to the journal.
+// which applies the event and appends it to the journal. Paths are made absolute once, when the
+// document is opened or saved under a new name, so a later change of folder cannot break them.
 
 #include "skein/io/journal.h"
 #include "skein/session/session.h"
@@ -9,14 +10,31 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace skein::app {
+
+// An earlier journal found on opening, holding work that is in neither the document file nor
+// what was opened (a crash). It has already been moved aside to `backup`, so nothing is lost
+// whatever the user chooses.
+struct PendingRecovery {
+  std::filesystem::path backup;  // where the earlier journal now is
+  std::size_t journalled = 0;    // events in it
+  std::size_t unsaved = 0;       // of those, events that the document file does not hold
+  std::string modified;          // local time of its last write, "2026-12-14 14:30"
+  std::string problem;           // why it cannot be read, or "" when it can
+};
+
+// What to do with a PendingRecovery: load its events as the document (unsaved), or leave them in
+// the backup file (Discard also leaves the backup: work is never deleted).
+enum class RecoveryChoice { Recover, KeepAsBackup, Discard };
 
 class DocumentController {
  public:
   // Opens a session (.json), a journal (.jsonl) or a mesh file, or the default scene when `file`
-  // is empty. The journal goes to `journal`, or beside the document. Throws InputError when the
-  // file cannot be opened (the controller is then unusable).
+  // is empty (an untitled document, named untitled.skein.json, or untitled-2.skein.json, ... when
+  // that exists). The journal goes to `journal`, or beside the document. Throws InputError when
+  // the file cannot be opened (the controller is then unusable).
   DocumentController(const std::optional<std::filesystem::path>& file,
                      const std::filesystem::path& defaultScene,
                      const std::optional<std::filesystem::path>& journal = std::nullopt);
@@ -25,10 +43,29 @@ class DocumentController {
   // false.
   bool submit(const session::Event& event);
 
-  // Writes the session file (atomically) to documentPath(); status() reports the result.
-  bool save();
-  // Saves under a new path, which becomes the document path.
-  bool saveAs(const std::filesystem::path& path);
+  // Writes the session file (atomically) to documentPath(); status() reports the result. It
+  // refuses to replace a file that this document did not open or save (see refusedOverwrite())
+  // unless `overwrite`; an untitled or mesh document whose name was taken meanwhile moves to the
+  // next free name instead.
+  bool save(bool overwrite = false);
+  // Saves under a new path, which becomes the document path; the journal follows the document
+  // (unless one was given to the constructor). Refuses to overwrite as save() does.
+  bool saveAs(const std::filesystem::path& path, bool overwrite = false);
+  // The file the last save() or saveAs() refused to replace, if it refused; cleared by the next
+  // save. The app asks the user, then calls saveAs(*refusedOverwrite(), true).
+  const std::optional<std::filesystem::path>& refusedOverwrite() const { return refused_; }
+
+  // The earlier journal with unsaved work found on opening, until resolveRecovery().
+  const std::optional<PendingRecovery>& pendingRecovery() const { return recovery_; }
+  // Acts on pendingRecovery(). Recover replaces the session with the journal's events (the
+  // document keeps its name and is unsaved) and removes the backup once a new journal holds them;
+  // it fails (status() says why, the backup stays) if the journal cannot be read or the document
+  // has changed since it was opened. Returns false on failure or when nothing is pending.
+  bool resolveRecovery(RecoveryChoice choice);
+
+  // Quitting without saving: the journal is moved to a backup (as for a crash), so that the next
+  // opening does not offer to recover it but the work can still be opened. Returns the backup.
+  std::optional<std::filesystem::path> discardUnsaved();
 
   const session::Session& session() const { return *session_; }
   const std::filesystem::path& documentPath() const { return documentPath_; }
@@ -37,12 +74,27 @@ class DocumentController {
   bool dirty() const { return session_->events().size() != savedEventCount_; }
 
  private:
+  bool owns(const std::filesystem::path& path) const;
+  bool writeTo(const std::filesystem::path& path, bool overwrite);
+  void moveJournalBesideDocument();
+
   std::unique_ptr<session::Session> session_;
   std::unique_ptr<io::JournalWriter> journal_;
   std::filesystem::path documentPath_;
+  std::vector<std::filesystem::path> owned_;  // the files this document opened or saved
+  std::optional<std::filesystem::path> refused_;
+  std::optional<PendingRecovery> recovery_;
   std::string status_;
   std::size_t savedEventCount_ = 0;
+  std::size_t openedEventCount_ = 0;
+  std::string autoStem_;  // "untitled" or the mesh's stem, until the document is first saved
+  bool explicitJournal_ = false;  // the journal was given: it stays where it is
 };
+
+// The question the app asks about a pending recovery: "Recover unsaved work from <time> (<n>
+// events not in <document>)?".
+std::string recoveryQuestion(const PendingRecovery& recovery,
+                             const std::filesystem::path& document);
 
 // Where the default scene is: the installed share/skein/scenes, else the source tree's data/.
 std::filesystem::path findDefaultScene(const char* argv0 = nullptr);

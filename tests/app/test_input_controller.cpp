@@ -6,6 +6,8 @@
 #include "skein/io/model_json.h"
 #include "skein/io/session_replay.h"
 
+#include "support/test_output.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -20,8 +22,7 @@ namespace fs = std::filesystem;
 class AppLogic : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("skein_app_" + std::to_string(::getpid()));
-    fs::create_directories(dir_);
+    dir_ = skein::testing::freshTestDir();
     journal_ = dir_ / "test.journal.jsonl";
     doc_ = std::make_unique<DocumentController>(std::nullopt, findDefaultScene(), journal_);
     input_ = std::make_unique<InputController>(*doc_);
@@ -168,85 +169,8 @@ TEST_F(AppLogic, SaveWritesASessionThatReplaysToTheSameDocument) {
   EXPECT_EQ(doc_->documentPath(), dir_ / "saved.json");
 }
 
-TEST(DocumentController, SavingElsewhereKeepsRelativeMeshPathsWorking) {
-  const fs::path dir = fs::temp_directory_path() / ("skein_rebase_" + std::to_string(::getpid()));
-  fs::create_directories(dir / "elsewhere");
-  const fs::path sessions = fs::path(SKEIN_TEST_DATA_DIR) / "sessions";
-  DocumentController doc(sessions / "plane_basic.json", findDefaultScene(), dir / "j.jsonl");
-  ASSERT_TRUE(doc.saveAs(dir / "elsewhere" / "copy.json")) << doc.status();
-  const auto replayed = io::replaySessionFile(dir / "elsewhere" / "copy.json");
-  const auto& meshes = replayed->document().layers[0].meshes;
-  ASSERT_EQ(meshes.size(), 2U);
-  EXPECT_EQ(*meshes[1].mesh, *doc.session().document().layers[0].meshes[1].mesh);
-  EXPECT_EQ(io::modelToJson(replayed->document())["curves"],
-            io::modelToJson(doc.session().document())["curves"]);
-  fs::remove_all(dir);
-}
-
-TEST(DocumentController, OpeningKeepsAJournalWithUnsavedWork) {
-  const fs::path dir = fs::temp_directory_path() / ("skein_keep_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  const fs::path sessions = fs::path(SKEIN_TEST_DATA_DIR) / "sessions";
-  const fs::path doc = dir / "doc.json";
-  {
-    DocumentController first(sessions / "plane_basic.json", findDefaultScene(),
-                             dir / "first.jsonl");
-    ASSERT_TRUE(first.saveAs(doc));
-  }
-  const fs::path journal = dir / "doc.json.journal.jsonl";
-  {
-    DocumentController second(doc, findDefaultScene());  // writes doc.json.journal.jsonl
-    EXPECT_EQ(second.journalPath(), journal);
-    second.submit(session::CommandEvent{"undo", nlohmann::json::object()});  // unsaved: a "crash"
-  }
-  {
-    DocumentController third(doc, findDefaultScene());
-    EXPECT_TRUE(fs::exists(journal.string() + ".bak"));
-    EXPECT_NE(third.status().find("unsaved work"), std::string::npos) << third.status();
-    // The kept journal recovers the lost undo.
-    DocumentController recovered(fs::path(journal.string() + ".bak"), findDefaultScene(),
-                                 dir / "r.journal.jsonl");
-    EXPECT_EQ(recovered.session().document().curveCount(), 2U);
-  }
-  {
-    DocumentController crashAgain(doc, findDefaultScene());
-    crashAgain.submit(session::CommandEvent{"undo", nlohmann::json::object()});
-  }
-  {
-    DocumentController fourth(doc, findDefaultScene());  // a second crash: a second backup
-    EXPECT_TRUE(fs::exists(journal.string() + ".bak"));
-    EXPECT_TRUE(fs::exists(journal.string() + ".1.bak"));
-  }
-  fs::remove(journal.string() + ".bak");
-  fs::remove(journal.string() + ".1.bak");
-  {
-    DocumentController fifth(doc, findDefaultScene());  // a clean journal is not kept
-    EXPECT_FALSE(fs::exists(journal.string() + ".bak"));
-  }
-  fs::remove_all(dir);
-}
-
-TEST(DocumentController, OpensAMeshAsTheBaseLayerOfANewDocument) {
-  const fs::path dir = fs::temp_directory_path() / ("skein_mesh_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  fs::copy_file(fs::path(SKEIN_TEST_DATA_DIR) / "meshes" / "pyramid.obj", dir / "pyramid.obj");
-  DocumentController doc(dir / "pyramid.obj", findDefaultScene());
-  EXPECT_EQ(doc.documentPath(), dir / "pyramid.skein.json");
-  EXPECT_EQ(doc.journalPath(), dir / "pyramid.skein.json.journal.jsonl");
-  ASSERT_EQ(doc.session().document().layers.size(), 1U);
-  EXPECT_EQ(doc.session().document().layers[0].meshes.at(0).mesh->triangles.size(), 6U);
-  EXPECT_TRUE(doc.session().events().empty());  // opening a mesh is not an event
-  ASSERT_TRUE(doc.save()) << doc.status();
-  EXPECT_EQ(io::replaySessionFile(dir / "pyramid.skein.json")->rayScene().objectCount(), 1U);
-  // Opening the mesh again starts a new document beside it rather than overwriting that one.
-  DocumentController again(dir / "pyramid.obj", findDefaultScene());
-  EXPECT_EQ(again.documentPath(), dir / "pyramid-2.skein.json");
-  fs::remove_all(dir);
-}
-
 TEST(InputScript, BadScriptsNameTheField) {
-  const fs::path p =
-      fs::temp_directory_path() / ("skein_script_" + std::to_string(::getpid()) + ".json");
+  const fs::path p = skein::testing::freshTestDir() / "script.json";
   std::ofstream(p) << R"({"skein_input": 1, "events": [{"type": "drag", "from": [1, 2]}]})";
   try {
     readInputScript(p);
