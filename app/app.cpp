@@ -19,8 +19,10 @@
 #include <array>
 #include <cstdlib>
 #include <deque>
+#include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 
 namespace skein::app {
@@ -29,6 +31,15 @@ namespace {
 struct WindowState {
   InputController* input = nullptr;
   GLFWwindow* window = nullptr;
+  DocumentController* document = nullptr;
+  UnsavedOnQuit unsavedOnQuit = UnsavedOnQuit::Ask;
+  bool askingToQuit = false;  // the quit prompt is up: the window stays open until it is answered
+};
+
+// The modal prompts: at most one is open at a time.
+struct Prompts {
+  std::optional<std::filesystem::path> replace;  // confirm replacing this file on save
+  bool quitAfterSave = false;                    // the replace prompt came from the quit prompt
 };
 
 // Cursor position in framebuffer pixels (they differ from window units on HiDPI screens).
@@ -119,6 +130,137 @@ void onKey(GLFWwindow* w, int key, int /*scancode*/, int action, int mods) {
   e.modifiers = modifiersOf(mods);
   e.timeMs = nowMs();
   stateOf(w).input->handle(e);
+}
+
+// Closing the window (the close button, or the end of an input script): a document with unsaved
+// changes asks first when the policy is Ask. Otherwise the window closes, and runApp() applies
+// the policy after the last frame.
+void requestClose(GLFWwindow* w) {
+  WindowState& s = stateOf(w);
+  if (s.unsavedOnQuit == UnsavedOnQuit::Ask && s.document->dirty()) {
+    glfwSetWindowShouldClose(w, GLFW_FALSE);
+    s.askingToQuit = true;
+    return;
+  }
+  glfwSetWindowShouldClose(w, GLFW_TRUE);
+}
+
+void onClose(GLFWwindow* w) {
+  requestClose(w);
+}
+
+// Centres the next popup in the window.
+void centreNextPopup() {
+  ImGui::SetNextWindowPos(ImGui::GetMainViewport()->GetCenter(), ImGuiCond_Appearing, {0.5F, 0.5F});
+}
+
+bool modalButton(const char* label) {
+  return ImGui::Button(label, {150, 0});
+}
+
+// The recovery, replace-file and quit prompts, as ImGui modals.
+void drawPrompts(DocumentController& doc, WindowState& window, Prompts& prompts) {
+  if (auto refused = doc.takeRefusedOverwrite()) {
+    prompts.replace = std::move(refused);
+  }
+  constexpr const char* kRecover = "Recover unsaved work?";
+  constexpr const char* kReplace = "Replace the file?";
+  constexpr const char* kQuit = "Unsaved changes";
+  if (doc.pendingRecovery()) {
+    if (!ImGui::IsPopupOpen(kRecover)) {
+      ImGui::OpenPopup(kRecover);
+    }
+  } else if (prompts.replace) {
+    if (!ImGui::IsPopupOpen(kReplace)) {
+      ImGui::OpenPopup(kReplace);
+    }
+  } else if (window.askingToQuit && !ImGui::IsPopupOpen(kQuit)) {
+    ImGui::OpenPopup(kQuit);
+  }
+
+  centreNextPopup();
+  if (ImGui::BeginPopupModal(kRecover, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    if (!doc.pendingRecovery()) {
+      ImGui::CloseCurrentPopup();
+    } else {
+      ImGui::TextUnformatted(recoveryQuestion(*doc.pendingRecovery(), doc.documentPath()).c_str());
+      ImGui::Spacing();
+      if (modalButton("Recover")) {
+        doc.resolveRecovery(RecoveryChoice::Recover);
+      }
+      ImGui::SameLine();
+      if (modalButton("Keep as backup")) {
+        doc.resolveRecovery(RecoveryChoice::KeepAsBackup);
+      }
+      ImGui::SameLine();
+      if (modalButton("Discard (to backup)")) {
+        doc.resolveRecovery(RecoveryChoice::Discard);
+      }
+      if (doc.pendingRecovery() && doc.status().rfind("cannot recover", 0) == 0) {
+        ImGui::PushTextWrapPos(560);
+        ImGui::TextColored({0.75F, 0.1F, 0.1F, 1}, "%s", doc.status().c_str());
+        ImGui::PopTextWrapPos();
+      }
+    }
+    ImGui::EndPopup();
+  }
+
+  centreNextPopup();
+  if (ImGui::BeginPopupModal(kReplace, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    if (!prompts.replace) {
+      ImGui::CloseCurrentPopup();
+    } else {
+      ImGui::Text("%s already exists, and this document did not open or save it.",
+                  prompts.replace->string().c_str());
+      ImGui::TextUnformatted("Replace it?");
+      ImGui::Spacing();
+      if (modalButton("Replace")) {
+        const bool saved = doc.saveAs(*prompts.replace, true);
+        prompts.replace.reset();
+        if (saved && prompts.quitAfterSave) {
+          glfwSetWindowShouldClose(window.window, GLFW_TRUE);
+        }
+        prompts.quitAfterSave = false;
+      }
+      ImGui::SameLine();
+      if (modalButton("Cancel")) {
+        prompts.replace.reset();
+        prompts.quitAfterSave = false;
+      }
+    }
+    ImGui::EndPopup();
+  }
+
+  centreNextPopup();
+  if (ImGui::BeginPopupModal(kQuit, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    if (!window.askingToQuit) {
+      ImGui::CloseCurrentPopup();
+    } else {
+      ImGui::Text("Save the changes to %s before closing?",
+                  doc.documentPath().filename().string().c_str());
+      ImGui::TextDisabled("Discard keeps them in a backup of the journal.");
+      ImGui::Spacing();
+      if (modalButton("Save")) {
+        window.askingToQuit = false;
+        if (doc.save()) {
+          glfwSetWindowShouldClose(window.window, GLFW_TRUE);
+        } else {
+          prompts.quitAfterSave = doc.refusedOverwrite().has_value();
+        }
+      }
+      ImGui::SameLine();
+      if (modalButton("Discard")) {
+        window.askingToQuit = false;
+        doc.discardUnsaved();
+        glfwSetWindowShouldClose(window.window, GLFW_TRUE);
+      }
+      ImGui::SameLine();
+      if (modalButton("Cancel")) {
+        window.askingToQuit = false;
+      }
+    }
+    ImGui::EndPopup();
+  }
 }
 
 void drawPanel(DocumentController& doc, InputController& input, std::array<char, 512>& saveAs) {
@@ -219,13 +361,16 @@ int runApp(const AppOptions& options) {
 
   {
     InputController input(doc);
-    WindowState state{&input, window};
+    WindowState state{&input, window, &doc,
+                      options.unsavedOnQuit.value_or(options.inputScript ? UnsavedOnQuit::Keep
+                                                                         : UnsavedOnQuit::Ask)};
     glfwSetWindowUserPointer(window, &state);
     // Ours first: ImGui's GLFW backend chains to callbacks installed before it.
     glfwSetMouseButtonCallback(window, onMouseButton);
     glfwSetCursorPosCallback(window, onCursor);
     glfwSetScrollCallback(window, onScroll);
     glfwSetKeyCallback(window, onKey);
+    glfwSetWindowCloseCallback(window, onClose);
 
     IMGUI_CHECKVERSION();
     ImGui::CreateContext();
@@ -237,6 +382,8 @@ int runApp(const AppOptions& options) {
       render::Renderer renderer;
       const render::RenderStyle style;
       std::array<char, 512> saveAs{};
+      Prompts prompts;
+      std::filesystem::path titled = doc.documentPath();
       std::deque<ScriptFrame> pending(script.begin(), script.end());
       int framesAfterScript = 0;
       for (int frame = 1; glfwWindowShouldClose(window) == GLFW_FALSE; ++frame) {
@@ -247,8 +394,8 @@ int runApp(const AppOptions& options) {
               input.handle(e);
             }
             pending.pop_front();
-          } else if (++framesAfterScript > 2 && options.maxFrames == 0) {
-            glfwSetWindowShouldClose(window, GLFW_TRUE);
+          } else if (++framesAfterScript > 2 && !state.askingToQuit) {
+            requestClose(window);  // as the close button would; --frames N may end it first
           }
         } else {
           glfwWaitEventsTimeout(1.0 / 60.0);
@@ -265,6 +412,11 @@ int runApp(const AppOptions& options) {
         ImGui_ImplGlfw_NewFrame();
         ImGui::NewFrame();
         drawPanel(doc, input, saveAs);
+        drawPrompts(doc, state, prompts);
+        if (doc.documentPath() != titled) {  // saved under a new name
+          titled = doc.documentPath();
+          glfwSetWindowTitle(window, ("Skein - " + titled.filename().string()).c_str());
+        }
         ImGui::Render();
 
         render::Overlay overlay;
@@ -285,6 +437,13 @@ int runApp(const AppOptions& options) {
         if (last) {
           break;
         }
+      }
+    }
+    if (doc.dirty() && glfwWindowShouldClose(window) != GLFW_FALSE) {
+      if (state.unsavedOnQuit == UnsavedOnQuit::Save) {
+        doc.save();
+      } else if (state.unsavedOnQuit == UnsavedOnQuit::Discard) {
+        doc.discardUnsaved();
       }
     }
     ImGui_ImplOpenGL3_Shutdown();

@@ -10,6 +10,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace skein::app {
@@ -54,6 +55,10 @@ class DocumentController {
   // The file the last save() or saveAs() refused to replace, if it refused; cleared by the next
   // save. The app asks the user, then calls saveAs(*refusedOverwrite(), true).
   const std::optional<std::filesystem::path>& refusedOverwrite() const { return refused_; }
+  // As refusedOverwrite(), once: clears it, so that the app asks once per refusal.
+  std::optional<std::filesystem::path> takeRefusedOverwrite() {
+    return std::exchange(refused_, {});
+  }
 
   // The earlier journal with unsaved work found on opening, until resolveRecovery().
   const std::optional<PendingRecovery>& pendingRecovery() const { return recovery_; }

@@ -13,6 +13,7 @@
 
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -108,6 +109,16 @@ int appMode(const std::vector<std::string>& args) {
   app.add_option("--screenshot", o.screenshot, "save the last frame to this PNG before exiting");
   app.add_option("--frames", o.maxFrames, "exit after this many frames (0: run until closed)");
   app.add_option("--journal", o.journal, "journal file (default: beside the document)");
+  const std::map<std::string, skein::app::UnsavedOnQuit> onQuit{
+      {"ask", skein::app::UnsavedOnQuit::Ask},
+      {"save", skein::app::UnsavedOnQuit::Save},
+      {"discard", skein::app::UnsavedOnQuit::Discard},
+      {"keep", skein::app::UnsavedOnQuit::Keep}};
+  app.add_option("--on-quit", o.unsavedOnQuit,
+                 "closing with unsaved changes: ask, save, discard (the journal becomes a "
+                 "backup) or keep (the journal stays, to recover); default: ask, or keep under "
+                 "--input-script")
+      ->transform(CLI::CheckedTransformer(onQuit, CLI::ignore_case));
   if (auto code = parse(app, args)) {
     return *code;
   }

@@ -5,6 +5,7 @@
 #include "support/test_output.h"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <sys/wait.h>
 
@@ -40,6 +41,61 @@ TEST(AppWindow, DrawsFromSyntheticInputUnderXvfbAndExitsCleanly) {
   if (std::getenv("SKEIN_KEEP_TEST_OUTPUT") == nullptr) {
     fs::remove_all(dir);
   }
+}
+
+struct AppRun {
+  int exitCode = -1;
+  std::string log;
+};
+
+// Runs the real app in `dir` under Xvfb with `args`; stdout and stderr go to the log.
+AppRun runAppIn(const fs::path& dir, const std::string& args) {
+  const std::string command = "cd " + dir.string() +
+                              " && xvfb-run -a -s '-screen 0 1600x1000x24' " + SKEIN_EXE + " " +
+                              args + " > " + (dir / "log.txt").string() + " 2>&1";
+  const int status = std::system(command.c_str());
+  std::ifstream logFile(dir / "log.txt");
+  AppRun r;
+  r.log.assign(std::istreambuf_iterator<char>(logFile), std::istreambuf_iterator<char>());
+  r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+// The bundled drawing script with Ctrl+S at the end.
+fs::path drawAndSaveScript(const fs::path& dir) {
+  std::ifstream in(fs::path(SKEIN_TEST_DATA_DIR) / "app_draw_stroke.json");
+  nlohmann::json script = nlohmann::json::parse(in);
+  script["events"].push_back({{"type", "key"}, {"key", "s"}, {"mods", {"ctrl"}}});
+  const fs::path path = dir / "draw_and_save.json";
+  std::ofstream(path) << script.dump();
+  return path;
+}
+
+TEST(AppWindow, ARelativeDocumentPathSavesWithCtrlS) {
+  const fs::path dir = skein::testing::freshTestDir();
+  std::ofstream(dir / "rel.json")
+      << R"({"skein_session": 1, "layers": [{"name": "base", "meshes": [{"source": "builtin:sphere"}]}], "events": []})";
+  const AppRun r = runAppIn(dir, "rel.json --input-script " + drawAndSaveScript(dir).string());
+  ASSERT_EQ(r.exitCode, 0) << r.log;
+  EXPECT_EQ(r.log.find("cannot make absolute path"), std::string::npos) << r.log;
+  EXPECT_NE(r.log.find("saved " + (dir / "rel.json").string()), std::string::npos) << r.log;
+  EXPECT_EQ(skein::io::replaySessionFile(dir / "rel.json")->document().curveCount(), 2U);
+}
+
+TEST(AppWindow, QuittingAnUntitledDocumentWithOnQuitSaveNeverReplacesAnEarlierSketch) {
+  const fs::path dir = skein::testing::freshTestDir();
+  std::ofstream(dir / "untitled.skein.json") << "an earlier sketch\n";
+  const AppRun r =
+      runAppIn(dir, "--on-quit save --input-script " +
+                        (fs::path(SKEIN_TEST_DATA_DIR) / "app_draw_stroke.json").string());
+  ASSERT_EQ(r.exitCode, 0) << r.log;
+  std::ifstream earlier(dir / "untitled.skein.json");
+  EXPECT_EQ(
+      std::string((std::istreambuf_iterator<char>(earlier)), std::istreambuf_iterator<char>()),
+      "an earlier sketch\n");
+  ASSERT_TRUE(fs::exists(dir / "untitled-2.skein.json")) << r.log;
+  EXPECT_EQ(skein::io::replaySessionFile(dir / "untitled-2.skein.json")->document().curveCount(),
+            2U);
 }
 
 }  // namespace
