@@ -2,3 +2,7 @@ skein_add_test(test_app SOURCES test_input_controller.cpp test_document_controll
   test_app_window.cpp LIBS skein_app LABELS app)
 target_compile_definitions(test_app PRIVATE SKEIN_EXE="$<TARGET_FILE:skein>")
 add_dependencies(test_app skein)
+# The real app killed at random points of a scripted session (about 25 s): ctest -R AppCrash.
+skein_add_test(test_app_crash SOURCES test_app_crash.cpp LIBS skein_app LABELS app)
+target_compile_definitions(test_app_crash PRIVATE SKEIN_EXE="$<TARGET_FILE:skein>")
+add_dependencies(test_app_crash skein)

@@ -1,0 +1,170 @@
+// The real app killed (SIGKILL) at random points while an input script draws stroke after
+// stroke, many times: every event that reached the journal is recovered on reopening.
+// Runs on an Xvfb server of its own; about 25 s. Label app; ctest -R AppCrash runs it alone.
+#include "app/document_controller.h"
+
+#include "skein/io/session_json.h"
+
+#include "support/test_output.h"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <string>
+#include <thread>
+
+namespace skein::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+// An Xvfb server for the test's lifetime, on a display number it picks itself (-displayfd).
+class Xvfb {
+ public:
+  Xvfb() {
+    int fds[2];
+    if (::pipe(fds) != 0) {
+      return;
+    }
+    pid_ = ::fork();
+    if (pid_ == 0) {
+      ::close(fds[0]);
+      const int null = ::open("/dev/null", O_WRONLY);
+      ::dup2(null, 1);
+      ::dup2(null, 2);
+      const std::string fd = std::to_string(fds[1]);
+      ::execlp("Xvfb", "Xvfb", "-displayfd", fd.c_str(), "-screen", "0", "1600x1000x24",
+               "-nolisten", "tcp", static_cast<char*>(nullptr));
+      ::_exit(127);
+    }
+    ::close(fds[1]);
+    char c = 0;
+    while (::read(fds[0], &c, 1) == 1 && c != '\n') {
+      display_ += c;
+    }
+    ::close(fds[0]);
+    if (!display_.empty()) {
+      display_ = ":" + display_;
+    }
+  }
+  ~Xvfb() {
+    if (pid_ > 0) {
+      ::kill(pid_, SIGTERM);
+      ::waitpid(pid_, nullptr, 0);
+    }
+  }
+  Xvfb(const Xvfb&) = delete;
+  Xvfb& operator=(const Xvfb&) = delete;
+  const std::string& display() const { return display_; }
+
+ private:
+  pid_t pid_ = -1;
+  std::string display_;
+};
+
+// Starts `skein doc.json --input-script script` in `dir` on `display`; returns its pid.
+pid_t startApp(const fs::path& dir, const fs::path& script, const std::string& display) {
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    if (::chdir(dir.c_str()) != 0) {
+      ::_exit(126);
+    }
+    ::setenv("DISPLAY", display.c_str(), 1);
+    const int log = ::open("log.txt", O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    ::dup2(log, 1);
+    ::dup2(log, 2);
+    ::execl(SKEIN_EXE, "skein", "doc.json", "--input-script", script.c_str(),
+            static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  return pid;
+}
+
+TEST(AppCrash, KilledAtRandomPointsTheJournalRecoversEveryJournalledEvent) {
+  ASSERT_EQ(std::system("command -v Xvfb >/dev/null"), 0) << "Xvfb is missing";
+  const fs::path root = skein::testing::freshTestDir();
+  // Many short strokes, one every few frames.
+  nlohmann::json events = nlohmann::json::array();
+  for (int i = 0; i < 300; ++i) {
+    const int y = 150 + (i % 25) * 28;
+    events.push_back({{"type", "drag"},
+                      {"button", "left"},
+                      {"from", {450 + (i % 4) * 50, y}},
+                      {"to", {1100, y + 20}},
+                      {"steps", 2}});
+  }
+  const fs::path script = root / "strokes.json";
+  std::ofstream(script) << nlohmann::json{{"skein_input", 1}, {"events", events}}.dump();
+  const std::string session =
+      R"({"skein_session": 1, "layers": [{"name": "base", "meshes": [{"source": "builtin:sphere"}]}], "events": []})";
+
+  const Xvfb x;
+  ASSERT_FALSE(x.display().empty()) << "Xvfb did not start";
+  std::mt19937 random(20261214);  // fixed: the same kill times on every run
+  std::uniform_int_distribution<int> delayMs(300, 2000);
+  constexpr int kRuns = 20;
+  std::size_t recovered = 0;
+  int cutShort = 0;
+  for (int run = 0; run < kRuns; ++run) {
+    SCOPED_TRACE("run " + std::to_string(run));
+    const fs::path dir = root / ("run" + std::to_string(run));
+    fs::create_directories(dir);
+    std::ofstream(dir / "doc.json") << session;
+    const int delay = delayMs(random);
+    const pid_t pid = startApp(dir, script, x.display());
+    ASSERT_GT(pid, 0);
+    std::this_thread::sleep_for(std::chrono::milliseconds(delay));
+    ::kill(pid, SIGKILL);
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL)
+        << "the app ended before it was killed";
+
+    const fs::path journal = dir / "doc.json.journal.jsonl";
+    if (!fs::exists(journal)) {
+      continue;  // killed before opening the document: nothing was journalled
+    }
+    // The journal parses; only a cut-short last line may be left out.
+    const io::SessionFile f = io::readSessionFile(journal);
+    EXPECT_TRUE(f.fromJournal);
+    for (const std::string& w : f.warnings) {
+      EXPECT_NE(w.find("cut short"), std::string::npos) << w;
+      ++cutShort;
+    }
+    // Its events replay to a valid document.
+    session::Session replayed(f.scene, f.baseDir);
+    ASSERT_NO_THROW(replayed.applyAll(f.events));
+    EXPECT_NO_THROW(replayed.document().validate());
+
+    // Reopening the document offers them all, and recovers them all.
+    DocumentController reopened(dir / "doc.json", findDefaultScene());
+    if (f.events.empty()) {
+      EXPECT_FALSE(reopened.pendingRecovery().has_value());
+      continue;
+    }
+    ASSERT_TRUE(reopened.pendingRecovery().has_value()) << reopened.status();
+    EXPECT_EQ(reopened.pendingRecovery()->journalled, f.events.size());
+    ASSERT_TRUE(reopened.resolveRecovery(RecoveryChoice::Recover)) << reopened.status();
+    EXPECT_EQ(reopened.session().events(), f.events);
+    EXPECT_EQ(reopened.session().document().curveCount(), replayed.document().curveCount());
+    EXPECT_NO_THROW(reopened.session().document().validate());
+    EXPECT_TRUE(reopened.dirty());
+    EXPECT_EQ(reopened.documentPath(), dir / "doc.json");
+    recovered += f.events.size();
+  }
+  std::cout << "recovered " << recovered << " journalled events over " << kRuns << " kills ("
+            << cutShort << " cut-short last lines)\n";
+  EXPECT_GT(recovered, static_cast<std::size_t>(kRuns));  // the kills came while drawing
+}
+
+}  // namespace
+}  // namespace skein::app
