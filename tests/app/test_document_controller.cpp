@@ -115,6 +115,8 @@ TEST(DocumentController, SaveAsRefusesToReplaceAFileTheDocumentDidNotOpenOrSave)
   ASSERT_TRUE(doc.refusedOverwrite().has_value());
   EXPECT_EQ(*doc.refusedOverwrite(), dir / "b.json");
   EXPECT_NE(doc.status().find("already exists"), std::string::npos) << doc.status();
+  EXPECT_EQ(doc.takeRefusedOverwrite(), dir / "b.json");  // the app asks once per refusal
+  EXPECT_FALSE(doc.takeRefusedOverwrite().has_value());
   EXPECT_EQ(doc.documentPath(), a);
   EXPECT_TRUE(doc.dirty());
   // Confirmed (the app asks): replaced.
