@@ -158,8 +158,10 @@ bool modalButton(const char* label) {
   return ImGui::Button(label, {150, 0});
 }
 
-// The recovery, replace-file and quit prompts, as ImGui modals.
-void drawPrompts(DocumentController& doc, WindowState& window, Prompts& prompts) {
+// The recovery, replace-file and quit prompts, as ImGui modals. Returns true when the document
+// was just recovered (its session replaced).
+bool drawPrompts(DocumentController& doc, WindowState& window, Prompts& prompts) {
+  bool recovered = false;
   if (auto refused = doc.takeRefusedOverwrite()) {
     prompts.replace = std::move(refused);
   }
@@ -186,7 +188,7 @@ void drawPrompts(DocumentController& doc, WindowState& window, Prompts& prompts)
       ImGui::TextUnformatted(recoveryQuestion(*doc.pendingRecovery(), doc.documentPath()).c_str());
       ImGui::Spacing();
       if (modalButton("Recover")) {
-        doc.resolveRecovery(RecoveryChoice::Recover);
+        recovered = doc.resolveRecovery(RecoveryChoice::Recover);
       }
       ImGui::SameLine();
       if (modalButton("Keep as backup")) {
@@ -261,6 +263,7 @@ void drawPrompts(DocumentController& doc, WindowState& window, Prompts& prompts)
     }
     ImGui::EndPopup();
   }
+  return recovered;
 }
 
 void drawPanel(DocumentController& doc, InputController& input, std::array<char, 512>& saveAs) {
@@ -360,8 +363,11 @@ int runApp(const AppOptions& options) {
   glfwSwapInterval(1);
 
   {
-    InputController input(doc);
-    WindowState state{&input, window, &doc,
+    if (options.recovery && doc.pendingRecovery()) {  // answered in advance: no prompt
+      doc.resolveRecovery(*options.recovery);
+    }
+    auto input = std::make_unique<InputController>(doc);
+    WindowState state{input.get(), window, &doc,
                       options.unsavedOnQuit.value_or(options.inputScript ? UnsavedOnQuit::Keep
                                                                          : UnsavedOnQuit::Ask)};
     glfwSetWindowUserPointer(window, &state);
@@ -391,7 +397,7 @@ int runApp(const AppOptions& options) {
           glfwPollEvents();
           if (!pending.empty()) {
             for (const InputEvent& e : pending.front()) {
-              input.handle(e);
+              input->handle(e);
             }
             pending.pop_front();
           } else if (++framesAfterScript > 2 && !state.askingToQuit) {
@@ -406,13 +412,20 @@ int runApp(const AppOptions& options) {
         if (fw <= 0 || fh <= 0) {
           continue;  // minimised
         }
-        input.setViewport(fw, fh);
+        input->setViewport(fw, fh);
 
         ImGui_ImplOpenGL3_NewFrame();
         ImGui_ImplGlfw_NewFrame();
         ImGui::NewFrame();
-        drawPanel(doc, input, saveAs);
-        drawPrompts(doc, state, prompts);
+        drawPanel(doc, *input, saveAs);
+        if (drawPrompts(doc, state, prompts)) {
+          // A recovered document: look at it through its own camera, with the same tool.
+          const SketchTool tool = input->tool();
+          input = std::make_unique<InputController>(doc);
+          input->setTool(tool);
+          input->setViewport(fw, fh);
+          state.input = input.get();
+        }
         if (doc.documentPath() != titled) {  // saved under a new name
           titled = doc.documentPath();
           glfwSetWindowTitle(window, ("Skein - " + titled.filename().string()).c_str());
@@ -420,13 +433,13 @@ int runApp(const AppOptions& options) {
         ImGui::Render();
 
         render::Overlay overlay;
-        overlay.guides = input.sketchGuides();
-        if (std::vector<Vec2> pixels = input.strokePixels(); !pixels.empty()) {
+        overlay.guides = input->sketchGuides();
+        if (std::vector<Vec2> pixels = input->strokePixels(); !pixels.empty()) {
           overlay.strokes2d.push_back(std::move(pixels));
-          overlay.previewCurves.push_back(input.strokePreview());
+          overlay.previewCurves.push_back(input->strokePreview());
         }
         glBindFramebuffer(GL_FRAMEBUFFER, 0);
-        renderer.draw(doc.session().document(), input.viewCamera(), style, overlay);
+        renderer.draw(doc.session().document(), input->viewCamera(), style, overlay);
         ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
 
         const bool last = options.maxFrames > 0 && frame >= options.maxFrames;
@@ -439,7 +452,7 @@ int runApp(const AppOptions& options) {
         }
       }
     }
-    if (doc.dirty() && glfwWindowShouldClose(window) != GLFW_FALSE) {
+    if (doc.dirty()) {  // closed without a prompt, or at --frames N
       if (state.unsavedOnQuit == UnsavedOnQuit::Save) {
         doc.save();
       } else if (state.unsavedOnQuit == UnsavedOnQuit::Discard) {

@@ -1,6 +1,8 @@
 #pragma once
 // The Skein desktop app (GLFW + ImGui). It turns input into session events and draws the document.
 
+#include "document_controller.h"
+
 #include <filesystem>
 #include <optional>
 
@@ -23,6 +25,7 @@ struct AppOptions {
   std::optional<std::filesystem::path> journal;     // default: <document>.journal.jsonl
   int maxFrames = 0;                                // exit after this many frames; 0 = until closed
   std::optional<UnsavedOnQuit> unsavedOnQuit;       // default: Ask, or Keep under an input script
+  std::optional<RecoveryChoice> recovery;  // answers the recovery prompt in advance; default: ask
 };
 
 // Runs the app until its window closes; returns the exit code. Throws skein::Error when no

@@ -119,6 +119,14 @@ int appMode(const std::vector<std::string>& args) {
                  "backup) or keep (the journal stays, to recover); default: ask, or keep under "
                  "--input-script")
       ->transform(CLI::CheckedTransformer(onQuit, CLI::ignore_case));
+  const std::map<std::string, skein::app::RecoveryChoice> recovery{
+      {"recover", skein::app::RecoveryChoice::Recover},
+      {"keep", skein::app::RecoveryChoice::KeepAsBackup},
+      {"discard", skein::app::RecoveryChoice::Discard}};
+  app.add_option("--recovery", o.recovery,
+                 "unsaved work from a crash: recover, keep (as a backup) or discard (to the "
+                 "backup); default: ask")
+      ->transform(CLI::CheckedTransformer(recovery, CLI::ignore_case));
   if (auto code = parse(app, args)) {
     return *code;
   }

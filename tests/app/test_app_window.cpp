@@ -98,4 +98,23 @@ TEST(AppWindow, QuittingAnUntitledDocumentWithOnQuitSaveNeverReplacesAnEarlierSk
             2U);
 }
 
+TEST(AppWindow, UnsavedWorkLeftInTheJournalIsRecoveredOnReopening) {
+  const fs::path dir = skein::testing::freshTestDir();
+  std::ofstream(dir / "doc.json")
+      << R"({"skein_session": 1, "layers": [{"name": "base", "meshes": [{"source": "builtin:sphere"}]}], "events": []})";
+  // Quit without saving (the default under a script keeps the journal), as a crash would.
+  const AppRun drawn =
+      runAppIn(dir, "doc.json --input-script " +
+                        (fs::path(SKEIN_TEST_DATA_DIR) / "app_draw_stroke.json").string());
+  ASSERT_EQ(drawn.exitCode, 0) << drawn.log;
+  EXPECT_EQ(skein::io::replaySessionFile(dir / "doc.json")->document().curveCount(), 0U);
+  // Reopened with the prompt answered in advance, then saved on quit.
+  const AppRun reopened = runAppIn(dir, "doc.json --recovery recover --on-quit save --frames 3");
+  ASSERT_EQ(reopened.exitCode, 0) << reopened.log;
+  EXPECT_NE(reopened.log.find("saved " + (dir / "doc.json").string()), std::string::npos)
+      << reopened.log;
+  EXPECT_EQ(skein::io::replaySessionFile(dir / "doc.json")->document().curveCount(), 2U);
+  EXPECT_FALSE(fs::exists(dir / "doc.json.journal.jsonl.bak"));  // recovered, so not kept
+}
+
 }  // namespace
