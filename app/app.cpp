@@ -113,8 +113,9 @@ void onScroll(GLFWwindow* w, double /*dx*/, double dy) {
 }
 
 void onKey(GLFWwindow* w, int key, int /*scancode*/, int action, int mods) {
-  if (action == GLFW_RELEASE || ImGui::GetIO().WantCaptureKeyboard) {
-    return;
+  if (action == GLFW_RELEASE || ImGui::GetIO().WantCaptureKeyboard ||
+      ImGui::IsPopupOpen(nullptr, ImGuiPopupFlags_AnyPopupId | ImGuiPopupFlags_AnyPopupLevel)) {
+    return;  // a prompt is up: no undo, redo or save behind its back
   }
   char c = 0;
   if (key >= GLFW_KEY_A && key <= GLFW_KEY_Z) {
