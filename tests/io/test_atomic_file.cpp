@@ -12,6 +12,7 @@
 
 #include <sys/resource.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <csignal>
 #include <filesystem>
@@ -117,6 +118,23 @@ TEST(AtomicFile, AMissingFolderOrAFolderAsTargetIsAnErrorNamingIt) {
   const std::string folder = errorOf([&] { writeFileAtomically(dir / "folder", "x"); });
   EXPECT_NE(folder.find("found a folder"), std::string::npos) << folder;
   EXPECT_EQ(filesIn(dir), std::vector<std::string>{"folder"});
+}
+
+TEST(AtomicFile, AReadOnlyFolderLeavesTheOldFileIntact) {
+  if (::geteuid() == 0) {
+    GTEST_SKIP() << "root writes into read-only folders; the missing-folder and /dev/full tests "
+                    "cover the same failure paths";
+  }
+  const fs::path dir = skein::testing::freshTestDir();
+  fs::create_directories(dir / "ro");
+  writeFileAtomically(dir / "ro" / "model.json", "old");
+  fs::permissions(dir / "ro", fs::perms::owner_read | fs::perms::owner_exec);
+  const std::string message =
+      errorOf([&] { writeFileAtomically(dir / "ro" / "model.json", "new"); });
+  fs::permissions(dir / "ro", fs::perms::owner_all);
+  EXPECT_NE(message.find("Permission denied"), std::string::npos) << message;
+  EXPECT_EQ(readTextFile(dir / "ro" / "model.json"), "old");
+  EXPECT_EQ(filesIn(dir / "ro"), std::vector<std::string>{"model.json"});
 }
 
 TEST(AtomicFile, AStagedFileIsInvisibleUntilCommittedAndRemovedIfNot) {
