@@ -45,8 +45,10 @@ bool samePath(const std::filesystem::path& a, const std::filesystem::path& b) {
 }
 
 // The document a journal belongs to: "x.json.journal.jsonl", or a kept backup of it
-// ("x.json.journal.jsonl.bak", "x.json.journal.jsonl.3.bak"), -> "x.json".
-std::filesystem::path documentOfJournal(const std::filesystem::path& journal) {
+// ("x.json.journal.jsonl.bak", "x.json.journal.jsonl.3.bak"), -> "x.json". A journal named
+// otherwise ("y.jsonl") belongs to no document: `belongs` is then false and the name is "y.json".
+std::filesystem::path documentOfJournal(const std::filesystem::path& journal, bool& belongs) {
+  belongs = true;
   std::string name = journal.string();
   if (endsWith(name, ".bak")) {
     name.resize(name.size() - 4);
@@ -60,6 +62,7 @@ std::filesystem::path documentOfJournal(const std::filesystem::path& journal) {
   if (endsWith(name, kJournalSuffix)) {
     return name.substr(0, name.size() - kJournalSuffix.size());
   }
+  belongs = false;
   return std::filesystem::path(name).replace_extension(".json");
 }
 
@@ -181,8 +184,12 @@ DocumentController::DocumentController(const std::optional<std::filesystem::path
   } else if (file) {
     loaded = io::readSessionFile(*file);
     // Opening a journal recovers its document, which is saved beside it.
-    documentPath_ = loaded.fromJournal ? documentOfJournal(*file) : *file;
-    owned_.push_back(documentPath_);
+    // It is the document's own file, unless the journal was named otherwise.
+    bool belongs = true;
+    documentPath_ = loaded.fromJournal ? documentOfJournal(*file, belongs) : *file;
+    if (belongs) {
+      owned_.push_back(documentPath_);
+    }
   } else {
     loaded = io::readSessionFile(absolutePath(defaultScene));
     autoStem_ = "untitled";

@@ -221,6 +221,13 @@ TEST(DocumentController, KeepingOrDiscardingARecoveryLeavesTheBackup) {
   EXPECT_EQ(fromBackup.documentPath(), doc);
   EXPECT_TRUE(fromBackup.dirty());
   EXPECT_TRUE(fromBackup.save()) << fromBackup.status();
+  // A journal named otherwise belongs to no document: "y.json" is not replaced without asking.
+  fs::copy_file(dir / "doc.json.journal.jsonl.bak", dir / "y.jsonl");
+  std::ofstream(dir / "y.json") << "precious\n";
+  DocumentController other(dir / "y.jsonl", findDefaultScene());
+  EXPECT_EQ(other.documentPath(), dir / "y.json");
+  EXPECT_FALSE(other.save());
+  EXPECT_EQ(contents(dir / "y.json"), "precious\n");
 }
 
 TEST(DocumentController, RecoveringRefusesOnceTheDocumentHasChanged) {
