@@ -19,8 +19,10 @@
 #include <array>
 #include <cstdlib>
 #include <deque>
+#include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 
 namespace skein::app {
@@ -29,6 +31,15 @@ namespace {
 struct WindowState {
   InputController* input = nullptr;
   GLFWwindow* window = nullptr;
+  DocumentController* document = nullptr;
+  UnsavedOnQuit unsavedOnQuit = UnsavedOnQuit::Ask;
+  bool askingToQuit = false;  // the quit prompt is up: the window stays open until it is answered
+};
+
+// The modal prompts: at most one is open at a time.
+struct Prompts {
+  std::optional<std::filesystem::path> replace;  // confirm replacing this file on save
+  bool quitAfterSave = false;                    // the replace prompt came from the quit prompt
 };
 
 // Cursor position in framebuffer pixels (they differ from window units on HiDPI screens).
@@ -102,8 +113,9 @@ void onScroll(GLFWwindow* w, double /*dx*/, double dy) {
 }
 
 void onKey(GLFWwindow* w, int key, int /*scancode*/, int action, int mods) {
-  if (action == GLFW_RELEASE || ImGui::GetIO().WantCaptureKeyboard) {
-    return;
+  if (action == GLFW_RELEASE || ImGui::GetIO().WantCaptureKeyboard ||
+      ImGui::IsPopupOpen(nullptr, ImGuiPopupFlags_AnyPopupId | ImGuiPopupFlags_AnyPopupLevel)) {
+    return;  // a prompt is up: no undo, redo or save behind its back
   }
   char c = 0;
   if (key >= GLFW_KEY_A && key <= GLFW_KEY_Z) {
@@ -119,6 +131,140 @@ void onKey(GLFWwindow* w, int key, int /*scancode*/, int action, int mods) {
   e.modifiers = modifiersOf(mods);
   e.timeMs = nowMs();
   stateOf(w).input->handle(e);
+}
+
+// Closing the window (the close button, or the end of an input script): a document with unsaved
+// changes asks first when the policy is Ask. Otherwise the window closes, and runApp() applies
+// the policy after the last frame.
+void requestClose(GLFWwindow* w) {
+  WindowState& s = stateOf(w);
+  if (s.unsavedOnQuit == UnsavedOnQuit::Ask && s.document->dirty()) {
+    glfwSetWindowShouldClose(w, GLFW_FALSE);
+    s.askingToQuit = true;
+    return;
+  }
+  glfwSetWindowShouldClose(w, GLFW_TRUE);
+}
+
+void onClose(GLFWwindow* w) {
+  requestClose(w);
+}
+
+// Centres the next popup in the window.
+void centreNextPopup() {
+  ImGui::SetNextWindowPos(ImGui::GetMainViewport()->GetCenter(), ImGuiCond_Appearing, {0.5F, 0.5F});
+}
+
+bool modalButton(const char* label) {
+  return ImGui::Button(label, {150, 0});
+}
+
+// The recovery, replace-file and quit prompts, as ImGui modals. Returns true when the document
+// was just recovered (its session replaced).
+bool drawPrompts(DocumentController& doc, WindowState& window, Prompts& prompts) {
+  bool recovered = false;
+  if (auto refused = doc.takeRefusedOverwrite()) {
+    prompts.replace = std::move(refused);
+  }
+  constexpr const char* kRecover = "Recover unsaved work?";
+  constexpr const char* kReplace = "Replace the file?";
+  constexpr const char* kQuit = "Unsaved changes";
+  if (doc.pendingRecovery()) {
+    if (!ImGui::IsPopupOpen(kRecover)) {
+      ImGui::OpenPopup(kRecover);
+    }
+  } else if (prompts.replace) {
+    if (!ImGui::IsPopupOpen(kReplace)) {
+      ImGui::OpenPopup(kReplace);
+    }
+  } else if (window.askingToQuit && !ImGui::IsPopupOpen(kQuit)) {
+    ImGui::OpenPopup(kQuit);
+  }
+
+  centreNextPopup();
+  if (ImGui::BeginPopupModal(kRecover, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    if (!doc.pendingRecovery()) {
+      ImGui::CloseCurrentPopup();
+    } else {
+      ImGui::TextUnformatted(recoveryQuestion(*doc.pendingRecovery(), doc.documentPath()).c_str());
+      ImGui::Spacing();
+      if (modalButton("Recover")) {
+        recovered = doc.resolveRecovery(RecoveryChoice::Recover);
+      }
+      ImGui::SameLine();
+      if (modalButton("Keep as backup")) {
+        doc.resolveRecovery(RecoveryChoice::KeepAsBackup);
+      }
+      ImGui::SameLine();
+      if (modalButton("Discard (to backup)")) {
+        doc.resolveRecovery(RecoveryChoice::Discard);
+      }
+      if (doc.pendingRecovery() && doc.status().rfind("cannot recover", 0) == 0) {
+        ImGui::PushTextWrapPos(560);
+        ImGui::TextColored({0.75F, 0.1F, 0.1F, 1}, "%s", doc.status().c_str());
+        ImGui::PopTextWrapPos();
+      }
+    }
+    ImGui::EndPopup();
+  }
+
+  centreNextPopup();
+  if (ImGui::BeginPopupModal(kReplace, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    if (!prompts.replace) {
+      ImGui::CloseCurrentPopup();
+    } else {
+      ImGui::Text("%s already exists, and this document did not open or save it.",
+                  prompts.replace->string().c_str());
+      ImGui::TextUnformatted("Replace it?");
+      ImGui::Spacing();
+      if (modalButton("Replace")) {
+        const bool saved = doc.saveAs(*prompts.replace, true);
+        prompts.replace.reset();
+        if (saved && prompts.quitAfterSave) {
+          glfwSetWindowShouldClose(window.window, GLFW_TRUE);
+        }
+        prompts.quitAfterSave = false;
+      }
+      ImGui::SameLine();
+      if (modalButton("Cancel")) {
+        prompts.replace.reset();
+        prompts.quitAfterSave = false;
+      }
+    }
+    ImGui::EndPopup();
+  }
+
+  centreNextPopup();
+  if (ImGui::BeginPopupModal(kQuit, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    if (!window.askingToQuit) {
+      ImGui::CloseCurrentPopup();
+    } else {
+      ImGui::Text("Save the changes to %s before closing?",
+                  doc.documentPath().filename().string().c_str());
+      ImGui::TextDisabled("Discard keeps them in a backup of the journal.");
+      ImGui::Spacing();
+      if (modalButton("Save")) {
+        window.askingToQuit = false;
+        if (doc.save()) {
+          glfwSetWindowShouldClose(window.window, GLFW_TRUE);
+        } else {
+          prompts.quitAfterSave = doc.refusedOverwrite().has_value();
+        }
+      }
+      ImGui::SameLine();
+      if (modalButton("Discard")) {
+        window.askingToQuit = false;
+        doc.discardUnsaved();
+        glfwSetWindowShouldClose(window.window, GLFW_TRUE);
+      }
+      ImGui::SameLine();
+      if (modalButton("Cancel")) {
+        window.askingToQuit = false;
+      }
+    }
+    ImGui::EndPopup();
+  }
+  return recovered;
 }
 
 void drawPanel(DocumentController& doc, InputController& input, std::array<char, 512>& saveAs) {
@@ -218,14 +364,20 @@ int runApp(const AppOptions& options) {
   glfwSwapInterval(1);
 
   {
-    InputController input(doc);
-    WindowState state{&input, window};
+    if (options.recovery && doc.pendingRecovery()) {  // answered in advance: no prompt
+      doc.resolveRecovery(*options.recovery);
+    }
+    auto input = std::make_unique<InputController>(doc);
+    WindowState state{input.get(), window, &doc,
+                      options.unsavedOnQuit.value_or(options.inputScript ? UnsavedOnQuit::Keep
+                                                                         : UnsavedOnQuit::Ask)};
     glfwSetWindowUserPointer(window, &state);
     // Ours first: ImGui's GLFW backend chains to callbacks installed before it.
     glfwSetMouseButtonCallback(window, onMouseButton);
     glfwSetCursorPosCallback(window, onCursor);
     glfwSetScrollCallback(window, onScroll);
     glfwSetKeyCallback(window, onKey);
+    glfwSetWindowCloseCallback(window, onClose);
 
     IMGUI_CHECKVERSION();
     ImGui::CreateContext();
@@ -237,6 +389,8 @@ int runApp(const AppOptions& options) {
       render::Renderer renderer;
       const render::RenderStyle style;
       std::array<char, 512> saveAs{};
+      Prompts prompts;
+      std::filesystem::path titled = doc.documentPath();
       std::deque<ScriptFrame> pending(script.begin(), script.end());
       int framesAfterScript = 0;
       for (int frame = 1; glfwWindowShouldClose(window) == GLFW_FALSE; ++frame) {
@@ -244,11 +398,11 @@ int runApp(const AppOptions& options) {
           glfwPollEvents();
           if (!pending.empty()) {
             for (const InputEvent& e : pending.front()) {
-              input.handle(e);
+              input->handle(e);
             }
             pending.pop_front();
-          } else if (++framesAfterScript > 2 && options.maxFrames == 0) {
-            glfwSetWindowShouldClose(window, GLFW_TRUE);
+          } else if (++framesAfterScript > 2 && !state.askingToQuit) {
+            requestClose(window);  // as the close button would; --frames N may end it first
           }
         } else {
           glfwWaitEventsTimeout(1.0 / 60.0);
@@ -259,19 +413,31 @@ int runApp(const AppOptions& options) {
         if (fw <= 0 || fh <= 0) {
           continue;  // minimised
         }
-        input.setViewport(fw, fh);
+        input->setViewport(fw, fh);
 
         ImGui_ImplOpenGL3_NewFrame();
         ImGui_ImplGlfw_NewFrame();
         ImGui::NewFrame();
-        drawPanel(doc, input, saveAs);
+        drawPanel(doc, *input, saveAs);
+        if (drawPrompts(doc, state, prompts)) {
+          // A recovered document: look at it through its own camera, with the same tool.
+          const std::size_t choice = input->choiceIndex();
+          input = std::make_unique<InputController>(doc);
+          input->setChoice(choice);
+          input->setViewport(fw, fh);
+          state.input = input.get();
+        }
+        if (doc.documentPath() != titled) {  // saved under a new name
+          titled = doc.documentPath();
+          glfwSetWindowTitle(window, ("Skein - " + titled.filename().string()).c_str());
+        }
         ImGui::Render();
 
         render::Overlay overlay;
-        overlay.guides = input.sketchGuides();
-        if (std::vector<Vec2> pixels = input.strokePixels(); !pixels.empty()) {
+        overlay.guides = input->sketchGuides();
+        if (std::vector<Vec2> pixels = input->strokePixels(); !pixels.empty()) {
           overlay.strokes2d.push_back(std::move(pixels));
-          const tools::Preview preview = input.strokePreview();
+          const tools::Preview preview = input->strokePreview();
           overlay.previewCurves = preview.curvesOf(tools::PreviewRole::Result);
           for (Polyline3& c : preview.curvesOf(tools::PreviewRole::Construction)) {
             overlay.previewCurves.push_back(std::move(c));
@@ -281,7 +447,7 @@ int runApp(const AppOptions& options) {
           }
         }
         glBindFramebuffer(GL_FRAMEBUFFER, 0);
-        renderer.draw(doc.session().document(), input.viewCamera(), style, overlay);
+        renderer.draw(doc.session().document(), input->viewCamera(), style, overlay);
         ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
 
         const bool last = options.maxFrames > 0 && frame >= options.maxFrames;
@@ -292,6 +458,13 @@ int runApp(const AppOptions& options) {
         if (last) {
           break;
         }
+      }
+    }
+    if (doc.dirty()) {  // closed without a prompt, or at --frames N
+      if (state.unsavedOnQuit == UnsavedOnQuit::Save) {
+        doc.save();
+      } else if (state.unsavedOnQuit == UnsavedOnQuit::Discard) {
+        doc.discardUnsaved();
       }
     }
     ImGui_ImplOpenGL3_Shutdown();

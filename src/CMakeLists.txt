@@ -66,7 +66,7 @@ skein_area(tools
 skein_area(session SOURCES session/mesh_source.cpp session/session.cpp DEPENDS tools)
 skein_area(io
   SOURCES io/text_file.cpp io/camera_json.cpp io/session_json.cpp io/model_json.cpp
-          io/obj_export.cpp io/session_replay.cpp io/journal.cpp
+          io/obj_export.cpp io/session_replay.cpp io/journal.cpp io/atomic_file.cpp
   DEPENDS session)
 
 add_library(skein_core INTERFACE)

@@ -2,7 +2,10 @@
 // rendered to PNG, and the app exits cleanly leaving a replayable journal.
 #include "skein/io/session_replay.h"
 
+#include "support/test_output.h"
+
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <sys/wait.h>
 
@@ -17,8 +20,7 @@ namespace fs = std::filesystem;
 TEST(AppWindow, DrawsFromSyntheticInputUnderXvfbAndExitsCleanly) {
   ASSERT_EQ(std::system("command -v xvfb-run >/dev/null"), 0)
       << "xvfb-run is missing: run scripts/install_deps.sh";
-  const fs::path dir = fs::temp_directory_path() / ("skein_window_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
+  const fs::path dir = skein::testing::freshTestDir();
   const fs::path png = dir / "frame.png";
   const fs::path journal = dir / "session.journal.jsonl";
   const std::string command =
@@ -39,6 +41,80 @@ TEST(AppWindow, DrawsFromSyntheticInputUnderXvfbAndExitsCleanly) {
   if (std::getenv("SKEIN_KEEP_TEST_OUTPUT") == nullptr) {
     fs::remove_all(dir);
   }
+}
+
+struct AppRun {
+  int exitCode = -1;
+  std::string log;
+};
+
+// Runs the real app in `dir` under Xvfb with `args`; stdout and stderr go to the log.
+AppRun runAppIn(const fs::path& dir, const std::string& args) {
+  const std::string command = "cd " + dir.string() +
+                              " && xvfb-run -a -s '-screen 0 1600x1000x24' " + SKEIN_EXE + " " +
+                              args + " > " + (dir / "log.txt").string() + " 2>&1";
+  const int status = std::system(command.c_str());
+  std::ifstream logFile(dir / "log.txt");
+  AppRun r;
+  r.log.assign(std::istreambuf_iterator<char>(logFile), std::istreambuf_iterator<char>());
+  r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+// The bundled drawing script with Ctrl+S at the end.
+fs::path drawAndSaveScript(const fs::path& dir) {
+  std::ifstream in(fs::path(SKEIN_TEST_DATA_DIR) / "app_draw_stroke.json");
+  nlohmann::json script = nlohmann::json::parse(in);
+  script["events"].push_back({{"type", "key"}, {"key", "s"}, {"mods", {"ctrl"}}});
+  const fs::path path = dir / "draw_and_save.json";
+  std::ofstream(path) << script.dump();
+  return path;
+}
+
+TEST(AppWindow, ARelativeDocumentPathSavesWithCtrlS) {
+  const fs::path dir = skein::testing::freshTestDir();
+  std::ofstream(dir / "rel.json")
+      << R"({"skein_session": 1, "layers": [{"name": "base", "meshes": [{"source": "builtin:sphere"}]}], "events": []})";
+  const AppRun r = runAppIn(dir, "rel.json --input-script " + drawAndSaveScript(dir).string());
+  ASSERT_EQ(r.exitCode, 0) << r.log;
+  EXPECT_EQ(r.log.find("cannot make absolute path"), std::string::npos) << r.log;
+  EXPECT_NE(r.log.find("saved " + (dir / "rel.json").string()), std::string::npos) << r.log;
+  EXPECT_EQ(skein::io::replaySessionFile(dir / "rel.json")->document().curveCount(), 2U);
+}
+
+TEST(AppWindow, QuittingAnUntitledDocumentWithOnQuitSaveNeverReplacesAnEarlierSketch) {
+  const fs::path dir = skein::testing::freshTestDir();
+  std::ofstream(dir / "untitled.skein.json") << "an earlier sketch\n";
+  const AppRun r =
+      runAppIn(dir, "--on-quit save --input-script " +
+                        (fs::path(SKEIN_TEST_DATA_DIR) / "app_draw_stroke.json").string());
+  ASSERT_EQ(r.exitCode, 0) << r.log;
+  std::ifstream earlier(dir / "untitled.skein.json");
+  EXPECT_EQ(
+      std::string((std::istreambuf_iterator<char>(earlier)), std::istreambuf_iterator<char>()),
+      "an earlier sketch\n");
+  ASSERT_TRUE(fs::exists(dir / "untitled-2.skein.json")) << r.log;
+  EXPECT_EQ(skein::io::replaySessionFile(dir / "untitled-2.skein.json")->document().curveCount(),
+            2U);
+}
+
+TEST(AppWindow, UnsavedWorkLeftInTheJournalIsRecoveredOnReopening) {
+  const fs::path dir = skein::testing::freshTestDir();
+  std::ofstream(dir / "doc.json")
+      << R"({"skein_session": 1, "layers": [{"name": "base", "meshes": [{"source": "builtin:sphere"}]}], "events": []})";
+  // Quit without saving (the default under a script keeps the journal), as a crash would.
+  const AppRun drawn =
+      runAppIn(dir, "doc.json --input-script " +
+                        (fs::path(SKEIN_TEST_DATA_DIR) / "app_draw_stroke.json").string());
+  ASSERT_EQ(drawn.exitCode, 0) << drawn.log;
+  EXPECT_EQ(skein::io::replaySessionFile(dir / "doc.json")->document().curveCount(), 0U);
+  // Reopened with the prompt answered in advance, then saved on quit.
+  const AppRun reopened = runAppIn(dir, "doc.json --recovery recover --on-quit save --frames 3");
+  ASSERT_EQ(reopened.exitCode, 0) << reopened.log;
+  EXPECT_NE(reopened.log.find("saved " + (dir / "doc.json").string()), std::string::npos)
+      << reopened.log;
+  EXPECT_EQ(skein::io::replaySessionFile(dir / "doc.json")->document().curveCount(), 2U);
+  EXPECT_FALSE(fs::exists(dir / "doc.json.journal.jsonl.bak"));  // recovered, so not kept
 }
 
 }  // namespace

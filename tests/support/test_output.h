@@ -1,6 +1,8 @@
 #pragma once
-// Where tests write files: a folder of the build tree (SKEIN_TEST_OUTPUT_DIR), never the source
-// tree or /tmp.
+// Where tests write files: a folder of their own inside the build tree (SKEIN_TEST_OUTPUT_DIR),
+// never the source tree or the system's temporary folder.
+
+#include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
@@ -14,6 +16,23 @@ inline std::filesystem::path freshOutputDir(const std::string& name) {
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;
+}
+
+// A fresh, empty folder for the running test, <build>/test_output/<Suite>.<Test>[-<tag>]; what
+// an earlier run left there is removed first. Left in place afterwards, for a look.
+inline std::filesystem::path freshTestDir(const std::string& tag = "") {
+  const ::testing::TestInfo* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  std::string name = info == nullptr ? std::string("no_test")
+                                     : std::string(info->test_suite_name()) + "." + info->name();
+  if (!tag.empty()) {
+    name += "-" + tag;
+  }
+  for (char& c : name) {
+    if (c == '/') {
+      c = '_';  // parameterised tests
+    }
+  }
+  return freshOutputDir(name);
 }
 
 // Writes `bytes` to `path` (binary) and returns the path.

@@ -17,7 +17,9 @@ std::string objName(const std::string& name);
 // (v/f), and per curve (v and one `l` polyline, closed curves repeat their first vertex); layers
 // are groups ("g <layer>"). Names are written through objName().
 void writeObj(const document::Document& doc, std::ostream& out);
-// As above, to a file; throws Error naming it on failure.
+// The OBJ text of writeObj, as a string.
+std::string objText(const document::Document& doc);
+// As above, to a file, atomically (io::writeFileAtomically); throws Error naming it on failure.
 void writeObjFile(const document::Document& doc, const std::filesystem::path& path);
 
 }  // namespace skein::io
