@@ -58,6 +58,19 @@ void checkTriangles(const std::vector<Vec3>& vertices, const std::vector<Vec3i>&
   }
 }
 
+// The item with this id in one kind's lists (`list` of every layer), or nullptr.
+template <typename T>
+const T* findIn(const std::vector<Layer>& layers, std::vector<T> Layer::*list, const Id& id) {
+  for (const Layer& l : layers) {
+    for (const T& x : l.*list) {
+      if (x.id == id) {
+        return &x;
+      }
+    }
+  }
+  return nullptr;
+}
+
 }  // namespace
 
 Layer& Document::layer(const std::string& name) {
@@ -99,36 +112,15 @@ Id Document::allocateId(ItemKind kind) {
 }
 
 const Curve* Document::findCurve(const Id& id) const {
-  for (const Layer& l : layers) {
-    for (const Curve& c : l.curves) {
-      if (c.id == id) {
-        return &c;
-      }
-    }
-  }
-  return nullptr;
+  return findIn(layers, &Layer::curves, id);
 }
 
 const Surface* Document::findSurface(const Id& id) const {
-  for (const Layer& l : layers) {
-    for (const Surface& x : l.surfaces) {
-      if (x.id == id) {
-        return &x;
-      }
-    }
-  }
-  return nullptr;
+  return findIn(layers, &Layer::surfaces, id);
 }
 
 const Volume* Document::findVolume(const Id& id) const {
-  for (const Layer& l : layers) {
-    for (const Volume& x : l.volumes) {
-      if (x.id == id) {
-        return &x;
-      }
-    }
-  }
-  return nullptr;
+  return findIn(layers, &Layer::volumes, id);
 }
 
 const Layer* Document::layerOf(const Id& id) const {

@@ -57,24 +57,17 @@ std::optional<PlacedItem> findItem(const Document& doc, const Id& id) {
 
 // Finds and removes the item with this id; returns where it was.
 std::optional<PlacedItem> takeItem(Document& doc, const Id& id) {
-  for (Layer& layer : doc.layers) {
-    std::optional<PlacedItem> found;
-    auto tryList = [&](auto& list) {
-      for (std::size_t i = 0; i < list.size() && !found; ++i) {
-        if (list[i].id == id) {
-          found = PlacedItem{layer.name, i, Item(std::move(list[i]))};
-          list.erase(list.begin() + static_cast<std::ptrdiff_t>(i));
-        }
-      }
-    };
-    tryList(layer.curves);
-    tryList(layer.surfaces);
-    tryList(layer.volumes);
-    if (found) {
-      return found;
-    }
+  std::optional<PlacedItem> found = findItem(doc, id);
+  if (found) {
+    std::visit(
+        [&](const auto& item) {
+          using T = std::decay_t<decltype(item)>;
+          auto& list = listFor<T>(doc.layer(found->layer));
+          list.erase(list.begin() + static_cast<std::ptrdiff_t>(found->index));
+        },
+        found->item);
   }
-  return std::nullopt;
+  return found;
 }
 
 void insertAt(Document& doc, const PlacedItem& placed) {
