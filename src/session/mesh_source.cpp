@@ -7,7 +7,6 @@
 #include "skein/mesh/primitives.h"
 
 #include <algorithm>
-#include <initializer_list>
 #include <string_view>
 #include <type_traits>
 #include <variant>
@@ -21,17 +20,8 @@ constexpr std::string_view kBuiltinPrefix = "builtin:";
 
 // Throws when params has a member that the primitive does not take (a typo would be ignored).
 void requireKnownKeys(const JsonReader& p, const std::string& name,
-                      std::initializer_list<std::string_view> keys) {
-  for (const auto& [key, value] : p.value().items()) {
-    if (std::find(keys.begin(), keys.end(), key) == keys.end()) {
-      std::string known;
-      for (std::string_view k : keys) {
-        known += (known.empty() ? "" : ", ") + std::string(k);
-      }
-      throw InputError(key + ": builtin:" + name + " has no parameter '" + key +
-                       "'; its parameters are: " + known);
-    }
-  }
+                      const std::vector<std::string>& keys) {
+  p.requireKnownKeys(keys, "builtin:" + name, "parameter");
 }
 
 // A built-in primitive's options, parsed from its parameters.
