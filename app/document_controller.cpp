@@ -233,6 +233,15 @@ DocumentController::DocumentController(const std::optional<std::filesystem::path
   }
 }
 
+double DocumentController::sessionTime(double clockMs) {
+  const std::optional<double> last = session_->lastEventTime();
+  if (!clockOffsetMs_) {
+    constexpr double kReopenGapMs = 3'600'000.0;  // a reopened document continues an hour later
+    clockOffsetMs_ = (last ? *last + kReopenGapMs : 0.0) - clockMs;
+  }
+  return std::max(clockMs + *clockOffsetMs_, last.value_or(0.0));
+}
+
 bool DocumentController::beginStroke(const session::StrokeEvent& header,
                                      const view::Camera& camera,
                                      std::unique_ptr<session::LiveStroke>& live) {

@@ -76,6 +76,11 @@ class DocumentController {
   // opening does not offer to recover it but the work can still be opened. Returns the backup.
   std::optional<std::filesystem::path> discardUnsaved();
 
+  // The session time (ms since the session started, for events' at_ms) of a moment of the app's
+  // monotonic input clock. The first call maps the clock so that a new document starts at 0 and
+  // a reopened one an hour after its last event; times never go below the last event's.
+  double sessionTime(double clockMs);
+
   const session::Session& session() const { return *session_; }
   const std::filesystem::path& documentPath() const { return documentPath_; }
   const std::filesystem::path& journalPath() const { return journal_->path(); }
@@ -95,6 +100,7 @@ class DocumentController {
   std::optional<PendingRecovery> recovery_;
   std::string status_;
   std::size_t savedEventCount_ = 0;
+  std::optional<double> clockOffsetMs_;  // session time = clock + offset
   std::size_t openedEventCount_ = 0;
   std::string autoStem_;  // "untitled" or the mesh's stem, until the document is first saved
   bool explicitJournal_ = false;  // the journal was given: it stays where it is

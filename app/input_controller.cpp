@@ -39,12 +39,12 @@ view::Camera InputController::viewCamera() const {
   return camera_;
 }
 
-bool InputController::syncCamera() {
+bool InputController::syncCamera(double atMs) {
   const session::Session& s = document_.session();
   if (s.hasCamera() && s.camera() == camera_) {
     return true;
   }
-  return document_.submit(session::CameraEvent{camera_});
+  return document_.submit(session::CameraEvent{camera_, atMs});
 }
 
 std::vector<ToolChoice> InputController::toolChoices() const {
@@ -107,20 +107,25 @@ tools::Preview InputController::strokePreview() const {
   return live_->preview();
 }
 
+double InputController::nowMs() {
+  return document_.sessionTime(lastInputMs_);
+}
+
 void InputController::undo() {
   if (document_.session().canUndo()) {
-    document_.submit(session::CommandEvent{"undo", nlohmann::json::object()});
+    document_.submit(session::CommandEvent{"undo", nlohmann::json::object(), nowMs()});
   }
 }
 
 void InputController::redo() {
   if (document_.session().canRedo()) {
-    document_.submit(session::CommandEvent{"redo", nlohmann::json::object()});
+    document_.submit(session::CommandEvent{"redo", nlohmann::json::object(), nowMs()});
   }
 }
 
 void InputController::handle(const InputEvent& e) {
   using Kind = InputEvent::Kind;
+  lastInputMs_ = std::max(lastInputMs_, e.timeMs);
   switch (e.kind) {
     case Kind::MouseDown:
       if (drag_ != Drag::None) {
@@ -130,8 +135,11 @@ void InputController::handle(const InputEvent& e) {
       if (e.button == MouseButton::Left && !e.modifiers.alt) {
         drag_ = Drag::Stroke;
         strokeStartMs_ = e.timeMs;
+        strokeSessionMs_ = document_.sessionTime(e.timeMs);
         // The tool previews the stroke as it is drawn, seen by the camera the user looks through.
-        if (!document_.beginStroke(strokeHeader(modifierNames(e.modifiers)), camera_, live_)) {
+        session::StrokeEvent header = strokeHeader(modifierNames(e.modifiers));
+        header.atMs = strokeSessionMs_;
+        if (!document_.beginStroke(header, camera_, live_)) {
           drag_ = Drag::None;  // the tool cannot start here; the status line says why
           break;
         }
@@ -161,19 +169,21 @@ void InputController::handle(const InputEvent& e) {
       if (drag_ == Drag::Stroke) {
         drag_ = Drag::None;
         // A click is not a stroke; a stroke is drawn in the camera the user sees, or not at all.
-        if (live_ && live_->event().stroke.distinctPositions().size() >= 2 && syncCamera()) {
+        // The camera was set before the stroke began: its event takes the stroke's time.
+        if (live_ && live_->event().stroke.distinctPositions().size() >= 2 &&
+            syncCamera(strokeSessionMs_)) {
           const session::StrokeEvent event = live_->event();
           document_.submit(event, live_.get());
         }
         live_.reset();
       } else if (drag_ != Drag::None) {
         drag_ = Drag::None;
-        syncCamera();
+        syncCamera(document_.sessionTime(e.timeMs));
       }
       break;
     case Kind::Scroll:
       camera_ = view::dolly(camera_, e.scroll);
-      syncCamera();
+      syncCamera(document_.sessionTime(e.timeMs));
       break;
     case Kind::Key:
       if (e.modifiers.ctrl && (e.key == 'y' || (e.key == 'z' && e.modifiers.shift))) {

@@ -58,7 +58,9 @@ class InputController {
   // The start of a stroke event for the current choice (tool, options, modifiers; no points).
   session::StrokeEvent strokeHeader(const std::vector<std::string>& modifiers) const;
   // Submits the view camera if the session has not seen it; false when it was rejected.
-  bool syncCamera();
+  bool syncCamera(double atMs);
+  // The session time of the latest input event (for commands from the panel's buttons).
+  double nowMs();
 
   DocumentController& document_;
   view::Camera camera_;
@@ -66,7 +68,9 @@ class InputController {
   Drag drag_ = Drag::None;
   Vec2 last_ = Vec2::Zero();
   std::unique_ptr<session::LiveStroke> live_;  // the stroke being drawn
-  double strokeStartMs_ = 0.0;
+  double lastInputMs_ = 0.0;      // the input clock at the latest input event
+  double strokeStartMs_ = 0.0;    // the input clock at the stroke's first sample
+  double strokeSessionMs_ = 0.0;  // the same moment in session time
 };
 
 }  // namespace skein::app

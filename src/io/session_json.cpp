@@ -101,6 +101,11 @@ session::StrokeEvent strokeFromJson(const JsonReader& r, const tools::ToolRegist
 
 }  // namespace
 
+namespace {
+// An event, without its optional "at_ms".
+session::Event eventWithoutTimeFromJson(const JsonReader& r, const tools::ToolRegistry& tools);
+}  // namespace
+
 std::optional<std::string> legacyEventWarning(const JsonReader& r) {
   // Before command arguments were nested under "args", set_layer's layer name was written as
   // "name" and overwritten by the command name: such an event no longer says which layer.
@@ -113,10 +118,27 @@ std::optional<std::string> legacyEventWarning(const JsonReader& r) {
 }
 
 session::Event eventFromJson(const JsonReader& r, const tools::ToolRegistry& tools) {
+  session::Event e = eventWithoutTimeFromJson(r, tools);
+  if (r.has("at_ms")) {
+    const double at = r["at_ms"].number();
+    if (at < 0) {
+      r["at_ms"].fail("milliseconds since the session started (>= 0)");
+    }
+    std::visit([at](auto& x) { x.atMs = at; }, e);
+  }
+  return e;
+}
+
+namespace {
+
+session::Event eventWithoutTimeFromJson(const JsonReader& r, const tools::ToolRegistry& tools) {
   r.requireObject();
   const JsonReader typeField = r["type"];
   const std::string type = typeField.string();
   if (type == "camera") {
+    r.requireKnownKeys({"type", "eye", "target", "up", "fov_y_deg", "ortho_height", "near", "far",
+                        "viewport", "projection", "at_ms"},
+                       "a camera event", "member");
     return session::CameraEvent{cameraFromJson(r)};
   }
   if (type == "stroke") {
@@ -126,13 +148,13 @@ session::Event eventFromJson(const JsonReader& r, const tools::ToolRegistry& too
     session::CommandEvent c;
     c.name = r["name"].string();
     if (r.has("args")) {
-      r.requireKnownKeys({"type", "name", "args"}, "a command event", "member");
+      r.requireKnownKeys({"type", "name", "args", "at_ms"}, "a command event", "member");
       r["args"].requireObject();
       c.args = r["args"].value();
     } else {
       // The older form: arguments as members of the event.
       for (const auto& [key, value] : r.value().items()) {
-        if (key != "type" && key != "name") {
+        if (key != "type" && key != "name" && key != "at_ms") {
           c.args[key] = value;
         }
       }
@@ -141,6 +163,8 @@ session::Event eventFromJson(const JsonReader& r, const tools::ToolRegistry& too
   }
   typeField.fail(R"("camera", "stroke" or "command")");
 }
+
+}  // namespace
 
 nlohmann::json eventToJson(const session::Event& event) {
   return std::visit(
@@ -172,6 +196,9 @@ nlohmann::json eventToJson(const session::Event& event) {
           if (!e.args.empty()) {
             j["args"] = e.args;
           }
+        }
+        if (e.atMs) {
+          j["at_ms"] = *e.atMs;
         }
         return j;
       },

@@ -5,6 +5,7 @@
 #include "skein/session/mesh_source.h"
 
 #include <chrono>
+#include <cmath>
 #include <set>
 #include <string>
 
@@ -80,11 +81,28 @@ const tools::Preview& LiveStroke::preview() const {
   return operation_->preview();
 }
 
-tools::ToolContext Session::toolContext(const view::Camera& camera) const {
-  return tools::ToolContext{document_, *rayScene_, camera, cache_};
+tools::ToolContext Session::toolContext(const view::Camera& camera,
+                                        std::optional<double> atMs) const {
+  return tools::ToolContext{document_, *rayScene_, camera, cache_, atMs};
+}
+
+void Session::checkTime(const Event& event) const {
+  const std::optional<double> at = eventTime(event);
+  if (!at) {
+    return;
+  }
+  if (!std::isfinite(*at) || *at < 0) {
+    throw InputError("at_ms: expected milliseconds since the session started (>= 0), found " +
+                     std::to_string(*at));
+  }
+  if (lastEventTime_ && *at < *lastEventTime_) {
+    throw InputError("at_ms: " + std::to_string(*at) + " ms is before the previous event's " +
+                     std::to_string(*lastEventTime_) + " ms; event times must not decrease");
+  }
 }
 
 void Session::apply(const Event& event, LiveStroke* live) {
+  checkTime(event);
   EventTiming timing;
   timing.index = events_.size();
   const auto start = std::chrono::steady_clock::now();
@@ -108,6 +126,9 @@ void Session::apply(const Event& event, LiveStroke* live) {
       },
       event);
   events_.push_back(event);
+  if (const std::optional<double> at = eventTime(event)) {
+    lastEventTime_ = at;
+  }
   if (isStroke) {
     timing.wallMs =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
@@ -146,7 +167,7 @@ std::unique_ptr<LiveStroke> Session::beginStroke(const StrokeEvent& header,
     live->event_.parsed = tools::parseToolOptions(*tool, header.options);
   }
   live->camera_ = std::make_unique<view::Camera>(camera);
-  const tools::ToolContext context = toolContext(*live->camera_);
+  const tools::ToolContext context = toolContext(*live->camera_, header.atMs);
   if (const std::optional<std::string> why = tool->poll(context)) {
     throw InputError("tool '" + header.tool + "' cannot be used now: " + *why);
   }
@@ -181,7 +202,7 @@ void Session::applyStroke(const StrokeEvent& e, EventTiming& timing, LiveStroke*
   if (!options) {
     options = tools::parseToolOptions(*tool, e.options);
   }
-  const tools::ToolContext context = toolContext();
+  const tools::ToolContext context = toolContext(camera_, e.atMs);
   if (const std::optional<std::string> why = tool->poll(context)) {
     throw InputError("tool '" + e.tool + "' cannot be used now: " + *why);
   }
@@ -189,7 +210,7 @@ void Session::applyStroke(const StrokeEvent& e, EventTiming& timing, LiveStroke*
   const bool reuse = live != nullptr && live->revision_ == revision_ &&
                      *live->camera_ == camera_ && live->event_.tool == e.tool &&
                      live->event_.options == e.options && live->event_.layer == layer &&
-                     live->event_.stroke == e.stroke;
+                     live->event_.stroke == e.stroke && live->event_.atMs == e.atMs;
   if (reuse) {
     edit = live->operation_->finish(timing.stages);
     timing.reusedLiveStroke = true;
@@ -326,7 +347,7 @@ void Session::applyCommand(const CommandEvent& e) {
         only(spec.args);
       }
     }
-    commit(owner->command(toolContext(), e.name, args));
+    commit(owner->command(toolContext(camera_, e.atMs), e.name, args));
   } else {
     std::string known;
     for (const std::string& n : tools::ToolRegistry::reservedCommands()) {

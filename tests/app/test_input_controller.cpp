@@ -70,6 +70,8 @@ TEST_F(AppLogic, ALeftDragBecomesACurveOnTheViewPlaneThroughTheSceneCentre) {
   EXPECT_EQ(c.strokes[0].stroke.points[3].timeMs, 24.0);
   EXPECT_EQ(c.strokes[0].camera, s.camera());  // the stroke keeps the camera it was drawn in
   EXPECT_TRUE(s.timings().back().reusedLiveStroke);  // the preview's work was reused
+  // Session time starts at the first input of a new document.
+  EXPECT_EQ(std::get<session::StrokeEvent>(s.events().back()).atMs, 0.0);
   const Vec3 centre = s.rayScene().bounds().center();
   const Vec3 n = s.camera().forward();
   for (const Vec3& p : c.points) {
@@ -95,6 +97,8 @@ TEST_F(AppLogic, AClickIsNotAStrokeAndOrbitingEmitsOneCameraEvent) {
   input_->handle(mouse(InputEvent::Kind::MouseUp, {550, 500}, 200, MouseButton::Right));
   ASSERT_EQ(doc_->session().events().size(), events + 1);
   EXPECT_TRUE(std::holds_alternative<session::CameraEvent>(doc_->session().events().back()));
+  // Timed in session time, which began at the click (input clock 0).
+  EXPECT_EQ(session::eventTime(doc_->session().events().back()), 200.0);
   // Orbiting keeps the distance to the target and turns the eye about the up axis.
   const view::Camera after = doc_->session().camera();
   EXPECT_NEAR((after.eye - after.target).norm(), (before.eye - before.target).norm(), 1e-9);

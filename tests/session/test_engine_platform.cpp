@@ -477,3 +477,58 @@ TEST(DerivedCache, ContoursAreKeptPerCameraAndDroppedByCameraEvents) {
 
 }  // namespace
 }  // namespace skein::session
+
+namespace skein::session {
+namespace {
+
+TEST(EventTime, TimesMustNotDecreaseAndReachTheTools) {
+  Session s = probeSession();
+  StrokeEvent first = probeStroke(0.0);
+  first.atMs = 1000.0;
+  s.apply(first);
+  EXPECT_EQ(s.lastEventTime(), 1000.0);
+  StrokeEvent untimed = probeStroke(0.0);  // counts as long after; leaves the last time alone
+  s.apply(untimed);
+  EXPECT_EQ(s.lastEventTime(), 1000.0);
+  CommandEvent early{"undo", nlohmann::json::object(), 999.0};
+  const std::string error = errorOf(s, early);
+  EXPECT_NE(error.find("at_ms: 999.000000 ms is before the previous event's 1000.000000 ms"),
+            std::string::npos)
+      << error;
+  EXPECT_EQ(s.events().size(), 3U);  // not recorded
+  CameraEvent same{kCamera, 1000.0};  // equal times are fine
+  s.apply(same);
+  EXPECT_NE(errorOf(s, CameraEvent{kCamera, -5.0}).find("at_ms"), std::string::npos);
+  // The tools see the event's time, and a live stroke the time it began.
+  EXPECT_EQ(s.toolContext(kCamera, 1200.0).atMs, 1200.0);
+  StrokeEvent header = probeStroke(0.0);
+  header.atMs = 1500.0;
+  const auto live = s.beginStroke(header, kCamera);
+  EXPECT_EQ(live->event().atMs, 1500.0);
+}
+
+TEST(EventTime, TimesRoundTripAndOldFilesHaveNone) {
+  std::vector<Event> events;
+  events.emplace_back(CameraEvent{kCamera, 0.0});
+  StrokeEvent stroke = probeStroke(1.0);
+  stroke.atMs = 16.5;
+  events.emplace_back(stroke);
+  events.emplace_back(CommandEvent{"undo", nlohmann::json::object(), 2000.0});
+  auto registry = registryWithProbe();
+  for (const Event& e : events) {
+    const nlohmann::json j = io::eventToJson(e);
+    EXPECT_EQ(j["at_ms"], *eventTime(e));
+    EXPECT_EQ(io::eventFromJson(io::JsonReader(j, "e"), *registry), e);
+  }
+  const nlohmann::json old = {{"type", "command"}, {"name", "undo"}};
+  EXPECT_FALSE(eventTime(io::eventFromJson(io::JsonReader(old, "e"))).has_value());
+  // A camera event's members are checked too: a typo is not ignored.
+  const nlohmann::json typo = {{"type", "camera"}, {"eye", {0, 0, 5}}, {"target", {0, 0, 0}},
+                               {"fov_deg", 30}};
+  EXPECT_THROW(io::eventFromJson(io::JsonReader(typo, "e")), InputError);
+  const nlohmann::json negative = {{"type", "command"}, {"name", "undo"}, {"at_ms", -1}};
+  EXPECT_THROW(io::eventFromJson(io::JsonReader(negative, "e")), InputError);
+}
+
+}  // namespace
+}  // namespace skein::session

@@ -52,8 +52,9 @@ class Session {
   std::unique_ptr<LiveStroke> beginStroke(const StrokeEvent& header,
                                           const view::Camera& camera) const;
 
-  // The context tools see for `camera` (default: the session's camera).
-  tools::ToolContext toolContext(const view::Camera& camera) const;
+  // The context tools see for `camera` (default: the session's camera) at time `atMs`.
+  tools::ToolContext toolContext(const view::Camera& camera,
+                                 std::optional<double> atMs = std::nullopt) const;
   tools::ToolContext toolContext() const { return toolContext(camera_); }
 
   const document::Document& document() const { return document_; }
@@ -71,6 +72,8 @@ class Session {
   const std::string& activeLayer() const { return activeLayer_; }
   bool canUndo() const { return !done_.empty(); }
   bool canRedo() const { return !undone_.empty(); }
+  // The time of the last event that had one (at_ms), if any.
+  std::optional<double> lastEventTime() const { return lastEventTime_; }
   // Counts document changes (edits, undo, redo); a live stroke is valid for one revision.
   std::uint64_t revision() const { return revision_; }
   // Warnings found while loading the scene (degenerate triangles, unreferenced vertices) and
@@ -80,6 +83,7 @@ class Session {
  private:
   void applyStroke(const StrokeEvent& e, EventTiming& timing, LiveStroke* live);
   void applyCommand(const CommandEvent& e);
+  void checkTime(const Event& event) const;
   void commit(document::Edit edit);
   // Applies or reverts an edit and updates the cache and the revision.
   document::AppliedEdit applyAndTrack(const document::Edit& edit);
@@ -96,6 +100,7 @@ class Session {
   bool hasCamera_ = false;
   std::string activeLayer_;
   std::uint64_t revision_ = 0;
+  std::optional<double> lastEventTime_;
   std::vector<document::AppliedEdit> done_;
   std::vector<document::AppliedEdit> undone_;
   std::vector<Event> events_;

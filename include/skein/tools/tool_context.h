@@ -8,6 +8,7 @@
 #include "skein/tools/tool_options.h"
 #include "skein/view/camera.h"
 
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -17,13 +18,17 @@ namespace skein::tools {
 // Wall times of a tool's stages in milliseconds, in the order they ran ("project", 0.3).
 using StageTimes = std::vector<std::pair<std::string, double>>;
 
-// The document, every scene mesh as ray-queryable geometry, the camera of the stroke, and the
-// session's derived-data cache (restricted ray scenes, contours, distance fields, ...).
+// The document, every scene mesh as ray-queryable geometry, the camera of the stroke, the
+// session's derived-data cache (restricted ray scenes, contours, distance fields, ...), and when
+// the event happened.
 struct ToolContext {
   const document::Document& document;
   const scene::RayScene& scene;
   const view::Camera& camera;
   cache::DerivedCache& cache;
+  // Milliseconds since the session started (the event's at_ms; for a live stroke, the time it
+  // began); nullopt when the event has no time, which counts as long after the previous event.
+  std::optional<double> atMs = std::nullopt;
 };
 
 // One stroke to turn into geometry, with the tool's parsed options and the layer the result goes
