@@ -12,6 +12,7 @@ endif()
 option(SKEIN_BUILD_APP "Build the GLFW + ImGui desktop app into the skein executable" ON)
 option(SKEIN_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(SKEIN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SKEIN_WERROR "Treat compiler warnings in Skein's own targets as errors (CI turns it on)" OFF)
 
 if(SKEIN_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
@@ -20,7 +21,11 @@ endif()
 
 include(cmake/dependencies.cmake)
 
+# Skein's own targets compile with these, PRIVATE (not passed on to targets that link them).
 set(SKEIN_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wno-missing-field-initializers)
+if(SKEIN_WERROR)
+  list(APPEND SKEIN_WARNINGS -Werror)
+endif()
 
 add_subdirectory(src)
 add_subdirectory(bench)
