@@ -31,6 +31,13 @@ struct MeshCase {
 };
 constexpr std::array<MeshCase, 3> kMeshes = {
     {{"10K", "dragon11k.ply"}, {"70K", "bunny70k.obj"}, {"870K", "dragon870k.ply"}}};
+// What a quick run uses when none of them is there (no file: built by builtinSphere()).
+constexpr MeshCase kBuiltinSphere = {"sphere10K", nullptr};
+
+// A unit sphere of about 10,000 triangles, as many as the smallest benchmark mesh.
+mesh::TriangleMesh builtinSphere() {
+  return mesh::sphere({1.0, Vec3::Zero(), 100});
+}
 
 // A loaded mesh with its query structures and a fixed set of camera rays.
 struct Fixture {
@@ -109,9 +116,14 @@ long peakRssKiB() {
 }  // namespace
 
 int runBenchmarks(const BenchOptions& options) {
+  // The meshes to run on: all three for a full run (or an error); for a quick run, those present,
+  // or else a built-in sphere, so that the smoke run needs nothing downloaded.
+  std::vector<MeshCase> cases;
   std::vector<std::string> missing;
   for (const MeshCase& c : kMeshes) {
-    if (!std::filesystem::is_regular_file(options.meshDir / c.file)) {
+    if (std::filesystem::is_regular_file(options.meshDir / c.file)) {
+      cases.push_back(c);
+    } else {
       missing.push_back((options.meshDir / c.file).string());
     }
   }
@@ -120,9 +132,17 @@ int runBenchmarks(const BenchOptions& options) {
     for (const std::string& m : missing) {
       list += "\n  " + m;
     }
-    throw InputError("benchmark meshes not found:" + list +
-                     "\nfetch them with: scripts/fetch_bench_meshes.sh " +
-                     options.meshDir.string());
+    const std::string fetch =
+        "\nfetch them with: scripts/fetch_bench_meshes.sh " + options.meshDir.string();
+    if (!options.quick) {
+      throw InputError("benchmark meshes not found:" + list + fetch);
+    }
+    std::cout << "skein bench --quick: skipping the benchmark meshes that are not there:" << list
+              << fetch << '\n';
+    if (cases.empty()) {
+      std::cout << "running on the built-in sphere instead (" << kBuiltinSphere.label << ")\n";
+      cases.push_back(kBuiltinSphere);
+    }
   }
 
   const std::size_t rayCount = options.quick ? 20000 : 200000;
@@ -130,9 +150,10 @@ int runBenchmarks(const BenchOptions& options) {
   const std::unique_ptr<RTCDeviceTy, decltype(&rtcReleaseDevice)> device(rtcNewDevice(nullptr),
                                                                          &rtcReleaseDevice);
   std::map<std::string, Fixture> fixtures;
-  for (const MeshCase& c : kMeshes) {
+  for (const MeshCase& c : cases) {
     Fixture f;
-    f.mesh = std::make_shared<const mesh::TriangleMesh>(mesh::importMesh(options.meshDir / c.file));
+    f.mesh = std::make_shared<const mesh::TriangleMesh>(
+        c.file != nullptr ? mesh::importMesh(options.meshDir / c.file) : builtinSphere());
     f.scene = std::make_unique<scene::RayScene>();
     f.scene->add(f.mesh);
     f.bare = std::make_unique<BareEmbree>(device.get(), *f.mesh);
@@ -141,16 +162,18 @@ int runBenchmarks(const BenchOptions& options) {
   }
   const long fixtureRss = peakRssKiB();
 
-  for (const MeshCase& c : kMeshes) {
+  for (const MeshCase& c : cases) {
     const std::string label = c.label;
-    const std::filesystem::path path = options.meshDir / c.file;
     const Fixture& f = fixtures.at(label);
-    benchmark::RegisterBenchmark(("Import/" + label).c_str(), [path](benchmark::State& state) {
-      for (auto _ : state) {
-        benchmark::DoNotOptimize(mesh::importMesh(path));
-      }
-      state.counters["triangles"] = static_cast<double>(mesh::importMesh(path).triangles.size());
-    })->Unit(benchmark::kMillisecond);
+    if (c.file != nullptr) {
+      const std::filesystem::path path = options.meshDir / c.file;
+      benchmark::RegisterBenchmark(("Import/" + label).c_str(), [path](benchmark::State& state) {
+        for (auto _ : state) {
+          benchmark::DoNotOptimize(mesh::importMesh(path));
+        }
+        state.counters["triangles"] = static_cast<double>(mesh::importMesh(path).triangles.size());
+      })->Unit(benchmark::kMillisecond);
+    }
     benchmark::RegisterBenchmark(("BuildBVH/Skein/" + label).c_str(), [&f](
                                                                           benchmark::State& state) {
       scene::RayScene scene;
@@ -217,10 +240,12 @@ int runBenchmarks(const BenchOptions& options) {
   benchmark::RunSpecifiedBenchmarks(&reporter);
   benchmark::Shutdown();
 
-  std::cout << "\nPeak memory with all three meshes loaded, BVHs built: " << fixtureRss / 1024
-            << " MiB\n"
+  std::cout << "\nPeak memory with "
+            << (cases.size() == kMeshes.size() ? "all three meshes" : "the meshes")
+            << " loaded, BVHs built: " << fixtureRss / 1024 << " MiB\n"
             << "Skein query throughput as a share of bare Embree's (target >= 80 %), "
-            << std::thread::hardware_concurrency() << " cores:\n";
+            << std::thread::hardware_concurrency() << " cores"
+            << (options.quick ? "; a quick run is too short to check it" : "") << ":\n";
   bool ok = true;
   for (const auto& [name, rate] : reporter.rates) {
     const auto pos = name.find("/Skein/");
@@ -240,7 +265,8 @@ int runBenchmarks(const BenchOptions& options) {
               << std::setprecision(2) << rate / 1e6 << " vs " << bare->second / 1e6 << " Mrays/s)"
               << (share >= 0.8 ? "" : "  BELOW TARGET") << '\n';
   }
-  return ok ? 0 : 1;
+  // Shares from a quick run's few, short repetitions are noise on a loaded machine.
+  return ok || options.quick ? 0 : 1;
 }
 
 }  // namespace skein::bench

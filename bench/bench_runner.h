@@ -10,12 +10,14 @@ namespace skein::bench {
 
 struct BenchOptions {
   std::filesystem::path meshDir = "build/bench_meshes";  // where fetch_bench_meshes.sh puts them
-  bool quick = false;                                    // fewer rays, shorter runs
-  std::optional<std::filesystem::path> jsonOut;          // Google Benchmark JSON report
+  bool quick = false;  // fewer rays, shorter runs, missing meshes skipped, shares not checked
+  std::optional<std::filesystem::path> jsonOut;  // Google Benchmark JSON report
 };
 
-// Runs the benchmarks and prints a summary; returns 1 when a query benchmark keeps less than
-// 80 % of bare Embree's throughput, 0 otherwise. Throws InputError when meshes are missing.
+// Runs the benchmarks and prints a summary. A full run returns 1 when a query benchmark keeps
+// less than 80 % of bare Embree's throughput, 0 otherwise, and throws InputError when meshes are
+// missing. A quick run (a smoke test) skips the missing meshes, runs on a built-in sphere when
+// none is there, and returns 0 whatever the shares.
 int runBenchmarks(const BenchOptions& options);
 
 }  // namespace skein::bench
