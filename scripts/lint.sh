@@ -1,0 +1,152 @@
+#!/usr/bin/env bash
+# Checks formatting (clang-format, no diff allowed) and tidiness (clang-tidy with the repo's
+# .clang-tidy; any warning fails) with the installed (Debian 12: 14.x) tools. CI runs it.
+#
+# Usage: scripts/lint.sh [--format-only | --tidy-only] [--tests]
+#   --format-only   clang-format only (needs no build directory)
+#   --tidy-only     clang-tidy only
+#   --tests         clang-tidy also checks tests/ (not in CI: about 40 % more time, and the
+#                   tests are not clean yet)
+#
+# clang-format checks every tracked .cpp and .h. clang-tidy reads build/release/
+# compile_commands.json, which `cmake --preset release` writes (scripts/test.sh does that; no
+# build is needed), and checks every tracked .cpp in src/, app/, cli/ and bench/, LINT_JOBS at a
+# time (default: the number of cores); about 12 s of CPU per file. Full output goes to
+# build/lint/; the summary lists each warning once (a header's warning is reported by every file
+# that includes it).
+# Environment: LINT_JOBS, LINT_BUILD_DIR (default build/release), CLANG_FORMAT, CLANG_TIDY.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+root=$(pwd)
+
+do_format=1
+do_tidy=1
+dirs=(src app cli bench)
+for arg in "$@"; do
+  case "$arg" in
+    --format-only) do_tidy=0 ;;
+    --tidy-only) do_format=0 ;;
+    --tests) dirs+=(tests) ;;
+    *) echo "usage: scripts/lint.sh [--format-only | --tidy-only] [--tests]" >&2; exit 2 ;;
+  esac
+done
+
+clang_format=${CLANG_FORMAT:-clang-format}
+clang_tidy=${CLANG_TIDY:-clang-tidy}
+build_dir=${LINT_BUILD_DIR:-build/release}
+jobs=${LINT_JOBS:-$(nproc)}
+out=build/lint
+mkdir -p "$out"
+
+need() {
+  command -v "$1" > /dev/null || { echo "lint: $1 not found; install it: scripts/install_deps.sh" >&2; exit 2; }
+}
+
+failed=()
+
+# --- clang-format --------------------------------------------------------------------------
+if [ "$do_format" = 1 ]; then
+  need "$clang_format"
+  start=$SECONDS
+  mapfile -t files < <(git ls-files '*.cpp' '*.h')
+  "$clang_format" --dry-run --Werror "${files[@]}" > "$out/clang-format.log" 2>&1 || true
+  mapfile -t unformatted < <(sed -n 's/^\(.*\):[0-9]*:[0-9]*: error: code should be clang-formatted.*/\1/p' \
+                               "$out/clang-format.log" | sort -u)
+  # Anything else clang-format says (an unreadable file, a bad .clang-format) is an error too.
+  other=$(grep -v -e 'code should be clang-formatted' -e '^ *^' "$out/clang-format.log" \
+            | grep -E '(error|warning):' || true)
+  echo "== clang-format ($("$clang_format" --version | grep -o '[0-9][0-9.]*' | head -1)):" \
+       "${#files[@]} files, ${#unformatted[@]} not formatted ($((SECONDS - start)) s)"
+  for f in "${unformatted[@]}"; do
+    echo "   $f: $(grep -c "^$f:[0-9]*:[0-9]*: error: code should be clang-formatted" "$out/clang-format.log") place(s)"
+  done
+  if [ ${#unformatted[@]} -gt 0 ]; then
+    echo "   fix: clang-format -i ${unformatted[*]}"
+    failed+=("format: ${#unformatted[@]} file(s)")
+  fi
+  if [ -n "$other" ]; then
+    echo "$other" | sed 's/^/   /'
+    failed+=("clang-format errors")
+  fi
+fi
+
+# --- clang-tidy ----------------------------------------------------------------------------
+if [ "$do_tidy" = 1 ]; then
+  need "$clang_tidy"
+  db=$build_dir/compile_commands.json
+  if [ ! -f "$db" ]; then
+    echo "lint: $db not found; configure first: cmake --preset release (scripts/test.sh does)" >&2
+    exit 2
+  fi
+  start=$SECONDS
+  mapfile -t all < <(git ls-files "${dirs[@]/%//*.cpp}")
+  # Only files the build compiles (app/ is absent when configured with SKEIN_BUILD_APP=OFF):
+  # clang-tidy's fallback flags for a file outside the database would only give bogus errors.
+  mapfile -t in_db < <(sed -n 's/^ *"file": "\(.*\)",\{0,1\}$/\1/p' "$db" | sort -u)
+  files=()
+  skipped=()
+  for f in "${all[@]}"; do
+    if printf '%s\n' "${in_db[@]}" | grep -qxF "$root/$f"; then files+=("$f"); else skipped+=("$f"); fi
+  done
+  if [ ${#files[@]} = 0 ]; then echo "lint: no file to check is in $db" >&2; exit 2; fi
+  rm -rf "$out/tidy"
+  mkdir -p "$out/tidy"
+  # One clang-tidy per file, $jobs at a time; each file's output and exit code in its own log.
+  # -Wno-error: a build configured with SKEIN_WERROR=ON has -Werror in its compile commands,
+  # which would turn clang's own warnings (not the .clang-tidy checks) into errors here.
+  export clang_tidy build_dir out
+  printf '%s\0' "${files[@]}" | xargs -0 -n1 -P "$jobs" bash -c '
+    log=$out/tidy/${1//\//_}.log
+    t0=$EPOCHREALTIME
+    "$clang_tidy" -p "$build_dir" --quiet --warnings-as-errors="*" --extra-arg=-Wno-error "$1" \
+      > "$log" 2>&1 && rc=0 || rc=$?
+    echo "$1 $rc $(awk -v a="$t0" -v b="$EPOCHREALTIME" "BEGIN { printf \"%.1f\", b - a }")" > "$log.rc"' _
+  cat "$out"/tidy/*.log > "$out/clang-tidy.log" 2>/dev/null || true
+  # Diagnostics as path:line:col: level: message [check], paths relative to the repo, each once.
+  diags=$(sed -n 's#^\(/[^:]*\):\([0-9]*\):\([0-9]*\): \(warning\|error\): \(.*\) \[\([^]]*\)\]$#\1:\2:\3: \6: \5#p' \
+            "$out"/tidy/*.log | sed "s#^$root/##" | sed 's/,-warnings-as-errors//' | sort -t: -k1,1 -k2,2n -k3,3n | uniq)
+  parse_errors=$(echo "$diags" | grep ': clang-diagnostic-error: ' || true)
+  warnings=$(echo "$diags" | grep -v -e ': clang-diagnostic-error: ' -e '^$' || true)
+  # A file whose clang-tidy failed without reporting a diagnostic (crash, bad flags).
+  crashed=()
+  unparsable=()
+  for rc in "$out"/tidy/*.rc; do
+    read -r f code _ < "$rc"
+    log=${rc%.rc}
+    if grep -q 'clang-diagnostic-error' "$log"; then unparsable+=("$f");
+    elif [ "$code" != 0 ] && ! grep -qE ': (warning|error): ' "$log"; then crashed+=("$f"); fi
+  done
+  slowest=$(sort -k3 -n -r "$out"/tidy/*.rc | head -3 | awk '{printf "%s%s %ss", sep, $1, $3; sep=", "}')
+  echo "== clang-tidy ($("$clang_tidy" --version | grep -o 'version [0-9.]*' | cut -d' ' -f2)):" \
+       "${#files[@]} files from $db, $jobs jobs ($((SECONDS - start)) s; slowest: $slowest)"
+  if [ ${#skipped[@]} -gt 0 ]; then
+    echo "   not in the compile database, not checked: ${skipped[*]}"
+  fi
+  if [ ${#unparsable[@]} -gt 0 ]; then
+    echo "   could not parse ${#unparsable[@]} file(s) (compiler errors, so their checks are incomplete):"
+    echo "$parse_errors" | sed 's/^/     /'
+    echo "   (clang 14 cannot use libstdc++ 12's range views, std::views::* or std::ranges::*_view"
+    echo "    or subrange: LLVM issue 44178, fixed in clang 16. std::ranges algorithms and std::span"
+    echo "    are fine; for reverse iteration use an rbegin()/rend() loop.)"
+    failed+=("tidy: ${#unparsable[@]} unparsable file(s)")
+  fi
+  if [ ${#crashed[@]} -gt 0 ]; then
+    echo "   clang-tidy failed without a diagnostic on: ${crashed[*]} (see $out/tidy/)"
+    failed+=("tidy: ${#crashed[@]} failed run(s)")
+  fi
+  if [ -n "$warnings" ]; then
+    n=$(echo "$warnings" | wc -l)
+    echo "   $n warning(s) (path:line:col: check: message):"
+    echo "$warnings" | sed 's/^/     /'
+    echo "   by check:"
+    echo "$warnings" | awk -F': ' '{print $2}' | sort | uniq -c | sort -rn | sed 's/^/     /'
+    failed+=("tidy: $n warning(s)")
+  fi
+  echo "   full output: $out/clang-tidy.log"
+fi
+
+if [ ${#failed[@]} -gt 0 ]; then
+  echo "lint: FAILED ($(IFS=';'; echo "${failed[*]}" | sed 's/;/; /g'))"
+  exit 1
+fi
+echo "lint: OK"
