@@ -1,4 +1,5 @@
 #include "bench_runner.h"
+#include "tool_benchmarks.h"
 
 #include "bare_embree.h"
 
@@ -222,6 +223,8 @@ int runBenchmarks(const BenchOptions& options) {
       });
     }
   }
+
+  registerToolBenchmarks();
 
   std::vector<std::string> argStorage = {"skein-bench"};
   argStorage.emplace_back(options.quick ? "--benchmark_min_time=0.05" : "--benchmark_min_time=0.5");
