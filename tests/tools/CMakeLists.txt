@@ -1,1 +1,1 @@
-skein_add_test(test_tools SOURCES plane/test_plane_tool.cpp)
+skein_add_test(test_tools SOURCES plane/test_plane_tool.cpp ink/test_drying.cpp)
