@@ -1,6 +1,7 @@
 #include "bench_runner.h"
 
 #include "bare_embree.h"
+#include "curve_bench.h"
 
 #include "skein/error.h"
 #include "skein/mesh/mesh_import.h"
@@ -199,6 +200,8 @@ int runBenchmarks(const BenchOptions& options) {
       });
     }
   }
+
+  registerCurveBenchmarks();
 
   std::vector<std::string> argStorage = {"skein-bench"};
   argStorage.emplace_back(options.quick ? "--benchmark_min_time=0.05" : "--benchmark_min_time=0.5");

@@ -47,7 +47,10 @@ endfunction()
 
 skein_area(base SOURCES error.cpp file_access.cpp)
 skein_area(json SOURCES json/json_depth.cpp json/json_reader.cpp json/json_vec.cpp DEPENDS base)
-skein_area(geometry SOURCES geometry/plane.cpp geometry/plane_grid.cpp DEPENDS base)
+skein_area(geometry
+  SOURCES geometry/plane.cpp geometry/plane_grid.cpp geometry/bspline.cpp geometry/curve_fit.cpp
+          geometry/stroke_average.cpp
+  DEPENDS base)
 skein_area(view SOURCES view/camera.cpp view/framing.cpp view/navigation.cpp DEPENDS geometry)
 skein_area(mesh
   SOURCES mesh/triangle_mesh.cpp mesh/primitives.cpp mesh/mesh_file_check.cpp mesh/mesh_import.cpp

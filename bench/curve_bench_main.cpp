@@ -1,0 +1,14 @@
+// skein_curve_bench: the curve benchmarks on their own (no benchmark meshes needed). Takes Google
+// Benchmark's flags (--benchmark_filter, --benchmark_min_time, ...).
+
+#include "curve_bench.h"
+
+#include <benchmark/benchmark.h>
+
+int main(int argc, char** argv) {
+  skein::bench::registerCurveBenchmarks();
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -1,0 +1,392 @@
+#include "skein/geometry/curve_fit.h"
+
+#include "bspline_basis.h"
+
+#include "skein/error.h"
+
+#include <Eigen/Cholesky>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <string>
+#include <utility>
+
+namespace skein::geometry {
+
+namespace {
+
+constexpr int kDegree = 3;
+// Averages of pure noise stay below this many standard errors (about the 99.9 % quantile of the
+// norm of a 2D or 3D Gaussian vector).
+constexpr double kNoiseBound = 4.0;
+
+void checkOptions(const CurveFitOptions& o) {
+  const auto positive = [](double v, const char* name) {
+    if (!(v > 0.0) || !std::isfinite(v)) {
+      throw InputError(std::string("curve fit: expected ") + name +
+                       " > 0 and finite, found " + std::to_string(v));
+    }
+  };
+  positive(o.tolerance, "tolerance");
+  positive(o.errorWindow, "errorWindow");
+  positive(o.cornerWindow, "cornerWindow");
+  if (!(o.smoothing >= 0.0) || !std::isfinite(o.smoothing)) {
+    throw InputError("curve fit: expected smoothing >= 0, found " + std::to_string(o.smoothing));
+  }
+  if (o.maxControlPoints < 4) {
+    throw InputError("curve fit: expected maxControlPoints >= 4, found " +
+                     std::to_string(o.maxControlPoints));
+  }
+  if (!(o.duplicateDistance >= 0.0) || o.parameterPasses < 0) {
+    throw InputError("curve fit: expected duplicateDistance >= 0 and parameterPasses >= 0");
+  }
+}
+
+// [1 2 1] / 4 smoothing of the interior samples; the ends are kept.
+template <int Dim>
+PolylineN<Dim> smoothed(const PolylineN<Dim>& s) {
+  PolylineN<Dim> q = s;
+  for (std::size_t i = 1; i + 1 < s.size(); ++i) {
+    q[i] = 0.25 * (s[i - 1] + 2.0 * s[i] + s[i + 1]);
+  }
+  return q;
+}
+
+template <int Dim>
+std::vector<double> cumulativeLength(const PolylineN<Dim>& q) {
+  std::vector<double> t(q.size(), 0.0);
+  for (std::size_t i = 1; i < q.size(); ++i) {
+    t[i] = t[i - 1] + (q[i] - q[i - 1]).norm();
+  }
+  return t;
+}
+
+// Corner sample indices of the smoothed polyline q with cumulative lengths t, with their turning
+// angles, in order.
+template <int Dim>
+std::vector<std::pair<int, double>> cornersOf(const PolylineN<Dim>& q, const std::vector<double>& t,
+                                              const CurveFitOptions& o) {
+  const std::size_t n = q.size();
+  const double length = t.back();
+  const double w = std::min(o.cornerWindow, 0.25 * length);
+  std::vector<std::pair<int, double>> out;
+  if (n < 5 || !(w > 0.0)) {
+    return out;
+  }
+  const double threshold = o.cornerAngle * std::numbers::pi / 180.0;
+  std::vector<double> angle(n, 0.0);
+  std::size_t before = 0;
+  std::size_t after = 0;
+  for (std::size_t i = 1; i + 1 < n; ++i) {
+    if (t[i] < w || t[i] > length - w) {
+      continue;
+    }
+    while (before + 1 < i && t[before + 1] <= t[i] - w) {
+      ++before;
+    }
+    after = std::max(after, i + 1);
+    while (after + 1 < n && t[after] < t[i] + w) {
+      ++after;
+    }
+    const VecN<Dim> u = q[i] - q[before];
+    const VecN<Dim> v = q[after] - q[i];
+    const double dot = u.dot(v);
+    const double cross = std::sqrt(std::max(0.0, u.squaredNorm() * v.squaredNorm() - dot * dot));
+    angle[i] = std::atan2(cross, dot);
+  }
+  std::size_t lo = 0;
+  std::size_t hi = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!(angle[i] > threshold)) {
+      continue;
+    }
+    while (t[lo] < t[i] - w) {
+      ++lo;
+    }
+    hi = std::max(hi, i);
+    while (hi + 1 < n && t[hi + 1] <= t[i] + w) {
+      ++hi;
+    }
+    bool isMax = true;
+    for (std::size_t j = lo; j <= hi && isMax; ++j) {
+      isMax = !(angle[j] > angle[i] || (angle[j] == angle[i] && j < i));
+    }
+    if (isMax) {
+      out.emplace_back(static_cast<int>(i), angle[i]);
+    }
+  }
+  return out;
+}
+
+std::vector<double> knotVector(const std::vector<double>& simple, const std::vector<double>& corners,
+                               double length) {
+  std::vector<double> knots(kDegree + 1, 0.0);
+  std::vector<double> interior = simple;
+  for (const double c : corners) {
+    interior.insert(interior.end(), kDegree, c);
+  }
+  std::sort(interior.begin(), interior.end());
+  knots.insert(knots.end(), interior.begin(), interior.end());
+  knots.insert(knots.end(), kDegree + 1, length);
+  return knots;
+}
+
+}  // namespace
+
+template <int Dim>
+std::vector<int> findCorners(const PolylineN<Dim>& samples, const CurveFitOptions& options) {
+  checkOptions(options);
+  const PolylineN<Dim> q = smoothed(samples);
+  std::vector<int> out;
+  for (const auto& [index, angle] : cornersOf(q, cumulativeLength(q), options)) {
+    out.push_back(index);
+  }
+  return out;
+}
+
+template <int Dim>
+CurveFit<Dim> fitCurve(const PolylineN<Dim>& samples, const CurveFitOptions& options) {
+  using Point = VecN<Dim>;
+  checkOptions(options);
+
+  // Kept samples: finite, and apart from the previous kept one.
+  std::vector<int> keptIndex;
+  PolylineN<Dim> s;
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    if (!samples[i].allFinite()) {
+      throw InputError("curve fit: sample " + std::to_string(i) + " is not finite");
+    }
+    if (s.empty() || (samples[i] - s.back()).norm() > options.duplicateDistance) {
+      s.push_back(samples[i]);
+      keptIndex.push_back(static_cast<int>(i));
+    }
+  }
+  if (s.size() < 2) {
+    throw InputError("curve fit: expected at least 2 distinct samples, found " +
+                     std::to_string(s.size()));
+  }
+  const std::size_t n = s.size();
+  const PolylineN<Dim> q = smoothed(s);
+  const std::vector<double> t = cumulativeLength(q);
+  const double length = t.back();
+  if (!(length > 0.0)) {
+    throw InputError("curve fit: the samples have no length");
+  }
+
+  // Corners, the strongest first when there is no room for all of them.
+  std::vector<std::pair<int, double>> found = cornersOf(q, t, options);
+  const std::size_t maxCorners = static_cast<std::size_t>((options.maxControlPoints - 4) / 3);
+  if (found.size() > maxCorners) {
+    std::stable_sort(found.begin(), found.end(),
+                     [](const auto& a, const auto& b) { return a.second > b.second; });
+    found.resize(maxCorners);
+    std::sort(found.begin(), found.end());
+  }
+  CurveFit<Dim> fit;
+  std::vector<double> cornerT;
+  std::vector<std::size_t> pieceStart = {0};
+  for (const auto& [index, angle] : found) {
+    cornerT.push_back(t[static_cast<std::size_t>(index)]);
+    pieceStart.push_back(static_cast<std::size_t>(index));
+    fit.corners.push_back({keptIndex[static_cast<std::size_t>(index)],
+                           t[static_cast<std::size_t>(index)], s[static_cast<std::size_t>(index)]});
+  }
+  pieceStart.push_back(n - 1);
+  // The piece of each sample (a corner sample ends its piece) and its parameter bounds.
+  std::vector<std::size_t> piece(n, 0);
+  for (std::size_t p = 0; p + 1 < pieceStart.size(); ++p) {
+    for (std::size_t i = pieceStart[p]; i <= pieceStart[p + 1]; ++i) {
+      piece[i] = p;
+    }
+  }
+  // The end and corner samples keep their parameters (the ends, the corner knots), so that the
+  // curve cannot run on past the samples; the others are corrected.
+  const auto isFixed = [&](std::size_t i) {
+    return i == 0 || i == n - 1 ||
+           std::binary_search(pieceStart.begin() + 1, pieceStart.end() - 1, i);
+  };
+
+  std::vector<double> u = t;
+  std::vector<double> simple;
+  std::vector<Point> residual(n);
+  std::vector<Point> prefix(n + 1);
+  std::vector<double> averaged(n);
+  std::vector<std::size_t> windowCount(n);  // samples in each average
+  const double energyScale = options.smoothing * length * length * length;
+  const int gaussCount = 2;
+  const double gaussX[2] = {0.5 - 0.5 / std::sqrt(3.0), 0.5 + 0.5 / std::sqrt(3.0)};
+  detail::BasisRows ders;
+  BSpline<Dim>& curve = fit.curve;
+  curve.degree = kDegree;
+
+  while (true) {
+    curve.knots = knotVector(simple, cornerT, length);
+    const int count = static_cast<int>(curve.knots.size()) - kDegree - 1;
+    Eigen::MatrixXd m = Eigen::MatrixXd::Zero(count, count);
+    Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(count, Dim);
+    const double dataWeight = 1.0 / static_cast<double>(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const int k = detail::findSpan(kDegree, curve.knots, count, u[i]);
+      detail::basisDerivatives(k, u[i], kDegree, curve.knots, 0, ders);
+      for (int a = 0; a <= kDegree; ++a) {
+        const double na = dataWeight * ders[0][a];
+        for (int b = 0; b <= kDegree; ++b) {
+          m(k - kDegree + a, k - kDegree + b) += na * ders[0][b];
+        }
+        rhs.row(k - kDegree + a) += na * s[i].transpose();
+      }
+    }
+    if (energyScale > 0.0) {
+      for (int k = kDegree; k < count; ++k) {
+        const double t0 = curve.knots[static_cast<std::size_t>(k)];
+        const double h = curve.knots[static_cast<std::size_t>(k) + 1] - t0;
+        if (!(h > 0.0)) {
+          continue;
+        }
+        for (int g = 0; g < gaussCount; ++g) {
+          detail::basisDerivatives(k, t0 + gaussX[g] * h, kDegree, curve.knots, 2, ders);
+          const double w = energyScale * 0.5 * h;
+          for (int a = 0; a <= kDegree; ++a) {
+            for (int b = 0; b <= kDegree; ++b) {
+              m(k - kDegree + a, k - kDegree + b) += w * ders[2][a] * ders[2][b];
+            }
+          }
+        }
+      }
+    }
+    m.diagonal().array() += 1e-12 * m.diagonal().maxCoeff();
+    const Eigen::MatrixXd solution = m.llt().solve(rhs);
+    curve.controlPoints.resize(static_cast<std::size_t>(count));
+    for (int j = 0; j < count; ++j) {
+      curve.controlPoints[static_cast<std::size_t>(j)] = solution.row(j).transpose();
+    }
+    ++fit.iterations;
+
+    // Parameter correction (Newton steps towards the closest curve point), then residuals.
+    const auto pointAt = [&](double at, int order, Point* out) {
+      const int k = detail::findSpan(kDegree, curve.knots, count, at);
+      detail::basisDerivatives(k, at, kDegree, curve.knots, order, ders);
+      for (int r = 0; r <= order; ++r) {
+        out[r].setZero();
+        for (int j = 0; j <= kDegree; ++j) {
+          out[r] += ders[r][j] * curve.controlPoints[static_cast<std::size_t>(k - kDegree + j)];
+        }
+      }
+    };
+    Point d[2];
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!isFixed(i)) {
+        // A corner sample ends one piece and starts the next: stay between them.
+        const std::size_t first = pieceStart[piece[i]];
+        const std::size_t last = pieceStart[piece[i] + 1];
+        const double lo = t[first];
+        const double hi = t[last];
+        // Gauss-Newton steps, each at most the distance to the neighbouring samples.
+        const double reach = 0.5 * (t[std::min(i + 1, n - 1)] - t[i > 0 ? i - 1 : 0]) + 1e-12;
+        for (int pass = 0; pass < options.parameterPasses; ++pass) {
+          pointAt(u[i], 1, d);
+          const double speed2 = d[1].squaredNorm();
+          if (speed2 > 0.0) {
+            const double step = std::clamp((s[i] - d[0]).dot(d[1]) / speed2, -reach, reach);
+            u[i] = std::clamp(u[i] + step, lo, hi);
+          }
+        }
+      }
+      pointAt(u[i], 0, d);
+      residual[i] = s[i] - d[0];
+    }
+
+    // Residuals averaged over errorWindow within each piece, and the worst of each span.
+    prefix[0].setZero();
+    for (std::size_t i = 0; i < n; ++i) {
+      prefix[i + 1] = prefix[i] + residual[i];
+    }
+    const double half = 0.5 * options.errorWindow;
+    std::size_t lo = 0;
+    std::size_t hi = 0;
+    std::size_t currentPiece = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::size_t first = pieceStart[piece[i]];
+      const std::size_t last = pieceStart[piece[i] + 1];
+      if (piece[i] != currentPiece || i == 0) {
+        currentPiece = piece[i];
+        lo = first;
+        hi = i;
+      }
+      lo = std::max(lo, first);
+      while (t[lo] < t[i] - half) {
+        ++lo;
+      }
+      hi = std::max(hi, i);
+      while (hi < last && t[hi + 1] <= t[i] + half) {
+        ++hi;
+      }
+      windowCount[i] = hi + 1 - lo;
+      averaged[i] = ((prefix[hi + 1] - prefix[lo]) / static_cast<double>(windowCount[i])).norm();
+    }
+    // The sample noise, from differences of consecutive residuals (the smooth part cancels):
+    // an average of m residuals of pure noise stays below kNoiseBound * noise / sqrt(m).
+    double squares = 0.0;
+    for (std::size_t i = 1; i < n; ++i) {
+      squares += (residual[i] - residual[i - 1]).squaredNorm();
+    }
+    // Corrected (closest-point) residuals are normal to the curve: Dim - 1 coordinates of noise.
+    const double coordinates = options.parameterPasses > 0 ? Dim - 1 : Dim;
+    fit.noise = n > 1 ? std::sqrt(squares / (2.0 * coordinates * static_cast<double>(n - 1))) : 0.0;
+    std::vector<std::pair<double, int>> spanError;  // (worst averaged error, span)
+    fit.maxAveragedError = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+      fit.maxAveragedError = std::max(fit.maxAveragedError, averaged[i]);
+      const double allowance = kNoiseBound * fit.noise / std::sqrt(static_cast<double>(windowCount[i]));
+      if (averaged[i] > std::max(options.tolerance, allowance)) {
+        const int k = detail::findSpan(kDegree, curve.knots, count, u[i]);
+        const auto it = std::find_if(spanError.begin(), spanError.end(),
+                                     [k](const auto& e) { return e.second == k; });
+        if (it == spanError.end()) {
+          spanError.emplace_back(averaged[i], k);
+        } else {
+          it->first = std::max(it->first, averaged[i]);
+        }
+      }
+    }
+    const int room = options.maxControlPoints - count;
+    if (spanError.empty() || room <= 0) {
+      break;
+    }
+    std::stable_sort(spanError.begin(), spanError.end(),
+                     [](const auto& a, const auto& b) { return a.first > b.first; });
+    int added = 0;
+    for (const auto& [error, k] : spanError) {
+      if (added == room) {
+        break;
+      }
+      const double a = curve.knots[static_cast<std::size_t>(k)];
+      const double b = curve.knots[static_cast<std::size_t>(k) + 1];
+      if (b - a > 1e-9 * length) {
+        simple.push_back(0.5 * (a + b));
+        ++added;
+      }
+    }
+    if (added == 0) {
+      break;
+    }
+  }
+
+  double sum = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double e = residual[i].norm();
+    fit.maxError = std::max(fit.maxError, e);
+    sum += e * e;
+  }
+  fit.rmsError = std::sqrt(sum / static_cast<double>(n));
+  fit.controlPointCount = static_cast<int>(curve.controlPoints.size());
+  return fit;
+}
+
+template std::vector<int> findCorners(const PolylineN<2>&, const CurveFitOptions&);
+template std::vector<int> findCorners(const PolylineN<3>&, const CurveFitOptions&);
+template CurveFit<2> fitCurve(const PolylineN<2>&, const CurveFitOptions&);
+template CurveFit<3> fitCurve(const PolylineN<3>&, const CurveFitOptions&);
+
+}  // namespace skein::geometry
