@@ -250,8 +250,8 @@ std::vector<typename BSpline<Dim>::Point> BSpline<Dim>::polyline(double toleranc
     constexpr int kStart = 4;
     for (int q = kStart - 1; q >= 0; --q) {
       const double t0 = knots[i] + (knots[i + 1] - knots[i]) * q / kStart;
-      const double t1 = q + 1 == kStart ? knots[i + 1]
-                                        : knots[i] + (knots[i + 1] - knots[i]) * (q + 1) / kStart;
+      const double t1 =
+          q + 1 == kStart ? knots[i + 1] : knots[i] + (knots[i + 1] - knots[i]) * (q + 1) / kStart;
       stack.push_back({t0, t1, evaluate(t0), evaluate(t1), 0});
     }
     while (!stack.empty()) {
@@ -259,10 +259,10 @@ std::vector<typename BSpline<Dim>::Point> BSpline<Dim>::polyline(double toleranc
       stack.pop_back();
       const double tm = 0.5 * (piece.t0 + piece.t1);
       const Point m = evaluate(tm);
-      const double error =
-          std::max({segmentDistance(m, piece.a, piece.b),
-                    segmentDistance(evaluate(0.75 * piece.t0 + 0.25 * piece.t1), piece.a, piece.b),
-                    segmentDistance(evaluate(0.25 * piece.t0 + 0.75 * piece.t1), piece.a, piece.b)});
+      const double error = std::max(
+          {segmentDistance(m, piece.a, piece.b),
+           segmentDistance(evaluate(0.75 * piece.t0 + 0.25 * piece.t1), piece.a, piece.b),
+           segmentDistance(evaluate(0.25 * piece.t0 + 0.75 * piece.t1), piece.a, piece.b)});
       if (error > tolerance && piece.depth < 20) {
         stack.push_back({tm, piece.t1, m, piece.b, piece.depth + 1});
         stack.push_back({piece.t0, tm, piece.a, m, piece.depth + 1});
@@ -312,9 +312,8 @@ template <int Dim>
 BSpline<Dim> insertKnot(const BSpline<Dim>& curve, double t, int times) {
   curve.validate();
   if (!(t > curve.startParameter() && t < curve.endParameter())) {
-    throw InputError("knot insertion: expected a parameter inside (" +
-                     num(curve.startParameter()) + ", " + num(curve.endParameter()) +
-                     "), found " + num(t));
+    throw InputError("knot insertion: expected a parameter inside (" + num(curve.startParameter()) +
+                     ", " + num(curve.endParameter()) + "), found " + num(t));
   }
   const int p = curve.degree;
   const auto multiplicity = std::count(curve.knots.begin(), curve.knots.end(), t);
@@ -358,9 +357,8 @@ std::vector<CubicBezier<Dim>> toCubicBeziers(const BSpline<Dim>& curve) {
   }
   BSpline<Dim> c = curve;
   std::vector<double> interior;
-  for (std::size_t i = static_cast<std::size_t>(p) + 1; i + static_cast<std::size_t>(p) + 1 <
-                                                        curve.knots.size();
-       ++i) {
+  for (std::size_t i = static_cast<std::size_t>(p) + 1;
+       i + static_cast<std::size_t>(p) + 1 < curve.knots.size(); ++i) {
     if (interior.empty() || interior.back() != curve.knots[i]) {
       interior.push_back(curve.knots[i]);
     }

@@ -24,8 +24,8 @@ constexpr double kNoiseBound = 4.0;
 void checkOptions(const CurveFitOptions& o) {
   const auto positive = [](double v, const char* name) {
     if (!(v > 0.0) || !std::isfinite(v)) {
-      throw InputError(std::string("curve fit: expected ") + name +
-                       " > 0 and finite, found " + std::to_string(v));
+      throw InputError(std::string("curve fit: expected ") + name + " > 0 and finite, found " +
+                       std::to_string(v));
     }
   };
   positive(o.tolerance, "tolerance");
@@ -119,8 +119,8 @@ std::vector<std::pair<int, double>> cornersOf(const PolylineN<Dim>& q, const std
   return out;
 }
 
-std::vector<double> knotVector(const std::vector<double>& simple, const std::vector<double>& corners,
-                               double length) {
+std::vector<double> knotVector(const std::vector<double>& simple,
+                               const std::vector<double>& corners, double length) {
   std::vector<double> knots(kDegree + 1, 0.0);
   std::vector<double> interior = simple;
   for (const double c : corners) {
@@ -213,7 +213,9 @@ CurveFit<Dim> fitCurve(const PolylineN<Dim>& samples, const CurveFitOptions& opt
   std::vector<Point> prefix(n + 1);
   std::vector<double> averaged(n);
   std::vector<std::size_t> windowCount(n);  // samples in each average
-  const double energyScale = options.smoothing * length * length * length;
+  // The fairness energy int |C'''(u)|^2 du with u = t / length: length^5 int |C'''(t)|^2 dt.
+  constexpr int kEnergyOrder = 3;
+  const double energyScale = options.smoothing * std::pow(length, 2 * kEnergyOrder - 1);
   const int gaussCount = 2;
   const double gaussX[2] = {0.5 - 0.5 / std::sqrt(3.0), 0.5 + 0.5 / std::sqrt(3.0)};
   detail::BasisRows ders;
@@ -245,11 +247,12 @@ CurveFit<Dim> fitCurve(const PolylineN<Dim>& samples, const CurveFitOptions& opt
           continue;
         }
         for (int g = 0; g < gaussCount; ++g) {
-          detail::basisDerivatives(k, t0 + gaussX[g] * h, kDegree, curve.knots, 2, ders);
+          detail::basisDerivatives(k, t0 + gaussX[g] * h, kDegree, curve.knots, kEnergyOrder, ders);
           const double w = energyScale * 0.5 * h;
           for (int a = 0; a <= kDegree; ++a) {
             for (int b = 0; b <= kDegree; ++b) {
-              m(k - kDegree + a, k - kDegree + b) += w * ders[2][a] * ders[2][b];
+              m(k - kDegree + a, k - kDegree + b) +=
+                  w * ders[kEnergyOrder][a] * ders[kEnergyOrder][b];
             }
           }
         }
@@ -293,8 +296,13 @@ CurveFit<Dim> fitCurve(const PolylineN<Dim>& samples, const CurveFitOptions& opt
           }
         }
       }
-      pointAt(u[i], 0, d);
+      // The residual across the curve: the parameters' drift along it is not an error.
+      pointAt(u[i], 1, d);
       residual[i] = s[i] - d[0];
+      const double speed2 = d[1].squaredNorm();
+      if (speed2 > 0.0) {
+        residual[i] -= (residual[i].dot(d[1]) / speed2) * d[1];
+      }
     }
 
     // Residuals averaged over errorWindow within each piece, and the worst of each span.
@@ -331,14 +339,14 @@ CurveFit<Dim> fitCurve(const PolylineN<Dim>& samples, const CurveFitOptions& opt
     for (std::size_t i = 1; i < n; ++i) {
       squares += (residual[i] - residual[i - 1]).squaredNorm();
     }
-    // Corrected (closest-point) residuals are normal to the curve: Dim - 1 coordinates of noise.
-    const double coordinates = options.parameterPasses > 0 ? Dim - 1 : Dim;
-    fit.noise = n > 1 ? std::sqrt(squares / (2.0 * coordinates * static_cast<double>(n - 1))) : 0.0;
+    // The residuals are across the curve: Dim - 1 coordinates of noise.
+    fit.noise = n > 1 ? std::sqrt(squares / (2.0 * (Dim - 1) * static_cast<double>(n - 1))) : 0.0;
     std::vector<std::pair<double, int>> spanError;  // (worst averaged error, span)
     fit.maxAveragedError = 0.0;
     for (std::size_t i = 0; i < n; ++i) {
       fit.maxAveragedError = std::max(fit.maxAveragedError, averaged[i]);
-      const double allowance = kNoiseBound * fit.noise / std::sqrt(static_cast<double>(windowCount[i]));
+      const double allowance =
+          kNoiseBound * fit.noise / std::sqrt(static_cast<double>(windowCount[i]));
       if (averaged[i] > std::max(options.tolerance, allowance)) {
         const int k = detail::findSpan(kDegree, curve.knots, count, u[i]);
         const auto it = std::find_if(spanError.begin(), spanError.end(),

@@ -58,7 +58,9 @@ struct ArcPolyline {
     return bestArc;
   }
 
-  ArcPolyline reversed() const { return ArcPolyline(PolylineN<Dim>(points.rbegin(), points.rend())); }
+  ArcPolyline reversed() const {
+    return ArcPolyline(PolylineN<Dim>(points.rbegin(), points.rend()));
+  }
 };
 
 void checkOptions(const StrokeAverageOptions& o) {
@@ -66,10 +68,10 @@ void checkOptions(const StrokeAverageOptions& o) {
     throw InputError("stroke average: expected decay in (0, 1], found " + std::to_string(o.decay));
   }
   if (!(o.blendLength > 0.0) || !(o.endSnap >= 0.0) || !(o.sampleSpacing > 0.0) ||
-      !(o.refitTolerance > 0.0)) {
+      !(o.refitTolerance > 0.0) || !(o.maxDistance > 0.0)) {
     throw InputError(
-        "stroke average: expected blendLength, sampleSpacing and refitTolerance > 0 and endSnap "
-        ">= 0");
+        "stroke average: expected blendLength, maxDistance, sampleSpacing and refitTolerance > 0 "
+        "and endSnap >= 0");
   }
 }
 
@@ -192,11 +194,15 @@ StrokeEstimate<Dim> refineEstimate(const StrokeEstimate<Dim>& estimate,
   if (!al.overlaps()) {
     throw InputError("stroke average: the stroke does not overlap the estimate");
   }
+  if (al.meanDistance > options.maxDistance) {
+    throw InputError("stroke average: the stroke lies " + std::to_string(al.meanDistance) +
+                     " from the estimate on average, more than maxDistance " +
+                     std::to_string(options.maxDistance));
+  }
   const double le = e.length();
   const double lc = c.length();
-  const double blend =
-      std::min({options.blendLength, (al.estimateEnd - al.estimateStart) / 3.0,
-                (al.strokeEnd - al.strokeStart) / 3.0});
+  const double blend = std::min({options.blendLength, (al.estimateEnd - al.estimateStart) / 3.0,
+                                 (al.strokeEnd - al.strokeStart) / 3.0});
   const bool strokeStartsInside = al.estimateStart > 0.0;
   const bool strokeEndsInside = al.estimateEnd < le;
   const auto taperE = [&](double s) {

@@ -102,8 +102,7 @@ double coverageGap(const BSpline<Dim>& curve, const PolylineN<Dim>& truth) {
 inline std::vector<double> curvature(const BSpline2& c, int n) {
   std::vector<double> k;
   for (int i = 0; i < n; ++i) {
-    const double t =
-        c.startParameter() + (c.endParameter() - c.startParameter()) * (i + 0.5) / n;
+    const double t = c.startParameter() + (c.endParameter() - c.startParameter()) * (i + 0.5) / n;
     const auto d = c.derivatives(t, 2);
     k.push_back((d[1].x() * d[2].y() - d[1].y() * d[2].x()) / std::pow(d[1].norm(), 3));
   }

@@ -85,8 +85,9 @@ TEST(BSpline, ValidateNamesTheBrokenRule) {
   c = bezierAsSpline();
   c.knots = {0, 0, 0, 0, 0, 0, 0, 0};
   EXPECT_FALSE(message(c).empty());
-  c = {3, {0, 0, 0, 0, 0.5, 0.5, 0.5, 0.5, 1, 1, 1, 1}, {{0, 0}, {1, 0}, {2, 0}, {3, 0}, {4, 0},
-                                                          {5, 0}, {6, 0}, {7, 0}}};
+  c = {3,
+       {0, 0, 0, 0, 0.5, 0.5, 0.5, 0.5, 1, 1, 1, 1},
+       {{0, 0}, {1, 0}, {2, 0}, {3, 0}, {4, 0}, {5, 0}, {6, 0}, {7, 0}}};
   EXPECT_NE(message(c).find("repeated"), std::string::npos);
 }
 
@@ -120,7 +121,8 @@ TEST(BSpline, CubicBeziersReproduceTheCurve) {
     }
     for (int i = 0; i <= 10; ++i) {
       const double s = i / 10.0;
-      const Vec2 bezier = std::pow(1 - s, 3) * b.points[0] + 3 * s * std::pow(1 - s, 2) * b.points[1] +
+      const Vec2 bezier = std::pow(1 - s, 3) * b.points[0] +
+                          3 * s * std::pow(1 - s, 2) * b.points[1] +
                           3 * s * s * (1 - s) * b.points[2] + s * s * s * b.points[3];
       const double t = b.startParameter + s * (b.endParameter - b.startParameter);
       EXPECT_NEAR((bezier - c.evaluate(t)).norm(), 0.0, 1e-12) << k << " " << s;
@@ -134,7 +136,8 @@ TEST(BSpline, LowDegreesAreElevatedAndHighDegreesRefused) {
   ASSERT_EQ(beziers.size(), 2u);
   for (const auto& b : beziers) {
     for (const double s : {0.0, 0.3, 0.8}) {
-      const Vec2 bezier = std::pow(1 - s, 3) * b.points[0] + 3 * s * std::pow(1 - s, 2) * b.points[1] +
+      const Vec2 bezier = std::pow(1 - s, 3) * b.points[0] +
+                          3 * s * std::pow(1 - s, 2) * b.points[1] +
                           3 * s * s * (1 - s) * b.points[2] + s * s * s * b.points[3];
       EXPECT_NEAR((bezier - q.evaluate(b.startParameter + s)).norm(), 0.0, 1e-12);
     }
@@ -147,9 +150,8 @@ TEST(BSpline, LowDegreesAreElevatedAndHighDegreesRefused) {
 
 TEST(BSpline, PolylineStaysWithinTolerance) {
   // A quarter circle-like cubic plus a wiggly span.
-  const BSpline2 c{3,
-                   {0, 0, 0, 0, 1, 2, 2, 2, 2},
-                   {{0, 0}, {0, 50}, {50, 100}, {100, 100}, {100, 0}}};
+  const BSpline2 c{
+      3, {0, 0, 0, 0, 1, 2, 2, 2, 2}, {{0, 0}, {0, 50}, {50, 100}, {100, 100}, {100, 0}}};
   for (const double tol : {1.0, 0.1, 0.01}) {
     const Polyline2 p = c.polyline(tol);
     EXPECT_EQ(p.front(), c.evaluate(0));

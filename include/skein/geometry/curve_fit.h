@@ -11,15 +11,16 @@ namespace skein::geometry {
 
 // Lengths are in the input's units (pixels for a pen stroke).
 struct CurveFitOptions {
-  double tolerance = 1.0;  // largest allowed error once averaged over errorWindow, beyond what
-                           // the estimated sample noise explains (input units)
-  double errorWindow = 20.0;  // arc length over which residuals are averaged, so that pen noise
-                             // is not fitted (input units)
-  double smoothing = 1e-8;   // weight of the bending energy int |C''(u)|^2 du, u in [0, 1] the
-                             // normalised length, against the mean squared error (dimensionless)
-  int maxControlPoints = 32;      // at most this many control points (>= 4)
-  double cornerAngle = 60.0;      // degrees: a turn above this over +-cornerWindow is a corner
-  double cornerWindow = 10.0;     // arc length on each side of a corner candidate (input units)
+  double tolerance = 0.5;      // largest allowed error once averaged over errorWindow, beyond what
+                               // the estimated sample noise explains (input units)
+  double errorWindow = 20.0;   // arc length over which residuals are averaged, so that pen noise
+                               // is not fitted (input units)
+  double smoothing = 1e-9;     // weight of the fairness energy int |C'''(u)|^2 du (the change of
+                               // curvature; u in [0, 1] the normalised length) against the mean
+                               // squared error (dimensionless)
+  int maxControlPoints = 32;   // at most this many control points (>= 4)
+  double cornerAngle = 60.0;   // degrees: a turn above this over +-cornerWindow is a corner
+  double cornerWindow = 10.0;  // arc length on each side of a corner candidate (input units)
   double duplicateDistance = 1e-6;  // a sample this close to the previous kept one is dropped
   int parameterPasses = 0;  // Gauss-Newton corrections of the sample parameters towards their
                             // closest curve points after each solve (they follow pen noise, so
@@ -39,10 +40,10 @@ struct CurveCorner {
 template <int Dim>
 struct CurveFit {
   BSpline<Dim> curve;
-  double maxError = 0.0;       // largest distance from a kept sample to its curve point
-  double rmsError = 0.0;       // root mean square of those distances
+  double maxError = 0.0;          // largest distance from a kept sample to its curve point
+  double rmsError = 0.0;          // root mean square of those distances
   double maxAveragedError = 0.0;  // largest residual averaged over errorWindow
-  double noise = 0.0;  // estimated sample noise (standard deviation of a coordinate)
+  double noise = 0.0;             // estimated sample noise (standard deviation of a coordinate)
   int controlPointCount = 0;
   std::vector<CurveCorner<Dim>> corners;  // in stroke order
   int iterations = 0;                     // solves done

@@ -15,10 +15,12 @@ namespace skein::geometry {
 struct StrokeAverageOptions {
   double decay = 0.5;  // each new stroke multiplies the weight of the earlier ones by this, so
                        // stroke i of n weighs decay^(n - 1 - i); 1 gives the plain mean; (0, 1]
-  double blendLength = 20.0;  // an end of one curve inside the other is blended in over this
-                              // arc length (smoothstep), shortened to a third of the overlap
-  double endSnap = 5.0;  // ends closer than this along the curves are the same end (averaged,
-                         // not blended or extended)
+  double blendLength = 20.0;   // an end of one curve inside the other is blended in over this
+                               // arc length (smoothstep), shortened to a third of the overlap
+  double endSnap = 5.0;        // ends closer than this along the curves are the same end (averaged,
+                               // not blended or extended)
+  double maxDistance = 20.0;   // a stroke farther than this on average from the estimate over
+                               // the overlap does not overlap it
   double sampleSpacing = 1.0;  // arc length between the averaged points that are refitted
   CurveFitOptions fit;         // fits each stroke
   double refitTolerance = 0.25;  // tolerance of the refit of the averaged points (replaces
@@ -67,8 +69,8 @@ StrokeEstimate<Dim> startEstimate(const PolylineN<Dim>& stroke,
 // The estimate after one more stroke: the stroke is fitted, aligned (reversed when it runs back
 // to front), and averaged with the estimate over the overlap, with weight 1 against the
 // estimate's accumulated weight times decay; where it goes past an end it extends the estimate.
-// The result is refitted. Throws InputError when the stroke does not overlap the estimate, or as
-// fitCurve does. Deterministic.
+// The result is refitted. Throws InputError when the stroke does not overlap the estimate (no
+// common extent, or farther than maxDistance on average), or as fitCurve does. Deterministic.
 template <int Dim>
 StrokeEstimate<Dim> refineEstimate(const StrokeEstimate<Dim>& estimate,
                                    const PolylineN<Dim>& stroke,
