@@ -2,6 +2,7 @@
 #include "tool_benchmarks.h"
 
 #include "bare_embree.h"
+#include "curve_bench.h"
 
 #include "skein/error.h"
 #include "skein/mesh/mesh_import.h"
@@ -225,6 +226,7 @@ int runBenchmarks(const BenchOptions& options) {
   }
 
   registerToolBenchmarks();
+  registerCurveBenchmarks();
 
   std::vector<std::string> argStorage = {"skein-bench"};
   argStorage.emplace_back(options.quick ? "--benchmark_min_time=0.05" : "--benchmark_min_time=0.5");
