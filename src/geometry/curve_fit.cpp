@@ -53,13 +53,30 @@ PolylineN<Dim> smoothed(const PolylineN<Dim>& s) {
   return q;
 }
 
+// Chord length along q, measured between anchor samples at least `step` apart (and
+// interpolated by index between them), so that noise on densely spaced samples does not inflate
+// it; the last sample is always an anchor.
 template <int Dim>
-std::vector<double> cumulativeLength(const PolylineN<Dim>& q) {
-  std::vector<double> t(q.size(), 0.0);
-  for (std::size_t i = 1; i < q.size(); ++i) {
-    t[i] = t[i - 1] + (q[i] - q[i - 1]).norm();
+std::vector<double> cumulativeLength(const PolylineN<Dim>& q, double step) {
+  const std::size_t n = q.size();
+  std::vector<double> t(n, 0.0);
+  std::size_t anchor = 0;
+  for (std::size_t i = 1; i < n; ++i) {
+    const double d = (q[i] - q[anchor]).norm();
+    if (d >= step || i + 1 == n) {
+      const double t0 = t[anchor];
+      for (std::size_t j = anchor + 1; j <= i; ++j) {
+        t[j] = t0 + d * static_cast<double>(j - anchor) / static_cast<double>(i - anchor);
+      }
+      anchor = i;
+    }
   }
   return t;
+}
+
+// The anchor spacing of cumulativeLength for these options.
+double anchorStep(const CurveFitOptions& o) {
+  return 0.25 * std::min(o.cornerWindow, o.errorWindow);
 }
 
 // Corner sample indices of the smoothed polyline q with cumulative lengths t, with their turning
@@ -139,7 +156,8 @@ std::vector<int> findCorners(const PolylineN<Dim>& samples, const CurveFitOption
   checkOptions(options);
   const PolylineN<Dim> q = smoothed(samples);
   std::vector<int> out;
-  for (const auto& [index, angle] : cornersOf(q, cumulativeLength(q), options)) {
+  for (const auto& [index, angle] :
+       cornersOf(q, cumulativeLength(q, anchorStep(options)), options)) {
     out.push_back(index);
   }
   return out;
@@ -168,7 +186,7 @@ CurveFit<Dim> fitCurve(const PolylineN<Dim>& samples, const CurveFitOptions& opt
   }
   const std::size_t n = s.size();
   const PolylineN<Dim> q = smoothed(s);
-  const std::vector<double> t = cumulativeLength(q);
+  const std::vector<double> t = cumulativeLength(q, anchorStep(options));
   const double length = t.back();
   if (!(length > 0.0)) {
     throw InputError("curve fit: the samples have no length");
@@ -209,6 +227,14 @@ CurveFit<Dim> fitCurve(const PolylineN<Dim>& samples, const CurveFitOptions& opt
 
   std::vector<double> u = t;
   std::vector<double> simple;
+  struct Solved {
+    BSpline<Dim> curve;
+    std::vector<Point> residual;
+    double noise = 0.0;
+    double maxAveragedError = 0.0;
+    double excess = 0.0;
+  } best;          // the last solve whose new knots helped
+  int stalls = 0;  // solves since then
   std::vector<Point> residual(n);
   std::vector<Point> prefix(n + 1);
   std::vector<double> averaged(n);
@@ -343,11 +369,14 @@ CurveFit<Dim> fitCurve(const PolylineN<Dim>& samples, const CurveFitOptions& opt
     fit.noise = n > 1 ? std::sqrt(squares / (2.0 * (Dim - 1) * static_cast<double>(n - 1))) : 0.0;
     std::vector<std::pair<double, int>> spanError;  // (worst averaged error, span)
     fit.maxAveragedError = 0.0;
+    double excess = 0.0;  // the averaged error beyond the thresholds, summed over the samples
     for (std::size_t i = 0; i < n; ++i) {
       fit.maxAveragedError = std::max(fit.maxAveragedError, averaged[i]);
       const double allowance =
           kNoiseBound * fit.noise / std::sqrt(static_cast<double>(windowCount[i]));
-      if (averaged[i] > std::max(options.tolerance, allowance)) {
+      const double threshold = std::max(options.tolerance, allowance);
+      excess += std::max(0.0, averaged[i] - threshold);
+      if (averaged[i] > threshold) {
         const int k = detail::findSpan(kDegree, curve.knots, count, u[i]);
         const auto it = std::find_if(spanError.begin(), spanError.end(),
                                      [k](const auto& e) { return e.second == k; });
@@ -357,6 +386,13 @@ CurveFit<Dim> fitCurve(const PolylineN<Dim>& samples, const CurveFitOptions& opt
           it->first = std::max(it->first, averaged[i]);
         }
       }
+    }
+    // Knots that did not lower the excess error within two rounds are taken back at the end.
+    if (fit.iterations == 1 || excess < best.excess) {
+      best = {curve, residual, fit.noise, fit.maxAveragedError, excess};
+      stalls = 0;
+    } else if (++stalls == 2) {
+      break;
     }
     const int room = options.maxControlPoints - count;
     if (spanError.empty() || room <= 0) {
@@ -371,7 +407,7 @@ CurveFit<Dim> fitCurve(const PolylineN<Dim>& samples, const CurveFitOptions& opt
       }
       const double a = curve.knots[static_cast<std::size_t>(k)];
       const double b = curve.knots[static_cast<std::size_t>(k) + 1];
-      if (b - a > 1e-9 * length) {
+      if (b - a > options.errorWindow) {  // halves shorter than half a window: no evidence
         simple.push_back(0.5 * (a + b));
         ++added;
       }
@@ -381,6 +417,12 @@ CurveFit<Dim> fitCurve(const PolylineN<Dim>& samples, const CurveFitOptions& opt
     }
   }
 
+  if (stalls > 0) {
+    curve = best.curve;
+    residual = best.residual;
+    fit.noise = best.noise;
+    fit.maxAveragedError = best.maxAveragedError;
+  }
   double sum = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
     const double e = residual[i].norm();
