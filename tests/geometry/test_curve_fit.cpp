@@ -75,9 +75,8 @@ TEST(CurveFit, NoisySCurveHasOneInflectionAndTheTrueCurvatureVariation) {
     EXPECT_LE(fit.controlPointCount, 16) << seed;
     const std::vector<double> k = curvature(fit.curve, 400);
     EXPECT_EQ(signChanges(k), 1) << seed;
-    // The curvature's total variation is within half of the true one (the fit's curvature is
-    // least determined in the last few errorWindows of each end, where it runs on linearly).
-    EXPECT_NEAR(totalVariation(k), trueVariation, 0.5 * trueVariation) << seed;
+    // The curvature's total variation is close to the true one (measured 0.81 to 1.11).
+    EXPECT_NEAR(totalVariation(k), trueVariation, 0.25 * trueVariation) << seed;
     RecordProperty("s_curvature_variation_" + std::to_string(seed),
                    std::to_string(totalVariation(k) / trueVariation));
   }
