@@ -89,7 +89,7 @@ class DocumentController {
 
  private:
   bool owns(const std::filesystem::path& path) const;
-  bool writeTo(const std::filesystem::path& path, bool overwrite);
+  bool writeTo(const std::filesystem::path& target, bool overwrite);
   void moveJournalBesideDocument();
 
   std::unique_ptr<session::Session> session_;

@@ -2,6 +2,7 @@
 
 #include "skein/error.h"
 
+#include <array>
 #include <cerrno>
 #include <fstream>
 #include <system_error>
@@ -78,12 +79,12 @@ std::string readWholeFile(const std::filesystem::path& path, std::uintmax_t maxB
   in.read(text.data(), static_cast<std::streamsize>(size));
   text.resize(static_cast<std::size_t>(in.gcount()));
   // The file may have grown since it was measured: read on, in chunks, up to the limit.
-  char chunk[65536];
-  while (in.read(chunk, sizeof chunk) || in.gcount() > 0) {
+  std::array<char, 65536> chunk{};
+  while (in.read(chunk.data(), chunk.size()) || in.gcount() > 0) {
     if (text.size() + static_cast<std::size_t>(in.gcount()) > maxBytes) {
       throw InputError(tooBig);
     }
-    text.append(chunk, static_cast<std::size_t>(in.gcount()));
+    text.append(chunk.data(), static_cast<std::size_t>(in.gcount()));
   }
   return text;
 }

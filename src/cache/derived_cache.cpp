@@ -121,11 +121,11 @@ void DerivedCache::invalidate(const DocumentChange& change) {
     const Dependencies& deps = it->second.deps;
     bool drop = change.layerList && !deps.layers.empty();
     for (const std::string& l : deps.layers) {
-      drop = drop || change.geometryLayers.count(l) != 0 ||
-             (deps.curves && change.curveLayers.count(l) != 0);
+      drop = drop || change.geometryLayers.contains(l) ||
+             (deps.curves && change.curveLayers.contains(l));
     }
     for (const document::Id& id : deps.items) {
-      drop = drop || change.items.count(id) != 0;
+      drop = drop || change.items.contains(id);
     }
     if (drop) {
       ++stats_.invalidated;

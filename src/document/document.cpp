@@ -111,6 +111,11 @@ Id Document::allocateId(ItemKind kind) {
   return kPrefix[k] + std::to_string(nextId_[k]++);
 }
 
+Id Document::peekId(ItemKind kind, std::uint64_t k) const {
+  const auto i = static_cast<std::size_t>(kind);
+  return kPrefix[i] + std::to_string(nextId_[i] + k);
+}
+
 const Curve* Document::findCurve(const Id& id) const {
   return findIn(layers, &Layer::curves, id);
 }

@@ -119,7 +119,7 @@ void checkReferences(const Document& doc, const Edit& edit, const std::set<Id>& 
   for (const Layer& l : doc.layers) {
     auto collect = [&](const auto& list) {
       for (const auto& x : list) {
-        if (removing.count(x.id) == 0 && replaced.count(x.id) == 0) {
+        if (!removing.contains(x.id) && !replaced.contains(x.id)) {
           after.add(Item(x));
           items.emplace_back(x);
         }
@@ -138,7 +138,7 @@ void checkReferences(const Document& doc, const Edit& edit, const std::set<Id>& 
     items.push_back(a.item);
   }
   auto missing = [&](const Id& ref, const Item& owner) {
-    std::string why = removing.count(ref) != 0 ? "is removed by this edit" : "does not exist";
+    std::string why = removing.contains(ref) ? "is removed by this edit" : "does not exist";
     throw InputError(std::string(kindName(owner)) + " '" + itemId(owner) + "' refers to '" + ref +
                      "', which " + why +
                      " (remove the dependent item too; the delete command does this)");
@@ -146,13 +146,13 @@ void checkReferences(const Document& doc, const Edit& edit, const std::set<Id>& 
   for (const Item& item : items) {
     if (const auto* s = std::get_if<Surface>(&item)) {
       for (const Id& b : s->boundary) {
-        if (after.curves.count(b) == 0) {
+        if (!after.curves.contains(b)) {
           missing(b, item);
         }
       }
     } else if (const auto* v = std::get_if<Volume>(&item)) {
       for (const Id& b : v->surfaces) {
-        if (after.surfaces.count(b) == 0) {
+        if (!after.surfaces.contains(b)) {
           missing(b, item);
         }
       }
@@ -160,7 +160,7 @@ void checkReferences(const Document& doc, const Edit& edit, const std::set<Id>& 
     if (const auto* c = std::get_if<Curve>(&item)) {
       for (const auto& [key, value] : c->data.values()) {
         for (const Id& ref : value->references()) {
-          if (after.all.count(ref) == 0) {
+          if (!after.all.contains(ref)) {
             missing(ref, item);
           }
         }
@@ -177,7 +177,7 @@ void checkReferences(const Document& doc, const Edit& edit, const std::set<Id>& 
   }
   for (const auto& [key, value] : state.values()) {
     for (const Id& ref : value->references()) {
-      if (after.all.count(ref) == 0) {
+      if (!after.all.contains(ref)) {
         throw InputError("tool state '" + key + "' refers to '" + ref +
                          "', which is removed or does not exist");
       }
@@ -215,7 +215,7 @@ AppliedEdit applyEdit(Document& doc, const Edit& edit) {
     }
   }
   auto layerExists = [&](const std::string& name) {
-    if (newLayers.count(name) == 0) {
+    if (!newLayers.contains(name)) {
       doc.layer(name);  // throws for an unknown layer
     }
   };
@@ -251,7 +251,7 @@ AppliedEdit applyEdit(Document& doc, const Edit& edit) {
     if (!removing.insert(id).second) {
       throw InputError("id '" + id + "' is listed twice");
     }
-    if (replacing.count(id) != 0) {
+    if (replacing.contains(id)) {
       throw InputError("edit: '" + id + "' is both replaced and removed");
     }
   }
@@ -318,11 +318,11 @@ std::vector<Id> withDependents(const Document& doc, const std::vector<Id>& ids) 
     for (const Layer& l : doc.layers) {
       auto visit = [&](const auto& list) {
         for (const auto& x : list) {
-          if (in.count(x.id) != 0) {
+          if (in.contains(x.id)) {
             continue;
           }
           const std::vector<Id> refs = itemReferences(Item(x));
-          if (std::ranges::any_of(refs, [&in](const Id& r) { return in.count(r) != 0; })) {
+          if (std::ranges::any_of(refs, [&in](const Id& r) { return in.contains(r); })) {
             in.insert(x.id);
             out.push_back(x.id);
             grew = true;
@@ -342,7 +342,7 @@ std::vector<StateChange> clearStateReferring(const Document& doc, const std::vec
   std::vector<StateChange> out;
   for (const auto& [key, value] : doc.toolState.values()) {
     const std::vector<Id> refs = value->references();
-    if (std::ranges::any_of(refs, [&gone](const Id& r) { return gone.count(r) != 0; })) {
+    if (std::ranges::any_of(refs, [&gone](const Id& r) { return gone.contains(r); })) {
       out.push_back({key, nullptr});
     }
   }

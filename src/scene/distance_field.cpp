@@ -69,8 +69,8 @@ DistanceField::DistanceField(const mesh::TriangleMesh& mesh, const DistanceField
 }
 
 DistanceField::~DistanceField() = default;
-DistanceField::DistanceField(DistanceField&&) noexcept = default;
-DistanceField& DistanceField::operator=(DistanceField&&) noexcept = default;
+DistanceField::DistanceField(DistanceField&& other) noexcept = default;
+DistanceField& DistanceField::operator=(DistanceField&& other) noexcept = default;
 
 double DistanceField::distance(const Vec3& p) const {
   const openvdb::tools::GridSampler<openvdb::FloatGrid, openvdb::tools::BoxSampler> sampler(

@@ -1,6 +1,7 @@
 #include "skein/tools/tool_registry.h"
 
 #include "skein/error.h"
+#include "skein/tools/ink/ink_tool.h"
 #include "skein/tools/plane/plane_tool.h"
 
 #include <algorithm>
@@ -21,6 +22,7 @@ std::shared_ptr<const ToolRegistry> ToolRegistry::builtin() {
     // The default sketch surface first: the app offers tools in this order.
     r->add(std::make_unique<plane::ViewPlaneTool>());
     r->add(std::make_unique<plane::PlaneTool>());
+    r->add(std::make_unique<ink::InkTool>());
     return r;
   }();
   return registry;

@@ -137,7 +137,8 @@ TEST_F(AppLogic, SavedCamerasKeepTheDefaultClipRangeForTheRendererToFit) {
 
 TEST_F(AppLogic, PrincipalPlaneToolsShowTheirPlaneAsAGrid) {
   EXPECT_TRUE(input_->sketchGuides().empty());  // the view plane has no fixed plane
-  ASSERT_EQ(input_->toolChoices().size(), 4U);  // the view plane, then XY, YZ, ZX
+  ASSERT_EQ(input_->toolChoices().size(), 5U);  // the view plane, XY, YZ, ZX, then ink
+  EXPECT_EQ(input_->toolChoices()[4].tool, "ink");
   EXPECT_EQ(input_->toolChoices()[1].label, "XY plane");
   input_->setChoice(1);
   const Vec3 centre = doc_->session().rayScene().bounds().center();

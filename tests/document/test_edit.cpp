@@ -220,6 +220,15 @@ TEST(Edit, AddedLayersGoOnTopAndComeOffOnRevert) {
   EXPECT_EQ(doc.layers.size(), before.layers.size());
 }
 
+TEST(Document, PeekIdNamesTheIdsToComeWithoutTakingThem) {
+  Document doc = sample();  // c1..c3, s1, v1 taken
+  EXPECT_EQ(doc.peekId(ItemKind::Curve), "c4");
+  EXPECT_EQ(doc.peekId(ItemKind::Curve, 2), "c6");
+  EXPECT_EQ(doc.peekId(ItemKind::Surface), "s2");
+  EXPECT_EQ(doc.allocateId(ItemKind::Curve), "c4");
+  EXPECT_EQ(doc.peekId(ItemKind::Curve), "c5");
+}
+
 TEST(Document, ValidateChecksEveryReference) {
   Document doc = sample();
   doc.layer("top").volumes[0].surfaces = {"s9"};

@@ -77,7 +77,8 @@ class ProbeTool final : public tools::Tool {
     return {{"pin", {"curve"}, "pin a curve"},
             {"raise", {"curve", "by"}, "move a curve up"},
             {"lock", {}, "stop the probe"},
-            {"patch", {}, "add a triangle on the bottom layer"}};
+            {"patch", {}, "add a triangle on the bottom layer"},
+            {"spawn", {}, "add a curve and pin it"}};
   }
   document::Edit command(const tools::ToolContext& context, const std::string& name,
                          const json::JsonReader& args) const override {
@@ -88,6 +89,16 @@ class ProbeTool final : public tools::Tool {
       document::Edit patch;
       patch.additions.push_back({context.document.layers.front().name, 0, tri});
       return patch;
+    }
+    if (name == "spawn") {
+      document::Curve c;
+      c.points = {{0, 0, 0}, {0, 1, 0}};
+      document::Edit spawn;
+      spawn.additions.push_back({context.document.layers.front().name, 0, c});
+      // The curve has no id yet: the session gives it the next one, which state can name now.
+      const document::Id id = context.document.peekId(document::ItemKind::Curve);
+      spawn.stateChanges.push_back({"probe.pin", document::makeData("probe.pin", Pin{id, 0})});
+      return spawn;
     }
     if (name == "lock") {
       document::Edit lock;
@@ -164,7 +175,7 @@ TEST(EnginePlatform, CommandsAreRoutedToTheToolThatDefinesThem) {
 
   const std::string unknown = errorOf(s, CommandEvent{"explode", nlohmann::json::object()});
   EXPECT_NE(unknown.find("unknown command 'explode'; known commands: undo, redo, delete, "
-                         "set_layer, add_layer, pin, raise, lock, patch"),
+                         "set_layer, add_layer, pin, raise, lock, patch, spawn"),
             std::string::npos)
       << unknown;
   const std::string badArg = errorOf(s, CommandEvent{"pin", {{"curve", "c1"}, {"colour", 1}}});
@@ -198,6 +209,15 @@ TEST(EnginePlatform, ToolStateIsInTheDocumentAndUndoCoversIt) {
   s.apply(CommandEvent{"undo", nlohmann::json::object()});
   EXPECT_EQ(s.document().toolState.get<Pin>("probe.pin")->curve, "c2");
   s.document().validate();
+}
+
+TEST(EnginePlatform, StateCanNameAnItemAddedInTheSameEdit) {
+  Session s = probeSession();
+  s.apply(probeStroke(0.0));  // c1
+  s.apply(CommandEvent{"spawn", nlohmann::json::object()});
+  s.document().validate();
+  EXPECT_EQ(s.document().toolState.get<Pin>("probe.pin")->curve, "c2");
+  EXPECT_NE(s.document().findCurve("c2"), nullptr);
 }
 
 TEST(EnginePlatform, DeleteCascadesToWhatIsBuiltOnTheCurve) {

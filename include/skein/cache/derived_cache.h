@@ -97,7 +97,7 @@ class DerivedCache {
   void clear();
 
   std::size_t size() const { return entries_.size(); }
-  bool contains(const std::string& key) const { return entries_.count(key) != 0; }
+  bool contains(const std::string& key) const { return entries_.contains(key); }
   const CacheStats& stats() const { return stats_; }
 
  private:

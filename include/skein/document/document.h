@@ -100,6 +100,10 @@ class Document {
 
   // A fresh id of the given kind ("c7"); ids are never handed out twice.
   Id allocateId(ItemKind kind);
+  // The id the k-th next allocateId(kind) will return (k = 0: the next one), without taking it.
+  // The session gives new items of an edit their ids in the order of the additions, so a tool
+  // can name, in the same edit's tool state, an item it adds.
+  Id peekId(ItemKind kind, std::uint64_t k = 0) const;
   // The id counters, to restore them when an edit that allocated ids is abandoned.
   using IdCounters = std::array<std::uint64_t, 4>;
   IdCounters idCounters() const { return nextId_; }

@@ -26,8 +26,8 @@ class DistanceField {
   // maxVoxels (naming both numbers).
   explicit DistanceField(const mesh::TriangleMesh& mesh, const DistanceFieldOptions& options = {});
   ~DistanceField();
-  DistanceField(DistanceField&&) noexcept;
-  DistanceField& operator=(DistanceField&&) noexcept;
+  DistanceField(DistanceField&& other) noexcept;
+  DistanceField& operator=(DistanceField&& other) noexcept;
   DistanceField(const DistanceField&) = delete;
   DistanceField& operator=(const DistanceField&) = delete;
 

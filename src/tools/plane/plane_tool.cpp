@@ -65,8 +65,8 @@ geometry::Plane viewPlaneFor(const ToolContext& context, const ViewPlaneToolOpti
 class PlaneOperation final : public StrokeOperation {
  public:
   PlaneOperation(const ToolContext& context, StrokeStart start, geometry::Plane plane,
-                 std::string_view tool)
-      : StrokeOperation(context, std::move(start)), plane_(plane), tool_(tool) {
+                 std::string tool)
+      : StrokeOperation(context, std::move(start)), plane_(plane), tool_(std::move(tool)) {
     preview_.curves.push_back({{}, PreviewRole::Result});
   }
 
@@ -205,7 +205,7 @@ document::Edit PlaneTool::apply(const ToolContext& context, const ToolRequest& r
 std::unique_ptr<StrokeOperation> PlaneTool::begin(const ToolContext& context,
                                                   StrokeStart start) const {
   const geometry::Plane plane = optionsAs<PlaneToolOptions>(*start.options).plane;
-  return std::make_unique<PlaneOperation>(context, std::move(start), plane, name());
+  return std::make_unique<PlaneOperation>(context, std::move(start), plane, std::string(name()));
 }
 
 OptionsPtr ViewPlaneTool::parseOptions(const json::JsonReader& options) const {
@@ -226,7 +226,7 @@ std::unique_ptr<StrokeOperation> ViewPlaneTool::begin(const ToolContext& context
                                                       StrokeStart start) const {
   const geometry::Plane plane =
       viewPlaneFor(context, optionsAs<ViewPlaneToolOptions>(*start.options));
-  return std::make_unique<PlaneOperation>(context, std::move(start), plane, name());
+  return std::make_unique<PlaneOperation>(context, std::move(start), plane, std::string(name()));
 }
 
 }  // namespace skein::tools::plane

@@ -1,0 +1,37 @@
+#pragma once
+// Tool "ink": pen-and-paper curves with drying ink (ILoveSketch's multi-stroke curve sketching).
+// Each stroke is fitted by a fair cubic B-spline; strokes drawn along the wet curve before it
+// dries refine it (see ink_service.h). The curve lies on the view plane through a point (the
+// scene centre by default), facing the camera the curve's first stroke was drawn in.
+
+#include "skein/tools/ink/ink_service.h"
+#include "skein/tools/tool.h"
+
+#include <optional>
+
+namespace skein::tools::ink {
+
+// Options of the "ink" tool: {"point": [x, y, z]}.
+struct InkToolOptions final : ToolOptions {
+  std::optional<Vec3> point;  // default: the centre of the scene's bounds (camera target if empty)
+};
+
+class InkTool final : public Tool {
+ public:
+  std::string_view name() const override { return "ink"; }
+  std::string label() const override { return "Ink (view plane)"; }
+  std::vector<std::string> optionNames() const override { return {"point"}; }
+  OptionsPtr parseOptions(const json::JsonReader& options) const override;
+  document::Edit apply(const ToolContext& context, const ToolRequest& request,
+                       StageTimes& stages) const override;
+  // The raw stroke on the view plane, and the wet curve's faint stroke curves stay as they are.
+  Preview preview(const ToolContext& context, const ToolRequest& request) const override;
+  // "ink_dry" {}: dries the wet curve now (what the tap gesture does).
+  std::vector<CommandSpec> commands() const override;
+  document::Edit command(const ToolContext& context, const std::string& name,
+                         const json::JsonReader& args) const override;
+
+  InkOptions ink;  // fitting, averaging and drying (the paper's values)
+};
+
+}  // namespace skein::tools::ink
