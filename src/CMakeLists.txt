@@ -61,7 +61,7 @@ skein_area(document SOURCES document/stroke.cpp document/document.cpp document/e
 skein_area(cache SOURCES cache/derived_cache.cpp DEPENDS document scene)
 skein_area(tools
   SOURCES tools/tool.cpp tools/preview.cpp tools/stroke_operation.cpp tools/tool_registry.cpp
-          tools/plane/plane_tool.cpp
+          tools/plane/plane_tool.cpp tools/gestures/gesture_recognizer.cpp
   DEPENDS cache json)
 skein_area(session SOURCES session/mesh_source.cpp session/session.cpp DEPENDS tools)
 skein_area(io
