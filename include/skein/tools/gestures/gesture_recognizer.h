@@ -56,7 +56,7 @@ struct GestureOptions {
   // A flick ends in motion: the speed over the last `flickEndWindow` of the duration is at least
   // flickMinEndSpeedRatio x the mean speed (a span, drawn to a stop, slows down at its end).
   double flickEndWindow = 0.2;
-  double flickMinEndSpeedRatio = 0.7;
+  double flickMinEndSpeedRatio = 0.85;
   double flickMaxDurationMs = 400.0;  // slower is a span
 
   // Below this path length (and not a tap) nothing is recognized.
