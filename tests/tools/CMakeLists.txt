@@ -1,1 +1,12 @@
 skein_add_test(test_tools SOURCES plane/test_plane_tool.cpp)
+
+# The gesture recognizer, against the committed corpus (tests/data/gestures) and unit cases.
+skein_add_test(test_gestures
+  SOURCES gestures/test_gesture_recognizer.cpp gestures/gesture_corpus.cpp)
+
+# Regenerates the corpus: generate_gesture_corpus tests/data/gestures (not run by the tests).
+add_executable(generate_gesture_corpus
+  gestures/generate_gesture_corpus.cpp gestures/gesture_corpus.cpp)
+target_compile_options(generate_gesture_corpus PRIVATE ${SKEIN_WARNINGS})
+target_include_directories(generate_gesture_corpus PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(generate_gesture_corpus PRIVATE skein_core)
