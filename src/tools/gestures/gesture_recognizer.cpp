@@ -189,11 +189,13 @@ struct Loop {
 };
 
 Loop findLoop(const std::vector<Vec2>& q, double length) {
+  // `length` is the path length of q.
   Loop loop;
   const std::size_t n = q.size();
   std::size_t bestI = 0;
   std::size_t bestJ = 0;
   double bestU = 0.0;
+  double bestV = 0.0;
   // A crossing that closes less than 30 % of the stroke is a hook or a knot, not the loop.
   const std::size_t minSpan = std::max<std::size_t>(2, (3 * n) / 10);
   for (std::size_t i = 0; i + minSpan + 1 < n; ++i) {
@@ -203,6 +205,7 @@ Loop findLoop(const std::vector<Vec2>& q, double length) {
         bestI = i;
         bestJ = j;
         bestU = *u;
+        bestV = crossing(q[j], q[j + 1], q[i], q[i + 1]).value_or(0.0);
         loop.crosses = true;
         break;
       }
@@ -224,7 +227,13 @@ Loop findLoop(const std::vector<Vec2>& q, double length) {
   }
   const double diameter = std::max(loopLength / std::numbers::pi, 1e-9);
   loop.gapRatio = loop.crosses ? 0.0 : (q.back() - q.front()).norm() / diameter;
-  loop.tailRatio = loop.crosses ? std::max(0.0, length - loopLength) / diameter : 0.0;
+  if (loop.crosses) {
+    // The tails: before the crossing and after it (a lasso's are a short overshoot).
+    const std::vector<double> qs = arcLengths(q);
+    const double tailIn = qs[bestI] + bestU * (qs[bestI + 1] - qs[bestI]);
+    const double tailOut = qs.back() - (qs[bestJ] + bestV * (qs[bestJ + 1] - qs[bestJ]));
+    loop.tailRatio = std::max(0.0, tailIn + tailOut) / diameter;
+  }
   const double hullArea = std::abs(signedArea(convexHull(loop.polygon)));
   loop.solidity = hullArea > 1e-9 ? std::abs(signedArea(loop.polygon)) / hullArea : 0.0;
   return loop;
@@ -415,7 +424,7 @@ Gesture recognizeGesture(const document::Stroke& stroke, const GestureContext& c
         break;
       }
     }
-    f.endSpeedRatio = (progress.back() - arcAt) / (o.flickEndWindow * progress.back());
+    f.endSpeedRatio = std::max(0.0, progress.back() - arcAt) / (o.flickEndWindow * progress.back());
   }
 
   // 2. Scratch-out: several sharp reversals in a compact region, much path for its extent.
@@ -466,21 +475,45 @@ Gesture recognizeGesture(const document::Stroke& stroke, const GestureContext& c
     return g;
   }
 
+  // Straightness, on the smoothed polyline without the first and last 8 % of it (hooks).
+  double deviation = 0.0;
+  {
+    const double qLength = qs.back();
+    const double trim = 0.08 * qLength;
+    const Vec2 a = pointAtArc(q, qs, trim);
+    const Vec2 b = pointAtArc(q, qs, qLength - trim);
+    const double inner = (b - a).norm();
+    f.straightness = qLength > 0.0 ? inner / std::max(qLength - 2.0 * trim, 1e-9) : 1.0;
+    if (inner > 1e-9) {
+      const Vec2 dir = (b - a) / inner;
+      for (std::size_t i = 0; i < q.size(); ++i) {
+        if (qs[i] >= trim && qs[i] <= qLength - trim) {
+          deviation = std::max(deviation, std::abs(cross(dir, q[i] - a)));
+        }
+      }
+      deviation /= inner;
+    }
+  }
+
   // 3. Lasso and roll: turning about once in one direction, small.
   const double absT = std::abs(f.turningDeg);
   const bool lassoTurning = absT >= o.lassoMinTurningDeg && absT <= o.lassoMaxTurningDeg;
   const bool rollTurning = absT >= o.rollMinTurningDeg && absT <= o.rollMaxTurningDeg;
-  if ((lassoTurning && f.extent <= px(o.lassoMaxExtent)) ||
-      (rollTurning && f.extent <= px(o.rollMaxExtent))) {
+  if (f.straightness <= o.loopMaxStraightness &&
+      ((lassoTurning && f.extent <= px(o.lassoMaxExtent)) ||
+       (rollTurning && f.extent <= px(o.rollMaxExtent)))) {
     const Loop loop = findLoop(q, f.pathLength);
     f.selfCrossing = loop.crosses;
     f.loopGapRatio = loop.gapRatio;
     f.loopTailRatio = loop.tailRatio;
     f.loopSolidity = loop.solidity;
-    const bool closed =
-        loop.crosses ? loop.tailRatio <= o.lassoMaxTailRatio : loop.gapRatio <= o.lassoMaxGapRatio;
+    f.endGapRatio = (raw.back() - raw.front()).norm() / std::max(f.extent, 1e-9);
+    const bool closed = loop.crosses ? (loop.tailRatio <= o.lassoMaxTailRatio ||
+                                        f.endGapRatio <= o.lassoMaxEndGapRatio)
+                                     : loop.gapRatio <= o.lassoMaxGapRatio;
     const std::string closure =
-        loop.crosses ? "crosses itself, tails " + num(loop.tailRatio, 2) + " x loop diameter"
+        loop.crosses ? "crosses itself, tails " + num(loop.tailRatio, 2) +
+                           " x loop diameter, ends " + num(f.endGapRatio, 2) + " x extent apart"
                      : "end-to-start gap " + num(loop.gapRatio, 2) + " x loop diameter";
     if (lassoTurning && f.extent <= px(o.lassoMaxExtent) && closed &&
         loop.solidity >= o.lassoMinSolidity) {
@@ -514,26 +547,7 @@ Gesture recognizeGesture(const document::Stroke& stroke, const GestureContext& c
     }
   }
 
-  // 4. Span and flick: short and straight, only right after a lasso. Straightness is measured on
-  // the smoothed polyline without the first and last 8 % of it, where hooks are.
-  double deviation = 0.0;
-  {
-    const double qLength = qs.back();
-    const double trim = 0.08 * qLength;
-    const Vec2 a = pointAtArc(q, qs, trim);
-    const Vec2 b = pointAtArc(q, qs, qLength - trim);
-    const double inner = (b - a).norm();
-    f.straightness = qLength > 0.0 ? inner / std::max(qLength - 2.0 * trim, 1e-9) : 1.0;
-    if (inner > 1e-9) {
-      const Vec2 dir = (b - a) / inner;
-      for (std::size_t i = 0; i < q.size(); ++i) {
-        if (qs[i] >= trim && qs[i] <= qLength - trim) {
-          deviation = std::max(deviation, std::abs(cross(dir, q[i] - a)));
-        }
-      }
-      deviation /= inner;
-    }
-  }
+  // 4. Span and flick: short and straight, only right after a lasso.
   const bool straight = f.straightness >= o.straightMinRatio && deviation <= o.straightMaxDeviation;
   if (straight && context.afterLasso) {
     const bool flickSpeed = f.durationMs > 0.0 && f.durationMs <= o.flickMaxDurationMs &&

@@ -90,6 +90,7 @@ struct StrokeFeatures {
   bool selfCrossing = false;   // the loop analysis found a self-intersection
   double loopGapRatio = 0.0;   // loop closure gap / loop diameter (0 when it crosses itself)
   double loopTailRatio = 0.0;  // length outside the loop / loop diameter
+  double endGapRatio = 0.0;    // |last - first sample| / extent
   double loopSolidity = 0.0;   // loop polygon area / its convex hull area
 };
 

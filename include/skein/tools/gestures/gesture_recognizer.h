@@ -25,33 +25,39 @@ struct GestureOptions {
   // Cusps: a cusp is a point where the direction over `cuspWindowFraction` x extent of arc before
   // it and after it differs by at least cuspMinAngleDeg.
   double cuspMinAngleDeg = 135.0;
-  double cuspWindowFraction = 0.12;  // of the stroke's extent (bounding-box diagonal)
+  double cuspWindowFraction = 0.18;  // of the stroke's extent (bounding-box diagonal)
 
   // Scratch-out: several sharp reversals in a compact region.
   int scratchMinCusps = 3;           // fewer is a design stroke with a corner or two
   double scratchMaxExtent = 520.0;   // px
   double scratchMinPathRatio = 1.8;  // path length / extent
 
+  // Lasso and roll are loops: not straight (chord / path length, ends trimmed, at most this).
+  double loopMaxStraightness = 0.6;
+
   // Small lasso: a closed, roughly convex loop turning once.
   double lassoMaxExtent = 280.0;      // px; larger closed loops are design strokes (ellipses)
   double lassoMinTurningDeg = 280.0;  // |signed turning| in [min, max]
   double lassoMaxTurningDeg = 460.0;
-  double lassoMaxGapRatio = 0.3;   // end-to-start gap / loop diameter, when it does not cross
-  double lassoMaxTailRatio = 0.5;  // length outside the loop / loop diameter, when it crosses
+  double lassoMaxGapRatio = 0.3;  // end-to-start gap / loop diameter, when it does not cross
+  // When it crosses itself: the length outside the loop / loop diameter at most this, or its
+  // ends at most lassoMaxEndGapRatio x extent apart.
+  double lassoMaxTailRatio = 0.5;
+  double lassoMaxEndGapRatio = 0.2;
   double lassoMinSolidity = 0.75;  // loop area / convex hull area
 
   // Roll: a small curl turning about once in one direction that does not close like a lasso.
-  double rollMaxExtent = 300.0;      // px
+  double rollMaxExtent = 220.0;      // px
   double rollMinTurningDeg = 270.0;  // |signed turning| in [min, max]
   double rollMaxTurningDeg = 540.0;
-  double rollMaxAbsTurningRatio = 2.0;  // total |turning| / |signed turning|: curls, not scribbles
+  double rollMaxAbsTurningRatio = 3.0;  // total |turning| / |signed turning|: curls, not scribbles
 
   // Span and flick (only after a lasso): short and nearly straight.
   double straightMinRatio = 0.92;      // chord / path length
   double straightMaxDeviation = 0.08;  // largest distance from the chord / chord length
-  double spanMinLength = 30.0;         // chord, px
+  double spanMinLength = 20.0;         // chord, px
   double spanMaxLength = 300.0;        // chord, px; longer straight strokes are design lines
-  double flickMinLength = 20.0;        // chord, px
+  double flickMinLength = 15.0;        // chord, px
   double flickMaxLength = 300.0;       // chord, px
   // A flick ends in motion: the speed over the last `flickEndWindow` of the duration is at least
   // flickMinEndSpeedRatio x the mean speed (a span, drawn to a stop, slows down at its end).
