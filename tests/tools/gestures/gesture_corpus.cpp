@@ -334,7 +334,7 @@ Draft rollDraft(Rng& rng, bool clockwise) {
   Draft d;
   d.mouse = rng.chance(0.4);
   const double sign = clockwise ? 1.0 : -1.0;  // positive curvature turns clockwise on screen
-  const double r = rng.uniform(10.0, 25.0);
+  const double r = rng.uniform(10.0, 22.0);
   std::vector<Vec2> pts;
   if (rng.chance(0.65)) {
     // Pigtail: a tail in, one loop that crosses itself, a tail out.
@@ -444,7 +444,10 @@ Draft designDraft(Rng& rng, int family) {
   switch (family % 9) {
     case 0: {  // arc
       const double turn = rng.uniform(40.0, 300.0);
-      const double len = turn < 90.0 ? rng.uniform(450.0, 1400.0) : rng.uniform(350.0, 1400.0);
+      // Long when nearly straight; at least 110 px in radius when nearly closed (design
+      // strokes are large: a small, nearly closed arc is a roll or a lasso).
+      const double len = turn < 90.0 ? rng.uniform(450.0, 1400.0)
+                                     : std::max(rng.uniform(350.0, 1400.0), 110.0 * turn * kRad);
       const double r = len / (turn * kRad);
       parts.push_back(integrate([r](double) { return 1.0 / r; }, len));
       break;
