@@ -44,11 +44,12 @@ class Rng {
   std::uint64_t state_;
 };
 
-std::uint64_t seedOf(const std::string& label, int base, int variation) {
+std::uint64_t seedOf(const std::string& label, int base, int variation, std::uint64_t salt) {
   std::uint64_t h = 1469598103934665603ull;  // FNV-1a of the label
   for (const char c : label) {
     h = (h ^ static_cast<unsigned char>(c)) * 1099511628211ull;
   }
+  h ^= salt * 0x9E3779B97F4A7C15ull;  // salt 0: the committed corpus
   return h ^ (static_cast<std::uint64_t>(base) << 32) ^
          (static_cast<std::uint64_t>(variation) << 8);
 }
@@ -595,17 +596,17 @@ std::vector<std::string> corpusClasses() {
           "lasso", "span",        "flick",          "design"};
 }
 
-std::vector<CorpusStroke> generateClass(const std::string& label) {
+std::vector<CorpusStroke> generateClass(const std::string& label, std::uint64_t salt) {
   const bool design = label == "design";
   const int bases = design ? 40 : 12;
   const int variations = design ? 12 : 10;
   const bool phrase = label == "span" || label == "flick";
   std::vector<CorpusStroke> out;
   for (int b = 0; b < bases; ++b) {
-    Rng baseRng(seedOf(label, b, 0));
+    Rng baseRng(seedOf(label, b, 0, salt));
     const Draft draft = draftFor(label, b, baseRng);
     for (int v = 0; v < variations; ++v) {
-      Rng rng(seedOf(label, b, v + 1));
+      Rng rng(seedOf(label, b, v + 1, salt));
       Variation var;
       var.centre = Vec2(rng.uniform(300.0, 1300.0), rng.uniform(200.0, 800.0));
       if (v > 0) {

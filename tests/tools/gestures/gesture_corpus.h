@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -24,8 +25,9 @@ struct CorpusStroke {
 // The corpus classes, one file each: the seven gesture labels, then "design".
 std::vector<std::string> corpusClasses();
 
-// The strokes of one class, generated from a fixed seed (identical on every run).
-std::vector<CorpusStroke> generateClass(const std::string& label);
+// The strokes of one class, generated from a fixed seed (identical on every run). Salt 0 gives
+// the committed corpus; any other salt a fresh one from the same distributions (held out).
+std::vector<CorpusStroke> generateClass(const std::string& label, std::uint64_t salt = 0);
 
 // The file text of one class (compact: one stroke per line).
 std::string classToJsonText(const std::string& label, const std::vector<CorpusStroke>& strokes);

@@ -251,6 +251,54 @@ TEST(GestureRecognizer, CorpusAccuracyAndFalsePositives) {
   EXPECT_EQ(phraseOutsideNone, phraseOutside);
 }
 
+// Fresh corpora from the same generator with other seeds, never used to set the thresholds:
+// what to expect from strokes like these that the recognizer has not seen.
+TEST(GestureRecognizer, HeldOutCorporaFromOtherSeeds) {
+  int gestures = 0;
+  int correct = 0;
+  int design = 0;
+  int positives = 0;
+  for (std::uint64_t salt = 1; salt <= 4; ++salt) {
+    int saltGestures = 0;
+    int saltCorrect = 0;
+    int saltPositives = 0;
+    int saltDesign = 0;
+    for (const std::string& label : corpus::corpusClasses()) {
+      for (const corpus::CorpusStroke& cs : corpus::generateClass(label, salt)) {
+        GestureContext context;
+        context.afterLasso = cs.afterLasso;
+        const Gesture g = recognizeGesture(cs.stroke, context);
+        if (label == "design") {
+          ++saltDesign;
+          saltPositives += g.kind != GestureKind::None ? 1 : 0;
+          saltPositives += recognizeGesture(cs.stroke, afterLasso()).kind != GestureKind::None;
+          ++saltDesign;
+        } else {
+          ++saltGestures;
+          if (gestureKindName(g.kind) == label) {
+            ++saltCorrect;
+          } else {
+            std::printf("  salt %d miss: %s (%s): %s\n", static_cast<int>(salt), cs.id.c_str(),
+                        cs.variation.c_str(), g.reason.c_str());
+          }
+        }
+      }
+    }
+    std::printf("salt %d: gestures %d / %d, design false positives %d / %d (both contexts)\n",
+                static_cast<int>(salt), saltCorrect, saltGestures, saltPositives, saltDesign);
+    gestures += saltGestures;
+    correct += saltCorrect;
+    design += saltDesign;
+    positives += saltPositives;
+  }
+  const double accuracy = static_cast<double>(correct) / gestures;
+  const double fp = static_cast<double>(positives) / design;
+  std::printf("held out: accuracy %.2f %%, design false positives %.2f %%\n", 100.0 * accuracy,
+              100.0 * fp);
+  EXPECT_GE(accuracy, 0.98);
+  EXPECT_LE(fp, 0.01);
+}
+
 // ---- each gesture's data ----
 
 TEST(GestureRecognizer, TapIsAtTheMeanPosition) {
