@@ -79,13 +79,13 @@ struct FlickData {
 
 // What the recognizer measured on the stroke (for the reason string, the model and tuning).
 struct StrokeFeatures {
-  int samples = 0;             // distinct, finite samples used
+  int samples = 0;             // samples kept after thinning to a minimum spacing
   double extent = 0.0;         // bounding-box diagonal, px
   double pathLength = 0.0;     // px
   double durationMs = 0.0;     // last time minus first time
-  double turningDeg = 0.0;     // signed total turning, positive = clockwise on screen
+  double turningDeg = 0.0;     // signed turning without the ends; positive = clockwise on screen
   int cusps = 0;               // sharp reversals (turn over a short window >= cuspMinAngleDeg)
-  double straightness = 0.0;   // chord / path length, 1 for a straight stroke
+  double straightness = 0.0;   // chord / path length (smoothed, ends trimmed); 1 when straight
   double endSpeedRatio = 0.0;  // speed over the last part of the duration / mean speed
   bool selfCrossing = false;   // the loop analysis found a self-intersection
   double loopGapRatio = 0.0;   // loop closure gap / loop diameter (0 when it crosses itself)

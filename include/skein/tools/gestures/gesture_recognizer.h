@@ -52,7 +52,8 @@ struct GestureOptions {
   double rollMaxTurningDeg = 540.0;
   double rollMaxAbsTurningRatio = 3.0;  // total |turning| / |signed turning|: curls, not scribbles
 
-  // Span and flick (only after a lasso): short and nearly straight.
+  // Span and flick (only after a lasso): short and nearly straight. Straightness is measured on
+  // the smoothed stroke without its first and last 8 % of length (where the hooks are).
   double straightMinRatio = 0.92;      // chord / path length
   double straightMaxDeviation = 0.08;  // largest distance from the chord / chord length
   double spanMinLength = 20.0;         // chord, px
