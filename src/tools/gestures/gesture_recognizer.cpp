@@ -188,9 +188,9 @@ struct Loop {
   double solidity = 0.0;
 };
 
-Loop findLoop(const std::vector<Vec2>& q, double length) {
-  // `length` is the path length of q.
+Loop findLoop(const std::vector<Vec2>& q) {
   Loop loop;
+  const std::vector<double> qs = arcLengths(q);
   const std::size_t n = q.size();
   std::size_t bestI = 0;
   std::size_t bestJ = 0;
@@ -223,13 +223,12 @@ Loop findLoop(const std::vector<Vec2>& q, double length) {
     }
   } else {
     loop.polygon = q;
-    loopLength = length;
+    loopLength = qs.back();
   }
   const double diameter = std::max(loopLength / std::numbers::pi, 1e-9);
   loop.gapRatio = loop.crosses ? 0.0 : (q.back() - q.front()).norm() / diameter;
   if (loop.crosses) {
     // The tails: before the crossing and after it (a lasso's are a short overshoot).
-    const std::vector<double> qs = arcLengths(q);
     const double tailIn = qs[bestI] + bestU * (qs[bestI + 1] - qs[bestI]);
     const double tailOut = qs.back() - (qs[bestJ] + bestV * (qs[bestJ + 1] - qs[bestJ]));
     loop.tailRatio = std::max(0.0, tailIn + tailOut) / diameter;
@@ -502,7 +501,7 @@ Gesture recognizeGesture(const document::Stroke& stroke, const GestureContext& c
   if (f.straightness <= o.loopMaxStraightness &&
       ((lassoTurning && f.extent <= px(o.lassoMaxExtent)) ||
        (rollTurning && f.extent <= px(o.rollMaxExtent)))) {
-    const Loop loop = findLoop(q, f.pathLength);
+    const Loop loop = findLoop(q);
     f.selfCrossing = loop.crosses;
     f.loopGapRatio = loop.gapRatio;
     f.loopTailRatio = loop.tailRatio;
