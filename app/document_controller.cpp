@@ -242,8 +242,7 @@ double DocumentController::sessionTime(double clockMs) {
   return std::max(clockMs + *clockOffsetMs_, last.value_or(0.0));
 }
 
-bool DocumentController::beginStroke(const session::StrokeEvent& header,
-                                     const view::Camera& camera,
+bool DocumentController::beginStroke(const session::StrokeEvent& header, const view::Camera& camera,
                                      std::unique_ptr<session::LiveStroke>& live) {
   try {
     live = session_->beginStroke(header, camera);

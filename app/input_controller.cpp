@@ -81,7 +81,8 @@ std::vector<Polyline3> InputController::sketchGuides() const {
   }
 }
 
-session::StrokeEvent InputController::strokeHeader(const std::vector<std::string>& modifiers) const {
+session::StrokeEvent InputController::strokeHeader(
+    const std::vector<std::string>& modifiers) const {
   const ToolChoice c = choice();
   session::StrokeEvent e;
   e.tool = c.tool;

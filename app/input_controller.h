@@ -68,9 +68,9 @@ class InputController {
   Drag drag_ = Drag::None;
   Vec2 last_ = Vec2::Zero();
   std::unique_ptr<session::LiveStroke> live_;  // the stroke being drawn
-  double lastInputMs_ = 0.0;      // the input clock at the latest input event
-  double strokeStartMs_ = 0.0;    // the input clock at the stroke's first sample
-  double strokeSessionMs_ = 0.0;  // the same moment in session time
+  double lastInputMs_ = 0.0;                   // the input clock at the latest input event
+  double strokeStartMs_ = 0.0;                 // the input clock at the stroke's first sample
+  double strokeSessionMs_ = 0.0;               // the same moment in session time
 };
 
 }  // namespace skein::app

@@ -11,8 +11,7 @@
 namespace skein::bench {
 namespace {
 
-const view::Camera kCamera =
-    view::Camera::lookAt({1, 2, 5}, {0, 0, 0}, {0, 1, 0}, 40, 1600, 1000);
+const view::Camera kCamera = view::Camera::lookAt({1, 2, 5}, {0, 0, 0}, {0, 1, 0}, 40, 1600, 1000);
 
 session::SceneSpec sphereScene() {
   session::SceneSpec scene;
@@ -35,38 +34,36 @@ session::StrokeEvent wavyStroke(const std::string& tool, const nlohmann::json& o
 
 void registerStroke(const std::string& tool, const nlohmann::json& options, int samples) {
   const std::string name = "Stroke/" + tool + "/";
-  benchmark::RegisterBenchmark(
-      (name + "apply/" + std::to_string(samples)).c_str(),
-      [tool, options, samples](benchmark::State& state) {
-        session::Session s(sphereScene());
-        s.apply(session::CameraEvent{kCamera});
-        const session::StrokeEvent e = wavyStroke(tool, options, samples);
-        for (auto _ : state) {
-          s.apply(e);
-          state.PauseTiming();
-          s.apply(session::CommandEvent{"undo", nlohmann::json::object()});
-          state.ResumeTiming();
-        }
-      })
+  benchmark::RegisterBenchmark((name + "apply/" + std::to_string(samples)).c_str(),
+                               [tool, options, samples](benchmark::State& state) {
+                                 session::Session s(sphereScene());
+                                 s.apply(session::CameraEvent{kCamera});
+                                 const session::StrokeEvent e = wavyStroke(tool, options, samples);
+                                 for (auto _ : state) {
+                                   s.apply(e);
+                                   state.PauseTiming();
+                                   s.apply(session::CommandEvent{"undo", nlohmann::json::object()});
+                                   state.ResumeTiming();
+                                 }
+                               })
       ->Unit(benchmark::kMillisecond);
-  benchmark::RegisterBenchmark(
-      (name + "live/" + std::to_string(samples)).c_str(),
-      [tool, options, samples](benchmark::State& state) {
-        session::Session s(sphereScene());
-        s.apply(session::CameraEvent{kCamera});
-        const session::StrokeEvent e = wavyStroke(tool, options, samples);
-        for (auto _ : state) {
-          const auto live = s.beginStroke(e, kCamera);
-          for (const document::StrokePoint& p : e.stroke.points) {
-            live->extend(std::span(&p, 1));
-            benchmark::DoNotOptimize(live->preview());
-          }
-          s.apply(live->event(), live.get());
-          state.PauseTiming();
-          s.apply(session::CommandEvent{"undo", nlohmann::json::object()});
-          state.ResumeTiming();
-        }
-      })
+  benchmark::RegisterBenchmark((name + "live/" + std::to_string(samples)).c_str(),
+                               [tool, options, samples](benchmark::State& state) {
+                                 session::Session s(sphereScene());
+                                 s.apply(session::CameraEvent{kCamera});
+                                 const session::StrokeEvent e = wavyStroke(tool, options, samples);
+                                 for (auto _ : state) {
+                                   const auto live = s.beginStroke(e, kCamera);
+                                   for (const document::StrokePoint& p : e.stroke.points) {
+                                     live->extend(std::span(&p, 1));
+                                     benchmark::DoNotOptimize(live->preview());
+                                   }
+                                   s.apply(live->event(), live.get());
+                                   state.PauseTiming();
+                                   s.apply(session::CommandEvent{"undo", nlohmann::json::object()});
+                                   state.ResumeTiming();
+                                 }
+                               })
       ->Unit(benchmark::kMillisecond);
 }
 

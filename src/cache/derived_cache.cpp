@@ -34,16 +34,16 @@ std::vector<std::string> layersUpTo(const document::Document& doc, const std::st
 void DerivedCache::checkType(const std::string& key, std::type_index stored,
                              std::type_index wanted) {
   if (stored != wanted) {
-    throw std::logic_error("DerivedCache: key '" + key + "' holds a " + stored.name() +
-                           ", not a " + wanted.name());
+    throw std::logic_error("DerivedCache: key '" + key + "' holds a " + stored.name() + ", not a " +
+                           wanted.name());
   }
 }
 
 const scene::RayScene& DerivedCache::layerScene(const document::Document& doc,
                                                 const LayerSceneSpec& spec) {
   const std::vector<std::string> layers = layersUpTo(doc, spec.baseLayer);
-  const std::string key =
-      std::string("cache.layer_scene:") + (spec.sketchedGeometry ? "all:" : "meshes:") + spec.baseLayer;
+  const std::string key = std::string("cache.layer_scene:") +
+                          (spec.sketchedGeometry ? "all:" : "meshes:") + spec.baseLayer;
   const std::function<scene::RayScene()> build = [&doc, &layers, &spec] {
     scene::RayScene rays;
     for (const std::string& name : layers) {
@@ -71,8 +71,8 @@ const scene::RayScene& DerivedCache::layerScene(const document::Document& doc,
 }
 
 const std::vector<Polyline3>& DerivedCache::occludingContours(const document::Document& doc,
-                                                               const std::string& baseLayer,
-                                                               const view::Camera& camera) {
+                                                              const std::string& baseLayer,
+                                                              const view::Camera& camera) {
   const std::vector<std::string> layers = layersUpTo(doc, baseLayer);
   const std::function<std::vector<Polyline3>()> build = [&doc, &layers, &camera] {
     std::vector<Polyline3> out;

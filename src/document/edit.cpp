@@ -29,7 +29,9 @@ const char* kindName(const Item& item) {
   return std::visit(
       [](const auto& x) -> const char* {
         using T = std::decay_t<decltype(x)>;
-        return std::is_same_v<T, Curve> ? "curve" : std::is_same_v<T, Surface> ? "surface" : "volume";
+        return std::is_same_v<T, Curve>     ? "curve"
+               : std::is_same_v<T, Surface> ? "surface"
+                                            : "volume";
       },
       item);
 }

@@ -66,8 +66,12 @@ nlohmann::json modelToJson(const document::Document& doc) {
   for (const document::Layer& layer : doc.layers) {
     layers.push_back(layer.name);
   }
-  return {{"skein_model", 1},          {"layers", layers},   {"curves", curves},
-          {"surfaces", surfaces},      {"volumes", volumes}, {"meshes", meshes},
+  return {{"skein_model", 1},
+          {"layers", layers},
+          {"curves", curves},
+          {"surfaces", surfaces},
+          {"volumes", volumes},
+          {"meshes", meshes},
           {"tool_state", dataToJson(doc.toolState)}};
 }
 

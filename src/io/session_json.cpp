@@ -11,7 +11,6 @@
 namespace skein::io {
 namespace {
 
-
 session::MeshSpec meshFromJson(const JsonReader& r) {
   r.requireObject();
   session::MeshSpec spec;
@@ -111,8 +110,9 @@ std::optional<std::string> legacyEventWarning(const JsonReader& r) {
   // "name" and overwritten by the command name: such an event no longer says which layer.
   if (r.value().is_object() && r.value().value("type", "") == "command" &&
       r.value().value("name", "") == "set_layer" && !r.has("args") && !r.has("layer")) {
-    return r.path() + ": a set_layer command written by an older Skein lost its layer name; it "
-                      "was left out (strokes after it go to the layer active before it)";
+    return r.path() +
+           ": a set_layer command written by an older Skein lost its layer name; it "
+           "was left out (strokes after it go to the layer active before it)";
   }
   return std::nullopt;
 }
@@ -245,8 +245,6 @@ SessionFile parseSession(const nlohmann::json& root, const std::filesystem::path
   return file;
 }
 
-
-
 SessionFile readSessionFile(const std::filesystem::path& path, const tools::ToolRegistry& tools) {
   const std::string text = readTextFile(path);
   if (looksLikeJournal(text)) {
@@ -304,7 +302,6 @@ session::SceneSpec rebaseMeshPaths(const session::SceneSpec& scene,
   }
   return out;
 }
-
 
 void writeSessionFile(const std::filesystem::path& path, const session::SceneSpec& scene,
                       const std::vector<session::Event>& events) {

@@ -25,9 +25,10 @@ DistanceField::DistanceField(const mesh::TriangleMesh& mesh, const DistanceField
   std::call_once(initialised, [] { openvdb::initialize(); });
   for (const double v : {options.voxelSize, options.bandWidth}) {
     if (!std::isfinite(v) || v < 0.0) {
-      throw InputError("distance field: expected a finite, non-negative voxel size and band "
-                       "width (0 for the default), found " +
-                       std::to_string(v));
+      throw InputError(
+          "distance field: expected a finite, non-negative voxel size and band "
+          "width (0 for the default), found " +
+          std::to_string(v));
     }
   }
   const geometry::BoundingBox box = mesh.bounds();

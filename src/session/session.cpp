@@ -172,7 +172,8 @@ std::unique_ptr<LiveStroke> Session::beginStroke(const StrokeEvent& header,
     throw InputError("tool '" + header.tool + "' cannot be used now: " + *why);
   }
   live->operation_ = tool->begin(
-      context, tools::StrokeStart{live->event_.parsed, live->event_.layer, header.stroke.modifiers});
+      context,
+      tools::StrokeStart{live->event_.parsed, live->event_.layer, header.stroke.modifiers});
   live->revision_ = revision_;
   return live;
 }
@@ -207,10 +208,10 @@ void Session::applyStroke(const StrokeEvent& e, EventTiming& timing, LiveStroke*
     throw InputError("tool '" + e.tool + "' cannot be used now: " + *why);
   }
   document::Edit edit;
-  const bool reuse = live != nullptr && live->revision_ == revision_ &&
-                     *live->camera_ == camera_ && live->event_.tool == e.tool &&
-                     live->event_.options == e.options && live->event_.layer == layer &&
-                     live->event_.stroke == e.stroke && live->event_.atMs == e.atMs;
+  const bool reuse = live != nullptr && live->revision_ == revision_ && *live->camera_ == camera_ &&
+                     live->event_.tool == e.tool && live->event_.options == e.options &&
+                     live->event_.layer == layer && live->event_.stroke == e.stroke &&
+                     live->event_.atMs == e.atMs;
   if (reuse) {
     edit = live->operation_->finish(timing.stages);
     timing.reusedLiveStroke = true;
@@ -307,8 +308,8 @@ void Session::applyCommand(const CommandEvent& e) {
     }
     for (std::size_t i = 0; i < named.size(); ++i) {
       if (document_.layerOf(named[i]) == nullptr) {
-        throw InputError(ids.at(i).path() + ": no curve, surface or volume with id '" +
-                         named[i] + "'");
+        throw InputError(ids.at(i).path() + ": no curve, surface or volume with id '" + named[i] +
+                         "'");
       }
     }
     document::Edit edit;

@@ -40,8 +40,8 @@ OptionsPtr parseToolOptions(const Tool& tool, const nlohmann::json& options) {
 }
 
 const std::vector<std::string>& reservedStrokeKeys() {
-  static const std::vector<std::string> keys = {"type",   "tool",         "points", "modifiers",
-                                                "layer",  "tool_version", "at_ms"};
+  static const std::vector<std::string> keys = {"type",  "tool",         "points", "modifiers",
+                                                "layer", "tool_version", "at_ms"};
   return keys;
 }
 

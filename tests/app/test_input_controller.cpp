@@ -68,7 +68,7 @@ TEST_F(AppLogic, ALeftDragBecomesACurveOnTheViewPlaneThroughTheSceneCentre) {
   EXPECT_EQ(c.tool, "view_plane");
   // Times are relative to the stroke start; the plane passes through the scene centre.
   EXPECT_EQ(c.strokes[0].stroke.points[3].timeMs, 24.0);
-  EXPECT_EQ(c.strokes[0].camera, s.camera());  // the stroke keeps the camera it was drawn in
+  EXPECT_EQ(c.strokes[0].camera, s.camera());        // the stroke keeps the camera it was drawn in
   EXPECT_TRUE(s.timings().back().reusedLiveStroke);  // the preview's work was reused
   // Session time starts at the first input of a new document.
   EXPECT_EQ(std::get<session::StrokeEvent>(s.events().back()).atMs, 0.0);

@@ -156,7 +156,8 @@ TEST(Edit, ToolStateIsUndoableAndItsReferencesAreChecked) {
   Document doc = sample();
   const Document before = doc;
   Edit select;
-  select.stateChanges.push_back({"auto.selection", makeData("auto.selection", Selection{"c3", 0.25})});
+  select.stateChanges.push_back(
+      {"auto.selection", makeData("auto.selection", Selection{"c3", 0.25})});
   const AppliedEdit a = applyEdit(doc, select);
   doc.validate();
   ASSERT_NE(doc.toolState.get<Selection>("auto.selection"), nullptr);

@@ -1,5 +1,5 @@
-#include "skein/scene/silhouette.h"
 #include "skein/mesh/primitives.h"
+#include "skein/scene/silhouette.h"
 
 #include <gtest/gtest.h>
 
@@ -46,7 +46,8 @@ TEST(Silhouette, PerspectiveContoursOfASphereAreItsTangentCone) {
 
 TEST(Silhouette, AnOpenPlaneIsOutlinedByItsBoundary) {
   const mesh::TriangleMesh square = mesh::plane({2.0, Vec3::Zero(), Vec3::UnitY(), 4});
-  const view::Camera camera = view::Camera::lookAt({0.3, 4, 0.2}, {0, 0, 0}, {0, 0, -1}, 40, 640, 480);
+  const view::Camera camera =
+      view::Camera::lookAt({0.3, 4, 0.2}, {0, 0, 0}, {0, 0, -1}, 40, 640, 480);
   const std::vector<Polyline3> contours = occludingContours(square, camera);
   ASSERT_EQ(contours.size(), 1U);  // one closed loop round the square
   EXPECT_EQ(contours[0].front(), contours[0].back());

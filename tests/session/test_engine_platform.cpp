@@ -251,8 +251,9 @@ TEST(EnginePlatform, PollSaysWhenAToolCannotApply) {
   s.apply(CommandEvent{"lock", nlohmann::json::object()});
   EXPECT_EQ(s.tools().get("probe").poll(s.toolContext()), "the probe is locked");
   EXPECT_THROW(s.beginStroke(probeStroke(0.0), kCamera), InputError);
-  EXPECT_NE(errorOf(s, probeStroke(0.0)).find("tool 'probe' cannot be used now: the probe is locked"),
-            std::string::npos);
+  EXPECT_NE(
+      errorOf(s, probeStroke(0.0)).find("tool 'probe' cannot be used now: the probe is locked"),
+      std::string::npos);
   s.apply(CommandEvent{"undo", nlohmann::json::object()});  // state is undoable
   EXPECT_NO_THROW(s.apply(probeStroke(0.0)));
 }
@@ -384,7 +385,7 @@ TEST(EnginePlatform, OldCommandsAreStillRead) {
       {"type": "command", "name": "delete", "ids": ["c1"]},
       {"type": "command", "name": "undo"}]})");
   const io::SessionFile file = io::parseSession(root, {});
-  ASSERT_EQ(file.events.size(), 4U);  // the set_layer without its layer is left out...
+  ASSERT_EQ(file.events.size(), 4U);    // the set_layer without its layer is left out...
   ASSERT_EQ(file.warnings.size(), 1U);  // ...and said so
   EXPECT_NE(file.warnings[0].find("events[2]: a set_layer command written by an older Skein"),
             std::string::npos)
@@ -392,7 +393,7 @@ TEST(EnginePlatform, OldCommandsAreStillRead) {
   EXPECT_EQ(std::get<CommandEvent>(file.events[2]).args, nlohmann::json({{"ids", {"c1"}}}));
   Session s(file.scene);
   s.applyAll(file.events);
-  EXPECT_EQ(s.document().curveCount(), 1U);  // deleted, then undone
+  EXPECT_EQ(s.document().curveCount(), 1U);                // deleted, then undone
   EXPECT_EQ(s.document().layer("top").curves.size(), 1U);  // the active layer stayed "top"
 }
 
@@ -515,7 +516,7 @@ TEST(EventTime, TimesMustNotDecreaseAndReachTheTools) {
   EXPECT_NE(error.find("at_ms: 999.000000 ms is before the previous event's 1000.000000 ms"),
             std::string::npos)
       << error;
-  EXPECT_EQ(s.events().size(), 3U);  // not recorded
+  EXPECT_EQ(s.events().size(), 3U);   // not recorded
   CameraEvent same{kCamera, 1000.0};  // equal times are fine
   s.apply(same);
   EXPECT_NE(errorOf(s, CameraEvent{kCamera, -5.0}).find("at_ms"), std::string::npos);
@@ -543,8 +544,8 @@ TEST(EventTime, TimesRoundTripAndOldFilesHaveNone) {
   const nlohmann::json old = {{"type", "command"}, {"name", "undo"}};
   EXPECT_FALSE(eventTime(io::eventFromJson(io::JsonReader(old, "e"))).has_value());
   // A camera event's members are checked too: a typo is not ignored.
-  const nlohmann::json typo = {{"type", "camera"}, {"eye", {0, 0, 5}}, {"target", {0, 0, 0}},
-                               {"fov_deg", 30}};
+  const nlohmann::json typo = {
+      {"type", "camera"}, {"eye", {0, 0, 5}}, {"target", {0, 0, 0}}, {"fov_deg", 30}};
   EXPECT_THROW(io::eventFromJson(io::JsonReader(typo, "e")), InputError);
   const nlohmann::json negative = {{"type", "command"}, {"name", "undo"}, {"at_ms", -1}};
   EXPECT_THROW(io::eventFromJson(io::JsonReader(negative, "e")), InputError);

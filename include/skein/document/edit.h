@@ -32,7 +32,7 @@ struct StateChange {
 };
 
 struct Edit {
-  std::string label;                    // what the user did, for the undo history ("plane stroke")
+  std::string label;                     // what the user did, for the undo history ("plane stroke")
   std::vector<std::string> addedLayers;  // appended on top, in this order, before the items
   std::vector<PlacedItem> additions;     // index is ignored: items are appended in this order
   std::vector<Item> replacements;        // each replaces the item with its id, where it is
@@ -49,9 +49,9 @@ struct Edit {
 // What applyEdit() did, enough to revert it.
 struct AppliedEdit {
   Edit edit;
-  std::vector<PlacedItem> added;     // where each addition went
-  std::vector<PlacedItem> replaced;  // the old values, where they were, in replacement order
-  std::vector<PlacedItem> removed;   // what was removed and from where, in removal order
+  std::vector<PlacedItem> added;      // where each addition went
+  std::vector<PlacedItem> replaced;   // the old values, where they were, in replacement order
+  std::vector<PlacedItem> removed;    // what was removed and from where, in removal order
   std::vector<StateChange> oldState;  // the previous values of the changed keys, in change order
 };
 

@@ -2,8 +2,8 @@
 // The session file format (docs/formats.md): {"skein_session": 1, "layers": [...], "events":
 // [...]}. One event alone, in the same JSON form, is also a line of the crash journal.
 
-#include "skein/json/json_reader.h"
 #include "skein/io/text_file.h"
+#include "skein/json/json_reader.h"
 #include "skein/session/event.h"
 #include "skein/session/scene_spec.h"
 #include "skein/tools/tool_registry.h"
@@ -55,6 +55,5 @@ void writeSessionFile(const std::filesystem::path& path, const session::SceneSpe
 session::SceneSpec rebaseMeshPaths(const session::SceneSpec& scene,
                                    const std::filesystem::path& fromDir,
                                    const std::filesystem::path& toDir);
-
 
 }  // namespace skein::io

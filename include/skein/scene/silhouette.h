@@ -14,6 +14,7 @@ namespace skein::scene {
 // The contour polylines of `mesh` (world space) for `camera`, perspective or orthographic. Each
 // polyline follows mesh edges; a closed loop repeats its first point at the end. Deterministic:
 // the same mesh and camera give the same polylines in the same order.
-std::vector<Polyline3> occludingContours(const mesh::TriangleMesh& mesh, const view::Camera& camera);
+std::vector<Polyline3> occludingContours(const mesh::TriangleMesh& mesh,
+                                         const view::Camera& camera);
 
 }  // namespace skein::scene

@@ -32,7 +32,7 @@ struct StrokeEvent {
   nlohmann::json options = nlohmann::json::object();  // the tool's options, as written
   std::string layer;                                  // target layer; "" = the active layer
   document::Stroke stroke;
-  int toolVersion = 0;  // the tool's version when the stroke was drawn; 0 = not recorded
+  int toolVersion = 0;         // the tool's version when the stroke was drawn; 0 = not recorded
   std::optional<double> atMs;  // when the stroke began (its samples' times count from there)
   // `options` parsed by the tool (tools::parseToolOptions) when the event was read; the session
   // parses them when this is null. Derived from `options`, so not part of equality.

@@ -23,9 +23,9 @@ namespace skein::session {
 
 // Timing of one applied stroke event.
 struct EventTiming {
-  std::size_t index = 0;     // position in events()
-  double wallMs = 0.0;       // whole apply() call
-  tools::StageTimes stages;  // as reported by the tool
+  std::size_t index = 0;          // position in events()
+  double wallMs = 0.0;            // whole apply() call
+  tools::StageTimes stages;       // as reported by the tool
   bool reusedLiveStroke = false;  // the edit came from the stroke operation of the app's drawing
 };
 

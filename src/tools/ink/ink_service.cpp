@@ -37,9 +37,9 @@ document::Curve curveFor(const geometry::StrokeEstimate<2>& estimate, const Proj
                          const InkOptions& options) {
   document::Curve c;
   c.points = project(polylineOf(estimate.curve, options.polylineTolerance));
-  c.data.set(kSplineKey,
-             document::makeData(kSplineKey, WorldSpline{worldSpline(c.points,
-                                                                    options.splineTolerance)}));
+  c.data.set(
+      kSplineKey,
+      document::makeData(kSplineKey, WorldSpline{worldSpline(c.points, options.splineTolerance)}));
   return c;
 }
 
@@ -93,9 +93,8 @@ double wetCurveWetness(const document::Document& doc, std::optional<double> nowM
 }
 
 document::Edit inkStroke(const ToolContext& context, const ToolRequest& request,
-                         std::string_view tool, const std::string& surface,
-                         const std::string& type, const Projector& project,
-                         const InkOptions& options) {
+                         std::string_view tool, const std::string& surface, const std::string& type,
+                         const Projector& project, const InkOptions& options) {
   const std::vector<Vec2> pixels = request.stroke.distinctPositions();
   project(pixels);  // every sample must reach the surface; the error names the one that does not
   const geometry::Polyline2 samples = pixelsOf(pixels);

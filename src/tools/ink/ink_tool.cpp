@@ -32,9 +32,9 @@ document::Edit InkTool::apply(const ToolContext& context, const ToolRequest& req
   };
   // The wet curve belongs to one camera (checked by the service), and so to one view plane.
   document::Edit edit = inkStroke(context, request, name(), "view_plane", "planar", project, ink);
-  stages.emplace_back("ink", std::chrono::duration<double, std::milli>(
-                                 std::chrono::steady_clock::now() - start)
-                                 .count());
+  stages.emplace_back(
+      "ink",
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
   return edit;
 }
 

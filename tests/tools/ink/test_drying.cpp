@@ -13,7 +13,7 @@ TEST(Drying, ACurveDriesAfterTwiceTheTimeBetweenItsLastTwoStrokes) {
   EXPECT_DOUBLE_EQ(wetness(strokes, 1700.0), 0.5);  // half way through the 1400 ms lapse
   EXPECT_DOUBLE_EQ(wetness(strokes, 2400.0), 0.0);
   EXPECT_DOUBLE_EQ(wetness(strokes, 5000.0), 0.0);
-  EXPECT_DOUBLE_EQ(wetness(strokes, 900.0), 1.0);  // still drawing
+  EXPECT_DOUBLE_EQ(wetness(strokes, 900.0), 1.0);         // still drawing
   EXPECT_DOUBLE_EQ(wetness(strokes, std::nullopt), 0.0);  // no time: long after
 }
 

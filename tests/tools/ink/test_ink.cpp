@@ -161,7 +161,7 @@ TEST(Ink, AStrokeAfterTheInkDriedOrElsewhereStartsANewCurve) {
   ASSERT_EQ(s.document().curveCount(), 2U);
   const document::Curve& dried = s.document().layers[0].curves[0];
   EXPECT_EQ(dried.data.get<StrokeCurves>(kStrokeCurvesKey), nullptr);  // stroke curves gone
-  EXPECT_NE(dried.data.get<WorldSpline>(kSplineKey), nullptr);           // the spline stays
+  EXPECT_NE(dried.data.get<WorldSpline>(kSplineKey), nullptr);         // the spline stays
   EXPECT_EQ(s.document().toolState.get<WetCurve>(kWetCurveKey)->curve, "c2");
   // In time, but far from the wet curve: a new curve.
   std::vector<Vec3> elsewhere = arc();

@@ -162,9 +162,9 @@ TEST(PlaneTool, TheLiveOperationFedInPiecesGivesTheEditOfApply) {
     session::Session live = sessionWithCamera(camera);
     session::Session replayed = sessionWithCamera(camera);
     const std::vector<Vec3> truth = curveInPlane({0, 0, 0}, {1, 0, 0}, {0, 0, 1}, 40);
-    session::StrokeEvent e = strokeThrough(projectAll(camera, truth), tool,
-                                           tool == "plane" ? planeOptions({0, 0, 0}, {0, 1, 0})
-                                                           : nlohmann::json::object());
+    session::StrokeEvent e = strokeThrough(
+        projectAll(camera, truth), tool,
+        tool == "plane" ? planeOptions({0, 0, 0}, {0, 1, 0}) : nlohmann::json::object());
     e.stroke.points.insert(e.stroke.points.begin() + 5, e.stroke.points[5]);  // a repeated pixel
     for (std::size_t i = 6; i < e.stroke.points.size(); ++i) {
       e.stroke.points[i].timeMs += 8.0;
@@ -208,8 +208,8 @@ TEST(PlaneTool, APlaneThroughTheEyeIsAnError) {
   const view::Camera camera = view::Camera::lookAt({0, 0, 5}, {0, 0, 0}, {0, 1, 0}, 40, 640, 480);
   session::Session s = sessionWithCamera(camera);
   // The plane y = 0 contains the eye (0, 0, 5): every ray meets it at the eye.
-  const auto e = strokeThrough({{100, 300}, {300, 320}}, "plane",
-                               planeOptions({0, 0, 0}, {0, 1, 0}));
+  const auto e =
+      strokeThrough({{100, 300}, {300, 320}}, "plane", planeOptions({0, 0, 0}, {0, 1, 0}));
   try {
     s.apply(e);
     FAIL() << "expected an InputError";
@@ -244,8 +244,7 @@ TEST(PlaneTool, AnUnknownOptionIsAnErrorListingTheKnownOnes) {
 
 TEST(PlaneTool, PresetsAndGuidesComeFromTheTool) {
   session::SceneSpec scene;
-  scene.layers.push_back(
-      {"base", {{"builtin:sphere", {{"center", {1, 2, 3}}}, Mat4::Identity()}}});
+  scene.layers.push_back({"base", {{"builtin:sphere", {{"center", {1, 2, 3}}}, Mat4::Identity()}}});
   session::Session s(scene);
   const auto context = s.toolContext(view::Camera{});
   const PlaneTool tool;

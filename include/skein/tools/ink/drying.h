@@ -9,8 +9,8 @@
 namespace skein::tools::ink {
 
 struct DryingOptions {
-  double lapseFactor = 2.0;      // the paper: dry after 2 x the time between the last two strokes
-  double firstLapseMs = 1500.0;  // after a curve's first stroke, when there is no rhythm yet
+  double lapseFactor = 2.0;       // the paper: dry after 2 x the time between the last two strokes
+  double firstLapseMs = 1500.0;   // after a curve's first stroke, when there is no rhythm yet
   double minimumLapseMs = 400.0;  // never dry sooner than this after a stroke
   std::optional<double> fixedTimeoutMs;  // instead of the rhythm: always this lapse
 };

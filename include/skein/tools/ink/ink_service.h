@@ -20,8 +20,8 @@ namespace skein::tools::ink {
 struct InkOptions {
   DryingOptions drying;
   geometry::StrokeAverageOptions average;  // fitting and averaging, in pixels
-  double alongDistance = 25.0;  // px: a stroke refines the wet curve when the mean distance
-                                // between them over their overlap is below this
+  double alongDistance = 25.0;      // px: a stroke refines the wet curve when the mean distance
+                                    // between them over their overlap is below this
   double polylineTolerance = 0.25;  // px: the curve's polyline stays this close to the spline
   double splineTolerance = 1e-3;    // of the curve's size: the world B-spline's fit
 };
@@ -34,9 +34,8 @@ using Projector = std::function<Polyline3(const std::vector<Vec2>&)>;
 // only a wet curve of the same tool, surface and camera). Curves get type `type`. Throws
 // InputError when the stroke cannot be fitted or a pixel misses the surface. Deterministic.
 document::Edit inkStroke(const ToolContext& context, const ToolRequest& request,
-                         std::string_view tool, const std::string& surface,
-                         const std::string& type, const Projector& project,
-                         const InkOptions& options = {});
+                         std::string_view tool, const std::string& surface, const std::string& type,
+                         const Projector& project, const InkOptions& options = {});
 
 // The edit that dries the wet curve now (the tap gesture): its stroke curves go and the tool
 // state is cleared. Empty when nothing is wet.

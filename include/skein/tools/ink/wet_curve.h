@@ -23,11 +23,11 @@ inline constexpr const char* kSplineKey = "ink.spline";
 inline constexpr const char* kStrokeCurvesKey = "ink.stroke_curves";
 
 struct WetCurve {
-  document::Id curve;                   // the wet curve in the document
-  std::string tool;                     // the tool that draws it ("plane", "ink", ...)
-  std::string surface;                  // which sketch surface of that tool (its options)
-  view::Camera camera;                  // the camera every stroke of it was drawn in
-  std::vector<StrokeSpan> spans;        // its strokes' times, oldest first
+  document::Id curve;                    // the wet curve in the document
+  std::string tool;                      // the tool that draws it ("plane", "ink", ...)
+  std::string surface;                   // which sketch surface of that tool (its options)
+  view::Camera camera;                   // the camera every stroke of it was drawn in
+  std::vector<StrokeSpan> spans;         // its strokes' times, oldest first
   geometry::StrokeEstimate<2> estimate;  // the averaged 2D curve, in the camera's pixels
 
   bool operator==(const WetCurve& o) const;
