@@ -84,10 +84,15 @@ nlohmann::json modelToJson(const document::Document& doc,
     for (const auto& [name, ms] : t.stages) {
       stages[name] = ms;
     }
-    events.push_back({{"index", t.index},
-                      {"ms", t.wallMs},
-                      {"stages", stages},
-                      {"reused_live_stroke", t.reusedLiveStroke}});
+    nlohmann::json entry = {{"index", t.index},
+                            {"ms", t.wallMs},
+                            {"stages", stages},
+                            {"reused_live_stroke", t.reusedLiveStroke}};
+    if (!t.outcome.gesture.empty()) {
+      entry["gesture"] = t.outcome.gesture;
+      entry["detail"] = t.outcome.detail;
+    }
+    events.push_back(std::move(entry));
   }
   j["events"] = events;
   return j;

@@ -214,14 +214,29 @@ void Session::applyStroke(const StrokeEvent& e, EventTiming& timing, LiveStroke*
                      live->event_.atMs == e.atMs;
   if (reuse) {
     edit = live->operation_->finish(timing.stages);
+    timing.outcome = live->operation_->outcome();
     timing.reusedLiveStroke = true;
   } else {
-    edit = tool->apply(context, tools::ToolRequest{e.stroke, *options, layer}, timing.stages);
+    edit = tool->apply(context, tools::ToolRequest{e.stroke, *options, layer, &timing.outcome},
+                       timing.stages);
   }
   if (e.toolVersion != 0 && e.toolVersion != tool->version()) {
     warnings_.push_back("events[" + std::to_string(timing.index) + "]: drawn with " + e.tool +
                         " version " + std::to_string(e.toolVersion) + ", replayed with version " +
                         std::to_string(tool->version()) + "; the result may differ");
+  }
+  switch (timing.outcome.action) {
+    case tools::SessionAction::Undo:
+      applyCommand(CommandEvent{"undo", nlohmann::json::object(), std::nullopt});
+      return;
+    case tools::SessionAction::Redo:
+      applyCommand(CommandEvent{"redo", nlohmann::json::object(), std::nullopt});
+      return;
+    case tools::SessionAction::None:
+      break;
+  }
+  if (edit.empty()) {
+    return;  // nothing to undo later (a tap with nothing wet)
   }
   commit(std::move(edit));
 }

@@ -1,6 +1,7 @@
 #include "skein/tools/tool_registry.h"
 
 #include "skein/error.h"
+#include "skein/tools/gestures/auto_tool.h"
 #include "skein/tools/ink/ink_tool.h"
 #include "skein/tools/plane/plane_tool.h"
 
@@ -23,6 +24,7 @@ std::shared_ptr<const ToolRegistry> ToolRegistry::builtin() {
     r->add(std::make_unique<plane::ViewPlaneTool>());
     r->add(std::make_unique<plane::PlaneTool>());
     r->add(std::make_unique<ink::InkTool>());
+    r->add(std::make_unique<gestures::AutoTool>());
     return r;
   }();
   return registry;

@@ -137,8 +137,9 @@ TEST_F(AppLogic, SavedCamerasKeepTheDefaultClipRangeForTheRendererToFit) {
 
 TEST_F(AppLogic, PrincipalPlaneToolsShowTheirPlaneAsAGrid) {
   EXPECT_TRUE(input_->sketchGuides().empty());  // the view plane has no fixed plane
-  ASSERT_EQ(input_->toolChoices().size(), 5U);  // the view plane, XY, YZ, ZX, then ink
+  ASSERT_EQ(input_->toolChoices().size(), 6U);  // the view plane, XY, YZ, ZX, ink, auto
   EXPECT_EQ(input_->toolChoices()[4].tool, "ink");
+  EXPECT_EQ(input_->toolChoices()[5].tool, "auto");
   EXPECT_EQ(input_->toolChoices()[1].label, "XY plane");
   input_->setChoice(1);
   const Vec3 centre = doc_->session().rayScene().bounds().center();

@@ -2,7 +2,8 @@ skein_add_test(test_tools SOURCES plane/test_plane_tool.cpp ink/test_drying.cpp 
 
 # The gesture recognizer, against the committed corpus (tests/data/gestures) and unit cases.
 skein_add_test(test_gestures
-  SOURCES gestures/test_gesture_recognizer.cpp gestures/gesture_corpus.cpp)
+  SOURCES gestures/test_gesture_recognizer.cpp gestures/gesture_corpus.cpp
+          gestures/test_auto_tool.cpp)
 
 # Regenerates the corpus: generate_gesture_corpus tests/data/gestures (not run by the tests).
 add_executable(generate_gesture_corpus

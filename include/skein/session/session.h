@@ -27,6 +27,7 @@ struct EventTiming {
   double wallMs = 0.0;            // whole apply() call
   tools::StageTimes stages;       // as reported by the tool
   bool reusedLiveStroke = false;  // the edit came from the stroke operation of the app's drawing
+  tools::StrokeOutcome outcome;   // the gesture the tool recognized, if any, and what it did
 };
 
 class Session {

@@ -45,14 +45,17 @@ class StrokeOperation {
   // replay applies events with apply(), the app with finish(). Precondition: the stroke passes
   // Stroke::validate(). Throws InputError like apply().
   virtual document::Edit finish(StageTimes& stages) = 0;
+  // What finish() reported beyond its edit (see StrokeOutcome).
+  const StrokeOutcome& outcome() const { return outcome_; }
 
  protected:
   // Called by extend() after stroke() grew by the samples from index `firstNew` on.
   virtual void extended(std::size_t firstNew) = 0;
-  // The request for the whole stroke so far.
-  ToolRequest request() const { return {stroke_, *start_.options, start_.layer}; }
+  // The request for the whole stroke so far; finish() passes it to the tool's apply().
+  ToolRequest request() { return {stroke_, *start_.options, start_.layer, &outcome_}; }
 
   Preview preview_;
+  StrokeOutcome outcome_;
 
  private:
   ToolContext context_;

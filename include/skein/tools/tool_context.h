@@ -31,12 +31,24 @@ struct ToolContext {
   std::optional<double> atMs = std::nullopt;
 };
 
+// What the session does with a stroke besides committing its edit: a gesture tool's rolls undo
+// and redo (the edit is then empty).
+enum class SessionAction { None, Undo, Redo };
+
+// What a tool reports about a stroke beyond its edit, for the session and the model.
+struct StrokeOutcome {
+  std::string gesture;  // the gesture it recognized ("tap", "roll_clockwise", ...); "" = none
+  std::string detail;   // what it saw or did, one line
+  SessionAction action = SessionAction::None;
+};
+
 // One stroke to turn into geometry, with the tool's parsed options and the layer the result goes
-// into (always an existing layer).
+// into (always an existing layer). Tools may fill `outcome` (never null when the session calls).
 struct ToolRequest {
   const document::Stroke& stroke;
   const ToolOptions& options;
   const std::string& layer;
+  StrokeOutcome* outcome = nullptr;
 };
 
 // The stroke as the document keeps it: the samples and the camera they were drawn in.

@@ -1,0 +1,71 @@
+#pragma once
+// Tool "auto": ILoveSketch's gesture-driven sketching from plain strokes. Every stroke goes
+// through the gesture recognizer; gestures act, and every other stroke is an ink stroke:
+// - tap: dries the wet curve now;
+// - roll counter-clockwise / clockwise: undo / redo;
+// - scratch-out: deletes the curves it covers, or trims the part it covers when it covers little
+//   of a curve and has few cusps;
+// - small lasso: selects the curve nearest it and the point on that curve nearest the lasso's
+//   centre (tool state "auto.selection");
+// - span and flick, only right after a lasso: recorded as the sketch-surface choice
+//   ("auto.surface_choice") that the 3D sketching methods act on.
+// The model's event entry says which gesture (or "none").
+
+#include "skein/tools/gestures/gesture_recognizer.h"
+#include "skein/tools/ink/ink_tool.h"
+#include "skein/tools/tool.h"
+
+namespace skein::tools::gestures {
+
+inline constexpr const char* kSelectionKey = "auto.selection";
+inline constexpr const char* kSurfaceChoiceKey = "auto.surface_choice";
+
+// A small-lasso selection: a curve and the point on it nearest the lasso.
+struct Selection {
+  document::Id curve;
+  std::size_t pointIndex = 0;  // index into the curve's points
+  Vec3 point = Vec3::Zero();   // world position of that point
+  bool operator==(const Selection&) const = default;
+};
+nlohmann::json toJson(const Selection& s);
+std::vector<document::Id> referencesOf(const Selection& s);
+
+// A span or flick after a lasso, in the pixels of the camera it was drawn in.
+struct SurfaceChoice {
+  std::string gesture;  // "span" or "flick"
+  Vec2 start = Vec2::Zero();
+  Vec2 end = Vec2::Zero();
+  document::Id curve;  // the selected curve
+  bool operator==(const SurfaceChoice&) const = default;
+};
+nlohmann::json toJson(const SurfaceChoice& c);
+std::vector<document::Id> referencesOf(const SurfaceChoice& c);
+
+struct AutoToolOptions {
+  GestureOptions gestures;
+  double lassoPickDistance = 30.0;  // px beyond the lasso's radius that a curve may be picked at
+  double deleteCoverage = 0.6;      // a scratch-out covering this share of a curve deletes it
+  int trimMaxCusps = 5;             // more cusps than this delete the whole curve
+};
+
+class AutoTool final : public Tool {
+ public:
+  std::string_view name() const override { return "auto"; }
+  std::string label() const override { return "Auto (gestures + ink)"; }
+  std::vector<std::string> optionNames() const override { return ink_.optionNames(); }
+  OptionsPtr parseOptions(const json::JsonReader& options) const override {
+    return ink_.parseOptions(options);
+  }
+  document::Edit apply(const ToolContext& context, const ToolRequest& request,
+                       StageTimes& stages) const override;
+  Preview preview(const ToolContext& context, const ToolRequest& request) const override {
+    return ink_.preview(context, request);
+  }
+
+  AutoToolOptions options;
+
+ private:
+  ink::InkTool ink_;
+};
+
+}  // namespace skein::tools::gestures
