@@ -8,6 +8,7 @@
 
 #include "skein/error.h"
 #include "skein/render/renderer.h"
+#include "skein/tools/ink/ink_service.h"
 
 #include <epoxy/gl.h>
 // epoxy first: it replaces the system GL header that GLFW would include.
@@ -435,6 +436,19 @@ int runApp(const AppOptions& options) {
 
         render::Overlay overlay;
         overlay.guides = input->sketchGuides();
+        // The wet curve dries from pale violet-red to the ink colour; its strokes show faintly.
+        const double clock = options.inputScript ? input->latestInputMs() : nowMs();
+        if (const auto wet = tools::ink::wetCurveDisplay(doc.session().document(),
+                                                         doc.sessionTime(clock))) {
+          const auto w = static_cast<float>(wet->wetness);
+          constexpr render::Color kWetInk{0.86f, 0.44f, 0.58f, 1.0f};  // pale violet-red
+          render::Color ink = style.curveColor;
+          for (int k = 0; k < 3; ++k) {
+            ink[k] = (1.0f - w) * ink[k] + w * kWetInk[k];
+          }
+          overlay.tinted.push_back({wet->strokeCurves, {kWetInk[0], kWetInk[1], kWetInk[2], 0.3f * w}});
+          overlay.tinted.push_back({{wet->curve}, ink});
+        }
         if (std::vector<Vec2> pixels = input->strokePixels(); !pixels.empty()) {
           overlay.strokes2d.push_back(std::move(pixels));
           const tools::Preview preview = input->strokePreview();

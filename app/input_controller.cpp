@@ -108,6 +108,14 @@ tools::Preview InputController::strokePreview() const {
   return live_->preview();
 }
 
+std::size_t InputController::minStrokePositions() const {
+  try {
+    return document_.session().tools().get(choice().tool).minStrokePositions();
+  } catch (const InputError&) {
+    return 2;
+  }
+}
+
 double InputController::nowMs() {
   return document_.sessionTime(lastInputMs_);
 }
@@ -169,9 +177,10 @@ void InputController::handle(const InputEvent& e) {
     case Kind::MouseUp:
       if (drag_ == Drag::Stroke) {
         drag_ = Drag::None;
-        // A click is not a stroke; a stroke is drawn in the camera the user sees, or not at all.
+        // A stroke is drawn in the camera the user sees, or not at all.
         // The camera was set before the stroke began: its event takes the stroke's time.
-        if (live_ && live_->event().stroke.distinctPositions().size() >= 2 &&
+        // A click is no curve; it is a stroke only for a tool that reads taps.
+        if (live_ && live_->event().stroke.distinctPositions().size() >= minStrokePositions() &&
             syncCamera(strokeSessionMs_)) {
           const session::StrokeEvent event = live_->event();
           document_.submit(event, live_.get());

@@ -42,6 +42,8 @@ class InputController {
   void setChoice(std::size_t index);
   void undo();
   void redo();
+  // The input clock (ms) at the latest input event.
+  double latestInputMs() const { return lastInputMs_; }
 
   // The camera the user looks through: the session's, plus navigation not yet submitted.
   view::Camera viewCamera() const;
@@ -61,6 +63,8 @@ class InputController {
   bool syncCamera(double atMs);
   // The session time of the latest input event (for commands from the panel's buttons).
   double nowMs();
+  // The fewest distinct positions the current tool takes in a stroke (1: it reads taps).
+  std::size_t minStrokePositions() const;
 
   DocumentController& document_;
   view::Camera camera_;

@@ -2,14 +2,16 @@
 
 #include "skein/error.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
 namespace skein::document {
 
-void Stroke::validate() const {
-  if (points.size() < 2) {
-    throw InputError("stroke: expected at least 2 points, found " + std::to_string(points.size()));
+void Stroke::validate(std::size_t minDistinct) const {
+  if (points.size() < std::max<std::size_t>(minDistinct, 1)) {
+    throw InputError("stroke: expected at least " + std::to_string(std::max<std::size_t>(minDistinct, 1)) +
+                     " points, found " + std::to_string(points.size()));
   }
   for (std::size_t i = 0; i < points.size(); ++i) {
     const StrokePoint& p = points[i];
@@ -29,7 +31,7 @@ void Stroke::validate() const {
                        std::to_string(p.pressure));
     }
   }
-  if (distinctPositions().size() < 2) {
+  if (distinctPositions().size() < minDistinct) {
     throw InputError("stroke: all " + std::to_string(points.size()) +
                      " points are at the same pixel; expected at least 2 distinct positions");
   }

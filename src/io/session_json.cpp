@@ -77,19 +77,19 @@ session::StrokeEvent strokeFromJson(const JsonReader& r, const tools::ToolRegist
       e.options[key] = value;
     }
   }
-  // Check the stroke here, so that the error names the event's field rather than the tool's.
-  try {
-    e.stroke.validate();
-  } catch (const InputError& err) {
-    throw withContext(r.path() + ".points", err);
-  }
-  // Parse the options once, here, so that an unknown or bad option is an error naming the field.
   const tools::Tool* tool = nullptr;
   try {
     tool = &tools.get(e.tool);
   } catch (const InputError& err) {
     throw withContext(r["tool"].path(), err);
   }
+  // Check the stroke here, so that the error names the event's field rather than the tool's.
+  try {
+    e.stroke.validate(tool->minStrokePositions());
+  } catch (const InputError& err) {
+    throw withContext(r.path() + ".points", err);
+  }
+  // Parse the options once, here, so that an unknown or bad option is an error naming the field.
   try {
     e.parsed = tools::parseToolOptions(*tool, e.options);
   } catch (const InputError& err) {

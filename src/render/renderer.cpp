@@ -317,6 +317,7 @@ struct FrameGeometry {
   std::vector<LineRun> curves;
   std::vector<LineRun> previews;
   std::vector<LineRun> strokes;
+  std::vector<std::pair<Color, std::vector<LineRun>>> tinted;
   geometry::BoundingBox bounds;  // of the 3D items to draw
 
   // Adds a polyline of Vec3 (world) or Vec2 (pixel, z = 0) points; a single point becomes a dot.
@@ -460,6 +461,12 @@ void Renderer::draw(const document::Document& doc, const view::Camera& camera,
       }
     }
   }
+  for (const TintedCurves& group : overlay.tinted) {
+    frame.tinted.emplace_back(group.color, std::vector<LineRun>{});
+    for (const Polyline3& line : group.lines) {
+      frame.addLine(line, false, frame.tinted.back().second);
+    }
+  }
   for (const Polyline3& guide : overlay.guides) {
     frame.addLine(guide, false, frame.guides);
   }
@@ -543,6 +550,10 @@ void Renderer::draw(const document::Document& doc, const view::Camera& camera,
     }
     lines.set("color", style.curveColor);
     drawRuns(frame.curves);
+    for (const auto& [color, runs] : frame.tinted) {
+      lines.set("color", color);
+      drawRuns(runs);
+    }
 
     glDisable(GL_DEPTH_TEST);
     lines.set("color", style.previewColor);

@@ -195,7 +195,7 @@ void Session::applyStroke(const StrokeEvent& e, EventTiming& timing, LiveStroke*
     throw withContext("layer", err);
   }
   try {
-    e.stroke.validate();  // tools may rely on a valid stroke
+    e.stroke.validate(tool->minStrokePositions());  // tools may rely on a valid stroke
   } catch (const InputError& err) {
     throw withContext("points", err);
   }

@@ -117,4 +117,23 @@ TEST(AppWindow, UnsavedWorkLeftInTheJournalIsRecoveredOnReopening) {
   EXPECT_FALSE(fs::exists(dir / "doc.json.journal.jsonl.bak"));  // recovered, so not kept
 }
 
+// Multi-stroke inking in the real app: three strokes along one arc with the auto tool make one
+// curve (refined twice, while its ink is wet), and a click (a tap) dries it. The screenshots of
+// this script (wet at frame 98, dry at the end) are in docs/ink.md.
+TEST(AppWindow, ThreeStrokesAlongOneArcAndATapMakeOneDryCurve) {
+  const fs::path dir = skein::testing::freshTestDir();
+  const AppRun run =
+      runAppIn(dir, "--input-script " +
+                        (fs::path(SKEIN_TEST_DATA_DIR) / "app_ink_three_strokes_tap.json").string() +
+                        " --screenshot " + (dir / "dry.png").string() + " --journal " +
+                        (dir / "ink.journal.jsonl").string());
+  ASSERT_EQ(run.exitCode, 0) << run.log;
+  EXPECT_GT(fs::file_size(dir / "dry.png"), 10000U);
+  const auto replayed = skein::io::replaySessionFile(dir / "ink.journal.jsonl");
+  ASSERT_EQ(replayed->document().curveCount(), 1U);
+  EXPECT_EQ(replayed->document().layers[0].curves[0].strokes.size(), 3U);
+  EXPECT_TRUE(replayed->document().toolState.values().empty());  // dried by the tap
+  EXPECT_EQ(replayed->timings().back().outcome.gesture, "tap");
+}
+
 }  // namespace

@@ -24,9 +24,10 @@ struct Stroke {
 
   bool operator==(const Stroke&) const = default;
 
-  // Throws InputError when the stroke cannot be turned into a curve: fewer than 2 points, a
-  // NaN/infinite coordinate (naming the point), time going backwards, pressure outside [0, 1].
-  void validate() const;
+  // Throws InputError when the stroke cannot be used: fewer than `minDistinct` distinct positions
+  // (2 for a curve; 1 for a tool that reads taps), a NaN/infinite coordinate (naming the point),
+  // time going backwards, pressure outside [0, 1].
+  void validate(std::size_t minDistinct = 2) const;
 
   // The stroke's pixel positions with consecutive duplicates (closer than 1e-9 px) removed.
   std::vector<Vec2> distinctPositions() const;

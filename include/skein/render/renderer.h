@@ -14,8 +14,16 @@
 
 namespace skein::render {
 
+// World polylines drawn in one colour like curves (depth-tested, over the document's curves):
+// the wet curve in its drying colour, its faint stroke curves.
+struct TintedCurves {
+  std::vector<Polyline3> lines;
+  Color color{0.0f, 0.0f, 0.0f, 1.0f};
+};
+
 // Transient things drawn over the document while the user works.
 struct Overlay {
+  std::vector<TintedCurves> tinted;  // drawn after the curves, in order
   std::vector<Polyline3> guides;  // world polylines in the guide colour (the sketch plane's grid),
                                   // hidden behind meshes
   std::vector<Polyline3> previewCurves;      // world polylines in the preview colour, never hidden

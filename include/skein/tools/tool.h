@@ -49,6 +49,9 @@ class Tool {
   virtual int version() const { return 1; }
   // A display name ("Plane").
   virtual std::string label() const { return std::string(name()); }
+  // The fewest distinct stroke positions the tool takes: 2 (a curve) by default; 1 for a tool
+  // that reads a tap (a click that does not move).
+  virtual std::size_t minStrokePositions() const { return 2; }
 
   // The option names the tool knows; any other member of a stroke event is an error.
   virtual std::vector<std::string> optionNames() const = 0;

@@ -92,6 +92,27 @@ double wetCurveWetness(const document::Document& doc, std::optional<double> nowM
   return wet == nullptr ? 0.0 : wetness(wet->spans, nowMs, options.drying);
 }
 
+std::optional<WetCurveDisplay> wetCurveDisplay(const document::Document& doc,
+                                               std::optional<double> nowMs,
+                                               const InkOptions& options) {
+  const WetCurve* wet = doc.toolState.get<WetCurve>(kWetCurveKey);
+  const document::Curve* c = wet != nullptr ? doc.findCurve(wet->curve) : nullptr;
+  if (c == nullptr) {
+    return std::nullopt;
+  }
+  const double w = wetness(wet->spans, nowMs, options.drying);
+  if (w <= 0.0) {
+    return std::nullopt;
+  }
+  WetCurveDisplay d;
+  d.curve = c->points;
+  if (const StrokeCurves* strokes = c->data.get<StrokeCurves>(kStrokeCurvesKey)) {
+    d.strokeCurves = strokes->curves;
+  }
+  d.wetness = w;
+  return d;
+}
+
 document::Edit inkStroke(const ToolContext& context, const ToolRequest& request,
                          std::string_view tool, const std::string& surface, const std::string& type,
                          const Projector& project, const InkOptions& options) {

@@ -2,6 +2,7 @@
 // gestures act (tap dries, rolls undo and redo, scratch-out deletes or trims, lasso selects, span
 // and flick after it choose a sketch surface). Gesture strokes come from the labelled corpus,
 // moved to where they act; curves are checked against where they were drawn.
+#include "skein/error.h"
 #include "skein/io/model_json.h"
 #include "skein/session/session.h"
 #include "skein/tools/gestures/auto_tool.h"
@@ -94,6 +95,20 @@ TEST(AutoTool, DesignStrokesInkAndATapDriesTheWetCurve) {
   EXPECT_EQ(model["events"][0]["gesture"], "none");
   EXPECT_EQ(model["events"][2]["gesture"], "tap");
   s.document().validate();
+}
+
+TEST(AutoTool, AClickThatDoesNotMoveIsATap) {
+  session::Session s = emptySession();
+  s.apply(autoEvent(arcStroke(400, 1200, 600), 1000));
+  document::Stroke click;
+  click.points = {{{700, 300}, 0.0, 1.0}, {{700, 300}, 90.0, 1.0}};  // one position
+  s.apply(autoEvent(click, 2500));
+  EXPECT_EQ(lastGesture(s), "tap");
+  EXPECT_EQ(s.document().toolState.find(ink::kWetCurveKey), nullptr);
+  // Tools that draw curves still need two positions.
+  session::StrokeEvent onPlane = autoEvent(click, 3000);
+  onPlane.tool = "ink";
+  EXPECT_THROW(s.apply(onPlane), InputError);
 }
 
 TEST(AutoTool, RollsUndoAndRedo) {

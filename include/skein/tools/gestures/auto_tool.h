@@ -52,6 +52,7 @@ class AutoTool final : public Tool {
  public:
   std::string_view name() const override { return "auto"; }
   std::string label() const override { return "Auto (gestures + ink)"; }
+  std::size_t minStrokePositions() const override { return 1; }  // a click is a tap
   std::vector<std::string> optionNames() const override { return ink_.optionNames(); }
   OptionsPtr parseOptions(const json::JsonReader& options) const override {
     return ink_.parseOptions(options);

@@ -45,4 +45,17 @@ document::Edit dryWetCurve(const document::Document& doc);
 double wetCurveWetness(const document::Document& doc, std::optional<double> nowMs,
                        const InkOptions& options = {});
 
+// What the app draws for the wet curve at `nowMs`: the curve (in a colour from pale violet-red,
+// wetness 1, to the ink colour, 0) and its faint stroke curves.
+struct WetCurveDisplay {
+  Polyline3 curve;
+  std::vector<Polyline3> strokeCurves;
+  double wetness = 0.0;
+};
+// The display of the wet curve, or nullopt when nothing is wet at `nowMs` (dried by then: the
+// stroke curves are no longer shown, as when a later event dries it).
+std::optional<WetCurveDisplay> wetCurveDisplay(const document::Document& doc,
+                                               std::optional<double> nowMs,
+                                               const InkOptions& options = {});
+
 }  // namespace skein::tools::ink
