@@ -438,15 +438,16 @@ int runApp(const AppOptions& options) {
         overlay.guides = input->sketchGuides();
         // The wet curve dries from pale violet-red to the ink colour; its strokes show faintly.
         const double clock = options.inputScript ? input->latestInputMs() : nowMs();
-        if (const auto wet = tools::ink::wetCurveDisplay(doc.session().document(),
-                                                         doc.sessionTime(clock))) {
+        if (const auto wet =
+                tools::ink::wetCurveDisplay(doc.session().document(), doc.sessionTime(clock))) {
           const auto w = static_cast<float>(wet->wetness);
           constexpr render::Color kWetInk{0.86f, 0.44f, 0.58f, 1.0f};  // pale violet-red
           render::Color ink = style.curveColor;
           for (int k = 0; k < 3; ++k) {
             ink[k] = (1.0f - w) * ink[k] + w * kWetInk[k];
           }
-          overlay.tinted.push_back({wet->strokeCurves, {kWetInk[0], kWetInk[1], kWetInk[2], 0.3f * w}});
+          overlay.tinted.push_back(
+              {wet->strokeCurves, {kWetInk[0], kWetInk[1], kWetInk[2], 0.3f * w}});
           overlay.tinted.push_back({{wet->curve}, ink});
         }
         if (std::vector<Vec2> pixels = input->strokePixels(); !pixels.empty()) {

@@ -10,8 +10,9 @@ namespace skein::document {
 
 void Stroke::validate(std::size_t minDistinct) const {
   if (points.size() < std::max<std::size_t>(minDistinct, 1)) {
-    throw InputError("stroke: expected at least " + std::to_string(std::max<std::size_t>(minDistinct, 1)) +
-                     " points, found " + std::to_string(points.size()));
+    throw InputError("stroke: expected at least " +
+                     std::to_string(std::max<std::size_t>(minDistinct, 1)) + " points, found " +
+                     std::to_string(points.size()));
   }
   for (std::size_t i = 0; i < points.size(); ++i) {
     const StrokePoint& p = points[i];

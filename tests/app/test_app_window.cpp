@@ -122,11 +122,11 @@ TEST(AppWindow, UnsavedWorkLeftInTheJournalIsRecoveredOnReopening) {
 // this script (wet at frame 98, dry at the end) are in docs/ink.md.
 TEST(AppWindow, ThreeStrokesAlongOneArcAndATapMakeOneDryCurve) {
   const fs::path dir = skein::testing::freshTestDir();
-  const AppRun run =
-      runAppIn(dir, "--input-script " +
-                        (fs::path(SKEIN_TEST_DATA_DIR) / "app_ink_three_strokes_tap.json").string() +
-                        " --screenshot " + (dir / "dry.png").string() + " --journal " +
-                        (dir / "ink.journal.jsonl").string());
+  const AppRun run = runAppIn(
+      dir, "--input-script " +
+               (fs::path(SKEIN_TEST_DATA_DIR) / "app_ink_three_strokes_tap.json").string() +
+               " --screenshot " + (dir / "dry.png").string() + " --journal " +
+               (dir / "ink.journal.jsonl").string());
   ASSERT_EQ(run.exitCode, 0) << run.log;
   EXPECT_GT(fs::file_size(dir / "dry.png"), 10000U);
   const auto replayed = skein::io::replaySessionFile(dir / "ink.journal.jsonl");
