@@ -73,6 +73,8 @@ void registerToolBenchmarks() {
   const nlohmann::json ground = {{"plane", {{"point", {0, 0, 0}}, {"normal", {0, 1, 0}}}}};
   registerStroke("plane", ground, 500);
   registerStroke("view_plane", nlohmann::json::object(), 500);
+  registerStroke("ink", nlohmann::json::object(), 500);   // fit + project (untimed: no refining)
+  registerStroke("auto", nlohmann::json::object(), 500);  // + gesture recognition
 }
 
 }  // namespace skein::bench
