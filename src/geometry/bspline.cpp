@@ -5,6 +5,7 @@
 #include "skein/error.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -31,9 +32,9 @@ void basisDerivatives(int span, double t, int degree, const std::vector<double>&
                       BasisRows& ders) {
   constexpr int kSize = kMaxBSplineDegree + 1;
   const int p = degree;
-  double ndu[kSize][kSize];
-  double left[kSize];
-  double right[kSize];
+  std::array<std::array<double, kSize>, kSize> ndu{};
+  std::array<double, kSize> left{};
+  std::array<double, kSize> right{};
   const auto knot = [&knots](int i) { return knots[static_cast<std::size_t>(i)]; };
   ndu[0][0] = 1.0;
   for (int j = 1; j <= p; ++j) {
@@ -52,7 +53,7 @@ void basisDerivatives(int span, double t, int degree, const std::vector<double>&
     ders[0][j] = ndu[j][p];
   }
   const int n = std::min(order, p);
-  double a[2][kSize];
+  std::array<std::array<double, kSize>, 2> a{};
   for (int r = 0; r <= p; ++r) {
     int s1 = 0;
     int s2 = 1;
@@ -98,9 +99,9 @@ void basisDerivatives(int span, double t, int degree, const std::vector<double>&
 namespace {
 
 std::string num(double v) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.17g", v);
-  return buffer;
+  std::array<char, 32> buffer{};
+  std::snprintf(buffer.data(), buffer.size(), "%.17g", v);
+  return buffer.data();
 }
 
 }  // namespace
@@ -111,7 +112,7 @@ void BSpline<Dim>::validate() const {
     throw InputError("B-spline: expected a degree from 1 to " + std::to_string(kMaxBSplineDegree) +
                      ", found " + std::to_string(degree));
   }
-  const std::size_t p = static_cast<std::size_t>(degree);
+  const auto p = static_cast<std::size_t>(degree);
   if (controlPoints.size() < p + 1) {
     throw InputError("B-spline: expected at least degree + 1 = " + std::to_string(p + 1) +
                      " control points, found " + std::to_string(controlPoints.size()));
@@ -166,7 +167,7 @@ typename BSpline<Dim>::Point BSpline<Dim>::evaluate(double t) const {
   t = std::clamp(t, startParameter(), endParameter());
   const int k = detail::findSpan(degree, knots, count, t);
   const int p = degree;
-  Point d[kMaxBSplineDegree + 1];
+  std::array<Point, kMaxBSplineDegree + 1> d;
   for (int j = 0; j <= p; ++j) {
     d[j] = controlPoints[static_cast<std::size_t>(j + k - p)];
   }
@@ -193,7 +194,8 @@ std::vector<typename BSpline<Dim>::Point> BSpline<Dim>::derivatives(double t, in
   for (int r = 0; r <= order; ++r) {
     for (int j = 0; j <= degree; ++j) {
       out[static_cast<std::size_t>(r)] +=
-          ders[r][j] * controlPoints[static_cast<std::size_t>(k - degree + j)];
+          ders[r][j] *
+          controlPoints[static_cast<std::size_t>(k - degree) + static_cast<std::size_t>(j)];
     }
   }
   return out;
@@ -241,7 +243,7 @@ std::vector<typename BSpline<Dim>::Point> BSpline<Dim>::polyline(double toleranc
     int depth;
   };
   std::vector<Piece> stack;
-  const std::size_t p = static_cast<std::size_t>(degree);
+  const auto p = static_cast<std::size_t>(degree);
   for (std::size_t i = p; i + p + 1 < knots.size(); ++i) {
     if (!(knots[i + 1] > knots[i])) {
       continue;
@@ -336,7 +338,7 @@ BSpline<Dim> insertKnot(const BSpline<Dim>& curve, double t, int times) {
         q.push_back(at(i - 1));
       } else {
         const double lo = c.knots[static_cast<std::size_t>(i)];
-        const double hi = c.knots[static_cast<std::size_t>(i + p)];
+        const double hi = c.knots[static_cast<std::size_t>(i) + static_cast<std::size_t>(p)];
         const double alpha = (t - lo) / (hi - lo);
         q.push_back(alpha * at(i) + (1.0 - alpha) * at(i - 1));
       }

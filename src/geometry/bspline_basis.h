@@ -4,12 +4,13 @@
 
 #include "skein/geometry/bspline.h"
 
+#include <array>
 #include <vector>
 
 namespace skein::geometry::detail {
 
 // Rows of basis values: ders[k][j] is the k-th derivative of N_{span - degree + j, degree}.
-using BasisRows = double[kMaxBSplineDegree + 1][kMaxBSplineDegree + 1];
+using BasisRows = std::array<std::array<double, kMaxBSplineDegree + 1>, kMaxBSplineDegree + 1>;
 
 // The span index k (degree <= k < count) with knots[k] <= t < knots[k + 1], t clamped to the
 // range; k = count - 1 at the end. count is the number of control points.

@@ -7,6 +7,7 @@
 #include <Eigen/Cholesky>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -194,7 +195,7 @@ CurveFit<Dim> fitCurve(const PolylineN<Dim>& samples, const CurveFitOptions& opt
 
   // Corners, the strongest first when there is no room for all of them.
   std::vector<std::pair<int, double>> found = cornersOf(q, t, options);
-  const std::size_t maxCorners = static_cast<std::size_t>((options.maxControlPoints - 4) / 3);
+  const auto maxCorners = static_cast<std::size_t>((options.maxControlPoints - 4) / 3);
   if (found.size() > maxCorners) {
     std::stable_sort(found.begin(), found.end(),
                      [](const auto& a, const auto& b) { return a.second > b.second; });
@@ -242,8 +243,7 @@ CurveFit<Dim> fitCurve(const PolylineN<Dim>& samples, const CurveFitOptions& opt
   // The fairness energy int |C'''(u)|^2 du with u = t / length: length^5 int |C'''(t)|^2 dt.
   constexpr int kEnergyOrder = 3;
   const double energyScale = options.smoothing * std::pow(length, 2 * kEnergyOrder - 1);
-  const int gaussCount = 2;
-  const double gaussX[2] = {0.5 - 0.5 / std::sqrt(3.0), 0.5 + 0.5 / std::sqrt(3.0)};
+  const std::array<double, 2> gaussX = {0.5 - 0.5 / std::sqrt(3.0), 0.5 + 0.5 / std::sqrt(3.0)};
   detail::BasisRows ders;
   BSpline<Dim>& curve = fit.curve;
   curve.degree = kDegree;
@@ -272,8 +272,8 @@ CurveFit<Dim> fitCurve(const PolylineN<Dim>& samples, const CurveFitOptions& opt
         if (!(h > 0.0)) {
           continue;
         }
-        for (int g = 0; g < gaussCount; ++g) {
-          detail::basisDerivatives(k, t0 + gaussX[g] * h, kDegree, curve.knots, kEnergyOrder, ders);
+        for (const double x : gaussX) {
+          detail::basisDerivatives(k, t0 + x * h, kDegree, curve.knots, kEnergyOrder, ders);
           const double w = energyScale * 0.5 * h;
           for (int a = 0; a <= kDegree; ++a) {
             for (int b = 0; b <= kDegree; ++b) {
@@ -293,17 +293,18 @@ CurveFit<Dim> fitCurve(const PolylineN<Dim>& samples, const CurveFitOptions& opt
     ++fit.iterations;
 
     // Parameter correction (Newton steps towards the closest curve point), then residuals.
-    const auto pointAt = [&](double at, int order, Point* out) {
+    const auto pointAt = [&](double at, int order, std::array<Point, 2>& out) {
       const int k = detail::findSpan(kDegree, curve.knots, count, at);
       detail::basisDerivatives(k, at, kDegree, curve.knots, order, ders);
       for (int r = 0; r <= order; ++r) {
         out[r].setZero();
         for (int j = 0; j <= kDegree; ++j) {
-          out[r] += ders[r][j] * curve.controlPoints[static_cast<std::size_t>(k - kDegree + j)];
+          out[r] += ders[r][j] * curve.controlPoints[static_cast<std::size_t>(k - kDegree) +
+                                                     static_cast<std::size_t>(j)];
         }
       }
     };
-    Point d[2];
+    std::array<Point, 2> d;
     for (std::size_t i = 0; i < n; ++i) {
       if (!isFixed(i)) {
         // A corner sample ends one piece and starts the next: stay between them.

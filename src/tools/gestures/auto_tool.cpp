@@ -101,7 +101,7 @@ document::Edit scratchOut(const ToolContext& context, const ScratchOutData& scra
     }
   }
   // The selection's axis widget is scratched out too when it lies in the region.
-  if (const Selection* sel = context.document.toolState.get<Selection>(kSelectionKey)) {
+  if (const auto* sel = context.document.toolState.get<Selection>(kSelectionKey)) {
     const std::optional<Vec2> px = seen(context.camera, sel->point);
     if (px && inside(scratch.region, *px)) {
       edit.stateChanges.push_back({kSelectionKey, nullptr});
@@ -174,7 +174,7 @@ document::Edit AutoTool::apply(const ToolContext& context, const ToolRequest& re
   const auto start = Clock::now();
   StrokeOutcome ignored;
   StrokeOutcome& outcome = request.outcome != nullptr ? *request.outcome : ignored;
-  const Selection* selection = context.document.toolState.get<Selection>(kSelectionKey);
+  const auto* selection = context.document.toolState.get<Selection>(kSelectionKey);
   GestureContext gc;
   gc.afterLasso = selection != nullptr;
   gc.viewportSize = Vec2(context.camera.width, context.camera.height);

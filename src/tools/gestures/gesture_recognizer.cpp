@@ -32,9 +32,9 @@ constexpr std::array<NamedKind, 8> kKindNames{{
 }};
 
 std::string num(double v, int decimals = 1) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-  return buf;
+  std::array<char, 64> buf{};
+  std::snprintf(buf.data(), buf.size(), "%.*f", decimals, v);
+  return buf.data();
 }
 
 // 2D cross product; positive when b turns clockwise from a on screen (pixel y points down).
@@ -86,7 +86,7 @@ std::vector<Vec2> resample(const std::vector<Vec2>& pts, const std::vector<doubl
     }
     const double seg = s[j + 1] - s[j];
     const double u = seg > 0.0 ? std::clamp((target - s[j]) / seg, 0.0, 1.0) : 0.0;
-    out.push_back(pts[j] + u * (pts[j + 1] - pts[j]));
+    out.emplace_back(pts[j] + u * (pts[j + 1] - pts[j]));
   }
   for (int pass = 0; pass < 2 && out.size() > 2; ++pass) {
     std::vector<Vec2> next = out;
@@ -109,11 +109,11 @@ std::vector<Vec2> convexHull(std::vector<Vec2> pts) {
   }
   std::vector<Vec2> hull(2 * pts.size());
   std::size_t k = 0;
-  for (std::size_t i = 0; i < pts.size(); ++i) {
-    while (k >= 2 && cross(hull[k - 1] - hull[k - 2], pts[i] - hull[k - 2]) <= 0.0) {
+  for (const Vec2& p : pts) {
+    while (k >= 2 && cross(hull[k - 1] - hull[k - 2], p - hull[k - 2]) <= 0.0) {
       --k;
     }
-    hull[k++] = pts[i];
+    hull[k++] = p;
   }
   for (std::size_t i = pts.size() - 1, lower = k + 1; i > 0; --i) {
     while (k >= lower && cross(hull[k - 1] - hull[k - 2], pts[i - 1] - hull[k - 2]) <= 0.0) {

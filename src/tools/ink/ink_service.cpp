@@ -48,7 +48,7 @@ document::Curve curveFor(const geometry::StrokeEstimate<2>& estimate, const Proj
 const WetCurve* refinable(const ToolContext& context, const std::string& layer,
                           std::string_view tool, const std::string& surface,
                           const InkOptions& options) {
-  const WetCurve* wet = context.document.toolState.get<WetCurve>(kWetCurveKey);
+  const auto* wet = context.document.toolState.get<WetCurve>(kWetCurveKey);
   if (wet == nullptr || wet->tool != tool || wet->surface != surface ||
       !(wet->camera == context.camera)) {
     return nullptr;
@@ -74,7 +74,7 @@ document::Curve driedCurve(const document::Curve& wet) {
 
 document::Edit dryWetCurve(const document::Document& doc) {
   document::Edit edit;
-  const WetCurve* wet = doc.toolState.get<WetCurve>(kWetCurveKey);
+  const auto* wet = doc.toolState.get<WetCurve>(kWetCurveKey);
   if (wet == nullptr) {
     return edit;
   }
@@ -88,14 +88,14 @@ document::Edit dryWetCurve(const document::Document& doc) {
 
 double wetCurveWetness(const document::Document& doc, std::optional<double> nowMs,
                        const InkOptions& options) {
-  const WetCurve* wet = doc.toolState.get<WetCurve>(kWetCurveKey);
+  const auto* wet = doc.toolState.get<WetCurve>(kWetCurveKey);
   return wet == nullptr ? 0.0 : wetness(wet->spans, nowMs, options.drying);
 }
 
 std::optional<WetCurveDisplay> wetCurveDisplay(const document::Document& doc,
                                                std::optional<double> nowMs,
                                                const InkOptions& options) {
-  const WetCurve* wet = doc.toolState.get<WetCurve>(kWetCurveKey);
+  const auto* wet = doc.toolState.get<WetCurve>(kWetCurveKey);
   const document::Curve* c = wet != nullptr ? doc.findCurve(wet->curve) : nullptr;
   if (c == nullptr) {
     return std::nullopt;
@@ -106,7 +106,7 @@ std::optional<WetCurveDisplay> wetCurveDisplay(const document::Document& doc,
   }
   WetCurveDisplay d;
   d.curve = c->points;
-  if (const StrokeCurves* strokes = c->data.get<StrokeCurves>(kStrokeCurvesKey)) {
+  if (const auto* strokes = c->data.get<StrokeCurves>(kStrokeCurvesKey)) {
     d.strokeCurves = strokes->curves;
   }
   d.wetness = w;
@@ -149,7 +149,7 @@ document::Edit inkStroke(const ToolContext& context, const ToolRequest& request,
     c.strokes = old.strokes;
     c.strokes.push_back(drawnStroke(context, request));
     StrokeCurves strokes;
-    if (const StrokeCurves* before = old.data.get<StrokeCurves>(kStrokeCurvesKey)) {
+    if (const auto* before = old.data.get<StrokeCurves>(kStrokeCurvesKey)) {
       strokes = *before;
     }
     strokes.curves.push_back(ownCurve);

@@ -66,7 +66,9 @@ class PlaneOperation final : public StrokeOperation {
  public:
   PlaneOperation(const ToolContext& context, StrokeStart start, geometry::Plane plane,
                  std::string tool)
-      : StrokeOperation(context, std::move(start)), plane_(plane), tool_(std::move(tool)) {
+      : StrokeOperation(context, std::move(start)),
+        plane_(std::move(plane)),
+        tool_(std::move(tool)) {
     preview_.curves.push_back({{}, PreviewRole::Result});
   }
 

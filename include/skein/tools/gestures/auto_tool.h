@@ -54,8 +54,8 @@ class AutoTool final : public Tool {
   std::string label() const override { return "Auto (gestures + ink)"; }
   std::size_t minStrokePositions() const override { return 1; }  // a click is a tap
   std::vector<std::string> optionNames() const override { return ink_.optionNames(); }
-  OptionsPtr parseOptions(const json::JsonReader& options) const override {
-    return ink_.parseOptions(options);
+  OptionsPtr parseOptions(const json::JsonReader& reader) const override {
+    return ink_.parseOptions(reader);
   }
   document::Edit apply(const ToolContext& context, const ToolRequest& request,
                        StageTimes& stages) const override;
