@@ -51,6 +51,17 @@ Preview InkTool::preview(const ToolContext& context, const ToolRequest& request)
   return p;
 }
 
+std::unique_ptr<StrokeOperation> InkTool::begin(const ToolContext& context,
+                                                StrokeStart start) const {
+  return beginInkStroke(*this, context, std::move(start));
+}
+
+std::unique_ptr<StrokeOperation> beginInkStroke(const Tool& finisher, const ToolContext& context,
+                                                StrokeStart start) {
+  const geometry::Plane plane = inkPlane(context, optionsAs<InkToolOptions>(*start.options));
+  return plane::planePreviewOperation(finisher, context, std::move(start), plane);
+}
+
 std::vector<CommandSpec> InkTool::commands() const {
   return {{"ink_dry", {}, "dry the wet curve now (the tap gesture)"}};
 }

@@ -72,7 +72,13 @@ class PlaneOperation final : public StrokeOperation {
     preview_.curves.push_back({{}, PreviewRole::Result});
   }
 
+  // Finishes with `finisher`'s apply() instead of reusing the projected points.
+  void finishWith(const Tool& finisher) { finisher_ = &finisher; }
+
   document::Edit finish(StageTimes& stages) override {
+    if (finisher_ != nullptr) {
+      return finisher_->apply(context(), request(), stages);
+    }
     const auto start = Clock::now();
     Polyline3 points = missed_ ? projectOntoPlane(context().camera, stroke().distinctPositions(),
                                                   plane_)  // throws, naming the sample
@@ -110,12 +116,22 @@ class PlaneOperation final : public StrokeOperation {
 
   geometry::Plane plane_;
   std::string tool_;
+  const Tool* finisher_ = nullptr;
   Vec2 last_ = Vec2::Zero();
   bool hasLast_ = false;
   bool missed_ = false;
 };
 
 }  // namespace
+
+std::unique_ptr<StrokeOperation> planePreviewOperation(const Tool& tool, const ToolContext& context,
+                                                       StrokeStart start,
+                                                       const geometry::Plane& plane) {
+  auto op =
+      std::make_unique<PlaneOperation>(context, std::move(start), plane, std::string(tool.name()));
+  op->finishWith(tool);
+  return op;
+}
 
 PlaneToolOptions parsePlaneToolOptions(const json::JsonReader& options) {
   options.requireKnownKeys({"plane"}, "tool 'plane'", "option");

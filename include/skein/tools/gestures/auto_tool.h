@@ -62,6 +62,11 @@ class AutoTool final : public Tool {
   Preview preview(const ToolContext& context, const ToolRequest& request) const override {
     return ink_.preview(context, request);
   }
+  // The ink tool's incremental preview; finishes with this tool's apply().
+  std::unique_ptr<StrokeOperation> begin(const ToolContext& context,
+                                         StrokeStart start) const override {
+    return ink::beginInkStroke(*this, context, std::move(start));
+  }
 
   AutoToolOptions options;
 

@@ -26,6 +26,9 @@ class InkTool final : public Tool {
                        StageTimes& stages) const override;
   // The raw stroke on the view plane, and the wet curve's faint stroke curves stay as they are.
   Preview preview(const ToolContext& context, const ToolRequest& request) const override;
+  // Previews incrementally (each sample projected once); finishes with apply().
+  std::unique_ptr<StrokeOperation> begin(const ToolContext& context,
+                                         StrokeStart start) const override;
   // "ink_dry" {}: dries the wet curve now (what the tap gesture does).
   std::vector<CommandSpec> commands() const override;
   document::Edit command(const ToolContext& context, const std::string& name,
@@ -33,5 +36,10 @@ class InkTool final : public Tool {
 
   InkOptions ink;  // fitting, averaging and drying (the paper's values)
 };
+
+// The ink tool's stroke operation (options InkToolOptions), finishing with `finisher`'s apply():
+// the ink tool's own, or the auto tool's. `finisher` must outlive the operation.
+std::unique_ptr<StrokeOperation> beginInkStroke(const Tool& finisher, const ToolContext& context,
+                                                StrokeStart start);
 
 }  // namespace skein::tools::ink

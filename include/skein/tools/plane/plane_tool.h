@@ -41,6 +41,13 @@ Polyline3 projectOntoPlane(const view::Camera& camera, const std::vector<Vec2>& 
 std::optional<Vec3> projectPixel(const view::Camera& camera, const Vec2& pixel,
                                  const geometry::Plane& plane);
 
+// An incremental stroke operation for any tool that draws on a plane: its preview is the stroke's
+// samples projected onto `plane` (each new sample once), and finish() is `tool`'s apply() on the
+// whole stroke. `tool` must outlive the operation.
+std::unique_ptr<StrokeOperation> planePreviewOperation(const Tool& tool, const ToolContext& context,
+                                                       StrokeStart start,
+                                                       const geometry::Plane& plane);
+
 // Tool "plane": projects the stroke onto the plane given in the options. Its presets are the
 // principal planes (XY, YZ, ZX) through the scene centre (the origin when the scene is empty).
 class PlaneTool final : public Tool {
