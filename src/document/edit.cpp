@@ -3,9 +3,11 @@
 #include "skein/error.h"
 
 #include <algorithm>
+#include <array>
 #include <optional>
 #include <set>
 #include <stdexcept>
+#include <utility>
 
 namespace skein::document {
 namespace {
@@ -25,31 +27,36 @@ std::vector<Volume>& listFor<Volume>(Layer& layer) {
   return layer.volumes;
 }
 
-const char* kindName(const Item& item) {
-  return std::visit(
-      [](const auto& x) -> const char* {
-        using T = std::decay_t<decltype(x)>;
-        return std::is_same_v<T, Curve>     ? "curve"
-               : std::is_same_v<T, Surface> ? "surface"
-                                            : "volume";
-      },
-      item);
+template <typename T>
+constexpr const char* kindNameOf() {
+  return std::is_same_v<T, Curve> ? "curve" : std::is_same_v<T, Surface> ? "surface" : "volume";
 }
 
-// Finds the item with this id; returns where it is (with a copy of it).
-std::optional<PlacedItem> findItem(const Document& doc, const Id& id) {
-  for (const Layer& layer : doc.layers) {
-    std::optional<PlacedItem> found;
-    auto tryList = [&](const auto& list) {
+const char* kindName(const Item& item) {
+  return std::visit([](const auto& x) { return kindNameOf<std::decay_t<decltype(x)>>(); }, item);
+}
+
+// Where an item is: its layer, its index in its kind's list, and its kind (Item's index).
+struct Location {
+  std::size_t layer = 0;
+  std::size_t index = 0;
+  std::size_t kind = 0;
+};
+
+std::optional<Location> locate(const Document& doc, const Id& id) {
+  for (std::size_t l = 0; l < doc.layers.size(); ++l) {
+    const Layer& layer = doc.layers[l];
+    std::optional<Location> found;
+    auto tryList = [&](const auto& list, std::size_t kind) {
       for (std::size_t i = 0; i < list.size() && !found; ++i) {
         if (list[i].id == id) {
-          found = PlacedItem{layer.name, i, Item(list[i])};
+          found = Location{l, i, kind};
         }
       }
     };
-    tryList(layer.curves);
-    tryList(layer.surfaces);
-    tryList(layer.volumes);
+    tryList(layer.curves, 0);
+    tryList(layer.surfaces, 1);
+    tryList(layer.volumes, 2);
     if (found) {
       return found;
     }
@@ -57,19 +64,38 @@ std::optional<PlacedItem> findItem(const Document& doc, const Id& id) {
   return std::nullopt;
 }
 
+// Copies (or, from a non-const document, moves) the item at `at` out as a PlacedItem.
+template <typename Doc>
+PlacedItem itemAt(Doc& doc, const Location& at) {
+  auto& layer = doc.layers[at.layer];
+  auto take = [&](auto& list) -> Item {
+    if constexpr (std::is_const_v<Doc>) {
+      return Item(list[at.index]);
+    } else {
+      return Item(std::move(list[at.index]));
+    }
+  };
+  Item item = at.kind == 0   ? take(layer.curves)
+              : at.kind == 1 ? take(layer.surfaces)
+                             : take(layer.volumes);
+  return PlacedItem{layer.name, at.index, std::move(item)};
+}
+
 // Finds and removes the item with this id; returns where it was.
 std::optional<PlacedItem> takeItem(Document& doc, const Id& id) {
-  std::optional<PlacedItem> found = findItem(doc, id);
-  if (found) {
-    std::visit(
-        [&](const auto& item) {
-          using T = std::decay_t<decltype(item)>;
-          auto& list = listFor<T>(doc.layer(found->layer));
-          list.erase(list.begin() + static_cast<std::ptrdiff_t>(found->index));
-        },
-        found->item);
+  const std::optional<Location> at = locate(doc, id);
+  if (!at) {
+    return std::nullopt;
   }
-  return found;
+  PlacedItem placed = itemAt(doc, *at);
+  std::visit(
+      [&](const auto& item) {
+        using T = std::decay_t<decltype(item)>;
+        auto& list = listFor<T>(doc.layers[at->layer]);
+        list.erase(list.begin() + static_cast<std::ptrdiff_t>(at->index));
+      },
+      placed.item);
+  return placed;
 }
 
 void insertAt(Document& doc, const PlacedItem& placed) {
@@ -94,81 +120,79 @@ void putAt(Document& doc, const PlacedItem& placed) {
       placed.item);
 }
 
-// Every item of the document after the edit, by id, for reference checks: what exists now,
-// minus removals, with replacements, plus additions.
-struct ItemsAfter {
-  std::set<Id> curves;
-  std::set<Id> surfaces;
-  std::set<Id> all;
-  void add(const Item& item) {
-    const Id& id = itemId(item);
-    all.insert(id);
-    if (std::holds_alternative<Curve>(item)) {
-      curves.insert(id);
-    } else if (std::holds_alternative<Surface>(item)) {
-      surfaces.insert(id);
-    }
-  }
-};
-
+// Checks that every reference holds once the edit is applied: the items that stay (not removed,
+// not replaced), the replacements and the additions, read in place (nothing is copied).
 void checkReferences(const Document& doc, const Edit& edit, const std::set<Id>& removing) {
-  ItemsAfter after;
-  std::vector<Item> items;  // every item after the edit
   std::set<Id> replaced;
   for (const Item& r : edit.replacements) {
     replaced.insert(itemId(r));
   }
-  for (const Layer& l : doc.layers) {
-    auto collect = [&](const auto& list) {
-      for (const auto& x : list) {
-        if (!removing.contains(x.id) && !replaced.contains(x.id)) {
-          after.add(Item(x));
-          items.emplace_back(x);
+  const auto stays = [&](const Id& id) { return !removing.contains(id) && !replaced.contains(id); };
+  // Visits every item of the document after the edit.
+  const auto forEachAfter = [&](const auto& visit) {
+    for (const Layer& l : doc.layers) {
+      for (const Curve& x : l.curves) {
+        if (stays(x.id)) {
+          visit(x);
         }
+      }
+      for (const Surface& x : l.surfaces) {
+        if (stays(x.id)) {
+          visit(x);
+        }
+      }
+      for (const Volume& x : l.volumes) {
+        if (stays(x.id)) {
+          visit(x);
+        }
+      }
+    }
+    for (const Item& r : edit.replacements) {
+      std::visit(visit, r);
+    }
+    for (const PlacedItem& a : edit.additions) {
+      std::visit(visit, a.item);
+    }
+  };
+  std::set<Id> curves;
+  std::set<Id> surfaces;
+  std::set<Id> all;
+  forEachAfter([&](const auto& x) {
+    using T = std::decay_t<decltype(x)>;
+    all.insert(x.id);
+    if constexpr (std::is_same_v<T, Curve>) {
+      curves.insert(x.id);
+    } else if constexpr (std::is_same_v<T, Surface>) {
+      surfaces.insert(x.id);
+    }
+  });
+  forEachAfter([&](const auto& x) {
+    using T = std::decay_t<decltype(x)>;
+    auto require = [&](const Id& ref, const std::set<Id>& among) {
+      if (!among.contains(ref)) {
+        const std::string why =
+            removing.contains(ref) ? "is removed by this edit" : "does not exist";
+        throw InputError(std::string(kindNameOf<T>()) + " '" + x.id + "' refers to '" + ref +
+                         "', which " + why +
+                         " (remove the dependent item too; the delete command does this)");
       }
     };
-    collect(l.curves);
-    collect(l.surfaces);
-    collect(l.volumes);
-  }
-  for (const Item& r : edit.replacements) {
-    after.add(r);
-    items.push_back(r);
-  }
-  for (const PlacedItem& a : edit.additions) {
-    after.add(a.item);
-    items.push_back(a.item);
-  }
-  auto missing = [&](const Id& ref, const Item& owner) {
-    std::string why = removing.contains(ref) ? "is removed by this edit" : "does not exist";
-    throw InputError(std::string(kindName(owner)) + " '" + itemId(owner) + "' refers to '" + ref +
-                     "', which " + why +
-                     " (remove the dependent item too; the delete command does this)");
-  };
-  for (const Item& item : items) {
-    if (const auto* s = std::get_if<Surface>(&item)) {
-      for (const Id& b : s->boundary) {
-        if (!after.curves.contains(b)) {
-          missing(b, item);
-        }
+    if constexpr (std::is_same_v<T, Surface>) {
+      for (const Id& b : x.boundary) {
+        require(b, curves);
       }
-    } else if (const auto* v = std::get_if<Volume>(&item)) {
-      for (const Id& b : v->surfaces) {
-        if (!after.surfaces.contains(b)) {
-          missing(b, item);
-        }
+    } else if constexpr (std::is_same_v<T, Volume>) {
+      for (const Id& b : x.surfaces) {
+        require(b, surfaces);
       }
-    }
-    if (const auto* c = std::get_if<Curve>(&item)) {
-      for (const auto& [key, value] : c->data.values()) {
+    } else {
+      for (const auto& [key, value] : x.data.values()) {
         for (const Id& ref : value->references()) {
-          if (!after.all.contains(ref)) {
-            missing(ref, item);
-          }
+          require(ref, all);
         }
       }
     }
-  }
+  });
   // Tool state after the edit.
   DataMap state = doc.toolState;
   for (const StateChange& change : edit.stateChanges) {
@@ -179,7 +203,7 @@ void checkReferences(const Document& doc, const Edit& edit, const std::set<Id>& 
   }
   for (const auto& [key, value] : state.values()) {
     for (const Id& ref : value->references()) {
-      if (!after.all.contains(ref)) {
+      if (!all.contains(ref)) {
         throw InputError("tool state '" + key + "' refers to '" + ref +
                          "', which is removed or does not exist");
       }
@@ -233,12 +257,13 @@ AppliedEdit applyEdit(Document& doc, const Edit& edit) {
   }
   std::set<Id> replacing;
   for (const Item& r : edit.replacements) {
-    const std::optional<PlacedItem> old = findItem(doc, itemId(r));
+    const std::optional<Location> old = locate(doc, itemId(r));
     if (!old) {
       throw InputError("edit: cannot replace '" + itemId(r) + "': no such item");
     }
-    if (old->item.index() != r.index()) {
-      throw InputError("edit: cannot replace " + std::string(kindName(old->item)) + " '" +
+    if (old->kind != r.index()) {
+      constexpr std::array<const char*, 3> kKinds = {"curve", "surface", "volume"};
+      throw InputError("edit: cannot replace " + std::string(kKinds.at(old->kind)) + " '" +
                        itemId(r) + "' with a " + kindName(r));
     }
     if (!replacing.insert(itemId(r)).second) {
@@ -264,7 +289,7 @@ AppliedEdit applyEdit(Document& doc, const Edit& edit) {
     doc.addLayer(name);
   }
   for (const Item& r : edit.replacements) {
-    PlacedItem old = findItem(doc, itemId(r)).value();
+    PlacedItem old = itemAt(std::as_const(doc), locate(doc, itemId(r)).value());
     putAt(doc, PlacedItem{old.layer, old.index, r});
     applied.replaced.push_back(std::move(old));
   }

@@ -220,25 +220,25 @@ void Session::applyStroke(const StrokeEvent& e, EventTiming& timing, LiveStroke*
     edit = tool->apply(context, tools::ToolRequest{e.stroke, *options, layer, &timing.outcome},
                        timing.stages);
   }
+  switch (timing.outcome.action) {
+    case tools::SessionAction::Undo:
+      applyCommand(CommandEvent{"undo", nlohmann::json::object(), std::nullopt});
+      break;
+    case tools::SessionAction::Redo:
+      applyCommand(CommandEvent{"redo", nlohmann::json::object(), std::nullopt});
+      break;
+    case tools::SessionAction::None:
+      if (!edit.empty()) {  // an empty edit (a tap with nothing wet) leaves nothing to undo
+        commit(std::move(edit));
+      }
+      break;
+  }
+  // Only once the stroke is applied: a failed event leaves the session as it was.
   if (e.toolVersion != 0 && e.toolVersion != tool->version()) {
     warnings_.push_back("events[" + std::to_string(timing.index) + "]: drawn with " + e.tool +
                         " version " + std::to_string(e.toolVersion) + ", replayed with version " +
                         std::to_string(tool->version()) + "; the result may differ");
   }
-  switch (timing.outcome.action) {
-    case tools::SessionAction::Undo:
-      applyCommand(CommandEvent{"undo", nlohmann::json::object(), std::nullopt});
-      return;
-    case tools::SessionAction::Redo:
-      applyCommand(CommandEvent{"redo", nlohmann::json::object(), std::nullopt});
-      return;
-    case tools::SessionAction::None:
-      break;
-  }
-  if (edit.empty()) {
-    return;  // nothing to undo later (a tap with nothing wet)
-  }
-  commit(std::move(edit));
 }
 
 document::AppliedEdit Session::applyAndTrack(const document::Edit& edit) {

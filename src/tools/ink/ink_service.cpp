@@ -32,11 +32,10 @@ geometry::BSpline3 worldSpline(const Polyline3& points, double relative) {
   return geometry::fitCurve<3>(samples, fit).curve;
 }
 
-// The curve (with its data) for an estimate, projected by the tool.
-document::Curve curveFor(const geometry::StrokeEstimate<2>& estimate, const Projector& project,
-                         const InkOptions& options) {
+// The curve (with its world B-spline) through points already projected by the tool.
+document::Curve curveThrough(Polyline3 points, const InkOptions& options) {
   document::Curve c;
-  c.points = project(polylineOf(estimate.curve, options.polylineTolerance));
+  c.points = std::move(points);
   c.data.set(
       kSplineKey,
       document::makeData(kSplineKey, WorldSpline{worldSpline(c.points, options.splineTolerance)}));
@@ -141,7 +140,8 @@ document::Edit inkStroke(const ToolContext& context, const ToolRequest& request,
     next.estimate = geometry::refineEstimate<2>(wet->estimate, samples, options.average);
     next.spans.push_back(span);
     const document::Curve& old = *context.document.findCurve(wet->curve);
-    document::Curve c = curveFor(next.estimate, project, options);
+    document::Curve c =
+        curveThrough(project(polylineOf(next.estimate.curve, options.polylineTolerance)), options);
     c.id = old.id;
     c.tool = old.tool;
     c.type = old.type;
@@ -161,7 +161,7 @@ document::Edit inkStroke(const ToolContext& context, const ToolRequest& request,
   // A new curve: whatever was wet dries first.
   const document::Edit dry = dryWetCurve(context.document);
   edit.replacements = dry.replacements;
-  document::Curve c = curveFor(own, project, options);
+  document::Curve c = curveThrough(ownCurve, options);  // one stroke: the curve is its own
   c.tool = std::string(tool);
   c.type = type;
   c.strokes = {drawnStroke(context, request)};
