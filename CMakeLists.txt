@@ -15,7 +15,9 @@ option(SKEIN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitize
 option(SKEIN_WERROR "Treat compiler warnings in Skein's own targets as errors (CI turns it on)" OFF)
 
 if(SKEIN_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  # -O1 keeps the checks and the stack traces, and runs the Eigen-heavy fitting tests several
+  # times faster than -O0 does.
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined -O1)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
