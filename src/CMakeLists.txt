@@ -49,9 +49,15 @@ skein_area(base SOURCES error.cpp file_access.cpp)
 skein_area(json SOURCES json/json_depth.cpp json/json_reader.cpp json/json_vec.cpp DEPENDS base)
 skein_area(geometry
   SOURCES geometry/plane.cpp geometry/plane_grid.cpp geometry/bspline.cpp geometry/curve_fit.cpp
-          geometry/stroke_average.cpp
+          geometry/stroke_average.cpp geometry/principal_axis.cpp geometry/extruded_surface.cpp
+          geometry/surface_crossings.cpp geometry/ray_triangulation.cpp
   DEPENDS base)
-skein_area(view SOURCES view/camera.cpp view/framing.cpp view/navigation.cpp DEPENDS geometry)
+skein_area(view
+  SOURCES view/camera.cpp view/framing.cpp view/navigation.cpp view/epipolar_geometry.cpp
+          view/epipolar_matching.cpp view/symmetric_reconstruction.cpp
+          view/two_view_reconstruction.cpp view/stroke_projection.cpp view/sketchability.cpp
+          view/auto_tumble.cpp
+  DEPENDS geometry)
 skein_area(mesh
   SOURCES mesh/triangle_mesh.cpp mesh/primitives.cpp mesh/mesh_file_check.cpp mesh/mesh_import.cpp
   DEPENDS geometry json

@@ -1,1 +1,3 @@
 skein_add_test(test_view SOURCES test_camera.cpp test_navigation.cpp)
+skein_add_test(test_view_methods3d
+  SOURCES test_symmetric_reconstruction.cpp)
