@@ -130,7 +130,12 @@ std::vector<LineMatch> matchLines(const std::vector<Vec3>& lines, const ArcStrok
   };
   const std::vector<Node> forward = longestChain(1.0);
   const std::vector<Node> backward = longestChain(-1.0);
-  const std::vector<Node>& chain = backward.size() > forward.size() ? backward : forward;
+  // The strokes are taken as drawn the same way unless the backward chain is clearly longer:
+  // without folds across the epipolar lines only one direction has a long chain; with folds and
+  // different extents both may, and the drawing direction is the better guess.
+  const bool useBackward =
+      static_cast<double>(backward.size()) > 1.25 * static_cast<double>(forward.size());
+  const std::vector<Node>& chain = useBackward ? backward : forward;
 
   std::vector<LineMatch> out(lines.size());
   for (const Node& node : chain) {
