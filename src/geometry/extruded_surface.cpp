@@ -68,7 +68,9 @@ void ExtrudedSurface::validate() const {
 }
 
 std::optional<SurfaceHit> intersect(const Ray& ray, const ExtrudedSurface& surface) {
-  const auto [b1, b2] = frameAround(surface.direction);
+  const std::pair<Vec3, Vec3> frame = frameAround(surface.direction);
+  const Vec3 b1 = frame.first;
+  const Vec3 b2 = frame.second;
   const auto flat = [&](const Vec3& p) { return Vec2(b1.dot(p), b2.dot(p)); };
   const Vec2 o = flat(ray.origin);
   const Vec2 d = flat(ray.direction);

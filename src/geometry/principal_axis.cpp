@@ -40,7 +40,7 @@ Axis axisFromName(const std::string& name) {
   if (name == "z") {
     return Axis::Z;
   }
-  throw InputError("axis: expected \"x\", \"y\" or \"z\", found \"" + name + "\"");
+  throw InputError(R"(axis: expected "x", "y" or "z", found ")" + name + "\"");
 }
 
 Axis nearestAxis(const Vec3& direction) {

@@ -52,7 +52,8 @@ AutoTumblePath autoTumble(const Camera& start,
     const std::array<Vec3, 2> axes{up, right};
     std::array<double, 4> probes{};
     for (std::size_t k = 0; k < 2; ++k) {
-      probes[2 * k] = evaluate(sketchability, tumbleAboutTarget(current, axes[k], options.probeDeg));
+      probes[2 * k] =
+          evaluate(sketchability, tumbleAboutTarget(current, axes[k], options.probeDeg));
       probes[2 * k + 1] =
           evaluate(sketchability, tumbleAboutTarget(current, axes[k], -options.probeDeg));
     }

@@ -77,8 +77,7 @@ std::optional<Vec2> vanishingPoint(const Camera& camera, const Vec3& direction) 
 ImageLine imageOfLine(const Camera& camera, const geometry::Ray& ray) {
   const Mat34 p = pixelProjection(camera);
   const Vec3 a = p * Vec4(ray.origin.x(), ray.origin.y(), ray.origin.z(), 1.0);
-  const Vec3 b =
-      p * Vec4(ray.direction.x(), ray.direction.y(), ray.direction.z(), 0.0);
+  const Vec3 b = p * Vec4(ray.direction.x(), ray.direction.y(), ray.direction.z(), 0.0);
   const auto line = lineThrough(a, b);
   if (!line) {
     throw InputError(

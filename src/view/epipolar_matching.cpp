@@ -105,9 +105,9 @@ std::vector<LineMatch> matchLines(const std::vector<Vec3>& lines, const ArcStrok
     std::vector<std::size_t> tails;  // tails[len - 1]: node ending the best chain of length len
     std::vector<std::ptrdiff_t> previous(nodes.size(), -1);
     for (std::size_t q = 0; q < nodes.size(); ++q) {
-      const auto it = std::lower_bound(
-          tails.begin(), tails.end(), nodes[q].key,
-          [&](std::size_t tail, double key) { return nodes[tail].key < key; });
+      const auto it =
+          std::lower_bound(tails.begin(), tails.end(), nodes[q].key,
+                           [&](std::size_t tail, double key) { return nodes[tail].key < key; });
       const auto len = static_cast<std::size_t>(it - tails.begin());
       if (len > 0) {
         previous[q] = static_cast<std::ptrdiff_t>(tails[len - 1]);
@@ -301,8 +301,8 @@ ReconstructionStats countFates(const std::vector<SampleFate>& fates) {
   return s;
 }
 
-std::string tooFewMessage(const std::string& method, const ReconstructionStats& stats,
-                          int samples, int required) {
+std::string tooFewMessage(const std::string& method, const ReconstructionStats& stats, int samples,
+                          int required) {
   return method + ": expected at least " + std::to_string(required) +
          " reconstructed samples, found " + std::to_string(stats.matched + stats.interpolated) +
          " of " + std::to_string(samples) + " (" + std::to_string(stats.unmatched) +

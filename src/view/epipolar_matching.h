@@ -71,7 +71,7 @@ double conditioningWeight(double sinTangent, double sinRays, const EpipolarOptio
 ReconstructionStats countFates(const std::vector<SampleFate>& fates);
 
 // The message for too few reconstructed samples.
-std::string tooFewMessage(const std::string& method, const ReconstructionStats& stats,
-                          int samples, int required);
+std::string tooFewMessage(const std::string& method, const ReconstructionStats& stats, int samples,
+                          int required);
 
 }  // namespace skein::view::detail

@@ -186,7 +186,9 @@ double symmetricSketchability(const Camera& current, const Camera& first,
   current.validate();
   const geometry::Plane plane = geometry::Plane::fromPointNormal(planeIn.point, planeIn.normal);
   const SketchabilityBox box = firstStrokeBox(first, firstStroke);
-  const auto mirrorDir = [&](const Vec3& d) { return Vec3(d - 2.0 * plane.normal.dot(d) * plane.normal); };
+  const auto mirrorDir = [&](const Vec3& d) {
+    return Vec3(d - 2.0 * plane.normal.dot(d) * plane.normal);
+  };
   SketchabilityBox mirrored = box;
   mirrored.center = box.center - 2.0 * plane.signedDistance(box.center) * plane.normal;
   mirrored.uAxis = mirrorDir(box.uAxis);

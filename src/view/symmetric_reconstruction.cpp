@@ -42,8 +42,8 @@ SymmetricCurves reconstructSymmetric(const Camera& camera, const geometry::Polyl
                                      const EpipolarOptions& options) {
   camera.validate();
   const geometry::Plane plane = geometry::Plane::fromPointNormal(planeIn.point, planeIn.normal);
-  (void) detail::arcStroke(first, "symmetric sketching: first stroke");
-  (void) detail::arcStroke(second, "symmetric sketching: second stroke");
+  (void)detail::arcStroke(first, "symmetric sketching: first stroke");
+  (void)detail::arcStroke(second, "symmetric sketching: second stroke");
   const Vec3 vertex = recedingVertex(camera, plane);
   if (camera.projection == Projection::Perspective) {
     const double scale = std::max(1.0, (camera.eye - camera.target).norm());
@@ -60,8 +60,7 @@ SymmetricCurves reconstructSymmetric(const Camera& camera, const geometry::Polyl
 
   const std::size_t n = first.size();
   const geometry::Polyline2 firstSmooth = detail::smoothStroke(first, options.strokeSmoothingPx);
-  const geometry::Polyline2 secondSmooth =
-      detail::smoothStroke(second, options.strokeSmoothingPx);
+  const geometry::Polyline2 secondSmooth = detail::smoothStroke(second, options.strokeSmoothingPx);
   const detail::ArcStroke a = detail::arcStroke(firstSmooth, "smoothed first stroke");
   const detail::ArcStroke b = detail::arcStroke(secondSmooth, "smoothed second stroke");
   std::vector<Vec3> lines(n, Vec3::Zero());
@@ -96,9 +95,8 @@ SymmetricCurves reconstructSymmetric(const Camera& camera, const geometry::Polyl
       continue;  // behind the camera: weight 0
     }
     c.depth = closest->ta;
-    c.weight =
-        detail::conditioningWeight(std::min(sinQuery, matches[i].sinTarget), closest->sinAngle,
-                                   options);
+    c.weight = detail::conditioningWeight(std::min(sinQuery, matches[i].sinTarget),
+                                          closest->sinAngle, options);
   }
   std::vector<SampleFate> fates;
   std::vector<double> depth;
@@ -124,9 +122,8 @@ SymmetricCurves reconstructSymmetric(const Camera& camera, const geometry::Polyl
 }
 
 SymmetricCurves reconstructSymmetric(const Camera& camera, const geometry::BSpline2& first,
-                                     const geometry::BSpline2& second,
-                                     const geometry::Plane& plane, const EpipolarOptions& options,
-                                     int samples) {
+                                     const geometry::BSpline2& second, const geometry::Plane& plane,
+                                     const EpipolarOptions& options, int samples) {
   if (samples < 2) {
     throw InputError("symmetric sketching: expected at least 2 samples per curve, found " +
                      std::to_string(samples));

@@ -36,10 +36,8 @@ TwoViewCurve reconstructTwoView(const Camera& first, const geometry::Polyline2& 
                                 const EpipolarOptions& options) {
   first.validate();
   second.validate();
-  (void)
-      detail::arcStroke(firstStroke, "two-view sketching: first stroke");
-  (void)
-      detail::arcStroke(secondStroke, "two-view sketching: second stroke");
+  (void)detail::arcStroke(firstStroke, "two-view sketching: first stroke");
+  (void)detail::arcStroke(secondStroke, "two-view sketching: second stroke");
   const Vec3 epipoleInSecond = epipole(second, first);
 
   const geometry::Polyline2 firstSmooth =
@@ -77,8 +75,8 @@ TwoViewCurve reconstructTwoView(const Camera& first, const geometry::Polyline2& 
     c.found = true;
     // The second stroke against its own epipolar line (through the first camera's epipole).
     double sinQuery = 0;
-    if (const auto own = lineThrough(Vec3(secondSmooth[j].x(), secondSmooth[j].y(), 1.0),
-                                     epipoleInSecond)) {
+    if (const auto own =
+            lineThrough(Vec3(secondSmooth[j].x(), secondSmooth[j].y(), 1.0), epipoleInSecond)) {
       sinQuery = std::abs(cross2(b.tangent(b.arc[j], options.tangentWindowPx), own->direction));
     }
     const geometry::Ray partner = first.rayThroughPixel(matches[j].pixel);

@@ -42,9 +42,9 @@ TEST(SymmetricReconstruction, CleanStrokesComeBackWithinHalfAPercent) {
     const SymmetricCurves r = reconstructSymmetric(c.camera, first, second);
     const double size = sizeOf(c.curve);
     ASSERT_EQ(r.curve.size(), r.mirror.size());
-    EXPECT_GE(r.curve.size(), 150U) << "matched " << r.stats.matched << " interpolated "
-                                    << r.stats.interpolated << " unmatched "
-                                    << r.stats.unmatched << " dropped " << r.stats.dropped;
+    EXPECT_GE(r.curve.size(), 150U)
+        << "matched " << r.stats.matched << " interpolated " << r.stats.interpolated
+        << " unmatched " << r.stats.unmatched << " dropped " << r.stats.dropped;
     const Error3 e = errorTo(r.curve, c.curve);
     const Error3 m = errorTo(r.mirror, mirroredX(c.curve));
     EXPECT_LT(e.max, 0.005 * size) << "max " << e.max / size;
@@ -192,12 +192,14 @@ TEST(SymmetricReconstruction, DegenerateInputIsAnError) {
                                     strokeOf(camera, mirroredX(helixPiece()), 100, 0.6, 1.0)),
                InputError);
   // A zero plane normal.
-  EXPECT_THROW(reconstructSymmetric(camera, first, second, geometry::Plane{Vec3::Zero(), Vec3::Zero()}),
-               InputError);
+  EXPECT_THROW(
+      reconstructSymmetric(camera, first, second, geometry::Plane{Vec3::Zero(), Vec3::Zero()}),
+      InputError);
 }
 
 TEST(SymmetricReconstruction, RecedingLinesPassThroughTheEndsTowardsTheMirrorImages) {
-  for (const Camera& camera : {perspectiveFrom({3.5, 2.0, 5.0}), orthographicFrom({3.5, 2.0, 5.0})}) {
+  for (const Camera& camera :
+       {perspectiveFrom({3.5, 2.0, 5.0}), orthographicFrom({3.5, 2.0, 5.0})}) {
     const Curve3 curve = helixPiece();
     const auto first = strokeOf(camera, curve, 100);
     const RecedingLines lines = recedingLines(camera, first);

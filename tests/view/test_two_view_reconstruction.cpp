@@ -47,9 +47,9 @@ TEST(TwoViewReconstruction, CleanStrokesComeBackWithinHalfAPercent) {
     const auto b = strokeOf(p.second, p.curve, 210);
     const TwoViewCurve r = reconstructTwoView(p.first, a, p.second, b);
     const double size = sizeOf(p.curve);
-    EXPECT_GE(r.curve.size(), 180U) << "matched " << r.stats.matched << " interpolated "
-                                    << r.stats.interpolated << " unmatched "
-                                    << r.stats.unmatched << " dropped " << r.stats.dropped;
+    EXPECT_GE(r.curve.size(), 180U)
+        << "matched " << r.stats.matched << " interpolated " << r.stats.interpolated
+        << " unmatched " << r.stats.unmatched << " dropped " << r.stats.dropped;
     EXPECT_LT(errorTo(r.curve, p.curve).max, 0.005 * size);
     EXPECT_LT((r.curve.front() - p.curve(0.0)).norm(), 0.02 * size);
     EXPECT_LT((r.curve.back() - p.curve(1.0)).norm(), 0.02 * size);
@@ -107,9 +107,9 @@ TEST(TwoViewReconstruction, StrokesAlongTheEpipolarLinesAreGraceful) {
   const Camera second = perspectiveFrom({-4.0, 0.0, 4.0});
   // The plane y = 0 holds both eyes: a curve in it runs along the epipolar lines.
   const Curve3 flat = [](double u) { return Vec3(-0.5 + u, 0.0, 0.3 * std::sin(3.0 * u)); };
-  EXPECT_THROW(reconstructTwoView(first, strokeOf(first, flat, 100), second,
-                                  strokeOf(second, flat, 100)),
-               InputError);
+  EXPECT_THROW(
+      reconstructTwoView(first, strokeOf(first, flat, 100), second, strokeOf(second, flat, 100)),
+      InputError);
   // A curve that crosses the plane at a shallow angle midway: ill-conditioned there only.
   const Curve3 shallow = [](double u) {
     return Vec3(-0.6 + 1.2 * u, 0.6 * (u - 0.5) * (u - 0.5) * (u < 0.5 ? -1 : 1), 0.2);
@@ -137,9 +137,9 @@ TEST(TwoViewReconstruction, DegenerateInputIsAnError) {
   // Two orthographic views along one direction (opposite ways).
   const Camera front = orthographicFrom({0.0, 0.0, 5.0});
   const Camera back = orthographicFrom({0.0, 0.0, -5.0});
-  EXPECT_THROW(reconstructTwoView(front, strokeOf(front, p.curve, 50), back,
-                                  strokeOf(back, p.curve, 50)),
-               InputError);
+  EXPECT_THROW(
+      reconstructTwoView(front, strokeOf(front, p.curve, 50), back, strokeOf(back, p.curve, 50)),
+      InputError);
   EXPECT_THROW(reconstructTwoView(p.first, {a[0]}, p.second, b), InputError);
   auto bad = b;
   bad[3].y() = std::numeric_limits<double>::infinity();

@@ -25,8 +25,8 @@ Vec4 cameraCentre(const Camera& camera);
 
 // An infinite line in pixel space.
 struct ImageLine {
-  Vec2 point = Vec2::Zero();         // a pixel on the line
-  Vec2 direction = Vec2::UnitX();    // unit direction along it
+  Vec2 point = Vec2::Zero();       // a pixel on the line
+  Vec2 direction = Vec2::UnitX();  // unit direction along it
 
   // (a, b, c) with a x + b y + c = 0 on the line, (a, b) unit.
   Vec3 coefficients() const;

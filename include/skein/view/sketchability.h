@@ -20,11 +20,11 @@ namespace skein::view {
 
 // The extruded bounding box the Appendix measures.
 struct SketchabilityBox {
-  Vec3 center = Vec3::Zero();    // the look-at point a, world space
-  Vec3 uAxis = Vec3::UnitX();    // l: unit, across the extrusion
-  Vec3 vAxis = Vec3::UnitY();    // m: unit, across the extrusion and orthogonal to l
-  double uExtent = 0;            // dU, world units along l, >= 0
-  double vExtent = 0;            // dV, world units along m, >= 0
+  Vec3 center = Vec3::Zero();  // the look-at point a, world space
+  Vec3 uAxis = Vec3::UnitX();  // l: unit, across the extrusion
+  Vec3 vAxis = Vec3::UnitY();  // m: unit, across the extrusion and orthogonal to l
+  double uExtent = 0;          // dU, world units along l, >= 0
+  double vExtent = 0;          // dV, world units along m, >= 0
 };
 
 // The Appendix ratio for a unit view vector, clamped to [0, 1]. Precondition: dU + dV > 0.
@@ -49,8 +49,7 @@ SketchabilityBox extrusionBox(const Polyline3& curve, const Vec3& direction);
 double orthoPlaneSketchability(const Camera& camera, const geometry::Plane& plane);
 
 // Orthographic extruded surface of curve along a principal axis (axis-aligned box).
-double orthoExtrudeSketchability(const Camera& camera, const Polyline3& curve,
-                                 geometry::Axis axis);
+double orthoExtrudeSketchability(const Camera& camera, const Polyline3& curve, geometry::Axis axis);
 
 // Oblique extruded surface of curve along direction (extrusionBox).
 double obliqueExtrudeSketchability(const Camera& camera, const Polyline3& curve,
@@ -69,7 +68,6 @@ double twoViewSketchability(const Camera& current, const Camera& first,
 // (the surface of the mirrored view, Fig. 23c) seen from `current`; `first` is the camera the
 // first stroke was drawn in (the current one while both strokes are drawn in one view).
 double symmetricSketchability(const Camera& current, const Camera& first,
-                              const geometry::Polyline2& firstStroke,
-                              const geometry::Plane& plane);
+                              const geometry::Polyline2& firstStroke, const geometry::Plane& plane);
 
 }  // namespace skein::view

@@ -28,23 +28,24 @@ Vec3 mirrorDirection(const geometry::Plane& plane, const Vec3& d);
 
 // The mirrored pair of curves, one point per kept sample of the first stroke, in its order.
 struct SymmetricCurves {
-  Polyline3 curve;               // the curve drawn by the first stroke, world space
-  Polyline3 mirror;              // its mirror image (drawn by the second stroke), point for point
-  std::vector<int> sampleIndex;  // the first-stroke sample behind each point
-  std::vector<SampleFate> fates; // one per first-stroke sample
+  Polyline3 curve;                // the curve drawn by the first stroke, world space
+  Polyline3 mirror;               // its mirror image (drawn by the second stroke), point for point
+  std::vector<int> sampleIndex;   // the first-stroke sample behind each point
+  std::vector<SampleFate> fates;  // one per first-stroke sample
   ReconstructionStats stats;
 };
 
 // Reconstructs the pair from two pixel strokes in one camera (perspective or orthographic).
 // For each first-stroke sample, its receding line (towards the vanishing point of the plane
-// normal) meets the second stroke; the sample's ray and the mirrored ray of that partner are
-// triangulated (least squares: midpoint of their closest points) and the point is mirrored.
-// First-stroke samples whose receding line misses the second stroke are dropped (Unmatched: the
-// pair covers the strokes' common extent); samples where either stroke runs within
-// minTangentAngleDeg of its receding line, or the two rays within minRayAngleDeg, take a depth
-// along their ray interpolated from their neighbours (dropped at the ends of a run).
-// Throws InputError naming the problem: invalid camera or plane, strokes with fewer than 2
-// finite samples, the eye in the plane (perspective) or an orthographic view parallel to the
+// normal) meets the second stroke (the longest order-preserving chain of crossings, see
+// docs/methods3d.md); the sample's ray and the mirrored ray of that partner are triangulated
+// (least squares: midpoint of their closest points) and the point is mirrored. First-stroke
+// samples whose receding line misses the second stroke are dropped (Unmatched: the pair covers
+// the strokes' common extent); ill-conditioned samples (a stroke within minTangentAngleDeg of its
+// receding line, rays within minRayAngleDeg) are Interpolated from their neighbours along their
+// ray, or Dropped at the end of a run (SampleFate). Every point images onto its first-stroke
+// sample. Throws InputError naming the problem: invalid camera or plane, strokes with fewer than
+// 2 finite samples, the eye in the plane (perspective) or an orthographic view parallel to the
 // plane or along its normal (no depth), or fewer than options.minReconstructed samples kept.
 SymmetricCurves reconstructSymmetric(const Camera& camera, const geometry::Polyline2& first,
                                      const geometry::Polyline2& second,

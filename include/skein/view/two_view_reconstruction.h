@@ -24,15 +24,16 @@ struct TwoViewCurve {
 
 // Reconstructs the curve drawn as firstStroke in camera `first` and secondStroke in camera
 // `second` (each perspective or orthographic). For each second-stroke sample, the epipolar line
-// of its ray in the first view meets the first stroke; the two rays are triangulated (midpoint of
-// their closest points). Samples whose epipolar line misses the first stroke are dropped
-// (Unmatched: the curve covers the strokes' common extent); samples where either stroke runs
-// within minTangentAngleDeg of its epipolar line, or the rays meet within minRayAngleDeg, take a
-// depth along their ray interpolated from their neighbours (dropped at the ends of a run); points
-// behind either camera are dropped. Throws InputError naming the problem: invalid cameras,
-// strokes with fewer than 2 finite samples, cameras with one centre of projection (the same eye,
-// or two orthographic views along one direction: no baseline), or fewer than
-// options.minReconstructed samples kept.
+// of its ray in the first view meets the first stroke (the longest order-preserving chain of
+// crossings, see docs/methods3d.md); the two rays are triangulated (midpoint of their closest
+// points). Samples whose epipolar line misses the first stroke are dropped (Unmatched: the curve
+// covers the strokes' common extent); ill-conditioned samples (a stroke within
+// minTangentAngleDeg of its epipolar line, rays within minRayAngleDeg) and partners behind a
+// camera are Interpolated from their neighbours along their ray, or Dropped at the end of a run
+// (SampleFate). Every point images onto its second-stroke sample. Throws InputError naming the
+// problem: invalid cameras, strokes with fewer than 2 finite samples, cameras with one centre of
+// projection (the same eye, or two orthographic views along one direction: no baseline), or
+// fewer than options.minReconstructed samples kept.
 TwoViewCurve reconstructTwoView(const Camera& first, const geometry::Polyline2& firstStroke,
                                 const Camera& second, const geometry::Polyline2& secondStroke,
                                 const EpipolarOptions& options = {});
