@@ -49,7 +49,7 @@ skein_area(base SOURCES error.cpp file_access.cpp)
 skein_area(json SOURCES json/json_depth.cpp json/json_reader.cpp json/json_vec.cpp DEPENDS base)
 skein_area(geometry
   SOURCES geometry/plane.cpp geometry/plane_grid.cpp geometry/bspline.cpp geometry/curve_fit.cpp
-          geometry/stroke_average.cpp
+          geometry/stroke_average.cpp geometry/curve_splice.cpp
   DEPENDS base)
 skein_area(view SOURCES view/camera.cpp view/framing.cpp view/navigation.cpp DEPENDS geometry)
 skein_area(mesh

@@ -1,1 +1,1 @@
-skein_add_test(test_geometry SOURCES test_plane.cpp test_bspline.cpp test_curve_fit.cpp test_stroke_average.cpp)
+skein_add_test(test_geometry SOURCES test_plane.cpp test_bspline.cpp test_curve_fit.cpp test_stroke_average.cpp test_curve_splice.cpp)
