@@ -65,7 +65,7 @@ skein_area(cache SOURCES cache/derived_cache.cpp DEPENDS document scene)
 skein_area(tools
   SOURCES tools/tool.cpp tools/preview.cpp tools/stroke_operation.cpp tools/tool_registry.cpp
           tools/plane/plane_tool.cpp tools/ink/drying.cpp tools/ink/wet_curve.cpp
-          tools/ink/ink_service.cpp tools/ink/ink_tool.cpp tools/gestures/gesture_recognizer.cpp
+          tools/ink/ink_service.cpp tools/ink/curve_join.cpp tools/ink/ink_tool.cpp tools/gestures/gesture_recognizer.cpp
           tools/gestures/auto_tool.cpp
   DEPENDS cache json)
 skein_area(session SOURCES session/mesh_source.cpp session/session.cpp DEPENDS tools)

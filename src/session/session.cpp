@@ -228,11 +228,10 @@ void Session::applyStroke(const StrokeEvent& e, EventTiming& timing, LiveStroke*
       applyCommand(CommandEvent{"redo", nlohmann::json::object(), std::nullopt});
       break;
     case tools::SessionAction::None:
-      if (!edit.empty()) {  // an empty edit (a tap with nothing wet) leaves nothing to undo
-        commit(std::move(edit));
-      }
+      commitSteps(std::move(edit), std::move(timing.outcome.followUps));
       break;
   }
+  timing.outcome.followUps.clear();  // committed: the timing keeps only what the tool reported
   // Only once the stroke is applied: a failed event leaves the session as it was.
   if (e.toolVersion != 0 && e.toolVersion != tool->version()) {
     warnings_.push_back("events[" + std::to_string(timing.index) + "]: drawn with " + e.tool +
@@ -290,6 +289,40 @@ void Session::commit(document::Edit edit) {
     throw;
   }
   undone_.clear();
+}
+
+void Session::commitSteps(document::Edit edit, std::vector<document::Edit> followUps) {
+  // An empty edit (a tap with nothing wet) leaves nothing to undo.
+  if (followUps.empty()) {
+    if (!edit.empty()) {
+      commit(std::move(edit));
+    }
+    return;
+  }
+  // Several undo steps from one event: all of them or none (strong guarantee).
+  const document::Document::IdCounters counters = document_.idCounters();
+  const std::vector<document::AppliedEdit> redo = undone_;
+  std::size_t committed = 0;
+  try {
+    if (!edit.empty()) {
+      commit(std::move(edit));
+      ++committed;
+    }
+    for (document::Edit& step : followUps) {
+      if (!step.empty()) {
+        commit(std::move(step));
+        ++committed;
+      }
+    }
+  } catch (const InputError&) {
+    for (; committed > 0; --committed) {
+      revertAndTrack(done_.back());
+      done_.pop_back();
+    }
+    document_.restoreIdCounters(counters);
+    undone_ = redo;
+    throw;
+  }
 }
 
 void Session::applyCommand(const CommandEvent& e) {

@@ -1,4 +1,5 @@
-skein_add_test(test_tools SOURCES plane/test_plane_tool.cpp ink/test_drying.cpp ink/test_ink.cpp)
+skein_add_test(test_tools
+  SOURCES plane/test_plane_tool.cpp ink/test_drying.cpp ink/test_ink.cpp ink/test_curve_join.cpp)
 
 # The gesture recognizer, against the committed corpus (tests/data/gestures) and unit cases.
 skein_add_test(test_gestures

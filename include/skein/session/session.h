@@ -86,6 +86,9 @@ class Session {
   void applyCommand(const CommandEvent& e);
   void checkTime(const Event& event) const;
   void commit(document::Edit edit);
+  // Commits a stroke's edit and then its follow-ups (StrokeOutcome::followUps), each its own undo
+  // step; on an error none stays.
+  void commitSteps(document::Edit edit, std::vector<document::Edit> followUps);
   // Applies or reverts an edit and updates the cache and the revision.
   document::AppliedEdit applyAndTrack(const document::Edit& edit);
   void revertAndTrack(const document::AppliedEdit& applied);

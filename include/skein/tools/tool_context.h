@@ -3,6 +3,7 @@
 
 #include "skein/cache/derived_cache.h"
 #include "skein/document/document.h"
+#include "skein/document/edit.h"
 #include "skein/document/stroke.h"
 #include "skein/scene/ray_scene.h"
 #include "skein/tools/tool_options.h"
@@ -40,6 +41,11 @@ struct StrokeOutcome {
   std::string gesture;  // the gesture it recognized ("tap", "roll_clockwise", ...); "" = none
   std::string detail;   // what it saw or did, one line
   SessionAction action = SessionAction::None;
+  // Edits the session commits after the stroke's own edit, in order, each its own undo step (the
+  // ink service's automatic connection: the new curve, then the connection). Each is made for the
+  // document as the edits before it leave it; ids of items the stroke's edit adds are known
+  // (Document::peekId). Only with action None.
+  std::vector<document::Edit> followUps;
 };
 
 // One stroke to turn into geometry, with the tool's parsed options and the layer the result goes

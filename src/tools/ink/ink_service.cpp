@@ -4,6 +4,8 @@
 #include "skein/geometry/bounding_box.h"
 #include "skein/tools/ink/wet_curve.h"
 
+#include <algorithm>
+
 namespace skein::tools::ink {
 namespace {
 
@@ -67,6 +69,245 @@ document::Curve driedCurve(const document::Curve& wet) {
   document::Curve c = wet;
   c.data.set(kStrokeCurvesKey, nullptr);
   return c;
+}
+
+
+double lengthOf(const Polyline3& p) {
+  double sum = 0.0;
+  for (std::size_t i = 1; i < p.size(); ++i) {
+    sum += (p[i] - p[i - 1]).norm();
+  }
+  return sum;
+}
+
+double lengthOf(const std::vector<Vec2>& p) {
+  double sum = 0.0;
+  for (std::size_t i = 1; i < p.size(); ++i) {
+    sum += (p[i] - p[i - 1]).norm();
+  }
+  return sum;
+}
+
+// A dry curve a stroke may oversketch, repair or connect to, as the stroke's camera sees it.
+struct Candidate {
+  const document::Curve* curve = nullptr;
+  geometry::BSpline3 spline;
+  SeenCurve seen;
+};
+
+// The pixels of points of `spline` at evenly spaced parameters, about 2 px apart; nullopt when a
+// point is behind the eye.
+std::optional<SeenCurve> seenBy(const view::Camera& camera, const geometry::BSpline3& spline,
+                                const Polyline3& points) {
+  const auto visible = [&camera](const Vec3& p) {
+    return camera.projection != view::Projection::Perspective || camera.viewDepth(p) > 0.0;
+  };
+  if (!std::ranges::all_of(points, visible)) {
+    return std::nullopt;
+  }
+  double px = 0.0;
+  for (std::size_t i = 1; i < points.size(); ++i) {
+    px += (camera.project(points[i]).head<2>() - camera.project(points[i - 1]).head<2>()).norm();
+  }
+  const int n = std::clamp(static_cast<int>(px / 2.0), 16, 1000);
+  SeenCurve seen;
+  const double t0 = spline.startParameter();
+  const double t1 = spline.endParameter();
+  for (int i = 0; i <= n; ++i) {
+    const double t = t0 + (t1 - t0) * i / n;
+    const Vec3 p = spline.evaluate(t);
+    if (!visible(p)) {
+      return std::nullopt;
+    }
+    seen.pixels.emplace_back(camera.project(p).head<2>());
+    seen.parameters.push_back(t);
+  }
+  return seen;
+}
+
+// Whether the curve lies on the stroke's sketch surface: the surface points under 5 of its pixels
+// are within `tolerance` (world units) of the curve's points there.
+bool onSurface(const Candidate& c, const Projector& project, double tolerance) {
+  std::vector<Vec2> px;
+  std::vector<Vec3> world;
+  const std::size_t n = c.seen.pixels.size();
+  for (std::size_t k = 0; k < 5; ++k) {
+    const std::size_t i = (n - 1) * k / 4;
+    px.push_back(c.seen.pixels[i]);
+    world.push_back(c.spline.evaluate(c.seen.parameters[i]));
+  }
+  try {
+    const Polyline3 q = project(px);
+    for (std::size_t k = 0; k < q.size(); ++k) {
+      if (!((q[k] - world[k]).norm() <= tolerance)) {
+        return false;
+      }
+    }
+  } catch (const InputError&) {
+    return false;  // a ray misses the surface: the curve is not on it
+  }
+  return true;
+}
+
+// The dry curves of `tool` in the layer near the stroke's pixels that lie on its surface. The
+// wet curve counts dry (`dried` holds its dried copy).
+std::vector<Candidate> candidates(const ToolContext& context, const std::string& layer,
+                                  std::string_view tool, const std::vector<Vec2>& strokePx,
+                                  const Projector& project, double worldPerPixel,
+                                  const InkOptions& options, std::optional<document::Curve>& dried) {
+  std::vector<Candidate> out;
+  Vec2 lo = Vec2::Constant(std::numeric_limits<double>::infinity());
+  Vec2 hi = -lo;
+  for (const Vec2& p : strokePx) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  const double margin = std::max(options.join.nearDistance, options.join.connectDistance);
+  const auto* wet = context.document.toolState.get<WetCurve>(kWetCurveKey);
+  for (const document::Curve& c : context.document.layer(layer).curves) {
+    const auto* spline = c.data.get<WorldSpline>(kSplineKey);
+    if (c.tool != tool || spline == nullptr || spline->spline.degree != 3) {
+      continue;
+    }
+    std::optional<SeenCurve> seen = seenBy(context.camera, spline->spline, c.points);
+    if (!seen) {
+      continue;
+    }
+    Vec2 clo = Vec2::Constant(std::numeric_limits<double>::infinity());
+    Vec2 chi = -clo;
+    for (const Vec2& p : seen->pixels) {
+      clo = clo.cwiseMin(p);
+      chi = chi.cwiseMax(p);
+    }
+    if (!((clo.array() <= hi.array() + margin).all() && (lo.array() <= chi.array() + margin).all())) {
+      continue;
+    }
+    Candidate k{&c, spline->spline, std::move(*seen)};
+    if (!onSurface(k, project, options.onSurfaceDistance * worldPerPixel)) {
+      continue;
+    }
+    if (wet != nullptr && wet->curve == c.id) {
+      dried = driedCurve(c);
+      k.curve = &*dried;
+    }
+    out.push_back(std::move(k));
+  }
+  return out;
+}
+
+std::vector<SeenCurve> seenCurves(const std::vector<Candidate>& cs) {
+  std::vector<SeenCurve> out;
+  out.reserve(cs.size());
+  for (const Candidate& c : cs) {
+    out.push_back(c.seen);
+  }
+  return out;
+}
+
+// The splice options in world units.
+geometry::CurveSpliceOptions worldSplice(const InkOptions& options, double worldPerPixel) {
+  geometry::CurveSpliceOptions o = options.splice;
+  o.blendLength *= worldPerPixel;
+  o.sampleSpacing *= worldPerPixel;
+  o.spanLength *= worldPerPixel;
+  o.tolerance *= worldPerPixel;
+  return o;
+}
+
+// `base` with a new spline (and its polyline) and one more stroke; dry (no stroke curves).
+document::Curve withSpline(const document::Curve& base, geometry::BSpline3 spline,
+                           const document::DrawnStroke& stroke, double polylineTolerance) {
+  document::Curve c = base;
+  const std::vector<Vec3> p = spline.polyline(polylineTolerance);
+  c.points.assign(p.begin(), p.end());
+  c.strokes.push_back(stroke);
+  c.data.set(kStrokeCurvesKey, nullptr);
+  c.data.set(kSplineKey, document::makeData(kSplineKey, WorldSpline{std::move(spline)}));
+  return c;
+}
+
+// Whether anything in the document is built on the curve (a surface it bounds, engine data naming
+// it): such a curve is kept, never removed by a join.
+bool referenced(const document::Document& doc, const document::Id& id) {
+  return document::withDependents(doc, {id}).size() > 1;
+}
+
+// The edit of an oversketch or repair: the target replaced by the splice, a repair's other curve
+// removed, whatever was wet dried. Nullopt when a repair would remove a curve something is built
+// on (both curves are).
+std::optional<document::Edit> joinEdit(const ToolContext& context, const ToolRequest& request,
+                                       const StrokeJoin& join, const std::vector<Candidate>& cs,
+                                       Polyline3 part, double worldPerPixel,
+                                       const InkOptions& options, StrokeOutcome* outcome) {
+  const document::Document& doc = context.document;
+  if (join.reverseStroke) {
+    std::reverse(part.begin(), part.end());
+  }
+  // Kept parts, each curve run the way the stroke goes.
+  std::vector<geometry::BSpline3> turned;  // reversed splines, kept alive for the splice
+  turned.reserve(2);
+  const auto kept = [&cs, &turned](const std::optional<JoinEnd>& end)
+      -> std::optional<geometry::KeptPart<3>> {
+    if (!end) {
+      return std::nullopt;
+    }
+    const geometry::BSpline3& s = cs[end->curve].spline;
+    if (end->forward) {
+      return geometry::KeptPart<3>{&s, end->parameter};
+    }
+    turned.push_back(geometry::reversed(s));
+    return geometry::KeptPart<3>{&turned.back(),
+                                 s.startParameter() + s.endParameter() - end->parameter};
+  };
+  const std::optional<geometry::KeptPart<3>> head = kept(join.head);
+  const std::optional<geometry::KeptPart<3>> tail = kept(join.tail);
+  const geometry::BSpline3 spline =
+      geometry::spliceCurves<3>(head, part, tail, worldSplice(options, worldPerPixel));
+
+  document::Edit edit;
+  const document::Curve* target = cs[join.target].curve;
+  const document::Curve* other = nullptr;
+  if (join.repair) {
+    other = cs[(join.head->curve == join.target ? join.tail : join.head)->curve].curve;
+    if (referenced(doc, other->id)) {
+      if (referenced(doc, target->id)) {
+        return std::nullopt;  // both carry surfaces: neither may go
+      }
+      std::swap(target, other);  // keep the curve that is built on (its id), remove the other
+    }
+  }
+  edit.label = join.repair ? "repair stroke" : "oversketch";
+  document::Curve c = withSpline(*target, spline, drawnStroke(context, request),
+                                 options.polylineTolerance * worldPerPixel);
+  if (join.repair) {
+    // The joined curve keeps both curves' strokes.
+    c.strokes.insert(c.strokes.end() - 1, other->strokes.begin(), other->strokes.end());
+  }
+  // Whatever was wet dries, unless it is the curve replaced or removed here (already dried).
+  const document::Edit dry = dryWetCurve(doc);
+  for (const document::Item& r : dry.replacements) {
+    const document::Id& id = document::itemId(r);
+    if (id != target->id && (other == nullptr || id != other->id)) {
+      edit.replacements.push_back(r);
+    }
+  }
+  edit.replacements.emplace_back(std::move(c));
+  edit.stateChanges = dry.stateChanges;
+  if (other != nullptr) {
+    edit.removals.push_back(other->id);
+    for (document::StateChange& s : document::clearStateReferring(doc, {other->id})) {
+      if (s.key != kWetCurveKey) {
+        edit.stateChanges.push_back(std::move(s));
+      }
+    }
+  }
+  if (outcome != nullptr) {
+    outcome->detail += (outcome->detail.empty() ? "" : "; ") +
+                       (join.repair ? "joined " + target->id + " and " + other->id + " into " +
+                                          target->id
+                                    : "oversketched " + target->id);
+  }
+  return edit;
 }
 
 }  // namespace
@@ -158,6 +399,20 @@ document::Edit inkStroke(const ToolContext& context, const ToolRequest& request,
     edit.stateChanges.push_back({kWetCurveKey, document::makeData(kWetCurveKey, next)});
     return edit;
   }
+  // A dry curve it runs along: oversketch or repair.
+  const std::vector<Vec2> ownPx = polylineOf(own.curve, options.polylineTolerance);
+  const double pxLength = lengthOf(ownPx);
+  const double worldPerPixel = pxLength > 0.0 ? lengthOf(ownCurve) / pxLength : 1.0;
+  std::optional<document::Curve> dried;
+  const std::vector<Candidate> cs = candidates(context, request.layer, tool, ownPx, project,
+                                               worldPerPixel, options, dried);
+  const std::vector<SeenCurve> seen = seenCurves(cs);
+  if (const std::optional<StrokeJoin> join = findStrokeJoin(ownPx, seen, options.join)) {
+    if (std::optional<document::Edit> joined = joinEdit(context, request, *join, cs, ownCurve,
+                                                        worldPerPixel, options, request.outcome)) {
+      return std::move(*joined);
+    }
+  }
   // A new curve: whatever was wet dries first.
   const document::Edit dry = dryWetCurve(context.document);
   edit.replacements = dry.replacements;
@@ -165,18 +420,43 @@ document::Edit inkStroke(const ToolContext& context, const ToolRequest& request,
   c.tool = std::string(tool);
   c.type = type;
   c.strokes = {drawnStroke(context, request)};
+  const document::Id newId = context.document.peekId(document::ItemKind::Curve);
   if (context.atMs) {
     // Wet until it dries: later strokes along it refine it.
     c.data.set(kStrokeCurvesKey, document::makeData(kStrokeCurvesKey, StrokeCurves{{ownCurve}}));
-    WetCurve next{context.document.peekId(document::ItemKind::Curve),
-                  std::string(tool),
-                  surface,
-                  context.camera,
-                  {span},
-                  own};
+    WetCurve next{newId, std::string(tool), surface, context.camera, {span}, own};
     edit.stateChanges.push_back({kWetCurveKey, document::makeData(kWetCurveKey, next)});
   } else if (!dry.stateChanges.empty()) {
     edit.stateChanges = dry.stateChanges;  // an untimed stroke is long after: nothing stays wet
+  }
+  // Starting tangentially at a curve's end, it connects to it: a second edit, its own undo step.
+  const std::optional<Connection> link =
+      request.outcome != nullptr ? findConnection(ownPx, seen, options.join) : std::nullopt;
+  if (link) {
+    const Candidate& to = cs[link->curve];
+    Polyline3 part = ownCurve;
+    std::optional<geometry::KeptPart<3>> head;
+    std::optional<geometry::KeptPart<3>> tail;
+    if (link->atEnd) {
+      head = geometry::KeptPart<3>{&to.spline, link->parameter};
+    } else {
+      std::reverse(part.begin(), part.end());  // the stroke runs into the curve's start
+      tail = geometry::KeptPart<3>{&to.spline, link->parameter};
+    }
+    const geometry::BSpline3 spline =
+        geometry::spliceCurves<3>(head, part, tail, worldSplice(options, worldPerPixel));
+    document::Edit connect;
+    connect.label = "connect curves";
+    // The document after the first edit: the wet curve dried (`to` is already its dried copy).
+    connect.replacements.emplace_back(withSpline(*to.curve, spline, drawnStroke(context, request),
+                                                 options.polylineTolerance * worldPerPixel));
+    connect.removals.push_back(newId);
+    if (context.atMs) {
+      connect.stateChanges.push_back({kWetCurveKey, nullptr});  // the connected curve is dry
+    }
+    request.outcome->followUps.push_back(std::move(connect));
+    request.outcome->detail +=
+        (request.outcome->detail.empty() ? "" : "; ") + ("connected to " + to.curve->id);
   }
   edit.additions.push_back({request.layer, 0, std::move(c)});
   return edit;

@@ -153,25 +153,30 @@ TEST(Ink, RefinementConvergesTowardsTheTrueCurve) {
   EXPECT_LT(three, 0.85 * one) << "one stroke: " << one / 12 << ", three: " << three / 12;
 }
 
+// The arc moved by `by` (world).
+std::vector<Vec3> moved(std::vector<Vec3> curve, const Vec3& by) {
+  for (Vec3& p : curve) {
+    p += by;
+  }
+  return curve;
+}
+
 TEST(Ink, AStrokeAfterTheInkDriedOrElsewhereStartsANewCurve) {
   session::Session s = groundSession();
   const std::vector<Vec3> truth = arc();
-  s.apply(noisyStroke(truth, 1.0, 1, 1000.0));   // ends at ~1952 ms, dries at ~3452 ms
-  s.apply(noisyStroke(truth, 1.0, 2, 10000.0));  // long after: dried
+  s.apply(noisyStroke(truth, 1.0, 1, 1000.0));  // ends at ~1952 ms, dries at ~3452 ms
+  // Long after, elsewhere: a new curve, and the first one is dry.
+  s.apply(noisyStroke(moved(truth, 1.5 * kCamera.right()), 1.0, 2, 10000.0));
   ASSERT_EQ(s.document().curveCount(), 2U);
   const document::Curve& dried = s.document().layers[0].curves[0];
   EXPECT_EQ(dried.data.get<StrokeCurves>(kStrokeCurvesKey), nullptr);  // stroke curves gone
   EXPECT_NE(dried.data.get<WorldSpline>(kSplineKey), nullptr);         // the spline stays
   EXPECT_EQ(s.document().toolState.get<WetCurve>(kWetCurveKey)->curve, "c2");
   // In time, but far from the wet curve: a new curve.
-  std::vector<Vec3> elsewhere = arc();
-  for (Vec3& p : elsewhere) {
-    p += 1.5 * kCamera.right();
-  }
-  s.apply(noisyStroke(elsewhere, 1.0, 3, 11200.0));
+  s.apply(noisyStroke(moved(truth, 1.5 * kCamera.trueUp()), 1.0, 3, 11200.0));
   EXPECT_EQ(s.document().curveCount(), 3U);
   // An untimed stroke comes long after: it dries what was wet and stays dry itself.
-  s.apply(noisyStroke(truth, 1.0, 4, std::nullopt));
+  s.apply(noisyStroke(moved(truth, -1.5 * kCamera.right()), 1.0, 4, std::nullopt));
   EXPECT_EQ(s.document().curveCount(), 4U);
   EXPECT_EQ(s.document().toolState.find(kWetCurveKey), nullptr);
   s.document().validate();

@@ -2,12 +2,16 @@
 // Multi-stroke inking with drying ink (ILoveSketch, after Bae et al.), as a service every curve
 // tool uses: each stroke is fitted by a fair cubic B-spline in the pixels of its camera; a stroke
 // drawn along the wet curve, before it dries, refines it (weighted average, older strokes losing
-// weight), replacing it in place; any other stroke dries the wet curve and starts a new one. The
-// tool says how pixels reach its sketch surface (a Projector). One stroke event, one edit: undo
-// steps back one stroke.
+// weight), replacing it in place; any other stroke dries the wet curve and then oversketches a dry
+// curve it runs along (replacing the part drawn over, C1 blends), joins two tangent curves it
+// repairs, or starts a new curve, which connects automatically to a curve it starts tangentially
+// at the end of (a second undo step). The tool says how pixels reach its sketch surface (a
+// Projector). See docs/ink.md.
 
 #include "skein/document/edit.h"
+#include "skein/geometry/curve_splice.h"
 #include "skein/geometry/stroke_average.h"
+#include "skein/tools/ink/curve_join.h"
 #include "skein/tools/ink/drying.h"
 #include "skein/tools/tool_context.h"
 
@@ -24,6 +28,15 @@ struct InkOptions {
                                     // between them over their overlap is below this
   double polylineTolerance = 0.25;  // px: the curve's polyline stays this close to the spline
   double splineTolerance = 1e-3;    // of the curve's size: the world B-spline's fit
+  JoinOptions join;                 // when a stroke oversketches, repairs or connects (pixels)
+  // The C1 splice of oversketches, repairs and connections, in pixels of the stroke (the service
+  // scales them to world units by the stroke's world length per pixel): the new part fades in
+  // over 40 px at each junction (at most a third of it), so a stroke drawn 5 px off the curve
+  // bends by at most 6 * 5 / 40^2 = 0.02 /px (a 50 px radius) there, and its sloppy ends (hooks
+  // of a few px) weigh little; fitted with 20 px knot spans, within 0.1 px.
+  geometry::CurveSpliceOptions splice{40.0, 1.0 / 3.0, 1.0, 20.0, 0.1, 400};
+  double onSurfaceDistance = 1.0;  // px: a dry curve lies on the stroke's sketch surface when the
+                                   // surface point under each of its pixels is this close to it
 };
 
 // Maps stroke pixels to world points on the tool's sketch surface; throws InputError naming the
@@ -31,7 +44,10 @@ struct InkOptions {
 using Projector = std::function<Polyline3(const std::vector<Vec2>&)>;
 
 // The edit of one inked stroke for `tool` on the sketch surface named `surface` (strokes refine
-// only a wet curve of the same tool, surface and camera). Curves get type `type`. Throws
+// only a wet curve of the same tool, surface and camera; they oversketch, repair and connect to
+// dry curves of the same tool in the target layer that lie on the stroke's sketch surface, as
+// `project` finds it). Curves get type `type`. An automatic connection is a second edit, its own
+// undo step, put in `request.outcome->followUps` (no connection without an outcome). Throws
 // InputError when the stroke cannot be fitted or a pixel misses the surface. Deterministic.
 document::Edit inkStroke(const ToolContext& context, const ToolRequest& request,
                          std::string_view tool, const std::string& surface, const std::string& type,

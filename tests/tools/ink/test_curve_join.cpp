@@ -1,0 +1,474 @@
+// Oversketching, repair strokes and automatic connection through the session, with ground truth:
+// known arcs on the view plane through the origin (where the ink tool draws) projected into the
+// camera, drawn as stroke events with seeded pixel noise; C1 continuity of the resulting world
+// B-splines is checked numerically at every knot.
+#include "skein/error.h"
+#include "skein/session/session.h"
+#include "skein/tools/ink/curve_join.h"
+#include "skein/tools/ink/ink_service.h"
+#include "skein/tools/ink/wet_curve.h"
+
+#include "support/session_builders.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <numbers>
+#include <random>
+
+namespace skein::tools::ink {
+namespace {
+
+using skein::testing::projectAll;
+
+constexpr double kPi = std::numbers::pi;
+const view::Camera kCamera = view::Camera::lookAt({0, 4, 5}, {0, 0, 0}, {0, 1, 0}, 40, 1280, 800);
+
+// The world point of the true circle (radius 1.2, on the view plane through the origin) at arc
+// parameter s (s in [0, 1] is the arc the tests draw; beyond it the circle goes on), pushed
+// `offset` towards the centre.
+Vec3 onCircle(double s, double offset = 0.0) {
+  const double a = 0.2 * kPi + 0.6 * kPi * s;
+  const double r = 1.2 - offset;
+  return r * std::cos(a) * kCamera.right() + (0.6 - r * std::sin(a)) * kCamera.trueUp();
+}
+
+std::vector<Vec3> arc(double from, double to, const std::function<double(double)>& offset = {},
+                      int n = 160) {
+  std::vector<Vec3> out;
+  for (int i = 0; i < n; ++i) {
+    const double s = from + (to - from) * i / (n - 1);
+    out.push_back(onCircle(s, offset ? offset(s) : 0.0));
+  }
+  return out;
+}
+
+double distanceTo(const Vec3& p, const std::vector<Vec3>& b) {
+  double nearest = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i + 1 < b.size(); ++i) {
+    const Vec3 d = b[i + 1] - b[i];
+    const double t = std::clamp((p - b[i]).dot(d) / d.squaredNorm(), 0.0, 1.0);
+    nearest = std::min(nearest, (p - b[i] - t * d).norm());
+  }
+  return nearest;
+}
+
+double farthestFrom(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
+  double worst = 0.0;
+  for (const Vec3& p : a) {
+    worst = std::max(worst, distanceTo(p, b));
+  }
+  return worst;
+}
+
+// World units per pixel on the view plane through the origin.
+double pixel() {
+  return kCamera.pixelSizeAt(kCamera.viewDepth(Vec3::Zero()));
+}
+
+session::StrokeEvent inkStrokeEvent(const std::vector<Vec3>& curve, double sigma, unsigned seed,
+                                    std::optional<double> atMs, bool reversed = false,
+                                    const std::string& tool = "ink") {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> noise(0.0, sigma);
+  std::vector<Vec2> pixels = projectAll(kCamera, curve);
+  if (reversed) {
+    std::reverse(pixels.begin(), pixels.end());
+  }
+  session::StrokeEvent e;
+  e.tool = tool;
+  e.options = {{"point", {0, 0, 0}}};
+  e.atMs = atMs;
+  for (std::size_t i = 0; i < pixels.size(); ++i) {
+    e.stroke.points.push_back(
+        {pixels[i] + Vec2(noise(rng), noise(rng)), 8.0 * static_cast<double>(i), 1.0});
+  }
+  return e;
+}
+
+session::Session groundSession() {
+  session::Session s(session::SceneSpec{});
+  s.apply(session::CameraEvent{kCamera, 0.0});
+  return s;
+}
+
+const geometry::BSpline3& splineOf(const document::Curve& c) {
+  const auto* s = c.data.get<WorldSpline>(kSplineKey);
+  if (s == nullptr) {
+    throw std::logic_error("curve " + c.id + " has no spline");
+  }
+  return s->spline;
+}
+
+// The worst tangent-angle gap (radians) and speed ratio gap over the spline's interior knots:
+// derivatives an epsilon to the left and right of each.
+struct KnotGaps {
+  double angle = 0.0;
+  double speed = 0.0;  // |1 - |left| / |right||
+  int knots = 0;
+};
+KnotGaps knotGaps(const geometry::BSpline3& c) {
+  KnotGaps g;
+  const double eps = 1e-9 * (c.endParameter() - c.startParameter());
+  for (double k : c.knots) {
+    if (!(k > c.startParameter() && k < c.endParameter())) {
+      continue;
+    }
+    const Vec3 left = c.derivative(k - eps);
+    const Vec3 right = c.derivative(k + eps);
+    g.angle = std::max(
+        g.angle, std::acos(std::clamp(left.normalized().dot(right.normalized()), -1.0, 1.0)));
+    g.speed = std::max(g.speed, std::abs(1.0 - left.norm() / right.norm()));
+    ++g.knots;
+  }
+  return g;
+}
+
+double curvature(const geometry::BSpline3& c, double t) {
+  const Vec3 d1 = c.derivative(t, 1);
+  return d1.cross(c.derivative(t, 2)).norm() / std::pow(d1.norm(), 3.0);
+}
+
+double maxCurvature(const geometry::BSpline3& c) {
+  double worst = 0.0;
+  for (int i = 0; i <= 4000; ++i) {
+    worst = std::max(
+        worst, curvature(c, c.startParameter() + (c.endParameter() - c.startParameter()) * i / 4000));
+  }
+  return worst;
+}
+
+TEST(Oversketch, ReplacesThePartDrawnOverWithC1Blends) {
+  session::Session s = groundSession();
+  const std::vector<Vec3> truth = arc(0.0, 1.0);
+  s.apply(inkStrokeEvent(truth, 0.5, 1, 1000.0));
+  s.document().validate();
+  const document::Curve before = s.document().layers[0].curves[0];
+  // Long after (dry): a stroke over the middle half that pushes it 0.15 (26 px) towards the centre.
+  const auto bump = [](double x) {
+    return x > 0.35 && x < 0.65 ? 0.15 * std::pow(std::sin(kPi * (x - 0.35) / 0.3), 2.0) : 0.0;
+  };
+  const std::vector<Vec3> drawn = arc(0.25, 0.75, bump);
+  s.apply(inkStrokeEvent(drawn, 0.5, 2, 9000.0));
+  s.document().validate();
+  ASSERT_EQ(s.document().curveCount(), 1U);
+  const document::Curve& c = s.document().layers[0].curves[0];
+  EXPECT_EQ(c.id, "c1");  // replaced in place
+  EXPECT_EQ(c.strokes.size(), 2U);
+  EXPECT_EQ(c.data.get<StrokeCurves>(kStrokeCurvesKey), nullptr);  // dry
+  EXPECT_EQ(s.document().toolState.find(kWetCurveKey), nullptr);
+  // The expected shape: the true arc with the bump, within 3 px (the blend zones are 40 px).
+  const std::vector<Vec3> expected = arc(0.0, 1.0, bump, 400);
+  EXPECT_LT(farthestFrom(c.points, expected), 3.0 * pixel());
+  EXPECT_LT(farthestFrom(expected, c.points), 3.0 * pixel());
+  // The parts not drawn over are the old curve's exactly: its spline over the first and last 15 %
+  // of its parameters (the tail's parameters shifted).
+  const geometry::BSpline3& old = splineOf(before);
+  const geometry::BSpline3& now = splineOf(c);
+  const double range = old.endParameter() - old.startParameter();
+  const double shift = now.endParameter() - old.endParameter();
+  for (int i = 0; i <= 20; ++i) {
+    const double t = old.startParameter() + 0.15 * range * i / 20;
+    EXPECT_LT((now.evaluate(t) - old.evaluate(t)).norm(), 1e-9);
+    const double u = old.endParameter() - 0.15 * range * i / 20;
+    EXPECT_LT((now.evaluate(u + shift) - old.evaluate(u)).norm(), 1e-9);
+  }
+  // C1 at every knot (the junctions are knots of multiplicity 3), the same speed on both sides.
+  const geometry::BSpline3& spline = splineOf(c);
+  const KnotGaps g = knotGaps(spline);
+  EXPECT_GT(g.knots, 0);
+  EXPECT_LT(g.angle, 1e-5);
+  EXPECT_LT(g.speed, 1e-5);
+  // No hook: curvature within 1.5 x the bumped truth's (the bump's sin^2 bends most) or the
+  // blend's (the arc's plus ~1 px of offset over 40 px, 6 / 40^2 per px).
+  const double bumpCurvature = 0.15 * 2.0 * kPi * kPi / std::pow(0.3 * 0.6 * kPi * 1.2, 2.0);
+  const double blend = 1.0 / 1.2 + 6.0 / (40.0 * 40.0) / pixel();
+  EXPECT_LT(maxCurvature(spline), 1.5 * std::max(bumpCurvature + 1.0 / 1.2, blend));
+  // On the view plane.
+  for (const Vec3& p : c.points) {
+    EXPECT_NEAR(kCamera.forward().dot(p), 0.0, 1e-9);
+  }
+  // Undo steps back to the old curve exactly; redo gives the oversketch again.
+  const document::Document after = s.document();
+  s.apply(session::CommandEvent{"undo", nlohmann::json::object(), 10000.0});
+  EXPECT_EQ(s.document().layers[0].curves[0], before);
+  s.apply(session::CommandEvent{"redo", nlohmann::json::object(), 10100.0});
+  EXPECT_EQ(s.document(), after);
+  s.document().validate();
+}
+
+TEST(Oversketch, DrawnBackToFrontKeepsTheCurvesDirection) {
+  session::Session s = groundSession();
+  s.apply(inkStrokeEvent(arc(0.0, 1.0), 0.5, 1, std::nullopt));
+  const Vec3 start = splineOf(s.document().layers[0].curves[0]).evaluate(0.0);
+  const auto dent = [](double x) { return x > 0.4 && x < 0.6 ? 0.05 : 0.0; };
+  s.apply(inkStrokeEvent(arc(0.3, 0.7, dent), 0.5, 2, std::nullopt, true));
+  ASSERT_EQ(s.document().curveCount(), 1U);
+  const document::Curve& c = s.document().layers[0].curves[0];
+  EXPECT_LT((splineOf(c).evaluate(0.0) - start).norm(), 1e-9);
+  EXPECT_LT(knotGaps(splineOf(c)).angle, 1e-5);
+  s.document().validate();
+}
+
+TEST(Oversketch, RunningOffTheEndExtendsTheCurve) {
+  session::Session s = groundSession();
+  s.apply(inkStrokeEvent(arc(0.0, 0.6), 0.5, 1, 1000.0));
+  s.apply(inkStrokeEvent(arc(0.4, 1.0), 0.5, 2, 9000.0));  // dry by then: extends it
+  s.document().validate();
+  ASSERT_EQ(s.document().curveCount(), 1U);
+  const document::Curve& c = s.document().layers[0].curves[0];
+  const std::vector<Vec3> truth = arc(0.0, 1.0, {}, 400);
+  EXPECT_LT(farthestFrom(c.points, truth), 2.0 * pixel());
+  EXPECT_LT(farthestFrom(truth, c.points), 2.0 * pixel());
+  const KnotGaps g = knotGaps(splineOf(c));
+  EXPECT_LT(g.angle, 1e-5);
+  EXPECT_LT(g.speed, 1e-5);
+  EXPECT_LT(maxCurvature(splineOf(c)), 1.5 * (1.0 / 1.2 + 6.0 / 1600.0 / pixel()));
+}
+
+TEST(Oversketch, ARedrawOfTheWholeCurveReplacesIt) {
+  session::Session s = groundSession();
+  s.apply(inkStrokeEvent(arc(0.0, 1.0), 0.5, 1, 1000.0));
+  const std::vector<Vec3> redrawn = arc(-0.05, 1.05, [](double) { return 0.03; });  // 5 px in
+  s.apply(inkStrokeEvent(redrawn, 0.5, 2, 9000.0));
+  ASSERT_EQ(s.document().curveCount(), 1U);
+  const document::Curve& c = s.document().layers[0].curves[0];
+  EXPECT_EQ(c.id, "c1");
+  EXPECT_LT(farthestFrom(c.points, redrawn), 1.0 * pixel());
+  EXPECT_LT(farthestFrom(redrawn, c.points), 1.5 * pixel());
+  s.document().validate();
+}
+
+TEST(Oversketch, AStrokeCrossingACurveOrFarFromItIsANewCurve) {
+  session::Session s = groundSession();
+  s.apply(inkStrokeEvent(arc(0.0, 1.0), 0.5, 1, std::nullopt));
+  // A straight stroke across the arc's middle.
+  const Vec3 m = onCircle(0.5);
+  std::vector<Vec3> across;
+  for (int i = 0; i < 100; ++i) {
+    across.push_back(m + (i / 99.0 - 0.5) * 0.8 * kCamera.trueUp());
+  }
+  s.apply(inkStrokeEvent(across, 0.5, 2, std::nullopt));
+  EXPECT_EQ(s.document().curveCount(), 2U);
+  // A parallel arc 0.2 (35 px) inside: not on the curve.
+  s.apply(inkStrokeEvent(arc(0.1, 0.9, [](double) { return 0.2; }), 0.5, 3, std::nullopt));
+  EXPECT_EQ(s.document().curveCount(), 3U);
+  s.document().validate();
+}
+
+TEST(Oversketch, OnlyCurvesOnTheStrokesSurfaceAreOversketched) {
+  session::Session s = groundSession();
+  s.apply(inkStrokeEvent(arc(0.0, 1.0), 0.5, 1, std::nullopt));
+  // The same pixels on the view plane through another point: the old curve is not on it.
+  session::StrokeEvent e = inkStrokeEvent(arc(0.2, 0.8), 0.5, 2, std::nullopt);
+  const Vec3 behind = -0.5 * kCamera.forward();
+  e.options = {{"point", {behind.x(), behind.y(), behind.z()}}};
+  s.apply(e);
+  EXPECT_EQ(s.document().curveCount(), 2U);
+}
+
+TEST(Repair, AStrokeOverTheGapJoinsTwoTangentCurves) {
+  session::Session s = groundSession();
+  s.apply(inkStrokeEvent(arc(0.0, 0.45), 0.5, 1, std::nullopt));
+  s.apply(inkStrokeEvent(arc(0.55, 1.0), 0.5, 2, std::nullopt, true));  // the other way round
+  ASSERT_EQ(s.document().curveCount(), 2U);
+  const document::Document before = s.document();
+  s.apply(inkStrokeEvent(arc(0.35, 0.65), 0.5, 3, std::nullopt));
+  s.document().validate();
+  ASSERT_EQ(s.document().curveCount(), 1U);
+  const document::Curve& c = s.document().layers[0].curves[0];
+  EXPECT_EQ(c.id, "c1");
+  EXPECT_EQ(c.strokes.size(), 3U);
+  const std::vector<Vec3> truth = arc(0.0, 1.0, {}, 400);
+  EXPECT_LT(farthestFrom(c.points, truth), 2.0 * pixel());
+  EXPECT_LT(farthestFrom(truth, c.points), 2.0 * pixel());
+  const KnotGaps g = knotGaps(splineOf(c));
+  EXPECT_LT(g.angle, 1e-5);
+  EXPECT_LT(g.speed, 1e-5);
+  EXPECT_LT(maxCurvature(splineOf(c)), 1.5 * (1.0 / 1.2 + 6.0 / 1600.0 / pixel()));
+  // It runs the first curve's way.
+  EXPECT_LT((splineOf(c).evaluate(0.0) - splineOf(before.layers[0].curves[0]).evaluate(0.0)).norm(),
+            1e-9);
+  s.apply(session::CommandEvent{"undo", nlohmann::json::object(), std::nullopt});
+  EXPECT_EQ(s.document(), before);
+}
+
+// A document with two tangent dry ink curves and a surface bounded by the second, and the context
+// to ink a stroke on it directly.
+TEST(Repair, ACurveASurfaceIsBuiltOnIsKept) {
+  session::Session s = groundSession();
+  s.apply(inkStrokeEvent(arc(0.0, 0.45), 0.5, 1, std::nullopt));
+  s.apply(inkStrokeEvent(arc(0.55, 1.0), 0.5, 2, std::nullopt));
+  document::Document doc = s.document();
+  document::Edit surface;
+  surface.additions.push_back(
+      {"base", 0, document::Surface{doc.allocateId(document::ItemKind::Surface),
+                                    {Vec3::Zero(), Vec3::UnitX(), Vec3::UnitY()},
+                                    {Vec3i(0, 1, 2)},
+                                    {"c2"}}});
+  document::applyEdit(doc, surface);
+  const auto run = [&s](const document::Document& d) {
+    const session::StrokeEvent e = inkStrokeEvent(arc(0.35, 0.65), 0.5, 3, std::nullopt);
+    const ToolContext context{d, s.rayScene(), kCamera, s.cache(), std::nullopt};
+    const Projector project = [](const std::vector<Vec2>& px) {
+      Polyline3 out;
+      for (const Vec2& p : px) {
+        const geometry::Ray r = kCamera.rayThroughPixel(p);
+        const double t = -kCamera.forward().dot(r.origin) / kCamera.forward().dot(r.direction);
+        out.push_back(r.origin + t * r.direction);
+      }
+      return out;
+    };
+    StrokeOutcome outcome;
+    const std::string layer = "base";
+    return inkStroke(context, ToolRequest{e.stroke, ToolOptions{}, layer, &outcome}, "ink",
+                     "view_plane", "planar", project);
+  };
+  // c2 bounds the surface: c2 is kept (replaced by the join) and c1 goes.
+  const document::Edit joined = run(doc);
+  ASSERT_EQ(joined.removals.size(), 1U);
+  EXPECT_EQ(joined.removals[0], "c1");
+  document::Document after = doc;
+  document::applyEdit(after, joined);
+  after.validate();
+  EXPECT_EQ(after.curveCount(), 1U);
+  EXPECT_NE(after.findCurve("c2"), nullptr);
+  // Both bound surfaces: no join, the stroke is a new curve.
+  document::Edit second;
+  second.additions.push_back(
+      {"base", 0, document::Surface{doc.allocateId(document::ItemKind::Surface),
+                                    {Vec3::Zero(), Vec3::UnitX(), Vec3::UnitY()},
+                                    {Vec3i(0, 1, 2)},
+                                    {"c1"}}});
+  document::applyEdit(doc, second);
+  const document::Edit none = run(doc);
+  EXPECT_TRUE(none.removals.empty());
+  EXPECT_EQ(none.additions.size(), 1U);
+}
+
+TEST(Connection, ANewCurveStartingTangentiallyAtAnEndConnectsInASecondStep) {
+  session::Session s = groundSession();
+  s.apply(inkStrokeEvent(arc(0.0, 0.5), 0.5, 1, 1000.0));
+  const document::Document dryFirst = [&s] {
+    session::Session t = groundSession();
+    t.apply(inkStrokeEvent(arc(0.0, 0.5), 0.5, 1, 1000.0));
+    t.apply(session::CommandEvent{"ink_dry", nlohmann::json::object(), 1500.0});
+    return t.document();
+  }();
+  // Long after, a stroke from the first curve's end on along the circle: a new curve (wet), then
+  // connected to the first (dry): two undo steps.
+  s.apply(inkStrokeEvent(arc(0.5, 1.0), 0.5, 2, 9000.0));
+  s.document().validate();
+  ASSERT_EQ(s.document().curveCount(), 1U);
+  const document::Curve c = s.document().layers[0].curves[0];
+  EXPECT_EQ(c.id, "c1");
+  EXPECT_EQ(c.strokes.size(), 2U);
+  EXPECT_EQ(s.document().toolState.find(kWetCurveKey), nullptr);
+  const std::vector<Vec3> truth = arc(0.0, 1.0, {}, 400);
+  EXPECT_LT(farthestFrom(c.points, truth), 2.0 * pixel());
+  EXPECT_LT(farthestFrom(truth, c.points), 2.0 * pixel());
+  const KnotGaps g = knotGaps(splineOf(c));
+  EXPECT_LT(g.angle, 1e-5);
+  EXPECT_LT(g.speed, 1e-5);
+  const document::Document connected = s.document();
+  // One undo: the unconnected result (the new curve c2, wet; c1 dried).
+  s.apply(session::CommandEvent{"undo", nlohmann::json::object(), 9500.0});
+  s.document().validate();
+  ASSERT_EQ(s.document().curveCount(), 2U);
+  EXPECT_EQ(s.document().layers[0].curves[1].id, "c2");
+  EXPECT_EQ(s.document().toolState.get<WetCurve>(kWetCurveKey)->curve, "c2");
+  EXPECT_EQ(s.document().layers[0].curves[0], dryFirst.layers[0].curves[0]);
+  const document::Document unconnected = s.document();
+  // A second: before the curve.
+  s.apply(session::CommandEvent{"undo", nlohmann::json::object(), 9600.0});
+  ASSERT_EQ(s.document().curveCount(), 1U);
+  EXPECT_NE(s.document().toolState.find(kWetCurveKey), nullptr);  // c1 wet again, as it was
+  s.apply(session::CommandEvent{"redo", nlohmann::json::object(), 9700.0});
+  EXPECT_EQ(s.document(), unconnected);
+  s.apply(session::CommandEvent{"redo", nlohmann::json::object(), 9800.0});
+  EXPECT_EQ(s.document(), connected);
+  // Replay: the model is a function of the events; an undo after the stroke is the unconnected
+  // result.
+  session::Session r = groundSession();
+  r.apply(inkStrokeEvent(arc(0.0, 0.5), 0.5, 1, 1000.0));
+  r.apply(inkStrokeEvent(arc(0.5, 1.0), 0.5, 2, 9000.0));
+  EXPECT_EQ(r.document(), connected);
+  r.apply(session::CommandEvent{"undo", nlohmann::json::object(), 9500.0});
+  EXPECT_EQ(r.document(), unconnected);
+}
+
+TEST(Connection, StartingAtTheCurvesStartOrAcrossItsEnd) {
+  session::Session s = groundSession();
+  s.apply(inkStrokeEvent(arc(0.5, 1.0), 0.5, 1, std::nullopt));
+  // From the start of c1 backwards along the circle: connects at its start; c1 keeps its way.
+  const geometry::BSpline3& first = splineOf(s.document().layers[0].curves[0]);
+  const Vec3 end = first.evaluate(first.endParameter());
+  s.apply(inkStrokeEvent(arc(0.0, 0.5), 0.5, 2, std::nullopt, true));
+  ASSERT_EQ(s.document().curveCount(), 1U);
+  const document::Curve& c = s.document().layers[0].curves[0];
+  EXPECT_LT((splineOf(c).evaluate(splineOf(c).endParameter()) - end).norm(), 1e-9);
+  EXPECT_LT(farthestFrom(arc(0.0, 1.0, {}, 400), c.points), 2.0 * pixel());
+  EXPECT_LT(knotGaps(splineOf(c)).angle, 1e-5);
+  // A stroke leaving the end at a right angle does not connect.
+  const Vec3 p = c.points.back();
+  std::vector<Vec3> away;
+  for (int i = 0; i < 80; ++i) {
+    away.push_back(p + 0.005 * i * kCamera.trueUp());
+  }
+  s.apply(inkStrokeEvent(away, 0.3, 3, std::nullopt));
+  EXPECT_EQ(s.document().curveCount(), 2U);
+  s.document().validate();
+}
+
+TEST(CurveJoin, DecisionsInPixels) {
+  // A straight curve from (100, 400) to (700, 400), parameter = x.
+  SeenCurve line;
+  for (int x = 100; x <= 700; x += 2) {
+    line.pixels.emplace_back(x, 400.0);
+    line.parameters.push_back(x);
+  }
+  const auto straight = [](Vec2 a, Vec2 b) {
+    std::vector<Vec2> out;
+    for (int i = 0; i <= 100; ++i) {
+      out.push_back(a + (b - a) * i / 100.0);
+    }
+    return out;
+  };
+  // Along the middle, 5 px off: an oversketch with junctions near x = 200 and 500.
+  std::optional<StrokeJoin> j = findStrokeJoin(straight({200, 405}, {500, 405}), {line});
+  ASSERT_TRUE(j);
+  ASSERT_TRUE(j->head && j->tail);
+  EXPECT_NEAR(j->head->parameter, 200.0, 1.0);
+  EXPECT_NEAR(j->tail->parameter, 500.0, 1.0);
+  EXPECT_FALSE(j->reverseStroke);
+  // Back to front: the same, reversed.
+  j = findStrokeJoin(straight({500, 405}, {200, 405}), {line});
+  ASSERT_TRUE(j);
+  EXPECT_TRUE(j->reverseStroke);
+  EXPECT_NEAR(j->head->parameter, 200.0, 1.0);
+  // Past the end: extends (no tail).
+  j = findStrokeJoin(straight({600, 403}, {800, 403}), {line});
+  ASSERT_TRUE(j);
+  EXPECT_TRUE(j->head && !j->tail);
+  // Across, or along but 20 px off: nothing.
+  EXPECT_FALSE(findStrokeJoin(straight({400, 300}, {400, 500}), {line}));
+  EXPECT_FALSE(findStrokeJoin(straight({200, 420}, {500, 420}), {line}));
+  // Starting at the end and going on: no oversketch, a connection.
+  EXPECT_FALSE(findStrokeJoin(straight({702, 400}, {900, 410}), {line}));
+  const std::optional<Connection> c = findConnection(straight({702, 400}, {900, 410}), {line});
+  ASSERT_TRUE(c);
+  EXPECT_TRUE(c->atEnd);
+  EXPECT_DOUBLE_EQ(c->parameter, 700.0);
+  // Leaving at 45 degrees: no connection.
+  EXPECT_FALSE(findConnection(straight({702, 400}, {900, 600}), {line}));
+  // Degenerate input: nothing, no crash.
+  EXPECT_FALSE(findStrokeJoin({{1, 1}, {1, 1}}, {line}));
+  EXPECT_FALSE(findConnection({{1, 1}}, {line}));
+  EXPECT_FALSE(findStrokeJoin(straight({200, 405}, {500, 405}), {SeenCurve{}}));
+}
+
+}  // namespace
+}  // namespace skein::tools::ink
