@@ -127,10 +127,54 @@ class ProbeTool final : public tools::Tool {
   }
 };
 
+struct TwoStepOptions final : tools::ToolOptions {
+  bool fail = false;
+};
+
+// Tool "two_step": a stroke adds a curve (as the probe does) and, as a follow-up, its own undo
+// step, raises it by 1; with {"fail": 1} a second follow-up removes a curve that does not
+// exist.
+class TwoStepTool final : public tools::Tool {
+ public:
+  std::string_view name() const override { return "two_step"; }
+  std::vector<std::string> optionNames() const override { return {"fail"}; }
+  tools::OptionsPtr parseOptions(const json::JsonReader& r) const override {
+    auto o = std::make_shared<TwoStepOptions>();
+    o->fail = r.number("fail", 0.0) != 0.0;
+    return o;
+  }
+  document::Edit apply(const tools::ToolContext& context, const tools::ToolRequest& request,
+                       tools::StageTimes& /*stages*/) const override {
+    document::Curve c;
+    c.tool = "two_step";
+    const auto& pts = request.stroke.points;
+    c.points = {{pts.front().position.x(), pts.front().position.y(), 0.0},
+                {pts.back().position.x(), pts.back().position.y(), 0.0}};
+    document::Edit add;
+    add.label = "add";
+    add.additions.push_back({request.layer, 0, c});
+    document::Edit raise;
+    raise.label = "raise";
+    c.id = context.document.peekId(document::ItemKind::Curve);
+    for (Vec3& p : c.points) {
+      p.z() += 1.0;
+    }
+    raise.replacements.emplace_back(c);
+    request.outcome->followUps.push_back(raise);
+    if (tools::optionsAs<TwoStepOptions>(request.options).fail) {
+      document::Edit bad;
+      bad.removals.push_back("c999");
+      request.outcome->followUps.push_back(bad);
+    }
+    return add;
+  }
+};
+
 std::shared_ptr<tools::ToolRegistry> registryWithProbe() {
   auto r = std::make_shared<tools::ToolRegistry>();
   r->add(std::make_unique<tools::plane::PlaneTool>());
   r->add(std::make_unique<ProbeTool>());
+  r->add(std::make_unique<TwoStepTool>());
   return r;
 }
 
@@ -243,6 +287,44 @@ TEST(EnginePlatform, DeleteCascadesToWhatIsBuiltOnTheCurve) {
   EXPECT_NE(missing.find("args.ids[1]: no curve, surface or volume with id 'c7'"),
             std::string::npos)
       << missing;
+}
+
+TEST(EnginePlatform, AStrokesFollowUpsAreUndoStepsOfTheirOwn) {
+  Session s = probeSession();
+  s.apply(probeStroke(0.5));
+  const StrokeEvent twoStep = strokeThrough({{10, 20}, {30, 40}}, "two_step", nlohmann::json::object());
+  s.apply(twoStep);
+  s.document().validate();
+  ASSERT_NE(s.document().findCurve("c2"), nullptr);
+  EXPECT_DOUBLE_EQ(s.document().findCurve("c2")->points[0].z(), 1.0);  // added, then raised
+  EXPECT_TRUE(s.timings().back().outcome.followUps.empty());  // the timing keeps no edits
+  const document::Document raised = s.document();
+  s.apply(CommandEvent{"undo", nlohmann::json::object()});  // the follow-up
+  EXPECT_DOUBLE_EQ(s.document().findCurve("c2")->points[0].z(), 0.0);
+  const document::Document added = s.document();
+  s.apply(CommandEvent{"undo", nlohmann::json::object()});  // the stroke's own edit
+  EXPECT_EQ(s.document().findCurve("c2"), nullptr);
+  s.apply(CommandEvent{"redo", nlohmann::json::object()});
+  EXPECT_EQ(s.document(), added);
+  s.apply(CommandEvent{"redo", nlohmann::json::object()});
+  EXPECT_EQ(s.document(), raised);
+  // Replay: the same events, the same steps.
+  Session r = probeSession();
+  r.apply(probeStroke(0.5));
+  r.apply(twoStep);
+  r.apply(CommandEvent{"undo", nlohmann::json::object()});
+  EXPECT_EQ(r.document(), added);
+  // A failing follow-up leaves nothing: not the stroke's edit, not the first follow-up, and the
+  // redo stack and the ids are as they were.
+  EXPECT_TRUE(r.canRedo());
+  const std::string why = errorOf(r, strokeThrough({{10, 20}, {30, 40}}, "two_step", {{"fail", 1}}));
+  EXPECT_NE(why.find("c999"), std::string::npos) << why;
+  EXPECT_EQ(r.document(), added);
+  EXPECT_TRUE(r.canRedo());
+  EXPECT_EQ(r.events().size(), 4U);  // camera, two strokes, undo: the failed stroke is not recorded
+  r.apply(probeStroke(0.5));
+  EXPECT_NE(r.document().findCurve("c3"), nullptr);  // c3 is still the next id
+  r.document().validate();
 }
 
 TEST(EnginePlatform, PollSaysWhenAToolCannotApply) {

@@ -126,6 +126,45 @@ TEST(AutoTool, RollsUndoAndRedo) {
   s.document().validate();
 }
 
+TEST(AutoTool, RollsStepBackOverAnAutomaticConnection) {
+  // ILoveSketch's figure 6: a new curve starting tangentially at the end of a dry one connects to
+  // it; one counter-clockwise roll gives the unconnected result, a second the state before it.
+  session::Session s = emptySession();
+  // A half circle's first quarter (centre (800, 600), radius 300), from its left end to the top.
+  const auto quarter = [](double from, double to) {
+    document::Stroke st;
+    for (int i = 0; i < 200; ++i) {
+      const double a = std::numbers::pi * (from + (to - from) * i / 199.0);
+      st.points.push_back({{800.0 - 300.0 * std::cos(a), 600.0 - 300.0 * std::sin(a)}, 5.0 * i, 1.0});
+    }
+    return st;
+  };
+  s.apply(autoEvent(quarter(0.0, 0.5), 1000));
+  s.apply(autoEvent(gestureAt("tap", {1400, 900}), 2200));  // dry now
+  const document::Document before = s.document();
+  s.apply(autoEvent(quarter(0.5, 1.0), 5000));  // from its end, on along the circle
+  EXPECT_EQ(lastGesture(s), "none");
+  EXPECT_NE(s.timings().back().outcome.detail.find("connected to c1"), std::string::npos);
+  ASSERT_EQ(s.document().curveCount(), 1U);
+  const document::Document connected = s.document();
+  s.apply(autoEvent(gestureAt("roll_counter_clockwise", {1400, 150}), 8000));
+  EXPECT_EQ(lastGesture(s), "roll_counter_clockwise");
+  EXPECT_EQ(s.document().curveCount(), 2U);  // the unconnected result
+  s.document().validate();
+  s.apply(autoEvent(gestureAt("roll_counter_clockwise", {1400, 150}), 9000));
+  EXPECT_EQ(lastGesture(s), "roll_counter_clockwise");
+  EXPECT_EQ(s.document().curveCount(), 1U);
+  EXPECT_EQ(s.document().layers[0].curves[0].points, before.layers[0].curves[0].points);
+  EXPECT_EQ(s.document().layers[0].curves[0].strokes, before.layers[0].curves[0].strokes);
+  EXPECT_EQ(s.document().layers[0].curves[0].data, before.layers[0].curves[0].data);
+  EXPECT_EQ(s.document().layers, before.layers);  // before the curve (ids are never reused)
+  EXPECT_EQ(s.document().toolState, before.toolState);
+  s.apply(autoEvent(gestureAt("roll_clockwise", {1400, 150}), 10000));
+  s.apply(autoEvent(gestureAt("roll_clockwise", {1400, 150}), 11000));
+  EXPECT_EQ(s.document(), connected);
+  s.document().validate();
+}
+
 TEST(AutoTool, ScratchOutDeletesWhatItCoversAndTrimsALittle) {
   session::Session s = emptySession();
   // Two ink curves (drawn with the ink tool, which never reads gestures): a small one, c1, that

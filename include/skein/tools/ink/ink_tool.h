@@ -19,6 +19,8 @@ struct InkToolOptions final : ToolOptions {
 class InkTool final : public Tool {
  public:
   std::string_view name() const override { return "ink"; }
+  // 2: strokes oversketch, repair and connect to dry curves.
+  int version() const override { return 2; }
   std::string label() const override { return "Ink (view plane)"; }
   std::vector<std::string> optionNames() const override { return {"point"}; }
   OptionsPtr parseOptions(const json::JsonReader& options) const override;
