@@ -9,3 +9,9 @@ add_executable(skein_curve_bench curve_bench_main.cpp curve_bench.cpp)
 target_compile_options(skein_curve_bench PRIVATE ${SKEIN_WARNINGS})
 target_include_directories(skein_curve_bench PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(skein_curve_bench PRIVATE skein_core benchmark::benchmark Threads::Threads)
+
+# The whole-stroke tool benchmarks alone, without the benchmark meshes.
+add_executable(skein_stroke_bench stroke_bench_main.cpp tool_benchmarks.cpp)
+target_compile_options(skein_stroke_bench PRIVATE ${SKEIN_WARNINGS})
+target_include_directories(skein_stroke_bench PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(skein_stroke_bench PRIVATE skein_core benchmark::benchmark Threads::Threads)

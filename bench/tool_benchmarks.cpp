@@ -67,6 +67,40 @@ void registerStroke(const std::string& tool, const nlohmann::json& options, int 
       ->Unit(benchmark::kMillisecond);
 }
 
+// An oversketch: a dry ink curve (the wavy stroke), then a stroke of n samples over its middle
+// half, 20 px off in its middle; each run applies the stroke and undoes it.
+void registerOversketch(int samples) {
+  benchmark::RegisterBenchmark(
+      ("Stroke/ink/oversketch/" + std::to_string(samples)).c_str(),
+      [samples](benchmark::State& state) {
+        session::Session s(sphereScene());
+        s.apply(session::CameraEvent{kCamera});
+        s.apply(wavyStroke("ink", nlohmann::json::object(), 500));
+        session::StrokeEvent e;
+        e.tool = "ink";
+        for (int i = 0; i < samples; ++i) {
+          const double u = static_cast<double>(i) / (samples - 1);
+          const double x = 0.25 + 0.5 * u;
+          const double bump = 20.0 * std::pow(std::sin(std::numbers::pi * u), 2.0);
+          e.stroke.points.push_back(
+              {{300 + 1000 * x, 700 + 60 * std::sin(3 * std::numbers::pi * x) - bump},
+               4.0 * i,
+               1.0});
+        }
+        for (auto _ : state) {
+          s.apply(e);
+          state.PauseTiming();
+          if (s.document().curveCount() != 1) {
+            state.SkipWithError("the stroke did not oversketch the curve");
+            break;
+          }
+          s.apply(session::CommandEvent{"undo", nlohmann::json::object()});
+          state.ResumeTiming();
+        }
+      })
+      ->Unit(benchmark::kMillisecond);
+}
+
 }  // namespace
 
 void registerToolBenchmarks() {
@@ -75,6 +109,7 @@ void registerToolBenchmarks() {
   registerStroke("view_plane", nlohmann::json::object(), 500);
   registerStroke("ink", nlohmann::json::object(), 500);   // fit + project (untimed: no refining)
   registerStroke("auto", nlohmann::json::object(), 500);  // + gesture recognition
+  registerOversketch(500);  // fit + find the curve it runs along + C1 splice in world
 }
 
 }  // namespace skein::bench

@@ -80,8 +80,8 @@ struct ArcPoints {
     if (!(s < length())) {
       return points.back();
     }
-    const auto i = static_cast<std::size_t>(std::upper_bound(arc.begin(), arc.end(), s) -
-                                            arc.begin());
+    const auto i =
+        static_cast<std::size_t>(std::upper_bound(arc.begin(), arc.end(), s) - arc.begin());
     const double f = (s - arc[i - 1]) / (arc[i] - arc[i - 1]);
     return (1.0 - f) * points[i - 1] + f * points[i];
   }
@@ -168,7 +168,8 @@ BSpline<Dim> fitPart(const PolylineN<Dim>& points, const std::vector<double>& u,
     for (int a = 0; a <= kDegree; ++a) {
       const int i = span - kDegree + a;
       if (fixed[static_cast<std::size_t>(i)]) {
-        target -= rows[0][static_cast<std::size_t>(a)] * out.controlPoints[static_cast<std::size_t>(i)];
+        target -=
+            rows[0][static_cast<std::size_t>(a)] * out.controlPoints[static_cast<std::size_t>(i)];
       }
     }
     for (int a = 0; a <= kDegree; ++a) {
@@ -243,8 +244,8 @@ template <int Dim>
 BSpline<Dim> splitHead(const BSpline<Dim>& curve, double t) {
   const auto m = std::count(curve.knots.begin(), curve.knots.end(), t);
   const BSpline<Dim> c = m < kDegree ? insertKnot(curve, t, kDegree - static_cast<int>(m)) : curve;
-  const auto first = static_cast<std::size_t>(
-      std::find(c.knots.begin(), c.knots.end(), t) - c.knots.begin());
+  const auto first =
+      static_cast<std::size_t>(std::find(c.knots.begin(), c.knots.end(), t) - c.knots.begin());
   BSpline<Dim> out;
   out.degree = kDegree;
   out.knots.assign(c.knots.begin(), c.knots.begin() + static_cast<std::ptrdiff_t>(first));
@@ -258,8 +259,8 @@ template <int Dim>
 BSpline<Dim> splitTail(const BSpline<Dim>& curve, double t) {
   const auto m = std::count(curve.knots.begin(), curve.knots.end(), t);
   const BSpline<Dim> c = m < kDegree ? insertKnot(curve, t, kDegree - static_cast<int>(m)) : curve;
-  const auto first = static_cast<std::size_t>(
-      std::find(c.knots.begin(), c.knots.end(), t) - c.knots.begin());
+  const auto first =
+      static_cast<std::size_t>(std::find(c.knots.begin(), c.knots.end(), t) - c.knots.begin());
   BSpline<Dim> out;
   out.degree = kDegree;
   out.knots.assign(kDegree + 1, t);

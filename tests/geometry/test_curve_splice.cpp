@@ -86,8 +86,8 @@ Gap gapAt(const BSpline2& c, double j, const Vec2& point) {
 }
 
 // The old curve from t0 to t1 displaced along its normal by offset(x), x in [0, 1].
-Polyline2 displaced(const BSpline2& c, double t0, double t1, const std::function<double(double)>& offset,
-                    int n = 400) {
+Polyline2 displaced(const BSpline2& c, double t0, double t1,
+                    const std::function<double(double)>& offset, int n = 400) {
   Polyline2 out;
   for (int i = 0; i <= n; ++i) {
     const double x = static_cast<double>(i) / n;
@@ -140,7 +140,8 @@ TEST(CurveSplice, OversketchReplacesTheMiddleWithC1Junctions) {
     EXPECT_LT((out.evaluate(t + shift) - old.evaluate(t)).norm(), 1e-9) << t;
   }
   // C1 at both junctions: no position gap, no tangent gap, the same speed on both sides.
-  for (const auto& [j, p] : {std::pair{a, old.evaluate(a)}, std::pair{b + shift, old.evaluate(b)}}) {
+  for (const auto& [j, p] :
+       {std::pair{a, old.evaluate(a)}, std::pair{b + shift, old.evaluate(b)}}) {
     const Gap g = gapAt(out, j, p);
     EXPECT_LT(g.position, 1e-9);
     EXPECT_LT(g.angle, 1e-4);
@@ -197,7 +198,8 @@ TEST(CurveSplice, AStrokeRunningOffTheEndExtendsTheCurve) {
   const BSpline2 old = oldCurve();
   // From t = 300 along the curve (2 px off), on past its end for 150 px, bending as the curve
   // does (radius 300).
-  Polyline2 part = displaced(old, 300.0, 400.0, [](double) { return 2.0; }, 100);
+  Polyline2 part = displaced(
+      old, 300.0, 400.0, [](double) { return 2.0; }, 100);
   const Vec2 e = old.evaluate(400.0);
   const Vec2 d = old.derivative(400.0).normalized();
   const Vec2 n = normalAt(old, 400.0);  // towards the centre
@@ -289,9 +291,9 @@ TEST(CurveSplice, RejectsBadInput) {
   Polyline2 nan = part;
   nan[5].x() = std::numeric_limits<double>::quiet_NaN();
   EXPECT_THROW(spliceCurves<2>(KeptPart<2>{&old, 100.0}, nan, std::nullopt, {}), InputError);
-  EXPECT_THROW(spliceCurves<2>(KeptPart<2>{&old, 100.0}, Polyline2{part[0], part[0]}, std::nullopt,
-                               {}),
-               InputError);
+  EXPECT_THROW(
+      spliceCurves<2>(KeptPart<2>{&old, 100.0}, Polyline2{part[0], part[0]}, std::nullopt, {}),
+      InputError);
   EXPECT_THROW(spliceCurves<2>(KeptPart<2>{nullptr, 100.0}, part, std::nullopt, {}), InputError);
   BSpline2 quadratic = clampedUniformBSpline<2>(2, {{0, 0}, {1, 1}, {2, 0}}, 0.0, 1.0);
   EXPECT_THROW(spliceCurves<2>(KeptPart<2>{&quadratic, 0.5}, part, std::nullopt, {}), InputError);

@@ -292,12 +292,13 @@ TEST(EnginePlatform, DeleteCascadesToWhatIsBuiltOnTheCurve) {
 TEST(EnginePlatform, AStrokesFollowUpsAreUndoStepsOfTheirOwn) {
   Session s = probeSession();
   s.apply(probeStroke(0.5));
-  const StrokeEvent twoStep = strokeThrough({{10, 20}, {30, 40}}, "two_step", nlohmann::json::object());
+  const StrokeEvent twoStep =
+      strokeThrough({{10, 20}, {30, 40}}, "two_step", nlohmann::json::object());
   s.apply(twoStep);
   s.document().validate();
   ASSERT_NE(s.document().findCurve("c2"), nullptr);
   EXPECT_DOUBLE_EQ(s.document().findCurve("c2")->points[0].z(), 1.0);  // added, then raised
-  EXPECT_TRUE(s.timings().back().outcome.followUps.empty());  // the timing keeps no edits
+  EXPECT_TRUE(s.timings().back().outcome.followUps.empty());           // the timing keeps no edits
   const document::Document raised = s.document();
   s.apply(CommandEvent{"undo", nlohmann::json::object()});  // the follow-up
   EXPECT_DOUBLE_EQ(s.document().findCurve("c2")->points[0].z(), 0.0);
@@ -317,7 +318,8 @@ TEST(EnginePlatform, AStrokesFollowUpsAreUndoStepsOfTheirOwn) {
   // A failing follow-up leaves nothing: not the stroke's edit, not the first follow-up, and the
   // redo stack and the ids are as they were.
   EXPECT_TRUE(r.canRedo());
-  const std::string why = errorOf(r, strokeThrough({{10, 20}, {30, 40}}, "two_step", {{"fail", 1}}));
+  const std::string why =
+      errorOf(r, strokeThrough({{10, 20}, {30, 40}}, "two_step", {{"fail", 1}}));
   EXPECT_NE(why.find("c999"), std::string::npos) << why;
   EXPECT_EQ(r.document(), added);
   EXPECT_TRUE(r.canRedo());

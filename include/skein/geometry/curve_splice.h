@@ -17,15 +17,15 @@ namespace skein::geometry {
 // Lengths are in the curves' units (world units for ink curves; the ink service converts its
 // pixel values).
 struct CurveSpliceOptions {
-  double blendLength = 40.0;     // arc length of the new part over which it fades in from the
-                                 // kept curve at each junction (shortened by maxBlendShare)
+  double blendLength = 40.0;         // arc length of the new part over which it fades in from the
+                                     // kept curve at each junction (shortened by maxBlendShare)
   double maxBlendShare = 1.0 / 3.0;  // a junction's blend takes at most this share of the new
                                      // part's length, so two blends never overlap (<= 0.5)
   double sampleSpacing = 1.0;        // arc length between the blended points that are fitted
-  double spanLength = 20.0;      // knot spacing of the fitted new part (halved, at most twice,
-                                 // while the fit is farther than tolerance from the blend)
-  double tolerance = 0.1;        // largest distance of the fitted new part from the blended points
-  int maxControlPoints = 400;    // the new part has at most this many control points
+  double spanLength = 20.0;          // knot spacing of the fitted new part (halved, at most twice,
+                                     // while the fit is farther than tolerance from the blend)
+  double tolerance = 0.1;      // largest distance of the fitted new part from the blended points
+  int maxControlPoints = 400;  // the new part has at most this many control points
 };
 
 // The kept part of a curve at one junction: for a head, the curve from its start up to

@@ -55,8 +55,8 @@ struct ArcLine {
     if (!(s < length())) {
       return points.back();
     }
-    const auto i = static_cast<std::size_t>(std::upper_bound(arc.begin(), arc.end(), s) -
-                                            arc.begin());
+    const auto i =
+        static_cast<std::size_t>(std::upper_bound(arc.begin(), arc.end(), s) - arc.begin());
     const double f = (s - arc[i - 1]) / (arc[i] - arc[i - 1]);
     return (1.0 - f) * points[i - 1] + f * points[i];
   }

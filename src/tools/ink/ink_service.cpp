@@ -71,7 +71,6 @@ document::Curve driedCurve(const document::Curve& wet) {
   return c;
 }
 
-
 double lengthOf(const Polyline3& p) {
   double sum = 0.0;
   for (std::size_t i = 1; i < p.size(); ++i) {
@@ -154,7 +153,8 @@ bool onSurface(const Candidate& c, const Projector& project, double tolerance) {
 std::vector<Candidate> candidates(const ToolContext& context, const std::string& layer,
                                   std::string_view tool, const std::vector<Vec2>& strokePx,
                                   const Projector& project, double worldPerPixel,
-                                  const InkOptions& options, std::optional<document::Curve>& dried) {
+                                  const InkOptions& options,
+                                  std::optional<document::Curve>& dried) {
   std::vector<Candidate> out;
   Vec2 lo = Vec2::Constant(std::numeric_limits<double>::infinity());
   Vec2 hi = -lo;
@@ -179,7 +179,8 @@ std::vector<Candidate> candidates(const ToolContext& context, const std::string&
       clo = clo.cwiseMin(p);
       chi = chi.cwiseMax(p);
     }
-    if (!((clo.array() <= hi.array() + margin).all() && (lo.array() <= chi.array() + margin).all())) {
+    if (!((clo.array() <= hi.array() + margin).all() &&
+          (lo.array() <= chi.array() + margin).all())) {
       continue;
     }
     Candidate k{&c, spline->spline, std::move(*seen)};
@@ -246,8 +247,8 @@ std::optional<document::Edit> joinEdit(const ToolContext& context, const ToolReq
   // Kept parts, each curve run the way the stroke goes.
   std::vector<geometry::BSpline3> turned;  // reversed splines, kept alive for the splice
   turned.reserve(2);
-  const auto kept = [&cs, &turned](const std::optional<JoinEnd>& end)
-      -> std::optional<geometry::KeptPart<3>> {
+  const auto kept =
+      [&cs, &turned](const std::optional<JoinEnd>& end) -> std::optional<geometry::KeptPart<3>> {
     if (!end) {
       return std::nullopt;
     }
@@ -302,10 +303,10 @@ std::optional<document::Edit> joinEdit(const ToolContext& context, const ToolReq
     }
   }
   if (outcome != nullptr) {
-    outcome->detail += (outcome->detail.empty() ? "" : "; ") +
-                       (join.repair ? "joined " + target->id + " and " + other->id + " into " +
-                                          target->id
-                                    : "oversketched " + target->id);
+    outcome->detail +=
+        (outcome->detail.empty() ? "" : "; ") +
+        (join.repair ? "joined " + target->id + " and " + other->id + " into " + target->id
+                     : "oversketched " + target->id);
   }
   return edit;
 }
@@ -404,8 +405,8 @@ document::Edit inkStroke(const ToolContext& context, const ToolRequest& request,
   const double pxLength = lengthOf(ownPx);
   const double worldPerPixel = pxLength > 0.0 ? lengthOf(ownCurve) / pxLength : 1.0;
   std::optional<document::Curve> dried;
-  const std::vector<Candidate> cs = candidates(context, request.layer, tool, ownPx, project,
-                                               worldPerPixel, options, dried);
+  const std::vector<Candidate> cs =
+      candidates(context, request.layer, tool, ownPx, project, worldPerPixel, options, dried);
   const std::vector<SeenCurve> seen = seenCurves(cs);
   if (const std::optional<StrokeJoin> join = findStrokeJoin(ownPx, seen, options.join)) {
     if (std::optional<document::Edit> joined = joinEdit(context, request, *join, cs, ownCurve,

@@ -135,7 +135,8 @@ TEST(AutoTool, RollsStepBackOverAnAutomaticConnection) {
     document::Stroke st;
     for (int i = 0; i < 200; ++i) {
       const double a = std::numbers::pi * (from + (to - from) * i / 199.0);
-      st.points.push_back({{800.0 - 300.0 * std::cos(a), 600.0 - 300.0 * std::sin(a)}, 5.0 * i, 1.0});
+      st.points.push_back(
+          {{800.0 - 300.0 * std::cos(a), 600.0 - 300.0 * std::sin(a)}, 5.0 * i, 1.0});
     }
     return st;
   };

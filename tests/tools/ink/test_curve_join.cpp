@@ -119,8 +119,8 @@ KnotGaps knotGaps(const geometry::BSpline3& c) {
     }
     const Vec3 left = c.derivative(k - eps);
     const Vec3 right = c.derivative(k + eps);
-    g.angle = std::max(
-        g.angle, std::acos(std::clamp(left.normalized().dot(right.normalized()), -1.0, 1.0)));
+    g.angle = std::max(g.angle,
+                       std::acos(std::clamp(left.normalized().dot(right.normalized()), -1.0, 1.0)));
     g.speed = std::max(g.speed, std::abs(1.0 - left.norm() / right.norm()));
     ++g.knots;
   }
@@ -135,8 +135,8 @@ double curvature(const geometry::BSpline3& c, double t) {
 double maxCurvature(const geometry::BSpline3& c) {
   double worst = 0.0;
   for (int i = 0; i <= 4000; ++i) {
-    worst = std::max(
-        worst, curvature(c, c.startParameter() + (c.endParameter() - c.startParameter()) * i / 4000));
+    worst = std::max(worst, curvature(c, c.startParameter() +
+                                             (c.endParameter() - c.startParameter()) * i / 4000));
   }
   return worst;
 }
@@ -304,11 +304,11 @@ TEST(Repair, ACurveASurfaceIsBuiltOnIsKept) {
   s.apply(inkStrokeEvent(arc(0.55, 1.0), 0.5, 2, std::nullopt));
   document::Document doc = s.document();
   document::Edit surface;
-  surface.additions.push_back(
-      {"base", 0, document::Surface{doc.allocateId(document::ItemKind::Surface),
-                                    {Vec3::Zero(), Vec3::UnitX(), Vec3::UnitY()},
-                                    {Vec3i(0, 1, 2)},
-                                    {"c2"}}});
+  surface.additions.push_back({"base", 0,
+                               document::Surface{doc.allocateId(document::ItemKind::Surface),
+                                                 {Vec3::Zero(), Vec3::UnitX(), Vec3::UnitY()},
+                                                 {Vec3i(0, 1, 2)},
+                                                 {"c2"}}});
   document::applyEdit(doc, surface);
   const auto run = [&s](const document::Document& d) {
     const session::StrokeEvent e = inkStrokeEvent(arc(0.35, 0.65), 0.5, 3, std::nullopt);
@@ -338,11 +338,11 @@ TEST(Repair, ACurveASurfaceIsBuiltOnIsKept) {
   EXPECT_NE(after.findCurve("c2"), nullptr);
   // Both bound surfaces: no join, the stroke is a new curve.
   document::Edit second;
-  second.additions.push_back(
-      {"base", 0, document::Surface{doc.allocateId(document::ItemKind::Surface),
-                                    {Vec3::Zero(), Vec3::UnitX(), Vec3::UnitY()},
-                                    {Vec3i(0, 1, 2)},
-                                    {"c1"}}});
+  second.additions.push_back({"base", 0,
+                              document::Surface{doc.allocateId(document::ItemKind::Surface),
+                                                {Vec3::Zero(), Vec3::UnitX(), Vec3::UnitY()},
+                                                {Vec3i(0, 1, 2)},
+                                                {"c1"}}});
   document::applyEdit(doc, second);
   const document::Edit none = run(doc);
   EXPECT_TRUE(none.removals.empty());

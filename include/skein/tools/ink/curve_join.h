@@ -14,15 +14,15 @@ namespace skein::tools::ink {
 
 // Pixels. The paper gives no numbers; these are sized against the 25 px of the refinement test.
 struct JoinOptions {
-  double nearDistance = 15.0;    // px: a stroke sample this close to a curve lies on it
-  double runLength = 15.0;       // px: an end of the stroke lies along a curve when the stroke's
-                                 // first (last) runLength px lie on it, moving along it (at least
-                                 // half as far along the curve) ...
-  double junctionAngle = 30.0;   // degrees: ... within this angle of its tangent
-  double endSnap = 5.0;          // px: a stroke end this close (along the curve) to a curve end,
-                                 // or arriving there, starts or ends at that end (no junction)
-  double redrawCoverage = 0.9;   // a stroke past both ends of a curve redraws it when this share
-                                 // of the curve lies on the stroke
+  double nearDistance = 15.0;     // px: a stroke sample this close to a curve lies on it
+  double runLength = 15.0;        // px: an end of the stroke lies along a curve when the stroke's
+                                  // first (last) runLength px lie on it, moving along it (at least
+                                  // half as far along the curve) ...
+  double junctionAngle = 30.0;    // degrees: ... within this angle of its tangent
+  double endSnap = 5.0;           // px: a stroke end this close (along the curve) to a curve end,
+                                  // or arriving there, starts or ends at that end (no junction)
+  double redrawCoverage = 0.9;    // a stroke past both ends of a curve redraws it when this share
+                                  // of the curve lies on the stroke
   double connectDistance = 10.0;  // px: a new curve starting this close to a curve's end ...
   double connectAngle = 25.0;     // degrees: ... leaving along its end tangent within this angle
                                   // connects to it
@@ -54,8 +54,8 @@ struct StrokeJoin {
   std::optional<JoinEnd> head;
   std::optional<JoinEnd> tail;
   bool reverseStroke = false;
-  bool repair = false;          // head and tail on two different curves
-  double meanDistance = 0.0;    // px, over the stroke samples on the curves
+  bool repair = false;        // head and tail on two different curves
+  double meanDistance = 0.0;  // px, over the stroke samples on the curves
 };
 
 // The oversketch or repair the stroke makes, or nullopt when it runs along no curve that way.
