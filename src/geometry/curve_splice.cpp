@@ -173,14 +173,15 @@ BSpline<Dim> fitPart(const PolylineN<Dim>& points, const std::vector<double>& u,
       }
     }
     for (int a = 0; a <= kDegree; ++a) {
-      const int ia = unknown[static_cast<std::size_t>(span - kDegree + a)];
+      const auto first = static_cast<std::size_t>(span - kDegree);
+      const int ia = unknown[first + static_cast<std::size_t>(a)];
       if (ia < 0) {
         continue;
       }
       const double na = rows[0][static_cast<std::size_t>(a)];
       rhs.row(ia) += na * target.transpose();
       for (int b = 0; b <= kDegree; ++b) {
-        const int ib = unknown[static_cast<std::size_t>(span - kDegree + b)];
+        const int ib = unknown[first + static_cast<std::size_t>(b)];
         if (ib >= 0) {
           normal(ia, ib) += na * rows[0][static_cast<std::size_t>(b)];
         }

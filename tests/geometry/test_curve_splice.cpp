@@ -247,7 +247,7 @@ TEST(CurveSplice, JoinsTwoCurvesInThreeDimensions) {
   std::vector<Vec3> cb;
   for (int i = 0; i < 8; ++i) {
     ca.push_back(helix(0.25 * i));
-    cb.push_back(helix(1.2 + 0.25 * i) + Vec3(0.0, 0.0, 4.0));  // 4 units above the first
+    cb.emplace_back(helix(1.2 + 0.25 * i) + Vec3(0.0, 0.0, 4.0));  // 4 units above the first
   }
   const BSpline3 a = clampedUniformBSpline<3>(3, ca, 0.0, 175.0);
   const BSpline3 b = clampedUniformBSpline<3>(3, cb, 0.0, 175.0);

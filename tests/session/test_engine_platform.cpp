@@ -163,7 +163,7 @@ class TwoStepTool final : public tools::Tool {
     request.outcome->followUps.push_back(raise);
     if (tools::optionsAs<TwoStepOptions>(request.options).fail) {
       document::Edit bad;
-      bad.removals.push_back("c999");
+      bad.removals.emplace_back("c999");
       request.outcome->followUps.push_back(bad);
     }
     return add;

@@ -242,8 +242,8 @@ std::optional<StrokeJoin> findStrokeJoin(const std::vector<Vec2>& stroke,
   std::vector<Seen> seen(curves.size());
   std::vector<EndInfo> starts(curves.size());
   std::vector<EndInfo> ends(curves.size());
-  for (std::size_t c = 0; c < curves.size(); ++c) {
-    lines.emplace_back(curves[c].pixels, curves[c].parameters);
+  for (const SeenCurve& c : curves) {
+    lines.emplace_back(c.pixels, c.parameters);
   }
   for (std::size_t c = 0; c < curves.size(); ++c) {
     if (lines[c].points.size() < 2 || !boxesNear(lines[c], line, options.nearDistance)) {

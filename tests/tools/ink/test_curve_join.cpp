@@ -249,7 +249,7 @@ TEST(Oversketch, AStrokeCrossingACurveOrFarFromItIsANewCurve) {
   const Vec3 m = onCircle(0.5);
   std::vector<Vec3> across;
   for (int i = 0; i < 100; ++i) {
-    across.push_back(m + (i / 99.0 - 0.5) * 0.8 * kCamera.trueUp());
+    across.emplace_back(m + (i / 99.0 - 0.5) * 0.8 * kCamera.trueUp());
   }
   s.apply(inkStrokeEvent(across, 0.5, 2, std::nullopt));
   EXPECT_EQ(s.document().curveCount(), 2U);
@@ -352,7 +352,7 @@ TEST(Repair, ACurveASurfaceIsBuiltOnIsKept) {
 TEST(Connection, ANewCurveStartingTangentiallyAtAnEndConnectsInASecondStep) {
   session::Session s = groundSession();
   s.apply(inkStrokeEvent(arc(0.0, 0.5), 0.5, 1, 1000.0));
-  const document::Document dryFirst = [&s] {
+  const document::Document dryFirst = [] {
     session::Session t = groundSession();
     t.apply(inkStrokeEvent(arc(0.0, 0.5), 0.5, 1, 1000.0));
     t.apply(session::CommandEvent{"ink_dry", nlohmann::json::object(), 1500.0});
@@ -416,7 +416,7 @@ TEST(Connection, StartingAtTheCurvesStartOrAcrossItsEnd) {
   const Vec3 p = c.points.back();
   std::vector<Vec3> away;
   for (int i = 0; i < 80; ++i) {
-    away.push_back(p + 0.005 * i * kCamera.trueUp());
+    away.emplace_back(p + 0.005 * i * kCamera.trueUp());
   }
   s.apply(inkStrokeEvent(away, 0.3, 3, std::nullopt));
   EXPECT_EQ(s.document().curveCount(), 2U);
@@ -433,7 +433,7 @@ TEST(CurveJoin, DecisionsInPixels) {
   const auto straight = [](Vec2 a, Vec2 b) {
     std::vector<Vec2> out;
     for (int i = 0; i <= 100; ++i) {
-      out.push_back(a + (b - a) * i / 100.0);
+      out.emplace_back(a + (b - a) * i / 100.0);
     }
     return out;
   };
