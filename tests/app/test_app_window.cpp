@@ -136,4 +136,22 @@ TEST(AppWindow, ThreeStrokesAlongOneArcAndATapMakeOneDryCurve) {
   EXPECT_EQ(replayed->timings().back().outcome.gesture, "tap");
 }
 
+// Oversketching in the real app: an arc with the auto tool, a tap to dry it, and a stroke over its
+// middle bulging 70 px up replace the middle of the curve in place (the screenshot of this script
+// is in docs/ink.md).
+TEST(AppWindow, AStrokeOverADryCurveOversketchesIt) {
+  const fs::path dir = skein::testing::freshTestDir();
+  const AppRun run =
+      runAppIn(dir, "--input-script " +
+                        (fs::path(SKEIN_TEST_DATA_DIR) / "app_ink_oversketch.json").string() +
+                        " --screenshot " + (dir / "oversketch.png").string() + " --journal " +
+                        (dir / "ink.journal.jsonl").string());
+  ASSERT_EQ(run.exitCode, 0) << run.log;
+  const auto replayed = skein::io::replaySessionFile(dir / "ink.journal.jsonl");
+  ASSERT_EQ(replayed->document().curveCount(), 1U);
+  EXPECT_EQ(replayed->document().layers[0].curves[0].strokes.size(), 2U);
+  EXPECT_NE(replayed->timings().back().outcome.detail.find("oversketched c1"), std::string::npos)
+      << replayed->timings().back().outcome.detail;
+}
+
 }  // namespace

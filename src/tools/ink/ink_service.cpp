@@ -408,8 +408,11 @@ document::Edit inkStroke(const ToolContext& context, const ToolRequest& request,
   const std::vector<Candidate> cs =
       candidates(context, request.layer, tool, ownPx, project, worldPerPixel, options, dried);
   const std::vector<SeenCurve> seen = seenCurves(cs);
+  const auto splicePart = [&] {
+    return project(polylineOf(own.curve, options.splicePartTolerance));
+  };
   if (const std::optional<StrokeJoin> join = findStrokeJoin(ownPx, seen, options.join)) {
-    if (std::optional<document::Edit> joined = joinEdit(context, request, *join, cs, ownCurve,
+    if (std::optional<document::Edit> joined = joinEdit(context, request, *join, cs, splicePart(),
                                                         worldPerPixel, options, request.outcome)) {
       return std::move(*joined);
     }
@@ -435,7 +438,7 @@ document::Edit inkStroke(const ToolContext& context, const ToolRequest& request,
       request.outcome != nullptr ? findConnection(ownPx, seen, options.join) : std::nullopt;
   if (link) {
     const Candidate& to = cs[link->curve];
-    Polyline3 part = ownCurve;
+    Polyline3 part = splicePart();
     std::optional<geometry::KeptPart<3>> head;
     std::optional<geometry::KeptPart<3>> tail;
     if (link->atEnd) {

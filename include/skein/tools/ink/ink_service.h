@@ -33,8 +33,10 @@ struct InkOptions {
   // scales them to world units by the stroke's world length per pixel): the new part fades in
   // over 40 px at each junction (at most a third of it), so a stroke drawn 5 px off the curve
   // bends by at most 6 * 5 / 40^2 = 0.02 /px (a 50 px radius) there, and its sloppy ends (hooks
-  // of a few px) weigh little; fitted with 20 px knot spans, within 0.1 px.
-  geometry::CurveSpliceOptions splice{40.0, 1.0 / 3.0, 1.0, 20.0, 0.1, 400};
+  // of a few px) weigh little; fitted with 20 px knot spans, within 0.25 px.
+  geometry::CurveSpliceOptions splice{40.0, 1.0 / 3.0, 1.0, 20.0, 0.25, 400};
+  double splicePartTolerance = 0.02;  // px: the stroke's curve is sampled this close for the
+                                      // splice, so that its fit follows the curve, not chords
   double onSurfaceDistance = 1.0;  // px: a dry curve lies on the stroke's sketch surface when the
                                    // surface point under each of its pixels is this close to it
 };
