@@ -330,8 +330,8 @@ std::optional<Connection> findConnection(const std::vector<Vec2>& stroke,
                                          const std::vector<SeenCurve>& curves,
                                          const JoinOptions& options) {
   const ArcLine line(stroke, {});
-  if (line.points.size() < 2) {
-    return std::nullopt;
+  if (line.points.size() < 2 || line.length() < options.runLength) {
+    return std::nullopt;  // too short to say which way it leaves
   }
   const Vec2 start = line.points.front();
   const Vec2 leaving = line.at(std::min(options.runLength, line.length() / 3.0)) - start;

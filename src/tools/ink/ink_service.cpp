@@ -95,18 +95,30 @@ struct Candidate {
 };
 
 // The pixels of points of `spline` at evenly spaced parameters, about 2 px apart; nullopt when a
-// point is behind the eye.
+// point is behind the eye, or when the curve's polyline `points` is not within `margin` px of the
+// box [lo, hi] (checked first: far curves cost one projection of their polyline).
 std::optional<SeenCurve> seenBy(const view::Camera& camera, const geometry::BSpline3& spline,
-                                const Polyline3& points) {
+                                const Polyline3& points, const Vec2& lo, const Vec2& hi,
+                                double margin) {
   const auto visible = [&camera](const Vec3& p) {
     return camera.projection != view::Projection::Perspective || camera.viewDepth(p) > 0.0;
   };
-  if (!std::ranges::all_of(points, visible)) {
-    return std::nullopt;
-  }
   double px = 0.0;
-  for (std::size_t i = 1; i < points.size(); ++i) {
-    px += (camera.project(points[i]).head<2>() - camera.project(points[i - 1]).head<2>()).norm();
+  Vec2 clo = Vec2::Constant(std::numeric_limits<double>::infinity());
+  Vec2 chi = -clo;
+  Vec2 previous = Vec2::Zero();
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    if (!visible(points[i])) {
+      return std::nullopt;
+    }
+    const Vec2 q = camera.project(points[i]).head<2>();
+    px += i > 0 ? (q - previous).norm() : 0.0;
+    previous = q;
+    clo = clo.cwiseMin(q);
+    chi = chi.cwiseMax(q);
+  }
+  if (!((clo.array() <= hi.array() + margin).all() && (lo.array() <= chi.array() + margin).all())) {
+    return std::nullopt;
   }
   const int n = std::clamp(static_cast<int>(px / 2.0), 16, 1000);
   SeenCurve seen;
@@ -169,18 +181,9 @@ std::vector<Candidate> candidates(const ToolContext& context, const std::string&
     if (c.tool != tool || spline == nullptr || spline->spline.degree != 3) {
       continue;
     }
-    std::optional<SeenCurve> seen = seenBy(context.camera, spline->spline, c.points);
+    std::optional<SeenCurve> seen =
+        seenBy(context.camera, spline->spline, c.points, lo, hi, margin);
     if (!seen) {
-      continue;
-    }
-    Vec2 clo = Vec2::Constant(std::numeric_limits<double>::infinity());
-    Vec2 chi = -clo;
-    for (const Vec2& p : seen->pixels) {
-      clo = clo.cwiseMin(p);
-      chi = chi.cwiseMax(p);
-    }
-    if (!((clo.array() <= hi.array() + margin).all() &&
-          (lo.array() <= chi.array() + margin).all())) {
       continue;
     }
     Candidate k{&c, spline->spline, std::move(*seen)};

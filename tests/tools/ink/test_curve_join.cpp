@@ -256,6 +256,19 @@ TEST(Oversketch, AStrokeCrossingACurveOrFarFromItIsANewCurve) {
   // A parallel arc 0.2 (35 px) inside: not on the curve.
   s.apply(inkStrokeEvent(arc(0.1, 0.9, [](double) { return 0.2; }), 0.5, 3, std::nullopt));
   EXPECT_EQ(s.document().curveCount(), 3U);
+  // Strokes of 6 samples 4 px long on the curve, and at its end: too short to oversketch or to
+  // connect; new curves, no error.
+  const auto shortStroke = [](const Vec2& from) {
+    std::vector<Vec2> px;
+    for (int i = 0; i < 6; ++i) {
+      px.emplace_back(from + Vec2(0.8 * i, 0.1 * i));
+    }
+    return skein::testing::strokeThrough(px, "ink", {{"point", {0, 0, 0}}});
+  };
+  s.apply(shortStroke(kCamera.project(onCircle(0.3)).head<2>()));
+  s.apply(shortStroke(kCamera.project(onCircle(1.0)).head<2>()));
+  EXPECT_EQ(s.document().curveCount(), 5U) << s.timings()[s.timings().size() - 2].outcome.detail
+                                           << " / " << s.timings().back().outcome.detail;
   s.document().validate();
 }
 

@@ -75,7 +75,7 @@ struct Connection {
   bool atEnd = true;
 };
 
-// The connection of a new curve's first stroke, or nullopt.
+// The connection of a new curve's first stroke (at least runLength px long), or nullopt.
 std::optional<Connection> findConnection(const std::vector<Vec2>& stroke,
                                          const std::vector<SeenCurve>& curves,
                                          const JoinOptions& options = {});
