@@ -50,7 +50,7 @@ skein_area(json SOURCES json/json_depth.cpp json/json_reader.cpp json/json_vec.c
 skein_area(geometry
   SOURCES geometry/plane.cpp geometry/plane_grid.cpp geometry/bspline.cpp geometry/curve_fit.cpp
           geometry/stroke_average.cpp geometry/principal_axis.cpp geometry/extruded_surface.cpp
-          geometry/surface_crossings.cpp geometry/ray_triangulation.cpp
+          geometry/surface_crossings.cpp geometry/ray_triangulation.cpp geometry/curve_splice.cpp
   DEPENDS base)
 skein_area(view
   SOURCES view/camera.cpp view/framing.cpp view/navigation.cpp view/epipolar_geometry.cpp
@@ -71,7 +71,7 @@ skein_area(cache SOURCES cache/derived_cache.cpp DEPENDS document scene)
 skein_area(tools
   SOURCES tools/tool.cpp tools/preview.cpp tools/stroke_operation.cpp tools/tool_registry.cpp
           tools/plane/plane_tool.cpp tools/ink/drying.cpp tools/ink/wet_curve.cpp
-          tools/ink/ink_service.cpp tools/ink/ink_tool.cpp tools/gestures/gesture_recognizer.cpp
+          tools/ink/ink_service.cpp tools/ink/curve_join.cpp tools/ink/ink_tool.cpp tools/gestures/gesture_recognizer.cpp
           tools/gestures/auto_tool.cpp
   DEPENDS cache json)
 skein_area(session SOURCES session/mesh_source.cpp session/session.cpp DEPENDS tools)
