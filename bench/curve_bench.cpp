@@ -64,6 +64,31 @@ void registerCurveBenchmarks() {
                                  })
         ->Unit(benchmark::kMillisecond);
   }
+  // A drawn wave, clean (sigma 0) and noisy (sigma 1 px): 1000 px long, 30 px high, 250 px
+  // wavelength, 500 samples. The fairness is lowered where the waves need it.
+  for (const double sigma : {0.0, 1.0}) {
+    benchmark::RegisterBenchmark(
+        (std::string("CurveFit/Wave/500/sigma") + (sigma > 0 ? "1" : "0")).c_str(),
+        [sigma](benchmark::State& state) {
+          std::mt19937 rng(7);
+          std::normal_distribution<double> noise(0.0, 1.0);
+          Polyline2 stroke;
+          for (int i = 0; i < 500; ++i) {
+            const double x = 1000.0 * i / 499;
+            stroke.emplace_back(
+                100 + x + sigma * noise(rng),
+                300 + 30 * std::cos(2 * std::numbers::pi * x / 250) + sigma * noise(rng));
+          }
+          geometry::CurveFit<2> fit;
+          for (auto _ : state) {
+            fit = geometry::fitCurve(stroke);
+            benchmark::DoNotOptimize(fit);
+          }
+          state.counters["control_points"] = fit.controlPointCount;
+          state.counters["solves"] = fit.iterations;
+        })
+        ->Unit(benchmark::kMillisecond);
+  }
   benchmark::RegisterBenchmark("CurveFit/V/500", [](benchmark::State& state) {
     const Polyline2 stroke = penV(500, 2);
     geometry::CurveFit<2> fit;

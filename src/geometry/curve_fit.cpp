@@ -21,6 +21,23 @@ constexpr int kDegree = 3;
 // Averages of pure noise stay below this many standard errors (about the 99.9 % quantile of the
 // norm of a 2D or 3D Gaussian vector).
 constexpr double kNoiseBound = 4.0;
+// The fairness weight of a span falls no lower than this factor of `smoothing`.
+constexpr double kMinFairness = 1e-8;
+// At most this many rounds (each one or two solves).
+constexpr int kMaxSolves = 16;
+// The energy's weight in the probe solve that measures how much the fairness moves the curve.
+constexpr double kBiasProbe = 1e-4;
+// The fairness is lowered in a span when it moves the curve there by more than this share of the
+// span's worst averaged error, and by a factor of at least kMinStep a round.
+constexpr double kBiasShare = 0.5;
+constexpr double kMinStep = 1e-3;
+// A span whose fairness is already this low gets a knot instead.
+constexpr double kSplitBelow = 1e-3;
+// Under noise the fairness of a span stays at least kNoiseFairness * (noise / tolerance)^2 *
+// (errorWindow / length)^6 / smoothing: in absolute terms (length^6 * factor * smoothing) a
+// weight that grows with the noise variance, as a smoothing spline's best weight does, and does
+// not depend on the stroke's length.
+constexpr double kNoiseFairness = 1e-3;
 
 void checkOptions(const CurveFitOptions& o) {
   const auto positive = [](double v, const char* name) {
@@ -150,6 +167,46 @@ std::vector<double> knotVector(const std::vector<double>& simple,
   return knots;
 }
 
+// The fairness factors of the spans between consecutive distinct values of `breaks` (sorted), each
+// the factor of the span of `oldBreaks` holding its middle (1 where none does).
+std::vector<double> inheritedFactors(const std::vector<double>& breaks,
+                                     const std::vector<double>& oldBreaks,
+                                     const std::vector<double>& oldFactors) {
+  std::vector<double> out;
+  for (std::size_t i = 0; i + 1 < breaks.size(); ++i) {
+    const double mid = 0.5 * (breaks[i] + breaks[i + 1]);
+    const auto it = std::upper_bound(oldBreaks.begin(), oldBreaks.end(), mid);
+    const auto j = static_cast<std::size_t>(std::distance(oldBreaks.begin(), it));
+    out.push_back(j >= 1 && j < oldBreaks.size() ? oldFactors[j - 1] : 1.0);
+  }
+  return out;
+}
+
+// The index of the span of `breaks` (distinct knot values) holding parameter `at`.
+std::size_t spanOf(const std::vector<double>& breaks, double at) {
+  const auto it = std::upper_bound(breaks.begin(), breaks.end(), at);
+  const auto j = static_cast<std::size_t>(std::distance(breaks.begin(), it));
+  return std::clamp<std::size_t>(j, 1, breaks.size() - 1) - 1;
+}
+
+// A span's worst averaged error above its threshold, the threshold there, and their ratio.
+struct SpanMiss {
+  double error = 0.0;
+  double threshold = 0.0;
+  double ratio = 0.0;
+};
+
+// The distinct knot values, in order.
+std::vector<double> breakpoints(const std::vector<double>& knots) {
+  std::vector<double> out;
+  for (const double k : knots) {
+    if (out.empty() || k > out.back()) {
+      out.push_back(k);
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 template <int Dim>
@@ -247,11 +304,24 @@ CurveFit<Dim> fitCurve(const PolylineN<Dim>& samples, const CurveFitOptions& opt
   detail::BasisRows ders;
   BSpline<Dim>& curve = fit.curve;
   curve.degree = kDegree;
+  // The fairness weight of each knot span, as a factor of `smoothing`: lowered where the averaged
+  // error exceeds what the noise explains (a drawn wave, a tight bend), inherited by a split span.
+  std::vector<double> breaks;
+  std::vector<double> factor;
+  std::vector<Point> tangent(n);  // the curve's derivative at each sample
+  std::vector<Point> probe;       // control points of the nearly energy-free solve
 
   while (true) {
     curve.knots = knotVector(simple, cornerT, length);
     const int count = static_cast<int>(curve.knots.size()) - kDegree - 1;
-    Eigen::MatrixXd m = Eigen::MatrixXd::Zero(count, count);
+    {
+      std::vector<double> next = breakpoints(curve.knots);
+      factor = inheritedFactors(next, breaks, factor);
+      breaks = std::move(next);
+    }
+    // Normal equations: the data term, and the fairness energy of each span with its factor.
+    Eigen::MatrixXd data = Eigen::MatrixXd::Zero(count, count);
+    Eigen::MatrixXd energy = Eigen::MatrixXd::Zero(count, count);
     Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(count, Dim);
     const double dataWeight = 1.0 / static_cast<double>(n);
     for (std::size_t i = 0; i < n; ++i) {
@@ -260,36 +330,42 @@ CurveFit<Dim> fitCurve(const PolylineN<Dim>& samples, const CurveFitOptions& opt
       for (int a = 0; a <= kDegree; ++a) {
         const double na = dataWeight * ders[0][a];
         for (int b = 0; b <= kDegree; ++b) {
-          m(k - kDegree + a, k - kDegree + b) += na * ders[0][b];
+          data(k - kDegree + a, k - kDegree + b) += na * ders[0][b];
         }
         rhs.row(k - kDegree + a) += na * s[i].transpose();
       }
     }
     if (energyScale > 0.0) {
+      std::size_t spanIndex = 0;
       for (int k = kDegree; k < count; ++k) {
         const double t0 = curve.knots[static_cast<std::size_t>(k)];
         const double h = curve.knots[static_cast<std::size_t>(k) + 1] - t0;
         if (!(h > 0.0)) {
           continue;
         }
+        const double w = energyScale * 0.5 * h * factor[spanIndex++];
         for (const double x : gaussX) {
           detail::basisDerivatives(k, t0 + x * h, kDegree, curve.knots, kEnergyOrder, ders);
-          const double w = energyScale * 0.5 * h;
           for (int a = 0; a <= kDegree; ++a) {
             for (int b = 0; b <= kDegree; ++b) {
-              m(k - kDegree + a, k - kDegree + b) +=
+              energy(k - kDegree + a, k - kDegree + b) +=
                   w * ders[kEnergyOrder][a] * ders[kEnergyOrder][b];
             }
           }
         }
       }
     }
-    m.diagonal().array() += 1e-12 * m.diagonal().maxCoeff();
-    const Eigen::MatrixXd solution = m.llt().solve(rhs);
-    curve.controlPoints.resize(static_cast<std::size_t>(count));
-    for (int j = 0; j < count; ++j) {
-      curve.controlPoints[static_cast<std::size_t>(j)] = solution.row(j).transpose();
-    }
+    const double ridge = 1e-12 * (data + energy).diagonal().maxCoeff();
+    const auto solve = [&](double energyWeight, std::vector<Point>& out) {
+      Eigen::MatrixXd m = data + energyWeight * energy;
+      m.diagonal().array() += ridge;
+      const Eigen::MatrixXd solution = m.llt().solve(rhs);
+      out.resize(static_cast<std::size_t>(count));
+      for (int j = 0; j < count; ++j) {
+        out[static_cast<std::size_t>(j)] = solution.row(j).transpose();
+      }
+    };
+    solve(1.0, curve.controlPoints);
     ++fit.iterations;
 
     // Parameter correction (Newton steps towards the closest curve point), then residuals.
@@ -326,6 +402,7 @@ CurveFit<Dim> fitCurve(const PolylineN<Dim>& samples, const CurveFitOptions& opt
       // The residual across the curve: the parameters' drift along it is not an error.
       pointAt(u[i], 1, d);
       residual[i] = s[i] - d[0];
+      tangent[i] = d[1];
       const double speed2 = d[1].squaredNorm();
       if (speed2 > 0.0) {
         residual[i] -= (residual[i].dot(d[1]) / speed2) * d[1];
@@ -360,15 +437,17 @@ CurveFit<Dim> fitCurve(const PolylineN<Dim>& samples, const CurveFitOptions& opt
       windowCount[i] = hi + 1 - lo;
       averaged[i] = ((prefix[hi + 1] - prefix[lo]) / static_cast<double>(windowCount[i])).norm();
     }
-    // The sample noise, from differences of consecutive residuals (the smooth part cancels):
-    // an average of m residuals of pure noise stays below kNoiseBound * noise / sqrt(m).
+    // The sample noise, from second differences of consecutive residuals (what the fit misses
+    // so far, smooth, nearly cancels; white noise gives 6 sigma^2 a coordinate): an average of m
+    // residuals of pure noise stays below kNoiseBound * noise / sqrt(m).
     double squares = 0.0;
-    for (std::size_t i = 1; i < n; ++i) {
-      squares += (residual[i] - residual[i - 1]).squaredNorm();
+    for (std::size_t i = 2; i < n; ++i) {
+      squares += (residual[i] - 2.0 * residual[i - 1] + residual[i - 2]).squaredNorm();
     }
     // The residuals are across the curve: Dim - 1 coordinates of noise.
-    fit.noise = n > 1 ? std::sqrt(squares / (2.0 * (Dim - 1) * static_cast<double>(n - 1))) : 0.0;
-    std::vector<std::pair<double, int>> spanError;  // (worst averaged error, span)
+    fit.noise = n > 2 ? std::sqrt(squares / (6.0 * (Dim - 1) * static_cast<double>(n - 2))) : 0.0;
+    // Each span's worst averaged error beyond its threshold.
+    std::vector<SpanMiss> miss(factor.size());
     fit.maxAveragedError = 0.0;
     double excess = 0.0;  // the averaged error beyond the thresholds, summed over the samples
     for (std::size_t i = 0; i < n; ++i) {
@@ -377,15 +456,9 @@ CurveFit<Dim> fitCurve(const PolylineN<Dim>& samples, const CurveFitOptions& opt
           kNoiseBound * fit.noise / std::sqrt(static_cast<double>(windowCount[i]));
       const double threshold = std::max(options.tolerance, allowance);
       excess += std::max(0.0, averaged[i] - threshold);
-      if (averaged[i] > threshold) {
-        const int k = detail::findSpan(kDegree, curve.knots, count, u[i]);
-        const auto it = std::find_if(spanError.begin(), spanError.end(),
-                                     [k](const auto& e) { return e.second == k; });
-        if (it == spanError.end()) {
-          spanError.emplace_back(averaged[i], k);
-        } else {
-          it->first = std::max(it->first, averaged[i]);
-        }
+      SpanMiss& m = miss[spanOf(breaks, u[i])];
+      if (averaged[i] > threshold && averaged[i] / threshold > m.ratio) {
+        m = {averaged[i], threshold, averaged[i] / threshold};
       }
     }
     // Knots that did not lower the excess error within two rounds are taken back at the end.
@@ -395,25 +468,77 @@ CurveFit<Dim> fitCurve(const PolylineN<Dim>& samples, const CurveFitOptions& opt
     } else if (++stalls == 2) {
       break;
     }
-    const int room = options.maxControlPoints - count;
-    if (spanError.empty() || room <= 0) {
+    if (excess == 0.0 || fit.iterations >= kMaxSolves) {
       break;
     }
-    std::stable_sort(spanError.begin(), spanError.end(),
-                     [](const auto& a, const auto& b) { return a.first > b.first; });
-    int added = 0;
-    for (const auto& [error, k] : spanError) {
-      if (added == room) {
-        break;
-      }
-      const double a = curve.knots[static_cast<std::size_t>(k)];
-      const double b = curve.knots[static_cast<std::size_t>(k) + 1];
-      if (b - a > options.errorWindow) {  // halves shorter than half a window: no evidence
-        simple.push_back(0.5 * (a + b));
-        ++added;
+    // How much of each miss the fairness causes: the curve moves by `bias` (across itself)
+    // when the energy is nearly taken away.
+    std::vector<double> bias(factor.size(), 0.0);
+    if (energyScale > 0.0) {
+      solve(kBiasProbe, probe);
+      for (std::size_t i = 0; i < n; ++i) {
+        const int k = detail::findSpan(kDegree, curve.knots, count, u[i]);
+        detail::basisDerivatives(k, u[i], kDegree, curve.knots, 0, ders);
+        Point delta = Point::Zero();
+        for (int j = 0; j <= kDegree; ++j) {
+          const auto c = static_cast<std::size_t>(k - kDegree + j);
+          delta += ders[0][j] * (probe[c] - curve.controlPoints[c]);
+        }
+        const double speed2 = tangent[i].squaredNorm();
+        if (speed2 > 0.0) {
+          delta -= (delta.dot(tangent[i]) / speed2) * tangent[i];
+        }
+        double& b = bias[spanOf(breaks, u[i])];
+        b = std::max(b, delta.norm());
       }
     }
-    if (added == 0) {
+    // A span that misses by more than the noise explains needs freedom: where the fairness causes
+    // most of the miss, a lower fairness weight there (the energy's pull falls about with its
+    // weight, so by the share of the bias the threshold allows); elsewhere a knot in its middle.
+    const int room = options.maxControlPoints - count;
+    std::vector<std::pair<double, std::size_t>> toSplit;  // (ratio, span)
+    bool lowered = false;
+    std::vector<double> next = factor;
+    // Noise keeps a floor under the fairness (fitting it would wiggle): the smoothing spline's
+    // best weight grows with the noise variance.
+    const double relativeNoise = fit.noise / options.tolerance;
+    const double floor =
+        options.smoothing > 0.0
+            ? std::clamp(kNoiseFairness * relativeNoise * relativeNoise *
+                             std::pow(options.errorWindow / length, 2 * kEnergyOrder) /
+                             options.smoothing,
+                         kMinFairness, 1.0)
+            : 0.0;
+    for (std::size_t j = 0; j < factor.size(); ++j) {
+      if (!(miss[j].ratio > 1.0)) {
+        continue;
+      }
+      if (bias[j] > kBiasShare * miss[j].error && factor[j] > std::max(kSplitBelow, floor)) {
+        // The energy of the neighbouring spans pulls on this one through the curve's C2
+        // continuity: they are lowered as far.
+        const double step = std::clamp(0.5 * miss[j].threshold / bias[j], kMinStep, 0.5);
+        const double f = std::max(floor, factor[j] * step);
+        for (std::size_t r = j > 0 ? j - 1 : 0; r <= std::min(j + 1, factor.size() - 1); ++r) {
+          next[r] = std::min(next[r], f);
+        }
+        lowered = true;
+      } else if (breaks[j + 1] - breaks[j] > options.errorWindow) {
+        // Halves shorter than half a window: no evidence.
+        toSplit.emplace_back(miss[j].ratio, j);
+      }
+    }
+    factor = next;
+    std::stable_sort(toSplit.begin(), toSplit.end(),
+                     [](const auto& a, const auto& b) { return a.first > b.first; });
+    int added = 0;
+    for (const auto& [ratio, j] : toSplit) {
+      if (added >= room) {
+        break;
+      }
+      simple.push_back(0.5 * (breaks[j] + breaks[j + 1]));
+      ++added;
+    }
+    if (added == 0 && !lowered) {
       break;
     }
   }

@@ -130,6 +130,27 @@ inline double totalVariation(const std::vector<double>& k) {
   return tv;
 }
 
+// The sign changes of k between lobes (runs of one sign) whose largest |k| reaches minPeak;
+// weaker lobes are merged into their neighbours (a curvature wiggle that small is far below a
+// pixel).
+inline int lobeSignChanges(const std::vector<double>& k, double minPeak) {
+  std::vector<int> signs;  // of the strong lobes, in order
+  std::size_t i = 0;
+  while (i < k.size()) {
+    std::size_t j = i;
+    double peak = 0;
+    while (j < k.size() && (k[j] > 0) == (k[i] > 0)) {
+      peak = std::max(peak, std::abs(k[j]));
+      ++j;
+    }
+    if (peak >= minPeak && (signs.empty() || signs.back() != (k[i] > 0 ? 1 : -1))) {
+      signs.push_back(k[i] > 0 ? 1 : -1);
+    }
+    i = j;
+  }
+  return signs.empty() ? 0 : static_cast<int>(signs.size()) - 1;
+}
+
 inline int signChanges(const std::vector<double>& k) {
   int changes = 0;
   for (std::size_t i = 1; i < k.size(); ++i) {

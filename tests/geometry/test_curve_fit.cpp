@@ -137,6 +137,171 @@ TEST(CurveFit, CleanCurveIsFittedWithinTolerance) {
   EXPECT_LE(fit.controlPointCount, options.maxControlPoints);
 }
 
+// A stroke along x, `length` px long, drawn as a cosine wave of `amplitude` px and `wavelength`
+// px, one sample every `spacing` px of x. Its ends are crests or troughs when the length is a
+// multiple of half the wavelength (so no inflection sits at an end).
+Polyline2 wave(double length, double amplitude, double wavelength, double spacing = 2.0) {
+  const int n = static_cast<int>(std::lround(length / spacing)) + 1;
+  return sampled(
+      [=](double u) {
+        const double x = length * u;
+        return Vec2(100 + x, 300 + amplitude * std::cos(2 * std::numbers::pi * x / wavelength));
+      },
+      0, 1, n);
+}
+
+// The curvature sign changes of such a wave: two per wavelength, where it crosses its axis.
+int waveInflections(double length, double wavelength) {
+  return static_cast<int>(std::lround(2.0 * length / wavelength));
+}
+
+struct WaveCase {
+  double length;
+  double amplitude;
+  double wavelength;
+};
+const std::vector<WaveCase> kWaves = {{1000, 30, 250}, {1000, 30, 200}, {1000, 5, 200},
+                                      {1000, 80, 400}, {400, 10, 100},  {400, 60, 200},
+                                      {2000, 30, 500}, {300, 3, 100}};
+
+TEST(CurveFit, CleanWavesAreFollowedWithinTolerance) {
+  // Drawn waves are what the user meant: on clean input the fit follows them, whatever their
+  // amplitude and wavelength, within the tolerance (0.5 px averaged over errorWindow; at a crest
+  // up to 1.25 px, measured 0.3 to 1.1).
+  for (const WaveCase& w : kWaves) {
+    const std::string name = std::to_string(static_cast<int>(w.length)) + "/" +
+                             std::to_string(static_cast<int>(w.amplitude)) + "/" +
+                             std::to_string(static_cast<int>(w.wavelength));
+    const Polyline2 truth = wave(w.length, w.amplitude, w.wavelength, 0.25);
+    const CurveFit<2> fit = fitCurve(wave(w.length, w.amplitude, w.wavelength));
+    fit.curve.validate();
+    const Deviation d = deviation(fit.curve, truth, 4000);
+    EXPECT_LE(d.max, 1.25) << name;
+    EXPECT_LE(d.rms, 0.5) << name;
+    EXPECT_LE(coverageGap(fit.curve, truth), 1.25) << name;
+    EXPECT_TRUE(fit.corners.empty()) << name;
+    EXPECT_LE(fit.noise, 0.05) << name;
+    EXPECT_EQ(signChanges(curvature(fit.curve, 4000)), waveInflections(w.length, w.wavelength))
+        << name;
+    RecordProperty("clean_wave_" + name, std::to_string(d.max) + " px max, " +
+                                             std::to_string(fit.controlPointCount) + " cps");
+  }
+}
+
+TEST(CurveFit, NoisyWavesStayFairAndCloseToTheTruth) {
+  // With sigma = 1 px noise the fit neither drops the drawn waves nor adds wiggles: its
+  // curvature changes sign where the true wave's does and nowhere else.
+  for (const WaveCase& w : kWaves) {
+    if (w.amplitude < 10) {
+      continue;  // a few pixels of wave under 1 px of noise: covered below
+    }
+    const Polyline2 truth = wave(w.length, w.amplitude, w.wavelength, 0.25);
+    for (unsigned seed = 1; seed <= 3; ++seed) {
+      const std::string name = std::to_string(static_cast<int>(w.length)) + "/" +
+                               std::to_string(static_cast<int>(w.amplitude)) + "/" +
+                               std::to_string(static_cast<int>(w.wavelength)) + "#" +
+                               std::to_string(seed);
+      const CurveFit<2> fit =
+          fitCurve(noisy(wave(w.length, w.amplitude, w.wavelength), kSigma, seed));
+      const Deviation d = deviation(fit.curve, truth, 4000);
+      // The noise is averaged out, not fitted: sub-pixel RMS to the truth (measured 0.38 to
+      // 0.80; the largest where crests of radius 17 px meet 1 px of noise).
+      EXPECT_LE(d.rms, 0.85 * kSigma) << name;
+      EXPECT_LE(d.max, 4.0 * kSigma) << name;
+      EXPECT_NEAR(fit.noise, kSigma, 0.25 * kSigma) << name;
+      EXPECT_TRUE(fit.corners.empty()) << name;
+      // Curvature lobes weaker than a tenth of the wave's (a bend of under a fifth of a pixel
+      // over the 30 px around an inflection) are not counted.
+      const double peak = w.amplitude * std::pow(2 * std::numbers::pi / w.wavelength, 2);
+      EXPECT_EQ(lobeSignChanges(curvature(fit.curve, 4000), 0.1 * peak),
+                waveInflections(w.length, w.wavelength))
+          << name;
+      RecordProperty("noisy_wave_" + name, std::to_string(d.rms) + " px rms, " +
+                                               std::to_string(d.max) + " px max, " +
+                                               std::to_string(fit.controlPointCount) + " cps");
+    }
+  }
+}
+
+TEST(CurveFit, NoisyStraightStrokeHasNoWiggle) {
+  // Noise alone is not a wave: a noisy straight stroke stays (nearly) straight.
+  const Polyline2 truth = wave(1000, 0, 100, 0.5);
+  for (unsigned seed = 1; seed <= 5; ++seed) {
+    const CurveFit<2> fit = fitCurve(noisy(wave(1000, 0, 100), kSigma, seed));
+    EXPECT_LE(deviation(fit.curve, truth, 2000).max, 1.0 * kSigma) << seed;
+    EXPECT_LE(fit.controlPointCount, 6) << seed;
+  }
+}
+
+TEST(CurveFit, CleanTightBendsAndSCurvesAreFollowed) {
+  // A hairpin (radius 25 px, 180 degrees, between two straight legs) and the S, clean: within
+  // tolerance with the default options, and no corner at the smooth bend.
+  Polyline2 hairpin;
+  Polyline2 hairpinTruth;
+  const auto hairpinAt = [](double s) {  // arc length s in [0, 400 + 25 pi]
+    const double r = 25;
+    const double bend = std::numbers::pi * r;
+    if (s < 200) {
+      return Vec2(300 - 200 + s, 300 - r);
+    }
+    if (s < 200 + bend) {
+      const double a = -0.5 * std::numbers::pi + (s - 200) / r;
+      return Vec2(300 + r * std::cos(a), 300 + r * std::sin(a));
+    }
+    return Vec2(300 - (s - 200 - bend), 300 + r);
+  };
+  const double total = 400 + 25 * std::numbers::pi;
+  for (double s = 0; s <= total; s += 1.5) {
+    hairpin.push_back(hairpinAt(s));
+  }
+  for (double s = 0; s <= total; s += 0.2) {
+    hairpinTruth.push_back(hairpinAt(s));
+  }
+  const CurveFit<2> bend = fitCurve(hairpin);
+  EXPECT_TRUE(bend.corners.empty());
+  EXPECT_LE(deviation(bend.curve, hairpinTruth, 4000).max, 1.0);
+  EXPECT_LE(coverageGap(bend.curve, hairpinTruth), 1.0);
+  EXPECT_EQ(lobeSignChanges(curvature(bend.curve, 4000), 0.1 / 25), 0);  // straight legs: ~0
+
+  const CurveFit<2> s = fitCurve(trueS());
+  EXPECT_LE(deviation(s.curve, trueS(4000)).max, 0.75);
+  EXPECT_EQ(signChanges(curvature(s.curve, 4000)), 1);
+}
+
+TEST(CurveFit, CleanCornersAreKeptAndTheLegsFollowed) {
+  const std::vector<Vec2> zig = {{0, 0}, {100, 150}, {200, 0}, {300, 150}};
+  const CurveFit<2> z = fitCurve(legs(zig, 150));
+  ASSERT_EQ(z.corners.size(), 2U);
+  EXPECT_LE((z.curve.evaluate(z.corners[0].parameter) - zig[1]).norm(), 1.0);
+  EXPECT_LE((z.curve.evaluate(z.corners[1].parameter) - zig[2]).norm(), 1.0);
+  EXPECT_LE(deviation(z.curve, legs(zig, 2000), 4000).max, 1.0);
+}
+
+TEST(CurveFit, IsScaleInvariant) {
+  // The same stroke 10 times larger, with every length option 10 times larger, gives the same
+  // curve 10 times larger: the fairness energy is on the normalised length and the noise
+  // allowance scales with the noise.
+  for (const Polyline2& stroke : {noisy(trueS(), kSigma, 4), wave(400, 30, 100)}) {
+    Polyline2 big = stroke;
+    for (Vec2& p : big) {
+      p *= 10.0;
+    }
+    CurveFitOptions options;
+    CurveFitOptions scaled;
+    scaled.tolerance *= 10;
+    scaled.errorWindow *= 10;
+    scaled.cornerWindow *= 10;
+    const CurveFit<2> a = fitCurve(stroke, options);
+    const CurveFit<2> b = fitCurve(big, scaled);
+    ASSERT_EQ(a.controlPointCount, b.controlPointCount);
+    EXPECT_NEAR(b.noise, 10 * a.noise, 1e-6 * (1 + a.noise));
+    for (int i = 0; i <= 100; ++i) {
+      const double t = a.curve.endParameter() * i / 100;
+      EXPECT_LE((b.curve.evaluate(10 * t) - 10 * a.curve.evaluate(t)).norm(), 1e-6 * 4000);
+    }
+  }
+}
+
 TEST(CurveFit, MaxControlPointsIsRespected) {
   CurveFitOptions options;
   options.tolerance = 0.01;

@@ -1,7 +1,8 @@
 #pragma once
 // Fitting a fair cubic B-spline to a noisy polyline (a pen stroke in pixels, or a 3D polyline):
-// corners split the curve (C0 there), a bending-energy term keeps it fair, and knots are added
-// where the locally averaged error is largest until it is within tolerance. See docs/curves.md.
+// corners split the curve (C0 there), a fairness energy keeps it fair where the residual is
+// noise, and is lowered, or knots added, where the locally averaged error exceeds what the
+// estimated noise explains. See docs/curves.md.
 
 #include "skein/geometry/bspline.h"
 
@@ -17,8 +18,9 @@ struct CurveFitOptions {
                                // is not fitted (input units)
   double smoothing = 1e-9;     // weight of the fairness energy int |C'''(u)|^2 du (the change of
                                // curvature; u in [0, 1] the normalised length) against the mean
-                               // squared error (dimensionless)
-  int maxControlPoints = 32;   // at most this many control points (>= 4)
+                               // squared error (dimensionless); lowered span by span where the
+                               // fit misses by more than the estimated noise explains
+  int maxControlPoints = 48;   // at most this many control points (>= 4)
   double cornerAngle = 60.0;   // degrees: a turn above this over +-cornerWindow is a corner
   double cornerWindow = 10.0;  // arc length on each side of a corner candidate (input units)
   double duplicateDistance = 1e-6;  // a sample this close to the previous kept one is dropped
