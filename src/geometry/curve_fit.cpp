@@ -23,6 +23,10 @@ constexpr int kDegree = 3;
 constexpr double kNoiseBound = 4.0;
 // The fairness weight of a span falls no lower than this factor of `smoothing`.
 constexpr double kMinFairness = 1e-8;
+// The noise is estimated from at least this many dense sample triples (else taken as 0).
+constexpr std::size_t kMinNoiseSamples = 8;
+// The weight of the faint bending energy int |C''(u)|^2 du (u the normalised length).
+constexpr double kBending = 1e-11;
 // At most this many rounds (each one or two solves).
 constexpr int kMaxSolves = 16;
 // The energy's weight in the probe solve that measures how much the fairness moves the curve.
@@ -61,12 +65,16 @@ void checkOptions(const CurveFitOptions& o) {
   }
 }
 
-// [1 2 1] / 4 smoothing of the interior samples; the ends are kept.
+// [1 2 1] / 4 smoothing of the interior samples whose two neighbours are within `reach` of each
+// other (dense samples, where it averages pen noise; sparse ones are the shape itself); the ends
+// are kept.
 template <int Dim>
-PolylineN<Dim> smoothed(const PolylineN<Dim>& s) {
+PolylineN<Dim> smoothed(const PolylineN<Dim>& s, double reach) {
   PolylineN<Dim> q = s;
   for (std::size_t i = 1; i + 1 < s.size(); ++i) {
-    q[i] = 0.25 * (s[i - 1] + 2.0 * s[i] + s[i + 1]);
+    if ((s[i + 1] - s[i - 1]).norm() <= reach) {
+      q[i] = 0.25 * (s[i - 1] + 2.0 * s[i] + s[i + 1]);
+    }
   }
   return q;
 }
@@ -95,6 +103,11 @@ std::vector<double> cumulativeLength(const PolylineN<Dim>& q, double step) {
 // The anchor spacing of cumulativeLength for these options.
 double anchorStep(const CurveFitOptions& o) {
   return 0.25 * std::min(o.cornerWindow, o.errorWindow);
+}
+
+// How far apart the neighbours of a sample that is smoothed may be.
+double smoothingReach(const CurveFitOptions& o) {
+  return 2.0 * std::min(o.cornerWindow, o.errorWindow);
 }
 
 // Corner sample indices of the smoothed polyline q with cumulative lengths t, with their turning
@@ -212,7 +225,7 @@ std::vector<double> breakpoints(const std::vector<double>& knots) {
 template <int Dim>
 std::vector<int> findCorners(const PolylineN<Dim>& samples, const CurveFitOptions& options) {
   checkOptions(options);
-  const PolylineN<Dim> q = smoothed(samples);
+  const PolylineN<Dim> q = smoothed(samples, smoothingReach(options));
   std::vector<int> out;
   for (const auto& [index, angle] :
        cornersOf(q, cumulativeLength(q, anchorStep(options)), options)) {
@@ -243,7 +256,8 @@ CurveFit<Dim> fitCurve(const PolylineN<Dim>& samples, const CurveFitOptions& opt
                      std::to_string(s.size()));
   }
   const std::size_t n = s.size();
-  const PolylineN<Dim> q = smoothed(s);
+  const double denseReach = smoothingReach(options);
+  const PolylineN<Dim> q = smoothed(s, denseReach);
   const std::vector<double> t = cumulativeLength(q, anchorStep(options));
   const double length = t.back();
   if (!(length > 0.0)) {
@@ -300,6 +314,7 @@ CurveFit<Dim> fitCurve(const PolylineN<Dim>& samples, const CurveFitOptions& opt
   // The fairness energy int |C'''(u)|^2 du with u = t / length: length^5 int |C'''(t)|^2 dt.
   constexpr int kEnergyOrder = 3;
   const double energyScale = options.smoothing * std::pow(length, 2 * kEnergyOrder - 1);
+  const double bendingScale = kBending * std::pow(length, 3);
   const std::array<double, 2> gaussX = {0.5 - 0.5 / std::sqrt(3.0), 0.5 + 0.5 / std::sqrt(3.0)};
   detail::BasisRows ders;
   BSpline<Dim>& curve = fit.curve;
@@ -333,6 +348,25 @@ CurveFit<Dim> fitCurve(const PolylineN<Dim>& samples, const CurveFitOptions& opt
           data(k - kDegree + a, k - kDegree + b) += na * ders[0][b];
         }
         rhs.row(k - kDegree + a) += na * s[i].transpose();
+      }
+    }
+    // A faint bending energy int |C''(u)|^2 du decides what the data leave free (a piece between
+    // corners with fewer samples than control points: the straightest curve through them, not
+    // a wild one); far too faint to bend a curve the samples determine.
+    for (int k = kDegree; k < count; ++k) {
+      const double t0 = curve.knots[static_cast<std::size_t>(k)];
+      const double h = curve.knots[static_cast<std::size_t>(k) + 1] - t0;
+      if (!(h > 0.0)) {
+        continue;
+      }
+      const double w = bendingScale * 0.5 * h;
+      for (const double x : gaussX) {
+        detail::basisDerivatives(k, t0 + x * h, kDegree, curve.knots, 2, ders);
+        for (int a = 0; a <= kDegree; ++a) {
+          for (int b = 0; b <= kDegree; ++b) {
+            data(k - kDegree + a, k - kDegree + b) += w * ders[2][a] * ders[2][b];
+          }
+        }
       }
     }
     if (energyScale > 0.0) {
@@ -439,13 +473,21 @@ CurveFit<Dim> fitCurve(const PolylineN<Dim>& samples, const CurveFitOptions& opt
     }
     // The sample noise, from second differences of consecutive residuals (what the fit misses
     // so far, smooth, nearly cancels; white noise gives 6 sigma^2 a coordinate): an average of m
-    // residuals of pure noise stays below kNoiseBound * noise / sqrt(m).
+    // residuals of pure noise stays below kNoiseBound * noise / sqrt(m). Only dense samples
+    // (three within the smoothing reach) tell noise from shape; with too few of them, the
+    // samples are taken as exact.
     double squares = 0.0;
+    std::size_t dense = 0;
     for (std::size_t i = 2; i < n; ++i) {
-      squares += (residual[i] - 2.0 * residual[i - 1] + residual[i - 2]).squaredNorm();
+      if ((s[i] - s[i - 2]).norm() <= denseReach) {
+        squares += (residual[i] - 2.0 * residual[i - 1] + residual[i - 2]).squaredNorm();
+        ++dense;
+      }
     }
     // The residuals are across the curve: Dim - 1 coordinates of noise.
-    fit.noise = n > 2 ? std::sqrt(squares / (6.0 * (Dim - 1) * static_cast<double>(n - 2))) : 0.0;
+    fit.noise = dense >= kMinNoiseSamples
+                    ? std::sqrt(squares / (6.0 * (Dim - 1) * static_cast<double>(dense)))
+                    : 0.0;
     // Each span's worst averaged error beyond its threshold.
     std::vector<SpanMiss> miss(factor.size());
     fit.maxAveragedError = 0.0;

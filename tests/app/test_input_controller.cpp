@@ -119,7 +119,9 @@ TEST_F(AppLogic, StrokesWithoutNavigationAddNoCameraEvents) {
     input_->handle(mouse(InputEvent::Kind::MouseMove, {700.0 + 50 * k, 620}, 100.0 * k + 8));
     input_->handle(mouse(InputEvent::Kind::MouseUp, {700.0 + 50 * k, 620}, 100.0 * k + 16));
   }
-  EXPECT_EQ(doc_->session().document().curveCount(), 3U);
+  // Drawn in rhythm, each along the last: one wet curve, refined by each stroke (inking).
+  ASSERT_EQ(doc_->session().document().curveCount(), 1U);
+  EXPECT_EQ(doc_->session().document().layers.back().curves.back().strokes.size(), 3U);
   EXPECT_EQ(cameraEvents(), before);
 }
 

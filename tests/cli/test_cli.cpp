@@ -8,12 +8,14 @@
 
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -85,22 +87,42 @@ TEST_F(Cli, ReplayWritesTheModelWithGeometryOnThePlaneUnderTheStroke) {
   EXPECT_EQ(c1.at("closed"), false);
   // Independent check with a pinhole written out by hand: the eye at (0, 0, 5) looks down -z,
   // fov 40, 1280 x 800, so the focal length is 400 / tan(20 deg) pixels and a point (x, y, 0)
-  // appears at (640 + f x / 5, 400 - f y / 5).
+  // appears at (640 + f x / 5, 400 - f y / 5). The stroke is inked: its fitted curve, seen
+  // there, runs from the first pixel to the last and passes through every sample (four clean
+  // samples: within half a pixel).
   const double f = 400.0 / std::tan(20.0 * M_PI / 180.0);
-  const double pixels[4][2] = {{100, 200}, {104, 203}, {180, 260}, {300, 330}};
-  ASSERT_EQ(c1.at("points").size(), 4U);
-  for (int i = 0; i < 4; ++i) {
-    const double x = c1["points"][i][0];
-    const double y = c1["points"][i][1];
-    const double z = c1["points"][i][2];
-    EXPECT_NEAR(z, 0.0, 1e-12);
-    EXPECT_NEAR(x, (pixels[i][0] - 640.0) * 5.0 / f, 1e-12);
-    EXPECT_NEAR(y, (400.0 - pixels[i][1]) * 5.0 / f, 1e-12);
+  const std::vector<std::array<double, 2>> pixels = {
+      {100, 200}, {104, 203}, {180, 260}, {300, 330}};
+  std::vector<std::array<double, 2>> curve;
+  for (const nlohmann::json& p : c1.at("points")) {
+    EXPECT_NEAR(p[2].get<double>(), 0.0, 1e-12);
+    curve.push_back({640.0 + f * p[0].get<double>() / 5.0, 400.0 - f * p[1].get<double>() / 5.0});
   }
+  ASSERT_GE(curve.size(), 2U);
+  const auto distanceToCurve = [&](const std::array<double, 2>& q) {
+    double best = 1e300;
+    for (std::size_t i = 0; i + 1 < curve.size(); ++i) {
+      const double dx = curve[i + 1][0] - curve[i][0];
+      const double dy = curve[i + 1][1] - curve[i][1];
+      const double len2 = dx * dx + dy * dy;
+      const double t =
+          len2 > 0
+              ? std::clamp(((q[0] - curve[i][0]) * dx + (q[1] - curve[i][1]) * dy) / len2, 0.0, 1.0)
+              : 0.0;
+      best = std::min(best, std::hypot(q[0] - curve[i][0] - t * dx, q[1] - curve[i][1] - t * dy));
+    }
+    return best;
+  };
+  EXPECT_LE(std::hypot(curve.front()[0] - 100, curve.front()[1] - 200), 0.5);
+  EXPECT_LE(std::hypot(curve.back()[0] - 300, curve.back()[1] - 330), 0.5);
+  for (const std::array<double, 2>& px : pixels) {
+    EXPECT_LE(distanceToCurve(px), 0.5);
+  }
+  EXPECT_TRUE(c1.at("data").contains("ink.spline"));
   // Timings for each stroke event (indices 1, 2 and 6 of the file).
   ASSERT_EQ(m.at("events").size(), 3U);
   EXPECT_EQ(m["events"][2].at("index"), 6);
-  EXPECT_TRUE(m["events"][0].at("stages").contains("project"));
+  EXPECT_TRUE(m["events"][0].at("stages").contains("ink"));
   EXPECT_GE(m["events"][0].at("ms").get<double>(), 0.0);
   EXPECT_EQ(m.at("meshes").size(), 2U);
   EXPECT_TRUE(fs::file_size(dir_ / "m.obj") > 0);

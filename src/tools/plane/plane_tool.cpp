@@ -3,8 +3,10 @@
 #include "skein/error.h"
 #include "skein/geometry/plane_grid.h"
 
+#include <array>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 namespace skein::tools::plane {
@@ -41,17 +43,28 @@ void requireEyeOffPlane(const view::Camera& camera, const geometry::Plane& plane
   }
 }
 
-document::Edit planarCurveEdit(Polyline3 points, const ToolContext& context,
-                               const ToolRequest& request, std::string_view tool) {
-  document::Curve curve;
-  curve.points = std::move(points);
-  curve.closed = false;
-  curve.tool = std::string(tool);
-  curve.type = "planar";
-  curve.strokes = {drawnStroke(context, request)};
-  document::Edit edit;
-  edit.label = std::string(tool) + " stroke";
-  edit.additions.push_back({request.layer, 0, std::move(curve)});
+// The sketch surface's name for the ink service: the plane, exactly (strokes refine only a wet
+// curve drawn on the same plane).
+std::string surfaceName(const geometry::Plane& plane) {
+  std::array<char, 160> text{};
+  std::snprintf(text.data(), text.size(), "plane %.17g %.17g %.17g / %.17g %.17g %.17g",
+                plane.point.x(), plane.point.y(), plane.point.z(), plane.normal.x(),
+                plane.normal.y(), plane.normal.z());
+  return text.data();
+}
+
+// One inked stroke on the plane (see ink_service.h): fitted, refining the wet curve drawn along
+// it on the same plane, or a new curve.
+document::Edit inkOnPlane(const ToolContext& context, const ToolRequest& request,
+                          std::string_view tool, const geometry::Plane& plane,
+                          const ink::InkOptions& options, StageTimes& stages) {
+  const auto start = Clock::now();
+  const ink::Projector project = [&context, &plane](const std::vector<Vec2>& pixels) {
+    return projectOntoPlane(context.camera, pixels, plane);
+  };
+  document::Edit edit =
+      ink::inkStroke(context, request, tool, surfaceName(plane), "planar", project, options);
+  stages.emplace_back("ink", msSince(start));
   return edit;
 }
 
@@ -60,34 +73,19 @@ geometry::Plane viewPlaneFor(const ToolContext& context, const ViewPlaneToolOpti
                    options.point.value_or(defaultPlanePoint(context.scene, context.camera)));
 }
 
-// The incremental operation of both plane tools: each new sample is projected once; the preview
-// is the projected points so far, and finish() reuses them when every sample met the plane.
+// The incremental preview of any tool that draws on a plane: each new sample is projected
+// once, and the preview is the projected points so far; finish() is the tool's apply() on the
+// whole stroke, so that it gives the very edit of a replay.
 class PlaneOperation final : public StrokeOperation {
  public:
-  PlaneOperation(const ToolContext& context, StrokeStart start, geometry::Plane plane,
-                 std::string tool)
-      : StrokeOperation(context, std::move(start)),
-        plane_(std::move(plane)),
-        tool_(std::move(tool)) {
+  PlaneOperation(const Tool& finisher, const ToolContext& context, StrokeStart start,
+                 geometry::Plane plane)
+      : StrokeOperation(context, std::move(start)), finisher_(finisher), plane_(std::move(plane)) {
     preview_.curves.push_back({{}, PreviewRole::Result});
   }
 
-  // Finishes with `finisher`'s apply() instead of reusing the projected points.
-  void finishWith(const Tool& finisher) { finisher_ = &finisher; }
-
   document::Edit finish(StageTimes& stages) override {
-    if (finisher_ != nullptr) {
-      return finisher_->apply(context(), request(), stages);
-    }
-    const auto start = Clock::now();
-    Polyline3 points = missed_ ? projectOntoPlane(context().camera, stroke().distinctPositions(),
-                                                  plane_)  // throws, naming the sample
-                               : preview_.curves.front().points;
-    if (!missed_) {
-      requireEyeOffPlane(context().camera, plane_);
-    }
-    stages.emplace_back("project", msSince(start));
-    return planarCurveEdit(std::move(points), context(), request(), tool_);
+    return finisher_.apply(context(), request(), stages);
   }
 
  private:
@@ -101,25 +99,20 @@ class PlaneOperation final : public StrokeOperation {
         continue;
       }
       if (!allFinite(px)) {
-        missed_ = true;
         continue;
       }
       last_ = px;
       hasLast_ = true;
       if (const std::optional<Vec3> p = projectPixel(context().camera, px, plane_)) {
         out.push_back(*p);
-      } else {
-        missed_ = true;
       }
     }
   }
 
+  const Tool& finisher_;
   geometry::Plane plane_;
-  std::string tool_;
-  const Tool* finisher_ = nullptr;
   Vec2 last_ = Vec2::Zero();
   bool hasLast_ = false;
-  bool missed_ = false;
 };
 
 }  // namespace
@@ -127,10 +120,7 @@ class PlaneOperation final : public StrokeOperation {
 std::unique_ptr<StrokeOperation> planePreviewOperation(const Tool& tool, const ToolContext& context,
                                                        StrokeStart start,
                                                        const geometry::Plane& plane) {
-  auto op =
-      std::make_unique<PlaneOperation>(context, std::move(start), plane, std::string(tool.name()));
-  op->finishWith(tool);
-  return op;
+  return std::make_unique<PlaneOperation>(tool, context, std::move(start), plane);
 }
 
 PlaneToolOptions parsePlaneToolOptions(const json::JsonReader& options) {
@@ -212,18 +202,14 @@ std::vector<Polyline3> PlaneTool::guides(const ToolContext& context,
 
 document::Edit PlaneTool::apply(const ToolContext& context, const ToolRequest& request,
                                 StageTimes& stages) const {
-  const auto& options = optionsAs<PlaneToolOptions>(request.options);
-  const auto start = Clock::now();
-  Polyline3 points =
-      projectOntoPlane(context.camera, request.stroke.distinctPositions(), options.plane);
-  stages.emplace_back("project", msSince(start));
-  return planarCurveEdit(std::move(points), context, request, name());
+  return inkOnPlane(context, request, name(), optionsAs<PlaneToolOptions>(request.options).plane,
+                    ink, stages);
 }
 
 std::unique_ptr<StrokeOperation> PlaneTool::begin(const ToolContext& context,
                                                   StrokeStart start) const {
   const geometry::Plane plane = optionsAs<PlaneToolOptions>(*start.options).plane;
-  return std::make_unique<PlaneOperation>(context, std::move(start), plane, std::string(name()));
+  return planePreviewOperation(*this, context, std::move(start), plane);
 }
 
 OptionsPtr ViewPlaneTool::parseOptions(const json::JsonReader& options) const {
@@ -232,19 +218,16 @@ OptionsPtr ViewPlaneTool::parseOptions(const json::JsonReader& options) const {
 
 document::Edit ViewPlaneTool::apply(const ToolContext& context, const ToolRequest& request,
                                     StageTimes& stages) const {
-  const auto& options = optionsAs<ViewPlaneToolOptions>(request.options);
-  const auto start = Clock::now();
-  Polyline3 points = projectOntoPlane(context.camera, request.stroke.distinctPositions(),
-                                      viewPlaneFor(context, options));
-  stages.emplace_back("project", msSince(start));
-  return planarCurveEdit(std::move(points), context, request, name());
+  return inkOnPlane(context, request, name(),
+                    viewPlaneFor(context, optionsAs<ViewPlaneToolOptions>(request.options)), ink,
+                    stages);
 }
 
 std::unique_ptr<StrokeOperation> ViewPlaneTool::begin(const ToolContext& context,
                                                       StrokeStart start) const {
   const geometry::Plane plane =
       viewPlaneFor(context, optionsAs<ViewPlaneToolOptions>(*start.options));
-  return std::make_unique<PlaneOperation>(context, std::move(start), plane, std::string(name()));
+  return planePreviewOperation(*this, context, std::move(start), plane);
 }
 
 }  // namespace skein::tools::plane

@@ -1,13 +1,17 @@
 #include "skein/error.h"
 #include "skein/session/session.h"
+#include "skein/tools/ink/wet_curve.h"
 #include "skein/tools/plane/plane_tool.h"
 
 #include "support/session_builders.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
+#include <random>
 
 namespace skein::tools::plane {
 namespace {
@@ -48,6 +52,54 @@ double sceneSize(const std::vector<Vec3>& pts) {
   return b.diagonal();
 }
 
+// The largest distance from a point of `a` to the polyline `b`.
+double farthestFrom(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
+  double worst = 0.0;
+  for (const Vec3& p : a) {
+    double nearest = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i + 1 < b.size(); ++i) {
+      const Vec3 d = b[i + 1] - b[i];
+      const double t = std::clamp((p - b[i]).dot(d) / d.squaredNorm(), 0.0, 1.0);
+      nearest = std::min(nearest, (p - b[i] - t * d).norm());
+    }
+    worst = std::max(worst, nearest);
+  }
+  return worst;
+}
+
+// The root mean square distance from the points of `a` to the polyline `b`.
+double rmsFrom(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
+  double sum = 0.0;
+  for (const Vec3& p : a) {
+    const double d = farthestFrom({p}, b);
+    sum += d * d;
+  }
+  return std::sqrt(sum / static_cast<double>(a.size()));
+}
+
+// Where the camera sees the points, as (x, y, 0) pixels.
+std::vector<Vec3> inPixels(const view::Camera& camera, const std::vector<Vec3>& points) {
+  std::vector<Vec3> out;
+  for (const Vec2& p : projectAll(camera, points)) {
+    out.emplace_back(p.x(), p.y(), 0.0);
+  }
+  return out;
+}
+
+// The truth, densely: curveInPlane at 20 times the samples.
+std::vector<Vec3> dense(const Vec3& origin, const Vec3& u, const Vec3& v, int n) {
+  return curveInPlane(origin, u, v, 20 * n);
+}
+
+// The curve follows the truth both ways (its points near the truth, and the truth near it)
+// within 0.5 % of the truth's size, and has its world B-spline.
+void expectRecovers(const document::Curve& c, const std::vector<Vec3>& truth) {
+  const double size = sceneSize(truth);
+  EXPECT_LE(farthestFrom(c.points, truth), 0.005 * size);
+  EXPECT_LE(farthestFrom(truth, c.points), 0.005 * size);
+  EXPECT_NE(c.data.get<ink::WorldSpline>(ink::kSplineKey), nullptr);
+}
+
 TEST(PlaneTool, RecoversAKnownPlanarCurve) {
   const Vec3 point(0.2, 0.1, 0.3);
   const Vec3 normal = Vec3(0.3, 1.0, 0.2).normalized();
@@ -68,12 +120,10 @@ TEST(PlaneTool, RecoversAKnownPlanarCurve) {
     const document::Curve& c = s.document().layers[0].curves[0];
     EXPECT_EQ(c.tool, "plane");
     EXPECT_EQ(c.type, "planar");
-    ASSERT_EQ(c.points.size(), truth.size());
-    double worst = 0.0;
-    for (std::size_t i = 0; i < truth.size(); ++i) {
-      worst = std::max(worst, (c.points[i] - truth[i]).norm());
+    expectRecovers(c, dense(point, u, v, 200));
+    for (const Vec3& p : c.points) {
+      EXPECT_NEAR(normal.dot(p - point), 0.0, 1e-9);  // on the plane
     }
-    EXPECT_LE(worst, 1e-6 * sceneSize(truth));
   }
 }
 
@@ -88,9 +138,10 @@ TEST(ViewPlaneTool, ProjectsOntoThePlaneFacingTheCameraThroughThePoint) {
   s.apply(strokeThrough(projectAll(camera, truth), "view_plane",
                         {{"point", {point.x(), point.y(), point.z()}}}));
   const document::Curve& c = s.document().layers[0].curves[0];
-  for (std::size_t i = 0; i < truth.size(); ++i) {
-    EXPECT_LE((c.points[i] - truth[i]).norm(), 1e-9);
-    EXPECT_NEAR(n.dot(c.points[i] - point), 0.0, 1e-9);
+  EXPECT_EQ(c.tool, "view_plane");
+  expectRecovers(c, dense(point, u, v, 50));
+  for (const Vec3& p : c.points) {
+    EXPECT_NEAR(n.dot(p - point), 0.0, 1e-9);
   }
 }
 
@@ -186,7 +237,8 @@ TEST(PlaneTool, TheLiveOperationFedInPiecesGivesTheEditOfApply) {
     ASSERT_TRUE(live.timings().back().reusedLiveStroke);
     EXPECT_FALSE(replayed.timings().back().reusedLiveStroke);
     EXPECT_EQ(live.document(), replayed.document()) << tool;
-    EXPECT_EQ(live.document().layers[0].curves[0].points.size(), truth.size());
+    // The preview was the raw stroke, one point a distinct sample.
+    EXPECT_EQ(stroke->preview().curvesOf(PreviewRole::Result).front().size(), truth.size());
     EXPECT_EQ(live.document().layers[0].curves[0].strokes[0].camera, camera);
   }
 }
@@ -259,6 +311,102 @@ TEST(PlaneTool, PresetsAndGuidesComeFromTheTool) {
     }
   }
   EXPECT_TRUE(ViewPlaneTool().guides(context, ViewPlaneToolOptions{}).empty());
+}
+
+// A timed stroke event (at_ms) through the projected curve, with seeded pixel noise.
+session::StrokeEvent timedStroke(const view::Camera& camera, const std::vector<Vec3>& curve,
+                                 const std::string& tool, const nlohmann::json& options,
+                                 double atMs, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> noise(0.0, 1.0);
+  std::vector<Vec2> pixels = projectAll(camera, curve);
+  for (Vec2& p : pixels) {
+    p += Vec2(noise(rng), noise(rng));
+  }
+  session::StrokeEvent e = strokeThrough(pixels, tool, options);
+  e.atMs = atMs;
+  return e;
+}
+
+TEST(PlaneTool, StrokesAlongTheWetCurveRefineItInPlace) {
+  // Three noisy strokes along a known planar curve, drawn in rhythm on the same plane: one
+  // curve, replaced in place (same id), each stroke one undo step; a fourth stroke on another
+  // plane starts a new curve (and dries the first).
+  const view::Camera camera = view::Camera::lookAt({1, 3, 5}, {0, 0, 0}, {0, 1, 0}, 40, 1280, 800);
+  const Vec3 point(0, 0, 0);
+  const Vec3 u(1, 0, 0);
+  const Vec3 v(0, 0, 1);
+  const std::vector<Vec3> truth = curveInPlane(point, u, v, 900);
+  const nlohmann::json ground = planeOptions(point, {0, 1, 0});
+  for (const std::string tool : {"plane", "view_plane"}) {
+    session::Session s = sessionWithCamera(camera);
+    const nlohmann::json options =
+        tool == "plane" ? ground : nlohmann::json{{"point", {0.0, 0.0, 0.0}}};
+    std::vector<Vec3> onPlane = truth;
+    if (tool == "view_plane") {
+      // The same curve on the view plane through the origin.
+      onPlane = curveInPlane(point, camera.right(), camera.trueUp(), 900);
+    }
+    s.apply(timedStroke(camera, onPlane, tool, options, 1000, 1));
+    const document::Id id = s.document().layers[0].curves[0].id;
+    s.apply(timedStroke(camera, onPlane, tool, options, 4000, 2));
+    s.apply(timedStroke(camera, onPlane, tool, options, 7000, 3));
+    s.document().validate();
+    ASSERT_EQ(s.document().curveCount(), 1U) << tool;
+    const document::Curve& c = s.document().layers[0].curves[0];
+    EXPECT_EQ(c.id, id);
+    EXPECT_EQ(c.strokes.size(), 3U);
+    EXPECT_NE(c.data.get<ink::WorldSpline>(ink::kSplineKey), nullptr);
+    // In the camera's pixels (where the noise is, sigma = 1 px a stroke), the averaged curve is
+    // within 0.75 px of the truth (RMS over its polyline's points, which crowd at the tight
+    // bends; measured 0.55 and 0.63: the fit lets a miss below 4 sigma / sqrt(m) stand at a bend,
+    // and the strokes share it) and covers all of it; its worst point is at an end (measured
+    // 2.8 and 3.0 px, where the far end of the curve is drawn slowly: 0.4 px a sample).
+    const std::vector<Vec3> seen = inPixels(camera, c.points);
+    const std::vector<Vec3> seenTruth =
+        inPixels(camera, curveInPlane(point, tool == "plane" ? u : camera.right(),
+                                      tool == "plane" ? v : camera.trueUp(), 6000));
+    EXPECT_LE(rmsFrom(seen, seenTruth), 0.75) << tool;
+    EXPECT_LE(farthestFrom(seen, seenTruth), 3.5) << tool;
+    EXPECT_LE(farthestFrom(seenTruth, seen), 3.5) << tool;
+    const auto* wet = s.document().toolState.get<ink::WetCurve>(ink::kWetCurveKey);
+    ASSERT_NE(wet, nullptr);
+    EXPECT_EQ(wet->tool, tool);
+    EXPECT_EQ(wet->spans.size(), 3U);
+    // Undo steps back one stroke: the same curve with two strokes.
+    s.apply(session::CommandEvent{"undo", nlohmann::json::object()});
+    ASSERT_EQ(s.document().curveCount(), 1U);
+    EXPECT_EQ(s.document().layers[0].curves[0].strokes.size(), 2U);
+    s.apply(session::CommandEvent{"redo", nlohmann::json::object()});
+    // A stroke on another plane (for view_plane: through another point) is a new curve.
+    const nlohmann::json other = tool == "plane" ? planeOptions({0, 0.5, 0}, {0, 1, 0})
+                                                 : nlohmann::json{{"point", {0.0, 0.5, 0.0}}};
+    s.apply(timedStroke(camera, onPlane, tool, other, 9500, 4));
+    s.document().validate();
+    EXPECT_EQ(s.document().curveCount(), 2U) << tool;
+    EXPECT_EQ(s.document().layers[0].curves[0].data.get<ink::StrokeCurves>(ink::kStrokeCurvesKey),
+              nullptr);  // dried
+  }
+}
+
+TEST(PlaneTool, AWavyPlanarCurveComesBackWithItsWaves) {
+  // A wavy curve (ten waves around an ellipse, 4 % of its size high) drawn cleanly: the fitted
+  // curve keeps the waves (within 0.5 % of its size), the fairness does not flatten them.
+  const view::Camera camera =
+      view::Camera::lookAt({0, 5, 0.01}, {0, 0, 0}, {0, 1, 0}, 40, 1280, 800);
+  std::vector<Vec3> truth;
+  for (int i = 0; i < 4000; ++i) {
+    const double a = 1.8 * std::numbers::pi * i / 3999;
+    const double r = 1.0 + 0.05 * std::sin(10 * a);
+    truth.emplace_back(1.2 * r * std::cos(a), 0.0, 0.8 * r * std::sin(a));
+  }
+  std::vector<Vec3> samples;
+  for (std::size_t i = 0; i < truth.size(); i += 8) {
+    samples.push_back(truth[i]);
+  }
+  session::Session s = sessionWithCamera(camera);
+  s.apply(strokeThrough(projectAll(camera, samples), "plane", planeOptions({0, 0, 0}, {0, 1, 0})));
+  expectRecovers(s.document().layers[0].curves[0], truth);
 }
 
 }  // namespace

@@ -1,8 +1,11 @@
 #pragma once
 // Sketching on a plane: each stroke sample's viewing ray is intersected with a plane, giving a
 // planar 3D curve (ILoveSketch's orthographic plane method when the plane is a principal one).
+// The stroke is inked (tools/ink/ink_service.h): fitted by a fair cubic B-spline, and a stroke
+// along the wet curve on the same plane refines it in place.
 
 #include "skein/geometry/plane.h"
+#include "skein/tools/ink/ink_service.h"
 #include "skein/tools/tool.h"
 
 #include <optional>
@@ -48,11 +51,13 @@ std::unique_ptr<StrokeOperation> planePreviewOperation(const Tool& tool, const T
                                                        StrokeStart start,
                                                        const geometry::Plane& plane);
 
-// Tool "plane": projects the stroke onto the plane given in the options. Its presets are the
+// Tool "plane": inks the stroke on the plane given in the options. Its presets are the
 // principal planes (XY, YZ, ZX) through the scene centre (the origin when the scene is empty).
 class PlaneTool final : public Tool {
  public:
   std::string_view name() const override { return "plane"; }
+  // 2: strokes are inked (fitted, multi-stroke) instead of projected sample by sample.
+  int version() const override { return 2; }
   std::string label() const override { return "Plane"; }
   std::vector<std::string> optionNames() const override { return {"plane"}; }
   OptionsPtr parseOptions(const json::JsonReader& options) const override;
@@ -61,21 +66,29 @@ class PlaneTool final : public Tool {
                                 const ToolOptions& options) const override;
   document::Edit apply(const ToolContext& context, const ToolRequest& request,
                        StageTimes& stages) const override;
+  // Previews the raw stroke on the plane, each sample projected once; finishes with apply().
   std::unique_ptr<StrokeOperation> begin(const ToolContext& context,
                                          StrokeStart start) const override;
+
+  ink::InkOptions ink;  // fitting, averaging and drying (the paper's values)
 };
 
-// Tool "view_plane": projects the stroke onto the plane facing the camera through a point.
+// Tool "view_plane": inks the stroke on the plane facing the camera through a point.
 class ViewPlaneTool final : public Tool {
  public:
   std::string_view name() const override { return "view_plane"; }
+  // 2: strokes are inked (fitted, multi-stroke) instead of projected sample by sample.
+  int version() const override { return 2; }
   std::string label() const override { return "View plane"; }
   std::vector<std::string> optionNames() const override { return {"point"}; }
   OptionsPtr parseOptions(const json::JsonReader& options) const override;
   document::Edit apply(const ToolContext& context, const ToolRequest& request,
                        StageTimes& stages) const override;
+  // Previews the raw stroke on the plane, each sample projected once; finishes with apply().
   std::unique_ptr<StrokeOperation> begin(const ToolContext& context,
                                          StrokeStart start) const override;
+
+  ink::InkOptions ink;  // fitting, averaging and drying (the paper's values)
 };
 
 }  // namespace skein::tools::plane
