@@ -180,14 +180,14 @@ std::vector<double> knotVector(const std::vector<double>& simple,
   return knots;
 }
 
-// The fairness factors of the spans between consecutive distinct values of `breaks` (sorted), each
+// The fairness factors of the spans between consecutive values of `newBreaks` (sorted), each
 // the factor of the span of `oldBreaks` holding its middle (1 where none does).
-std::vector<double> inheritedFactors(const std::vector<double>& breaks,
+std::vector<double> inheritedFactors(const std::vector<double>& newBreaks,
                                      const std::vector<double>& oldBreaks,
                                      const std::vector<double>& oldFactors) {
   std::vector<double> out;
-  for (std::size_t i = 0; i + 1 < breaks.size(); ++i) {
-    const double mid = 0.5 * (breaks[i] + breaks[i + 1]);
+  for (std::size_t i = 0; i + 1 < newBreaks.size(); ++i) {
+    const double mid = 0.5 * (newBreaks[i] + newBreaks[i + 1]);
     const auto it = std::upper_bound(oldBreaks.begin(), oldBreaks.end(), mid);
     const auto j = static_cast<std::size_t>(std::distance(oldBreaks.begin(), it));
     out.push_back(j >= 1 && j < oldBreaks.size() ? oldFactors[j - 1] : 1.0);
@@ -330,9 +330,9 @@ CurveFit<Dim> fitCurve(const PolylineN<Dim>& samples, const CurveFitOptions& opt
     curve.knots = knotVector(simple, cornerT, length);
     const int count = static_cast<int>(curve.knots.size()) - kDegree - 1;
     {
-      std::vector<double> next = breakpoints(curve.knots);
-      factor = inheritedFactors(next, breaks, factor);
-      breaks = std::move(next);
+      std::vector<double> newBreaks = breakpoints(curve.knots);
+      factor = inheritedFactors(newBreaks, breaks, factor);
+      breaks = std::move(newBreaks);
     }
     // Normal equations: the data term, and the fairness energy of each span with its factor.
     Eigen::MatrixXd data = Eigen::MatrixXd::Zero(count, count);
@@ -523,7 +523,7 @@ CurveFit<Dim> fitCurve(const PolylineN<Dim>& samples, const CurveFitOptions& opt
         detail::basisDerivatives(k, u[i], kDegree, curve.knots, 0, ders);
         Point delta = Point::Zero();
         for (int j = 0; j <= kDegree; ++j) {
-          const auto c = static_cast<std::size_t>(k - kDegree + j);
+          const std::size_t c = static_cast<std::size_t>(k - kDegree) + static_cast<std::size_t>(j);
           delta += ders[0][j] * (probe[c] - curve.controlPoints[c]);
         }
         const double speed2 = tangent[i].squaredNorm();

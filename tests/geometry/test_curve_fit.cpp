@@ -302,6 +302,43 @@ TEST(CurveFit, IsScaleInvariant) {
   }
 }
 
+TEST(CurveFit, SparseSamplesAreTheShape) {
+  // Few samples far apart cannot tell noise from shape: the curve passes through them.
+  const Polyline2 four = {{100, 200}, {104, 203}, {180, 260}, {300, 330}};
+  const CurveFit<2> fit = fitCurve(four);
+  const Polyline2 dense = fit.curve.sample(4000);
+  for (const Vec2& p : four) {
+    EXPECT_LE(distanceTo(p, dense), 0.5);
+  }
+  EXPECT_EQ(fit.noise, 0.0);
+  // A clean wave sampled every 25 px (a quarter of its wavelength) is followed too.
+  const CurveFit<2> w = fitCurve(wave(400, 20, 100, 12.5));
+  EXPECT_LE(deviation(w.curve, wave(400, 20, 100, 0.25), 4000).max, 1.5);
+}
+
+TEST(CurveFit, ScribblesStayNearTheirSamples) {
+  // Twenty random points (a scribble, every turn a corner): the curve may not swing far outside
+  // them (a fit that did would leave the sketch plane's visible part).
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> x(50, 600);
+  std::uniform_real_distribution<double> y(200, 470);
+  for (int k = 0; k < 6; ++k) {
+    Polyline2 scribble;
+    for (int i = 0; i < 20; ++i) {
+      const double px = x(rng);
+      scribble.emplace_back(px, y(rng));
+    }
+    const CurveFit<2> fit = fitCurve(scribble);
+    fit.curve.validate();
+    for (const Vec2& p : fit.curve.sample(2000)) {
+      EXPECT_GE(p.x(), 50 - 60.0) << k;
+      EXPECT_LE(p.x(), 600 + 60.0) << k;
+      EXPECT_GE(p.y(), 200 - 60.0) << k;
+      EXPECT_LE(p.y(), 470 + 60.0) << k;
+    }
+  }
+}
+
 TEST(CurveFit, MaxControlPointsIsRespected) {
   CurveFitOptions options;
   options.tolerance = 0.01;
