@@ -324,6 +324,9 @@ session::StrokeEvent timedStroke(const view::Camera& camera, const std::vector<V
     p += Vec2(noise(rng), noise(rng));
   }
   session::StrokeEvent e = strokeThrough(pixels, tool, options);
+  for (std::size_t i = 0; i < e.stroke.points.size(); ++i) {
+    e.stroke.points[i].timeMs = static_cast<double>(i);  // 1 ms a sample: under a second
+  }
   e.atMs = atMs;
   return e;
 }
@@ -349,8 +352,8 @@ TEST(PlaneTool, StrokesAlongTheWetCurveRefineItInPlace) {
     }
     s.apply(timedStroke(camera, onPlane, tool, options, 1000, 1));
     const document::Id id = s.document().layers[0].curves[0].id;
-    s.apply(timedStroke(camera, onPlane, tool, options, 4000, 2));
-    s.apply(timedStroke(camera, onPlane, tool, options, 7000, 3));
+    s.apply(timedStroke(camera, onPlane, tool, options, 2500, 2));
+    s.apply(timedStroke(camera, onPlane, tool, options, 4000, 3));
     s.document().validate();
     ASSERT_EQ(s.document().curveCount(), 1U) << tool;
     const document::Curve& c = s.document().layers[0].curves[0];
@@ -378,14 +381,20 @@ TEST(PlaneTool, StrokesAlongTheWetCurveRefineItInPlace) {
     ASSERT_EQ(s.document().curveCount(), 1U);
     EXPECT_EQ(s.document().layers[0].curves[0].strokes.size(), 2U);
     s.apply(session::CommandEvent{"redo", nlohmann::json::object()});
-    // A stroke on another plane (for view_plane: through another point) is a new curve.
+    // A stroke on another plane (for view_plane: through another point) is a new curve; after a
+    // tap (ink_dry) dries that one, a stroke along it in rhythm is a new curve too.
     const nlohmann::json other = tool == "plane" ? planeOptions({0, 0.5, 0}, {0, 1, 0})
                                                  : nlohmann::json{{"point", {0.0, 0.5, 0.0}}};
-    s.apply(timedStroke(camera, onPlane, tool, other, 9500, 4));
+    s.apply(timedStroke(camera, onPlane, tool, other, 5500, 4));
     s.document().validate();
     EXPECT_EQ(s.document().curveCount(), 2U) << tool;
     EXPECT_EQ(s.document().layers[0].curves[0].data.get<ink::StrokeCurves>(ink::kStrokeCurvesKey),
               nullptr);  // dried
+    s.apply(session::CommandEvent{"ink_dry", nlohmann::json::object()});
+    EXPECT_EQ(s.document().toolState.get<ink::WetCurve>(ink::kWetCurveKey), nullptr);
+    s.apply(timedStroke(camera, onPlane, tool, other, 7000, 5));
+    s.document().validate();
+    EXPECT_EQ(s.document().curveCount(), 3U) << tool;
   }
 }
 
