@@ -164,8 +164,9 @@ TEST(Session, BadEventsLeaveTheSessionUnchanged) {
     EXPECT_FALSE(s.canRedo());
   }
   EXPECT_EQ(s.events().size(), 2U);
-  // No id was used up by the failed events.
-  s.apply(stroke);
+  // No id was used up by the failed events: a stroke elsewhere (not over c1, which it would
+  // oversketch) is c2.
+  s.apply(strokeThrough({{10, 400}, {300, 410}}, "plane", planeOptions({0, 0, 0}, {0, 1, 0})));
   EXPECT_EQ(s.document().layers[0].curves.back().id, "c2");
   // applyAll names the failing event's index.
   try {
@@ -209,7 +210,7 @@ TEST(Session, AFailedEditGivesBackTheIdsItTook) {
   failing.tool = "failing";
   EXPECT_THROW(s.apply(failing), InputError);
   EXPECT_EQ(s.document().curveCount(), 1U);
-  s.apply(stroke);
+  s.apply(strokeThrough({{10, 400}, {300, 410}}, "plane", planeOptions({0, 0, 0}, {0, 1, 0})));
   EXPECT_EQ(s.document().layers[0].curves.back().id, "c2");  // not c3: c2 was given back
 }
 
@@ -223,6 +224,8 @@ TEST(Session, StrokesGoToTheActiveOrNamedLayer) {
   s.apply(stroke);
   s.apply(CommandEvent{"set_layer", {{"layer", "base"}}});
   s.apply(stroke);
+  // Another stroke (the same one would oversketch the shell's curve).
+  stroke = strokeThrough({{10, 400}, {300, 410}}, "plane", planeOptions({0, 0, 0}, {0, 1, 0}));
   stroke.layer = "shell";
   s.apply(stroke);
   EXPECT_EQ(s.document().layer("shell").curves.size(), 2U);

@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -56,17 +57,21 @@ TEST(SymmetricReconstruction, CleanStrokesComeBackWithinHalfAPercent) {
 }
 
 TEST(SymmetricReconstruction, OnePixelNoiseStaysWithinOnePercent) {
-  // Noisy pen samples are fitted first (as the ink engine does), then reconstructed.
+  // Noisy pen samples are fitted first (as the ink engine does), then reconstructed with the
+  // depths smoothed over 5 x the pen noise the fits estimated (no smoothing on clean strokes;
+  // see EpipolarOptions::depthSmoothingPx). Without it one of these 18 cases comes out at 1.5 %
+  // RMS: a pixel of noise where a stroke runs at a small angle to its receding lines moves the
+  // partner far along them.
   for (const Case& c : cases()) {
     for (unsigned seed = 1; seed <= 3; ++seed) {
       SCOPED_TRACE(c.name + " seed " + std::to_string(seed));
-      const auto first =
-          geometry::fitCurve<2>(noisy(strokeOf(c.camera, c.curve, 300), 1.0, seed)).curve;
+      const auto first = geometry::fitCurve<2>(noisy(strokeOf(c.camera, c.curve, 300), 1.0, seed));
       const auto second =
-          geometry::fitCurve<2>(noisy(strokeOf(c.camera, mirroredX(c.curve), 280), 1.0, seed + 10))
-              .curve;
-      const SymmetricCurves r =
-          reconstructSymmetric(c.camera, first, second, defaultSymmetryPlane(), {}, 300);
+          geometry::fitCurve<2>(noisy(strokeOf(c.camera, mirroredX(c.curve), 280), 1.0, seed + 10));
+      EpipolarOptions options;
+      options.depthSmoothingPx = 5.0 * std::max(first.noise, second.noise);
+      const SymmetricCurves r = reconstructSymmetric(c.camera, first.curve, second.curve,
+                                                     defaultSymmetryPlane(), options, 300);
       const double size = sizeOf(c.curve);
       const Error3 e = errorTo(r.curve, c.curve);
       EXPECT_LT(e.rms, 0.01 * size) << "rms " << e.rms / size << " max " << e.max / size;

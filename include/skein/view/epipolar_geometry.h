@@ -63,7 +63,8 @@ struct EpipolarOptions {
   // 0: none (pass fitted strokes: raw pen noise is better removed by geometry::fitCurve).
   double strokeSmoothingPx = 0.0;
   // Depths along the rays are fitted by a local linear regression with a Gaussian of this sigma
-  // (query arc length, pixels), weighted by conditioning; 0: each sample's own depth.
+  // (query arc length, pixels), weighted by conditioning; 0: each sample's own depth. For fitted
+  // noisy strokes use 5 x the fits' estimated pen noise (docs/methods3d.md); 0 for clean ones.
   double depthSmoothingPx = 0.0;
   // At least this many samples must be reconstructed, else InputError.
   int minReconstructed = 2;

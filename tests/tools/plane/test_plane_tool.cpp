@@ -248,8 +248,11 @@ TEST(PlaneTool, ALiveStrokeBegunBeforeAnEditIsNotReused) {
   session::Session s = sessionWithCamera(camera);
   const auto e = strokeThrough({{100, 300}, {300, 320}, {500, 300}}, "plane",
                                planeOptions({0, 0, 0}, {0, 1, 0}));
-  const auto stale = s.beginStroke(e, camera);
-  stale->extend(e.stroke.points);
+  // A stroke elsewhere (over the first one it would oversketch it).
+  const auto other = strokeThrough({{100, 400}, {300, 420}, {500, 400}}, "plane",
+                                   planeOptions({0, 0, 0}, {0, 1, 0}));
+  const auto stale = s.beginStroke(other, camera);
+  stale->extend(other.stroke.points);
   s.apply(e);  // the document changed since the live stroke began
   s.apply(stale->event(), stale.get());
   EXPECT_FALSE(s.timings().back().reusedLiveStroke);
@@ -382,7 +385,8 @@ TEST(PlaneTool, StrokesAlongTheWetCurveRefineItInPlace) {
     EXPECT_EQ(s.document().layers[0].curves[0].strokes.size(), 2U);
     s.apply(session::CommandEvent{"redo", nlohmann::json::object()});
     // A stroke on another plane (for view_plane: through another point) is a new curve; after a
-    // tap (ink_dry) dries that one, a stroke along it in rhythm is a new curve too.
+    // tap (ink_dry) dries that one, a stroke along it in rhythm oversketches it: it is redrawn,
+    // in place.
     const nlohmann::json other = tool == "plane" ? planeOptions({0, 0.5, 0}, {0, 1, 0})
                                                  : nlohmann::json{{"point", {0.0, 0.5, 0.0}}};
     s.apply(timedStroke(camera, onPlane, tool, other, 5500, 4));
@@ -392,9 +396,12 @@ TEST(PlaneTool, StrokesAlongTheWetCurveRefineItInPlace) {
               nullptr);  // dried
     s.apply(session::CommandEvent{"ink_dry", nlohmann::json::object()});
     EXPECT_EQ(s.document().toolState.get<ink::WetCurve>(ink::kWetCurveKey), nullptr);
+    const document::Id dried = s.document().layers[0].curves[1].id;
     s.apply(timedStroke(camera, onPlane, tool, other, 7000, 5));
     s.document().validate();
-    EXPECT_EQ(s.document().curveCount(), 3U) << tool;
+    ASSERT_EQ(s.document().curveCount(), 2U) << tool;
+    EXPECT_EQ(s.document().layers[0].curves[1].id, dried) << tool;
+    EXPECT_EQ(s.document().layers[0].curves[1].strokes.size(), 2U) << tool;
   }
 }
 
