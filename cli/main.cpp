@@ -27,6 +27,7 @@ constexpr const char* kUsage =
     "  skein replay SESSION --out MODEL.json [--export FILE.obj] [--render FILE.png]\n"
     "  skein render SESSION --out FILE.png [--width W --height H]\n"
     "  skein export SESSION --out FILE.obj\n"
+    "  skein export SESSION --out PAGE.svg [--page N]\n"
     "  skein bench [--meshes DIR] [--quick] [--json FILE]\n\n"
     "Each verb takes --help. Exit codes: 0 ok, 1 failure, 2 bad input.\n";
 
@@ -74,10 +75,16 @@ int renderVerb(const std::vector<std::string>& args) {
 }
 
 int exportVerb(const std::vector<std::string>& args) {
-  CLI::App app("Export a session's meshes, surfaces and curves as OBJ.", "export");
+  CLI::App app(
+      "Export a session's meshes, surfaces and curves as OBJ, or a sketchbook page's curves as "
+      "SVG.",
+      "export");
   skein::cli::ExportArgs a;
   app.add_option("SESSION", a.session, "session file (.json)")->required();
-  app.add_option("--out", a.out, "OBJ file to write")->required();
+  app.add_option("--out", a.out, "OBJ or SVG file to write")->required();
+  app.add_option("--format", a.format, "obj or svg (default: from the extension of --out)")
+      ->check(CLI::IsMember({"obj", "svg"}));
+  app.add_option("--page", a.page, "SVG: the sketchbook page to export (default: the current one)");
   if (auto code = parse(app, args)) {
     return *code;
   }

@@ -3,11 +3,15 @@
 #include "skein/io/model_json.h"
 #include "skein/io/obj_export.h"
 #include "skein/io/session_replay.h"
+#include "skein/io/svg_export.h"
 #include "skein/render/image.h"
 #include "skein/render/renderer.h"
+#include "skein/tools/sketchbook/sketchbook.h"
 
 #include "verbs.h"
 
+#include <algorithm>
+#include <cctype>
 #include <iostream>
 #include <vector>
 
@@ -26,8 +30,11 @@ std::unique_ptr<session::Session> replayAndWarn(const std::filesystem::path& pat
 
 std::string pngBytes(const session::Session& s, const std::filesystem::path& out,
                      std::optional<int> w, std::optional<int> h) {
-  return render::encodePng(render::renderToImage(s.document(), io::finalCamera(s, w, h)),
-                           "PNG " + out.string());
+  render::Overlay overlay;
+  overlay.hiddenCurves = tools::sketchbook::hiddenCurves(s.document());  // other pages
+  return render::encodePng(
+      render::renderToImage(s.document(), io::finalCamera(s, w, h), {}, overlay),
+      "PNG " + out.string());
 }
 
 void checkSize(std::optional<int> v, const char* name) {
@@ -124,7 +131,27 @@ int runRender(const RenderArgs& args) {
 
 int runExport(const ExportArgs& args) {
   checkDistinct(args.session, {{"--out", args.out}});
+  std::string format = args.format;
+  if (format.empty()) {
+    std::string ext = args.out.extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char ch) { return static_cast<char>(std::tolower(ch)); });
+    format = ext == ".svg" ? "svg" : "obj";
+  }
+  if (format == "obj" && args.page) {
+    throw InputError("--page: a page is exported as SVG only (--format svg or --out FILE.svg)");
+  }
   const auto s = replayAndWarn(args.session);
+  if (format == "svg") {
+    const int page = args.page.value_or(tools::sketchbook::sketchbookOf(s->document()).current);
+    try {
+      io::writePageSvgFile(s->document(), page, args.out);
+    } catch (const InputError& e) {
+      throw withContext("--page", e);
+    }
+    std::cout << "exported page " << page << " to " << args.out.string() << '\n';
+    return 0;
+  }
   io::writeObjFile(s->document(), args.out);
   std::cout << "exported " << args.out.string() << '\n';
   return 0;

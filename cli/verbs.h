@@ -27,6 +27,8 @@ int runRender(const RenderArgs& args);
 struct ExportArgs {
   std::filesystem::path session;
   std::filesystem::path out;
+  std::string format;       // "obj" or "svg"; "" = from the extension of `out` (.svg: SVG)
+  std::optional<int> page;  // SVG: the sketchbook page (default: the current page)
 };
 int runExport(const ExportArgs& args);
 

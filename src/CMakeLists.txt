@@ -51,7 +51,10 @@ skein_area(geometry
   SOURCES geometry/plane.cpp geometry/plane_grid.cpp geometry/bspline.cpp geometry/curve_fit.cpp
           geometry/stroke_average.cpp
   DEPENDS base)
-skein_area(view SOURCES view/camera.cpp view/framing.cpp view/navigation.cpp DEPENDS geometry)
+skein_area(view
+  SOURCES view/camera.cpp view/framing.cpp view/navigation.cpp view/paper_view.cpp
+          view/paper_rotation.cpp
+  DEPENDS geometry)
 skein_area(mesh
   SOURCES mesh/triangle_mesh.cpp mesh/primitives.cpp mesh/mesh_file_check.cpp mesh/mesh_import.cpp
   DEPENDS geometry json
@@ -66,12 +69,14 @@ skein_area(tools
   SOURCES tools/tool.cpp tools/preview.cpp tools/stroke_operation.cpp tools/tool_registry.cpp
           tools/plane/plane_tool.cpp tools/ink/drying.cpp tools/ink/wet_curve.cpp
           tools/ink/ink_service.cpp tools/ink/ink_tool.cpp tools/gestures/gesture_recognizer.cpp
-          tools/gestures/auto_tool.cpp
+          tools/gestures/auto_tool.cpp tools/sketchbook/sketchbook.cpp
+          tools/sketchbook/sketchbook_tool.cpp
   DEPENDS cache json)
-skein_area(session SOURCES session/mesh_source.cpp session/session.cpp DEPENDS tools)
+skein_area(session SOURCES session/mesh_source.cpp session/session.cpp session/auto_rotation.cpp
+  DEPENDS tools)
 skein_area(io
   SOURCES io/text_file.cpp io/camera_json.cpp io/session_json.cpp io/model_json.cpp
-          io/obj_export.cpp io/session_replay.cpp io/journal.cpp io/atomic_file.cpp
+          io/obj_export.cpp io/svg_export.cpp io/session_replay.cpp io/journal.cpp io/atomic_file.cpp
   DEPENDS session)
 
 add_library(skein_core INTERFACE)

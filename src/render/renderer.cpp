@@ -32,6 +32,7 @@
 #include <cmath>
 #include <string>
 #include <unordered_map>
+#include <unordered_set>
 
 namespace skein::render {
 namespace {
@@ -436,6 +437,8 @@ void Renderer::draw(const document::Document& doc, const view::Camera& camera,
   Impl& impl = *impl_;
   FrameGeometry frame;
   std::vector<const Impl::CachedMesh*> meshes;
+  const std::unordered_set<document::Id> hidden(overlay.hiddenCurves.begin(),
+                                                overlay.hiddenCurves.end());
   for (const document::Layer& layer : doc.layers) {
     if (style.showMeshes) {
       for (const document::SceneMesh& sceneMesh : layer.meshes) {
@@ -457,6 +460,9 @@ void Renderer::draw(const document::Document& doc, const view::Camera& camera,
     }
     if (style.showCurves) {
       for (const document::Curve& curve : layer.curves) {
+        if (hidden.contains(curve.id)) {
+          continue;
+        }
         frame.addLine(curve.points, curve.closed, frame.curves);
       }
     }

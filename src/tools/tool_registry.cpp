@@ -4,6 +4,7 @@
 #include "skein/tools/gestures/auto_tool.h"
 #include "skein/tools/ink/ink_tool.h"
 #include "skein/tools/plane/plane_tool.h"
+#include "skein/tools/sketchbook/sketchbook_tool.h"
 
 #include <algorithm>
 #include <stdexcept>
@@ -25,6 +26,7 @@ std::shared_ptr<const ToolRegistry> ToolRegistry::builtin() {
     r->add(std::make_unique<plane::PlaneTool>());
     r->add(std::make_unique<ink::InkTool>());
     r->add(std::make_unique<gestures::AutoTool>());
+    r->add(std::make_unique<sketchbook::SketchbookTool>());
     return r;
   }();
   return registry;

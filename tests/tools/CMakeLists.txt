@@ -11,3 +11,7 @@ add_executable(generate_gesture_corpus
 target_compile_options(generate_gesture_corpus PRIVATE ${SKEIN_WARNINGS})
 target_include_directories(generate_gesture_corpus PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(generate_gesture_corpus PRIVATE skein_core)
+
+# The virtual sketchbook (pages of curves) through the session.
+skein_add_test(test_sketchbook
+  SOURCES sketchbook/test_sketchbook.cpp gestures/gesture_corpus.cpp)

@@ -1,6 +1,7 @@
 #include "skein/tools/gestures/auto_tool.h"
 
 #include "skein/tools/ink/ink_service.h"
+#include "skein/tools/sketchbook/sketchbook.h"
 
 #include <chrono>
 #include <limits>
@@ -58,6 +59,9 @@ document::Edit scratchOut(const ToolContext& context, const ScratchOutData& scra
   std::vector<document::PlacedItem> pieces;
   for (const document::Layer& layer : context.document.layers) {
     for (const document::Curve& c : layer.curves) {
+      if (!sketchbook::onCurrentPage(context.document, c)) {
+        continue;  // on another page of the sketchbook: out of sight
+      }
       std::vector<bool> covered(c.points.size(), false);
       std::size_t count = 0;
       for (std::size_t i = 0; i < c.points.size(); ++i) {
@@ -127,6 +131,9 @@ document::Edit lasso(const ToolContext& context, const LassoData& data,
   std::optional<Selection> pick;
   for (const document::Layer& layer : context.document.layers) {
     for (const document::Curve& c : layer.curves) {
+      if (!sketchbook::onCurrentPage(context.document, c)) {
+        continue;  // on another page of the sketchbook: out of sight
+      }
       for (std::size_t i = 0; i < c.points.size(); ++i) {
         const std::optional<Vec2> px = seen(context.camera, c.points[i]);
         if (px && (*px - data.centre).norm() < best) {

@@ -1,0 +1,55 @@
+#pragma once
+// The virtual sketchbook (ILoveSketch, Fig. 3): pages of paper, each with its own curves. The
+// book is tool state "sketchbook.book": its pages in book order (oldest first, Fig. 3d), the
+// current one, and whether the paper turns itself (automatic paper rotation). A curve belongs to
+// the page its "sketchbook.page" data names, or, without one, to the current page: new curves
+// land on the current page with no help from the tools that draw them, and a page is stamped on
+// its curves when the book leaves it. Curves of other pages are hidden: not drawn, and not seen by
+// the gesture queries (scratch-out, lasso).
+#include "skein/document/document.h"
+
+#include <nlohmann/json.hpp>
+
+#include <vector>
+
+namespace skein::tools::sketchbook {
+
+// The tool-state key of the book, and the per-curve key of a curve's page.
+inline constexpr const char* kBookKey = "sketchbook.book";
+inline constexpr const char* kPageKey = "sketchbook.page";
+
+struct Sketchbook {
+  std::vector<int> pages{1};  // page numbers in book order, oldest first; holds `current`
+  int current = 1;            // the page open on the desk
+  int nextNumber = 2;         // the number the next new page gets (numbers are never reused)
+  bool autoRotate = true;     // automatic paper rotation after a pause (Fig. 8)
+  bool operator==(const Sketchbook&) const = default;
+
+  // Throws std::logic_error unless pages are distinct, positive and below nextNumber, and hold
+  // `current`.
+  void validate() const;
+  // The position of page `number` in book order, or -1.
+  int position(int number) const;
+};
+
+nlohmann::json toJson(const Sketchbook& book);
+
+// The document's book, or the default one (a single page 1, automatic rotation on).
+Sketchbook sketchbookOf(const document::Document& doc);
+
+// The page a curve belongs to in `book`.
+int pageOf(const Sketchbook& book, const document::Curve& curve);
+
+// True when the curve is on the current page (shown, and seen by gestures).
+bool onCurrentPage(const document::Document& doc, const document::Curve& curve);
+
+// The ids of every curve not on the current page, in document order.
+std::vector<document::Id> hiddenCurves(const document::Document& doc);
+
+// The curves of page `page`, in document order.
+std::vector<const document::Curve*> pageCurves(const document::Document& doc, int page);
+
+// Throws std::logic_error when the book is invalid or a curve names a page it does not have.
+void validateSketchbook(const document::Document& doc);
+
+}  // namespace skein::tools::sketchbook
