@@ -203,6 +203,34 @@ TEST_F(Cli, ExportWritesCurvesAsPolylines) {
   EXPECT_NE(text.find("o m2\n"), std::string::npos);
 }
 
+TEST_F(Cli, ExportWritesASketchbookPageAsSvg) {
+  const std::string session = (kSessions / "sketchbook_pages.json").string();
+  const fs::path svg = dir_ / "page1.svg";
+  const Result r = run("export " + session + " --page 1 --out " + svg.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  std::ifstream in(svg);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("<svg xmlns=\"http://www.w3.org/2000/svg\""), std::string::npos);
+  EXPECT_NE(text.find("<path id=\"c1\" stroke-width=\""), std::string::npos);
+  EXPECT_NE(text.find("<path id=\"c2\""), std::string::npos);
+  EXPECT_EQ(text.find("<path id=\"c3\""), std::string::npos);  // on page 2
+  // The current page (2) by default, with --format.
+  const fs::path current = dir_ / "current.out";
+  ASSERT_EQ(run("export " + session + " --format svg --out " + current.string()).code, 0);
+  std::ifstream in2(current);
+  const std::string text2((std::istreambuf_iterator<char>(in2)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text2.find("<path id=\"c3\""), std::string::npos);
+  // Bad pages: exit 2, nothing written.
+  const Result none = run("export " + session + " --page 5 --out " + (dir_ / "x.svg").string());
+  EXPECT_EQ(none.code, 2);
+  EXPECT_NE(none.output.find("page 5: no such page; the sketchbook's pages are 1, 2"),
+            std::string::npos)
+      << none.output;
+  EXPECT_FALSE(fs::exists(dir_ / "x.svg"));
+  EXPECT_EQ(run("export " + session + " --page 1 --out " + (dir_ / "x.obj").string()).code, 2);
+  EXPECT_EQ(run("export " + session + " --format pdf --out " + (dir_ / "x.pdf").string()).code, 2);
+}
+
 // The width and height in a PNG's IHDR chunk.
 std::pair<int, int> pngSize(const fs::path& png) {
   std::ifstream in(png, std::ios::binary);
