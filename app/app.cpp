@@ -9,6 +9,7 @@
 #include "skein/error.h"
 #include "skein/render/renderer.h"
 #include "skein/tools/ink/ink_service.h"
+#include "skein/tools/sketchbook/sketchbook.h"
 
 #include <epoxy/gl.h>
 // epoxy first: it replaces the system GL header that GLFW would include.
@@ -268,9 +269,82 @@ bool drawPrompts(DocumentController& doc, WindowState& window, Prompts& prompts)
   return recovered;
 }
 
-void drawPanel(DocumentController& doc, InputController& input, std::array<char, 512>& saveAs) {
+// Paper mode's shapes (pixels) over the frame, under the panel; ImGui works in window units.
+void drawPaperOverlay(const PaperOverlay& overlay, int framebufferWidth) {
+  ImDrawList* draw = ImGui::GetBackgroundDrawList();
+  const float k = ImGui::GetIO().DisplaySize.x / static_cast<float>(std::max(framebufferWidth, 1));
+  auto at = [k](const Vec2& p) {
+    return ImVec2(k * static_cast<float>(p.x()), k * static_cast<float>(p.y()));
+  };
+  for (const PaperShape& shape : overlay.shapes) {
+    std::vector<ImVec2> points;
+    for (const Vec2& p : shape.points) {
+      points.push_back(at(p));
+    }
+    const ImU32 colour = ImGui::ColorConvertFloat4ToU32(
+        {shape.color[0], shape.color[1], shape.color[2], shape.color[3]});
+    if (shape.filled) {
+      draw->AddConvexPolyFilled(points.data(), static_cast<int>(points.size()), colour);
+    } else {
+      draw->AddPolyline(points.data(), static_cast<int>(points.size()), colour,
+                        shape.closed ? ImDrawFlags_Closed : ImDrawFlags_None, k * shape.width);
+    }
+  }
+  if (!overlay.label.empty()) {
+    draw->AddText(at(overlay.labelPx), IM_COL32(90, 90, 96, 255), overlay.label.c_str());
+  }
+}
+
+// The panel's paper-mode section: the mode, the page buttons and automatic rotation.
+void drawPaperPanel(DocumentController& doc, InputController& input, double clockMs) {
+  ImGui::Separator();
+  bool paper = input.paperMode();
+  if (ImGui::Checkbox("Paper (2D sketchbook)  [P]", &paper)) {
+    input.setPaperMode(paper, clockMs);
+  }
+  if (!input.paperMode()) {
+    return;
+  }
+  const tools::sketchbook::Sketchbook book =
+      tools::sketchbook::sketchbookOf(doc.session().document());
+  ImGui::Text("page %d of %zu", book.position(book.current) + 1, book.pages.size());
+  if (ImGui::Button("Flip [F]")) {
+    input.turnPage(PageAction::Flip);
+  }
+  ImGui::SameLine();
+  if (ImGui::Button("Tear [T]")) {
+    input.turnPage(PageAction::Tear);
+  }
+  ImGui::SameLine();
+  if (ImGui::Button("Back [B]")) {
+    input.turnPage(PageAction::LeafBack);
+  }
+  ImGui::SameLine();
+  if (ImGui::Button("Forward [N]")) {
+    input.turnPage(PageAction::LeafForward);
+  }
+  bool autoRotate = book.autoRotate;
+  if (ImGui::Checkbox("Automatic paper rotation  [R]", &autoRotate)) {
+    doc.submit(
+        session::CommandEvent{"paper_auto_rotate", {{"on", autoRotate}}, doc.sessionTime(clockMs)});
+  }
+  ImGui::TextDisabled("drag a page corner: bottom right flips, top right");
+  ImGui::TextDisabled("tears, bottom left leafs back; right drag: zoom and");
+  ImGui::TextDisabled("rotate about the pin; shift+right: pan; O: upright");
+}
+
+// `placedFor`: the mode the panel was last placed for; a change of mode places it again (in paper
+// mode on the right, since the pin and the indicator are in the upper-left corner).
+void drawPanel(DocumentController& doc, InputController& input, std::array<char, 512>& saveAs,
+               double clockMs, std::optional<bool>& placedFor) {
   const session::Session& s = doc.session();
-  ImGui::SetNextWindowPos({12, 12}, ImGuiCond_FirstUseEver);
+  if (placedFor != input.paperMode()) {
+    placedFor = input.paperMode();
+    ImGui::SetNextWindowPos(
+        {input.paperMode() ? ImGui::GetIO().DisplaySize.x - 392 : 12.0f,
+         input.paperMode() ? 110.0f : 12.0f},  // below the top-right corner, which tears
+        ImGuiCond_Always);
+  }
   ImGui::SetNextWindowSize({380, 0}, ImGuiCond_FirstUseEver);
   ImGui::Begin("Skein");
   ImGui::TextWrapped("%s%s", doc.documentPath().filename().string().c_str(),
@@ -316,6 +390,7 @@ void drawPanel(DocumentController& doc, InputController& input, std::array<char,
     ImGui::EndCombo();
   }
   ImGui::Text("%zu curves, %zu events", s.document().curveCount(), s.events().size());
+  drawPaperPanel(doc, input, clockMs);
 
   ImGui::Separator();
   ImGui::TextWrapped("%s", doc.status().c_str());
@@ -389,7 +464,12 @@ int runApp(const AppOptions& options) {
     {
       render::Renderer renderer;
       const render::RenderStyle style;
+      render::RenderStyle paperStyle;  // paper mode: a whiter sheet
+      paperStyle.background = {0.985f, 0.978f, 0.955f, 1.0f};
+      paperStyle.showMeshes = false;  // the sketchbook is 2D: only the page's curves
+      paperStyle.showSurfaces = false;
       std::array<char, 512> saveAs{};
+      std::optional<bool> panelPlacedFor;
       Prompts prompts;
       std::filesystem::path titled = doc.documentPath();
       std::deque<ScriptFrame> pending(script.begin(), script.end());
@@ -415,11 +495,16 @@ int runApp(const AppOptions& options) {
           continue;  // minimised
         }
         input->setViewport(fw, fh);
+        // The input clock; under a script, frames advance it as its events do (16 ms a frame).
+        const double clock =
+            options.inputScript ? std::max(input->latestInputMs(), 16.0 * frame) : nowMs();
+        input->tick(clock);
 
         ImGui_ImplOpenGL3_NewFrame();
         ImGui_ImplGlfw_NewFrame();
         ImGui::NewFrame();
-        drawPanel(doc, *input, saveAs);
+        drawPaperOverlay(input->paperOverlay(), fw);
+        drawPanel(doc, *input, saveAs, clock, panelPlacedFor);
         if (drawPrompts(doc, state, prompts)) {
           // A recovered document: look at it through its own camera, with the same tool.
           const std::size_t choice = input->choiceIndex();
@@ -436,8 +521,8 @@ int runApp(const AppOptions& options) {
 
         render::Overlay overlay;
         overlay.guides = input->sketchGuides();
+        overlay.hiddenCurves = tools::sketchbook::hiddenCurves(doc.session().document());
         // The wet curve dries from pale violet-red to the ink colour; its strokes show faintly.
-        const double clock = options.inputScript ? input->latestInputMs() : nowMs();
         if (const auto wet =
                 tools::ink::wetCurveDisplay(doc.session().document(), doc.sessionTime(clock))) {
           const auto w = static_cast<float>(wet->wetness);
@@ -462,7 +547,8 @@ int runApp(const AppOptions& options) {
           }
         }
         glBindFramebuffer(GL_FRAMEBUFFER, 0);
-        renderer.draw(doc.session().document(), input->viewCamera(), style, overlay);
+        renderer.draw(doc.session().document(), input->viewCamera(),
+                      input->paperMode() ? paperStyle : style, overlay);
         ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
 
         const bool last = options.maxFrames > 0 && frame >= options.maxFrames;

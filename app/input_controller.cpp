@@ -132,9 +132,48 @@ void InputController::redo() {
   }
 }
 
+void InputController::setPaperMode(bool on, double clockMs) {
+  if (on == paper_.enabled() || drag_ != Drag::None) {
+    return;
+  }
+  if (on) {
+    paper_.enter(camera_, document_, clockMs);
+    const std::vector<ToolChoice> choices = toolChoices();
+    for (std::size_t i = 0; i < choices.size(); ++i) {
+      if (choices[i].tool == "auto") {
+        choice_ = i;  // gestures and ink on the page
+        break;
+      }
+    }
+  } else {
+    paper_.leave(camera_, document_, clockMs);
+  }
+}
+
+void InputController::turnPage(PageAction action) {
+  if (paper_.enabled() && drag_ == Drag::None) {
+    paper_.startTurn(action, camera_, document_, lastInputMs_);
+  }
+}
+
+void InputController::tick(double clockMs) {
+  if (drag_ == Drag::None) {
+    paper_.tick(clockMs, camera_, document_);
+  }
+}
+
 void InputController::handle(const InputEvent& e) {
   using Kind = InputEvent::Kind;
   lastInputMs_ = std::max(lastInputMs_, e.timeMs);
+  if (drag_ == Drag::None) {
+    if (e.kind == Kind::Key && e.key == 'p' && !e.modifiers.ctrl) {
+      setPaperMode(!paper_.enabled(), e.timeMs);
+      return;
+    }
+    if (paper_.handle(e, camera_, document_)) {
+      return;  // paper navigation, a page turn, or a paper key
+    }
+  }
   switch (e.kind) {
     case Kind::MouseDown:
       if (drag_ != Drag::None) {

@@ -1,13 +1,15 @@
 #pragma once
 // Turns input into session events: a left drag draws a stroke with the current sketch tool;
 // right drag (or Alt + left) orbits, middle drag (or Shift + right) pans, the wheel dollies;
-// Ctrl+Z / Ctrl+Shift+Z / Ctrl+Y undo and redo, Ctrl+S saves, 1-9 pick a tool choice. The tools
+// Ctrl+Z / Ctrl+Shift+Z / Ctrl+Y undo and redo, Ctrl+S saves, 1-9 pick a tool choice, P toggles
+// paper mode (2D sketching on the sketchbook's page; see paper_mode.h for its input). The tools
 // and their presets come from the session's tool registry; the controller builds no options.
 // The view camera follows navigation live; a camera event is submitted when a navigation
 // gesture ends and before any stroke drawn in a camera the session has not seen.
 
 #include "document_controller.h"
 #include "input_event.h"
+#include "paper_mode.h"
 
 #include "skein/view/camera.h"
 
@@ -55,6 +57,17 @@ class InputController {
   // plane, which faces whatever camera the stroke is drawn in.
   std::vector<Polyline3> sketchGuides() const;
 
+  // Paper mode: on or off (entering it makes the camera the paper camera and picks the auto
+  // tool). `clockMs` is the input clock.
+  bool paperMode() const { return paper_.enabled(); }
+  void setPaperMode(bool on, double clockMs);
+  // Starts an animated page turn (the panel's buttons), in paper mode.
+  void turnPage(PageAction action);
+  // Advances paper mode's animations (page turns, the automatic rotation) to the input clock.
+  void tick(double clockMs);
+  // What paper mode draws over the frame (empty outside it).
+  PaperOverlay paperOverlay() const { return paper_.overlay(camera_, document_); }
+
  private:
   enum class Drag { None, Stroke, Orbit, Pan };
   // The start of a stroke event for the current choice (tool, options, modifiers; no points).
@@ -68,6 +81,7 @@ class InputController {
 
   DocumentController& document_;
   view::Camera camera_;
+  PaperMode paper_;
   std::size_t choice_ = 0;
   Drag drag_ = Drag::None;
   Vec2 last_ = Vec2::Zero();
