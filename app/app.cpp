@@ -269,9 +269,11 @@ bool drawPrompts(DocumentController& doc, WindowState& window, Prompts& prompts)
   return recovered;
 }
 
-// Paper mode's shapes (pixels) over the frame, under the panel; ImGui works in window units.
+// Paper mode's shapes (pixels) over the frame, under the panel or, for a turning sheet, over it;
+// ImGui works in window units.
 void drawPaperOverlay(const PaperOverlay& overlay, int framebufferWidth) {
-  ImDrawList* draw = ImGui::GetBackgroundDrawList();
+  ImDrawList* under = ImGui::GetBackgroundDrawList();
+  ImDrawList* over = ImGui::GetForegroundDrawList();
   const float k = ImGui::GetIO().DisplaySize.x / static_cast<float>(std::max(framebufferWidth, 1));
   auto at = [k](const Vec2& p) {
     return ImVec2(k * static_cast<float>(p.x()), k * static_cast<float>(p.y()));
@@ -283,6 +285,7 @@ void drawPaperOverlay(const PaperOverlay& overlay, int framebufferWidth) {
     }
     const ImU32 colour = ImGui::ColorConvertFloat4ToU32(
         {shape.color[0], shape.color[1], shape.color[2], shape.color[3]});
+    ImDrawList* draw = shape.onTop ? over : under;
     if (shape.filled) {
       draw->AddConvexPolyFilled(points.data(), static_cast<int>(points.size()), colour);
     } else {
@@ -291,7 +294,7 @@ void drawPaperOverlay(const PaperOverlay& overlay, int framebufferWidth) {
     }
   }
   if (!overlay.label.empty()) {
-    draw->AddText(at(overlay.labelPx), IM_COL32(90, 90, 96, 255), overlay.label.c_str());
+    under->AddText(at(overlay.labelPx), IM_COL32(90, 90, 96, 255), overlay.label.c_str());
   }
 }
 

@@ -38,7 +38,7 @@ std::vector<Vec2> circle(const Vec2& centre, double radius, int n = 28) {
   std::vector<Vec2> out;
   for (int i = 0; i < n; ++i) {
     const double a = 2.0 * std::numbers::pi * i / n;
-    out.push_back(centre + radius * Vec2(std::cos(a), std::sin(a)));
+    out.emplace_back(centre + radius * Vec2(std::cos(a), std::sin(a)));
   }
   return out;
 }
@@ -85,7 +85,7 @@ PageFold foldPage(const Vec2& lo, const Vec2& hi, const Vec2& corner, const Vec2
     }
   }
   for (const Vec2& p : out.lifted) {
-    out.flap.push_back(p - 2.0 * side(p) * n);
+    out.flap.emplace_back(p - 2.0 * side(p) * n);
   }
   return out;
 }
@@ -131,7 +131,7 @@ bool PaperMode::busy() const {
   return drag_ != Drag::None || turn_.has_value() || rotation_.has_value();
 }
 
-void PaperMode::submitCamera(const view::Camera& camera, DocumentController& doc, double clockMs) {
+void submitCamera(const view::Camera& camera, DocumentController& doc, double clockMs) {
   const session::Session& s = doc.session();
   if (!s.hasCamera() || !(s.camera() == camera)) {
     doc.submit(session::CameraEvent{camera, doc.sessionTime(clockMs)});
@@ -144,7 +144,7 @@ void PaperMode::finishRotation(view::Camera& camera, DocumentController& doc, do
   submitCamera(camera, doc, clockMs);
 }
 
-Vec2 PaperMode::cornerOf(PageAction action, const view::Camera& camera) const {
+Vec2 cornerOf(PageAction action, const view::Camera& camera) {
   const auto w = static_cast<double>(camera.width);
   const auto h = static_cast<double>(camera.height);
   switch (action) {
@@ -159,7 +159,7 @@ Vec2 PaperMode::cornerOf(PageAction action, const view::Camera& camera) const {
   return {w, h};
 }
 
-Vec2 PaperMode::farPoint(const Vec2& corner, const view::Camera& camera) const {
+Vec2 farPoint(const Vec2& corner, const view::Camera& camera) {
   const Vec2 opposite = Vec2(camera.width, camera.height) - corner;
   return corner + 2.1 * (opposite - corner);  // the fold passes beyond the opposite corner
 }
@@ -392,8 +392,8 @@ PaperOverlay PaperMode::overlay(const view::Camera& camera, const DocumentContro
     if (!fold.lifted.empty()) {
       out.shapes.push_back({fold.lifted, kPageBeneath, true});
       const bool tear = turn_->action == PageAction::Tear;
-      out.shapes.push_back({fold.flap, tear ? kTornBack : kPageBack, true});
-      out.shapes.push_back({fold.flap, {0.45f, 0.43f, 0.40f, 0.6f}, false, true, 1.0f});
+      out.shapes.push_back({fold.flap, tear ? kTornBack : kPageBack, true, false, 1.5f, true});
+      out.shapes.push_back({fold.flap, {0.45f, 0.43f, 0.40f, 0.6f}, false, true, 1.0f, true});
       if (fold.fold.size() == 2) {
         std::vector<Vec2> crease;
         const Vec2 a = fold.fold[0];
@@ -401,9 +401,10 @@ PaperOverlay PaperMode::overlay(const view::Camera& camera, const DocumentContro
         const int teeth = tear ? std::max(2, static_cast<int>((b - a).norm() / 14.0)) : 1;
         const Vec2 across = Vec2(-(b - a).y(), (b - a).x()).normalized() * 5.0;
         for (int i = 0; i <= teeth; ++i) {  // a torn edge is ragged
-          crease.push_back(a + (b - a) * i / teeth + (tear && i % 2 == 1 ? across : Vec2::Zero()));
+          crease.emplace_back(a + (b - a) * i / teeth +
+                              (tear && i % 2 == 1 ? across : Vec2::Zero()));
         }
-        out.shapes.push_back({crease, kShadow, false, false, tear ? 2.0f : 4.0f});
+        out.shapes.push_back({crease, kShadow, false, false, tear ? 2.0f : 4.0f, true});
       }
     }
   }

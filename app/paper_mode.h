@@ -36,6 +36,7 @@ struct PaperShape {
   bool filled = false;  // a filled convex polygon, else a polyline
   bool closed = false;  // a polyline: join the last point to the first
   float width = 1.5f;   // a polyline's width, pixels
+  bool onTop = false;   // drawn over the app's panel too (a turning sheet), else under it
 };
 
 // What paper mode draws over the frame.
@@ -115,9 +116,6 @@ class PaperMode {
     double startMs = 0.0;
   };
   void finishRotation(view::Camera& camera, DocumentController& doc, double clockMs);
-  void submitCamera(const view::Camera& camera, DocumentController& doc, double clockMs);
-  Vec2 cornerOf(PageAction action, const view::Camera& camera) const;
-  Vec2 farPoint(const Vec2& corner, const view::Camera& camera) const;
 
   PaperModeOptions options_;
   bool enabled_ = false;
@@ -130,5 +128,15 @@ class PaperMode {
 
 // The sketchbook command of a page action, as an event at session time `atMs`.
 session::CommandEvent pageCommand(PageAction action, double atMs);
+
+// The viewport corner a page action is dragged from: bottom right (flip, leaf forward), top right
+// (tear), bottom left (leaf back).
+Vec2 cornerOf(PageAction action, const view::Camera& camera);
+
+// Where a page turn from `corner` ends: the fold lies beyond the opposite corner.
+Vec2 farPoint(const Vec2& corner, const view::Camera& camera);
+
+// Submits `camera` as a camera event at input clock `clockMs`, unless the session has it already.
+void submitCamera(const view::Camera& camera, DocumentController& doc, double clockMs);
 
 }  // namespace skein::app

@@ -123,7 +123,7 @@ std::string pageSvg(const document::Document& doc, int page, const SvgOptions& o
   }
   std::ostringstream out;
   out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
-      << "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" viewBox=\"" << num(origin.x())
+      << R"(<svg xmlns="http://www.w3.org/2000/svg" version="1.1" viewBox=")" << num(origin.x())
       << ' ' << num(origin.y()) << ' ' << num(extent.x()) << ' ' << num(extent.y()) << "\" width=\""
       << num(extent.x() * pxPerUnit) << "\" height=\"" << num(extent.y() * pxPerUnit) << "\">\n"
       << "  <!-- Skein sketchbook page " << page << ", " << paths.size()

@@ -155,7 +155,7 @@ std::vector<Vec2> arcPx(const Vec2& centre, double radius, double fromDeg, doubl
 std::vector<Vec2> linePx(const Vec2& a, const Vec2& b, int n = 40) {
   std::vector<Vec2> out;
   for (int i = 0; i < n; ++i) {
-    out.push_back(a + (b - a) * i / (n - 1.0));
+    out.emplace_back(a + (b - a) * i / (n - 1.0));
   }
   return out;
 }

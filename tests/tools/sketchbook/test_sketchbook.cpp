@@ -177,9 +177,9 @@ TEST(Sketchbook, BadCommandsAreClearErrorsAndChangeNothing) {
   rejects(command("page_leaf", {{"page", 7}}), "no page 7; the sketchbook's pages are 1, 2");
   rejects(command("page_leaf", {{"page", 2}}), "open already");
   rejects(command("page_leaf", {{"direction", "forward"}}), "last page");
-  rejects(command("page_leaf", {{"direction", "sideways"}}), "\"back\" or \"forward\"");
-  rejects(command("page_leaf"), "{\"page\": N} or");
-  rejects(command("page_leaf", {{"page", 1}, {"direction", "back"}}), "{\"page\": N} or");
+  rejects(command("page_leaf", {{"direction", "sideways"}}), R"("back" or "forward")");
+  rejects(command("page_leaf"), R"({"page": N} or)");
+  rejects(command("page_leaf", {{"page", 1}, {"direction", "back"}}), R"({"page": N} or)");
   rejects(command("page_leaf", {{"pages", 1}}), "pages");
   rejects(command("paper_auto_rotate", {{"on", "yes"}}), "true or false");
   apply(s, command("page_leaf", {{"page", 1}}));
