@@ -310,7 +310,17 @@ void drawPaperPanel(DocumentController& doc, InputController& input, double cloc
   }
   const tools::sketchbook::Sketchbook book =
       tools::sketchbook::sketchbookOf(doc.session().document());
-  ImGui::Text("page %d of %zu", book.position(book.current) + 1, book.pages.size());
+  ImGui::Text("page %d of %zu:", book.position(book.current) + 1, book.pages.size());
+  for (std::size_t i = 0; i < book.pages.size(); ++i) {  // open any page of the book
+    const int number = book.pages[i];
+    ImGui::SameLine();
+    ImGui::BeginDisabled(number == book.current);
+    const std::string label = std::to_string(i + 1) + "##page" + std::to_string(number);
+    if (ImGui::SmallButton(label.c_str())) {
+      doc.submit(session::CommandEvent{"page_leaf", {{"page", number}}, doc.sessionTime(clockMs)});
+    }
+    ImGui::EndDisabled();
+  }
   if (ImGui::Button("Flip [F]")) {
     input.turnPage(PageAction::Flip);
   }
@@ -524,7 +534,7 @@ int runApp(const AppOptions& options) {
 
         render::Overlay overlay;
         overlay.guides = input->sketchGuides();
-        overlay.hiddenCurves = tools::sketchbook::hiddenCurves(doc.session().document());
+        overlay.hiddenItems = tools::sketchbook::hiddenItems(doc.session().document());
         // The wet curve dries from pale violet-red to the ink colour; its strokes show faintly.
         if (const auto wet =
                 tools::ink::wetCurveDisplay(doc.session().document(), doc.sessionTime(clock))) {

@@ -31,7 +31,7 @@ std::unique_ptr<session::Session> replayAndWarn(const std::filesystem::path& pat
 std::string pngBytes(const session::Session& s, const std::filesystem::path& out,
                      std::optional<int> w, std::optional<int> h) {
   render::Overlay overlay;
-  overlay.hiddenCurves = tools::sketchbook::hiddenCurves(s.document());  // other pages
+  overlay.hiddenItems = tools::sketchbook::hiddenItems(s.document());  // other pages
   return render::encodePng(
       render::renderToImage(s.document(), io::finalCamera(s, w, h), {}, overlay),
       "PNG " + out.string());

@@ -437,8 +437,8 @@ void Renderer::draw(const document::Document& doc, const view::Camera& camera,
   Impl& impl = *impl_;
   FrameGeometry frame;
   std::vector<const Impl::CachedMesh*> meshes;
-  const std::unordered_set<document::Id> hidden(overlay.hiddenCurves.begin(),
-                                                overlay.hiddenCurves.end());
+  const std::unordered_set<document::Id> hidden(overlay.hiddenItems.begin(),
+                                                overlay.hiddenItems.end());
   for (const document::Layer& layer : doc.layers) {
     if (style.showMeshes) {
       for (const document::SceneMesh& sceneMesh : layer.meshes) {
@@ -450,10 +450,16 @@ void Renderer::draw(const document::Document& doc, const view::Camera& camera,
     }
     if (style.showSurfaces) {
       for (const document::Surface& s : layer.surfaces) {
+        if (hidden.contains(s.id)) {
+          continue;
+        }
         appendTriangles(s.vertices, s.triangles, frame.triangles, frame.triangleIndices,
                         frame.bounds);
       }
       for (const document::Volume& v : layer.volumes) {
+        if (hidden.contains(v.id)) {
+          continue;
+        }
         appendTriangles(v.vertices, v.triangles, frame.triangles, frame.triangleIndices,
                         frame.bounds);
       }

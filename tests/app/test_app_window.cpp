@@ -136,4 +136,25 @@ TEST(AppWindow, ThreeStrokesAlongOneArcAndATapMakeOneDryCurve) {
   EXPECT_EQ(replayed->timings().back().outcome.gesture, "tap");
 }
 
+TEST(AppWindow, PaperModeTurnsPagesAndTheJournalReplaysThem) {
+  // Two curves on page 1, a flip dragged from the bottom-right corner, a curve on page 2, B back
+  // to page 1, then a tear dragged from the top-right corner and held (not released).
+  const fs::path dir = skein::testing::freshTestDir();
+  const AppRun run = runAppIn(
+      dir, "--input-script " + (fs::path(SKEIN_TEST_DATA_DIR) / "app_paper_pages.json").string() +
+               " --screenshot " + (dir / "paper.png").string() + " --journal " +
+               (dir / "paper.journal.jsonl").string());
+  ASSERT_EQ(run.exitCode, 0) << run.log;
+  EXPECT_GT(fs::file_size(dir / "paper.png"), 10000U);
+  const auto replayed = skein::io::replaySessionFile(dir / "paper.journal.jsonl");
+  const skein::document::Document& doc = replayed->document();
+  ASSERT_EQ(doc.curveCount(), 3U);
+  const auto* book = doc.toolState.find("sketchbook.book").get();
+  ASSERT_NE(book, nullptr);
+  EXPECT_EQ(book->toJson(), nlohmann::json::parse(
+                                R"({"pages": [1, 2], "current": 1, "next_number": 3,
+                                    "auto_rotate": false})"));
+  EXPECT_EQ(replayed->camera().projection, skein::view::Projection::Orthographic);
+}
+
 }  // namespace

@@ -28,7 +28,7 @@ struct Overlay {
                                   // hidden behind meshes
   std::vector<Polyline3> previewCurves;      // world polylines in the preview colour, never hidden
   std::vector<std::vector<Vec2>> strokes2d;  // viewport-pixel polylines (y down), drawn on top
-  std::vector<document::Id> hiddenCurves;    // document curves not to draw (other sketchbook pages)
+  std::vector<document::Id> hiddenItems;     // curves, surfaces, volumes not to draw (other pages)
 };
 
 class Renderer {

@@ -1,5 +1,7 @@
 #include "skein/tools/sketchbook/sketchbook.h"
 
+#include "skein/document/edit.h"
+
 #include <algorithm>
 #include <set>
 #include <stdexcept>
@@ -65,6 +67,10 @@ std::vector<document::Id> hiddenCurves(const document::Document& doc) {
     }
   }
   return out;
+}
+
+std::vector<document::Id> hiddenItems(const document::Document& doc) {
+  return document::withDependents(doc, hiddenCurves(doc));
 }
 
 std::vector<const document::Curve*> pageCurves(const document::Document& doc, int page) {

@@ -46,6 +46,10 @@ bool onCurrentPage(const document::Document& doc, const document::Curve& curve);
 // The ids of every curve not on the current page, in document order.
 std::vector<document::Id> hiddenCurves(const document::Document& doc);
 
+// hiddenCurves() and what is built on them (the surfaces they bound, the volumes made of those),
+// for the renderer to leave out.
+std::vector<document::Id> hiddenItems(const document::Document& doc);
+
 // The curves of page `page`, in document order.
 std::vector<const document::Curve*> pageCurves(const document::Document& doc, int page);
 
