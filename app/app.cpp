@@ -317,7 +317,7 @@ void drawPaperPanel(DocumentController& doc, InputController& input, double cloc
     ImGui::BeginDisabled(number == book.current);
     const std::string label = std::to_string(i + 1) + "##page" + std::to_string(number);
     if (ImGui::SmallButton(label.c_str())) {
-      doc.submit(session::CommandEvent{"page_leaf", {{"page", number}}, doc.sessionTime(clockMs)});
+      input.openPage(number);
     }
     ImGui::EndDisabled();
   }

@@ -63,6 +63,8 @@ class InputController {
   void setPaperMode(bool on, double clockMs);
   // Starts an animated page turn (the panel's buttons), in paper mode.
   void turnPage(PageAction action);
+  // Opens page `number` of the sketchbook (page_leaf), shown as it was left.
+  void openPage(int number);
   // Advances paper mode's animations (page turns, the automatic rotation) to the input clock.
   void tick(double clockMs);
   // What paper mode draws over the frame (empty outside it).

@@ -127,6 +127,13 @@ void PaperMode::leave(view::Camera& camera, DocumentController& doc, double cloc
   enabled_ = false;
 }
 
+void PaperMode::showOpenedPage(view::Camera& camera, DocumentController& doc, double clockMs) {
+  if (const auto page = tools::sketchbook::currentPageCamera(doc.session().document(), camera)) {
+    camera = *page;
+    submitCamera(camera, doc, clockMs);
+  }
+}
+
 bool PaperMode::busy() const {
   return drag_ != Drag::None || turn_.has_value() || rotation_.has_value();
 }
@@ -331,8 +338,8 @@ void PaperMode::tick(double clockMs, view::Camera& camera, DocumentController& d
     if (t >= 1.0) {
       const Turn done = *turn_;
       turn_.reset();
-      if (done.commit) {
-        doc.submit(pageCommand(done.action, doc.sessionTime(clockMs_)));
+      if (done.commit && doc.submit(pageCommand(done.action, doc.sessionTime(clockMs_)))) {
+        showOpenedPage(camera, doc, clockMs_);
       }
     }
   }

@@ -92,6 +92,9 @@ class PaperMode {
   // submitted at once, so that the status line says why, and nothing moves.
   void startTurn(PageAction action, const view::Camera& camera, DocumentController& doc,
                  double clockMs);
+  // After a page opened: shows it as it was left (sketchbook::currentPageCamera), recorded as a
+  // camera event; a page never seen before keeps the view.
+  void showOpenedPage(view::Camera& camera, DocumentController& doc, double clockMs);
   // True while a page turn or a rotation is animating, or a paper drag is under way.
   bool busy() const;
 

@@ -158,6 +158,18 @@ PaperView interpolatePaperView(const PaperView& a, const PaperView& b, const Vec
   return placed(frame, angle, scale, page, (1.0 - t) * start + t * pivotPx);
 }
 
+std::vector<Vec2> transferPaperPixels(const Camera& from, const Camera& to,
+                                      const std::vector<Vec2>& pixels) {
+  const PaperView a = paperViewOf(from);
+  const PaperView b = paperViewOf(to);
+  std::vector<Vec2> out;
+  out.reserve(pixels.size());
+  for (const Vec2& p : pixels) {
+    out.push_back(pageToPixel(b, pixelToPage(a, p)));
+  }
+  return out;
+}
+
 std::array<Vec2, 3> orientationIndicator(const PaperView& view, const Vec2& centrePx,
                                          double sizePx) {
   // The page's +y on screen, in pixels (y down).

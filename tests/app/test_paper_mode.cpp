@@ -169,6 +169,29 @@ TEST_F(PaperModeTest, AutomaticRotationIsAnimatedAndRecordedAfterThreeSeconds) {
   EXPECT_EQ(session().events().size(), events + 1);
 }
 
+TEST_F(PaperModeTest, APageOpensAsItWasLeft) {
+  key('p');
+  key('r');
+  drag({500, 500}, {1000, 450});
+  const Vec2 pin = view::pinPixel(1600, 1000);
+  drag(pin + Vec2(300, 0), pin + Vec2(300, -150), 20, MouseButton::Right);  // turned, zoomed
+  const view::Camera page1 = session().camera();
+  key('f');
+  wait(40);
+  EXPECT_EQ(session().camera(), page1);  // a new page keeps the view
+  key('o');
+  wait(60);  // upright on page 2
+  drag({500, 500}, {1000, 450});
+  const view::Camera page2 = session().camera();
+  EXPECT_NEAR(view::paperViewOf(page2).angle, 0.0, 1e-9);
+  key('b');
+  wait(40);
+  EXPECT_EQ(session().camera(), page1);  // page 1 as it was left
+  EXPECT_EQ(input_->viewCamera(), page1);
+  input_->openPage(2);
+  EXPECT_EQ(session().camera(), page2);
+}
+
 TEST(PageFold, FoldsTheCornerAlongTheBisector) {
   // Dragging the bottom-right corner (100, 100) of a 100 x 100 page to (60, 60): the fold is the
   // line x + y = 160, which cuts the border at (60, 100) and (100, 60).

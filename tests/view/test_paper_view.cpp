@@ -133,6 +133,17 @@ TEST(PaperView, OrientationIndicatorPointsAlongThePagesUp) {
   expectNear(tipDirection(view800({0, 0}, 1, -kPi / 2)), {1, 0});
 }
 
+TEST(PaperView, TransfersPixelsBetweenPaperCameras) {
+  const Camera a = paperCamera(view800({0, 0}, 100, 0));
+  const Camera b = paperCamera(view800({1, 0}, 200, std::numbers::pi / 2));
+  // Page (1, 1): pixel (500, 200) in a; in b it is 200 px above... turned 90 deg ccw, page +y
+  // points left on screen: 200 px left of the centre, (200, 300).
+  const std::vector<Vec2> moved = transferPaperPixels(a, b, {{500, 200}, {400, 300}});
+  expectNear(moved[0], {200, 300}, 1e-9);
+  expectNear(moved[1], pageToPixel(view800({1, 0}, 200, std::numbers::pi / 2), {0, 0}), 1e-9);
+  EXPECT_THROW(transferPaperPixels(a, Camera{}, {{1, 1}}), InputError);
+}
+
 TEST(PaperView, WrapAngle) {
   EXPECT_NEAR(wrapAngle(3 * kPi / 2), -kPi / 2, 1e-12);
   EXPECT_NEAR(wrapAngle(-3 * kPi / 2), kPi / 2, 1e-12);

@@ -9,6 +9,7 @@
 #include "skein/view/camera.h"
 
 #include <array>
+#include <vector>
 
 namespace skein::view {
 
@@ -83,6 +84,12 @@ PaperView interpolatePaperView(const PaperView& a, const PaperView& b, const Vec
 // whose tip points where the page's up (+y) points on screen; pixels, tip first.
 std::array<Vec2, 3> orientationIndicator(const PaperView& view, const Vec2& centrePx,
                                          double sizePx);
+
+// Pixels of a stroke drawn in paper camera `from` as paper camera `to` sees the same page points
+// (for inking across a paper rotation: a wet curve's estimate lives in its camera's pixels).
+// Throws InputError when either camera is not a paper camera.
+std::vector<Vec2> transferPaperPixels(const Camera& from, const Camera& to,
+                                      const std::vector<Vec2>& pixels);
 
 // `radians` wrapped into (-pi, pi].
 double wrapAngle(double radians);

@@ -24,6 +24,12 @@ void Sketchbook::validate() const {
     throw std::logic_error("sketchbook: the current page " + std::to_string(current) +
                            " is not in the book");
   }
+  for (const auto& [page, paper] : views) {
+    if (!seen.contains(page)) {
+      throw std::logic_error("sketchbook: a view of page " + std::to_string(page) +
+                             ", which is not in the book");
+    }
+  }
 }
 
 int Sketchbook::position(int number) const {
@@ -32,10 +38,37 @@ int Sketchbook::position(int number) const {
 }
 
 nlohmann::json toJson(const Sketchbook& book) {
-  return {{"pages", book.pages},
-          {"current", book.current},
-          {"next_number", book.nextNumber},
-          {"auto_rotate", book.autoRotate}};
+  nlohmann::json out = {{"pages", book.pages},
+                        {"current", book.current},
+                        {"next_number", book.nextNumber},
+                        {"auto_rotate", book.autoRotate}};
+  if (!book.views.empty()) {
+    nlohmann::json views = nlohmann::json::object();
+    for (const auto& [page, v] : book.views) {
+      views[std::to_string(page)] = {
+          {"centre", {v.centre.x(), v.centre.y()}}, {"scale", v.scale}, {"angle", v.angle}};
+    }
+    out["views"] = std::move(views);
+  }
+  return out;
+}
+
+std::optional<view::Camera> currentPageCamera(const document::Document& doc,
+                                              const view::Camera& like) {
+  const Sketchbook book = sketchbookOf(doc);
+  const auto it = book.views.find(book.current);
+  if (it == book.views.end() || !view::isPaperCamera(like)) {
+    return std::nullopt;
+  }
+  view::PaperView v = it->second;
+  v.width = like.width;
+  v.height = like.height;
+  view::PaperNavigationOptions navigation;
+  navigation.eyeHeight = like.eye.z();
+  view::Camera c = view::paperCamera(v, navigation);
+  c.nearClip = like.nearClip;
+  c.farClip = like.farClip;
+  return c;
 }
 
 Sketchbook sketchbookOf(const document::Document& doc) {

@@ -23,8 +23,10 @@ void setState(document::Edit& edit, const std::string& key, document::EngineData
 }
 
 // The edit that leaves the current page: the wet curve dries, the page's curves get their page
-// stamped, and tool state naming them is cleared. `book` loses the page when it is blank.
-document::Edit leavePage(const document::Document& doc, Sketchbook& book) {
+// stamped, and tool state naming them is cleared. `book` loses the page when it is blank, and
+// keeps the paper view it is left in.
+document::Edit leavePage(const ToolContext& context, Sketchbook& book) {
+  const document::Document& doc = context.document;
   document::Edit edit = ink::dryWetCurve(doc);
   std::vector<document::Id> ids;
   for (const document::Curve* c : pageCurves(doc, book.current)) {
@@ -54,6 +56,9 @@ document::Edit leavePage(const document::Document& doc, Sketchbook& book) {
   }
   if (ids.empty()) {
     std::erase(book.pages, book.current);  // a blank page is not kept
+    book.views.erase(book.current);
+  } else if (view::isPaperCamera(context.camera)) {
+    book.views[book.current] = view::paperViewOf(context.camera);
   }
   return edit;
 }
@@ -112,7 +117,7 @@ document::Edit SketchbookTool::command(const ToolContext& context, const std::st
                        " is blank and the last page; there is nothing to save by flipping it");
     }
     const int next = last ? -1 : book.pages[static_cast<std::size_t>(at) + 1];
-    edit = leavePage(doc, book);
+    edit = leavePage(context, book);
     open(book, next);
     edit.label = "flip page";
   } else if (name == "page_tear") {
@@ -130,6 +135,7 @@ document::Edit SketchbookTool::command(const ToolContext& context, const std::st
     edit.removals = document::withDependents(doc, ids);
     edit.stateChanges = document::clearStateReferring(doc, edit.removals);
     std::erase(book.pages, book.current);
+    book.views.erase(book.current);
     open(book, next);
     edit.label = "tear page";
   } else if (name == "page_leaf") {
@@ -165,7 +171,7 @@ document::Edit SketchbookTool::command(const ToolContext& context, const std::st
       }
       target = book.pages[static_cast<std::size_t>(to)];
     }
-    edit = leavePage(doc, book);
+    edit = leavePage(context, book);
     open(book, target);
     edit.label = "leaf to page " + std::to_string(target);
   } else if (name == "paper_auto_rotate") {

@@ -204,6 +204,31 @@ TEST(Sketchbook, ReplayGivesTheSameDocument) {
   EXPECT_FALSE(book(replayed).autoRotate);
 }
 
+TEST(Sketchbook, EachPageKeepsTheViewItWasLeftIn) {
+  session::Session s = paperSession();
+  apply(s, inkArc({0, 0}, 1000.0));
+  view::PaperView turned = paper();
+  turned.angle = 0.5;
+  turned.scale = 300.0;
+  apply(s, session::CameraEvent{view::paperCamera(turned), 1500.0});
+  apply(s, command("page_flip", nlohmann::json::object(), 2000.0));  // page 1 left turned
+  apply(s, session::CameraEvent{view::paperCamera(paper()), 2500.0});
+  EXPECT_FALSE(currentPageCamera(s.document(), s.camera()));  // page 2 was never left
+  apply(s, inkArc({1, 0}, 3000.0));
+  apply(s, command("page_leaf", {{"direction", "back"}}, 4000.0));  // page 2 left upright
+  const std::optional<view::Camera> back = currentPageCamera(s.document(), s.camera());
+  ASSERT_TRUE(back);
+  EXPECT_NEAR(view::paperViewOf(*back).angle, 0.5, 1e-12);
+  EXPECT_NEAR(view::paperViewOf(*back).scale, 300.0, 1e-9);
+  apply(s, session::CameraEvent{*back, 4100.0});
+  apply(s, command("page_leaf", {{"page", 2}}, 5000.0));
+  EXPECT_NEAR(view::paperViewOf(*currentPageCamera(s.document(), s.camera())).angle, 0.0, 1e-12);
+  // A page left in a perspective view keeps the view it had; a torn page's view goes.
+  apply(s, command("page_tear", nlohmann::json::object(), 6000.0));
+  EXPECT_FALSE(book(s).views.contains(2));
+  EXPECT_TRUE(book(s).views.contains(1));
+}
+
 // The first corpus stroke of a gesture class, its bounding box centred at `centre`.
 document::Stroke gestureAt(const std::string& label, const Vec2& centre) {
   document::Stroke s = gestures::corpus::generateClass(label).front().stroke;

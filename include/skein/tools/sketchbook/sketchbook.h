@@ -7,9 +7,12 @@
 // its curves when the book leaves it. Curves of other pages are hidden: not drawn, and not seen by
 // the gesture queries (scratch-out, lasso).
 #include "skein/document/document.h"
+#include "skein/view/paper_view.h"
 
 #include <nlohmann/json.hpp>
 
+#include <map>
+#include <optional>
 #include <vector>
 
 namespace skein::tools::sketchbook {
@@ -23,10 +26,13 @@ struct Sketchbook {
   int current = 1;            // the page open on the desk
   int nextNumber = 2;         // the number the next new page gets (numbers are never reused)
   bool autoRotate = true;     // automatic paper rotation after a pause (Fig. 8)
+  // The paper view each page was left in (when the book left it in a paper camera), so that a
+  // page opens as it was left; the app turns it into a camera event.
+  std::map<int, view::PaperView> views;
   bool operator==(const Sketchbook&) const = default;
 
   // Throws std::logic_error unless pages are distinct, positive and below nextNumber, and hold
-  // `current`.
+  // `current`, and views are of pages in the book.
   void validate() const;
   // The position of page `number` in book order, or -1.
   int position(int number) const;
@@ -52,6 +58,12 @@ std::vector<document::Id> hiddenItems(const document::Document& doc);
 
 // The curves of page `page`, in document order.
 std::vector<const document::Curve*> pageCurves(const document::Document& doc, int page);
+
+// The camera that shows the current page as it was left, for a viewport of `like`'s size and with
+// its eye height and clip range; nullopt when the page has no view or `like` is not a paper
+// camera.
+std::optional<view::Camera> currentPageCamera(const document::Document& doc,
+                                              const view::Camera& like);
 
 // Throws std::logic_error when the book is invalid or a curve names a page it does not have.
 void validateSketchbook(const document::Document& doc);

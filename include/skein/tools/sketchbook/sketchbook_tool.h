@@ -8,8 +8,9 @@
 //   page_leaf {"page": N}   open page N, or {"direction": "back" | "forward"} the page before or
 //                           after the current one in book order;
 //   paper_auto_rotate {"on": true | false}   switch automatic paper rotation (Fig. 8).
-// Leaving a page stamps its page on its curves, dries the wet curve, and clears tool state that
-// names them (a lasso selection); a blank page that is left is dropped from the book.
+// Leaving a page stamps its page on its curves, dries the wet curve, clears tool state that names
+// them (a lasso selection), and keeps the paper view it is left in (in a paper camera); a blank
+// page that is left is dropped from the book.
 #include "skein/tools/sketchbook/sketchbook.h"
 #include "skein/tools/tool.h"
 
