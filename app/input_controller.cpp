@@ -159,7 +159,7 @@ void InputController::turnPage(PageAction action) {
 void InputController::openPage(int number) {
   if (drag_ == Drag::None && !paper_.busy() &&
       document_.submit(session::CommandEvent{"page_leaf", {{"page", number}}, nowMs()})) {
-    paper_.showOpenedPage(camera_, document_, lastInputMs_);
+    showOpenedPage(camera_, document_, lastInputMs_);
   }
 }
 

@@ -127,7 +127,7 @@ void PaperMode::leave(view::Camera& camera, DocumentController& doc, double cloc
   enabled_ = false;
 }
 
-void PaperMode::showOpenedPage(view::Camera& camera, DocumentController& doc, double clockMs) {
+void showOpenedPage(view::Camera& camera, DocumentController& doc, double clockMs) {
   if (const auto page = tools::sketchbook::currentPageCamera(doc.session().document(), camera)) {
     camera = *page;
     submitCamera(camera, doc, clockMs);

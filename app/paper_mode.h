@@ -92,9 +92,6 @@ class PaperMode {
   // submitted at once, so that the status line says why, and nothing moves.
   void startTurn(PageAction action, const view::Camera& camera, DocumentController& doc,
                  double clockMs);
-  // After a page opened: shows it as it was left (sketchbook::currentPageCamera), recorded as a
-  // camera event; a page never seen before keeps the view.
-  void showOpenedPage(view::Camera& camera, DocumentController& doc, double clockMs);
   // True while a page turn or a rotation is animating, or a paper drag is under way.
   bool busy() const;
 
@@ -138,6 +135,10 @@ Vec2 cornerOf(PageAction action, const view::Camera& camera);
 
 // Where a page turn from `corner` ends: the fold lies beyond the opposite corner.
 Vec2 farPoint(const Vec2& corner, const view::Camera& camera);
+
+// After a page opened: shows it as it was left (sketchbook::currentPageCamera), recorded as a
+// camera event; a page never seen before keeps the view.
+void showOpenedPage(view::Camera& camera, DocumentController& doc, double clockMs);
 
 // Submits `camera` as a camera event at input clock `clockMs`, unless the session has it already.
 void submitCamera(const view::Camera& camera, DocumentController& doc, double clockMs);

@@ -151,9 +151,11 @@ TEST(AppWindow, PaperModeTurnsPagesAndTheJournalReplaysThem) {
   ASSERT_EQ(doc.curveCount(), 3U);
   const auto* book = doc.toolState.find("sketchbook.book").get();
   ASSERT_NE(book, nullptr);
-  EXPECT_EQ(book->toJson(), nlohmann::json::parse(
-                                R"({"pages": [1, 2], "current": 1, "next_number": 3,
-                                    "auto_rotate": false})"));
+  nlohmann::json state = book->toJson();
+  EXPECT_EQ(state["views"].size(), 2U) << state;  // both pages were left in the paper view
+  state.erase("views");
+  EXPECT_EQ(state, nlohmann::json::parse(R"({"pages": [1, 2], "current": 1, "next_number": 3,
+                                             "auto_rotate": false})"));
   EXPECT_EQ(replayed->camera().projection, skein::view::Projection::Orthographic);
 }
 
