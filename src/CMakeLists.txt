@@ -49,11 +49,14 @@ skein_area(base SOURCES error.cpp file_access.cpp)
 skein_area(json SOURCES json/json_depth.cpp json/json_reader.cpp json/json_vec.cpp DEPENDS base)
 skein_area(geometry
   SOURCES geometry/plane.cpp geometry/plane_grid.cpp geometry/bspline.cpp geometry/curve_fit.cpp
-          geometry/stroke_average.cpp
+          geometry/stroke_average.cpp geometry/principal_axis.cpp geometry/extruded_surface.cpp
+          geometry/surface_crossings.cpp geometry/ray_triangulation.cpp geometry/curve_splice.cpp
   DEPENDS base)
 skein_area(view
-  SOURCES view/camera.cpp view/framing.cpp view/navigation.cpp view/paper_view.cpp
-          view/paper_rotation.cpp
+  SOURCES view/camera.cpp view/framing.cpp view/navigation.cpp view/epipolar_geometry.cpp
+          view/epipolar_matching.cpp view/symmetric_reconstruction.cpp
+          view/two_view_reconstruction.cpp view/stroke_projection.cpp view/sketchability.cpp
+          view/auto_tumble.cpp view/paper_view.cpp view/paper_rotation.cpp
   DEPENDS geometry)
 skein_area(mesh
   SOURCES mesh/triangle_mesh.cpp mesh/primitives.cpp mesh/mesh_file_check.cpp mesh/mesh_import.cpp
@@ -68,9 +71,9 @@ skein_area(cache SOURCES cache/derived_cache.cpp DEPENDS document scene)
 skein_area(tools
   SOURCES tools/tool.cpp tools/preview.cpp tools/stroke_operation.cpp tools/tool_registry.cpp
           tools/plane/plane_tool.cpp tools/ink/drying.cpp tools/ink/wet_curve.cpp
-          tools/ink/ink_service.cpp tools/ink/ink_tool.cpp tools/gestures/gesture_recognizer.cpp
-          tools/gestures/auto_tool.cpp tools/sketchbook/sketchbook.cpp
-          tools/sketchbook/sketchbook_tool.cpp
+          tools/ink/ink_service.cpp tools/ink/curve_join.cpp tools/ink/ink_tool.cpp
+          tools/gestures/gesture_recognizer.cpp tools/gestures/auto_tool.cpp
+          tools/sketchbook/sketchbook.cpp tools/sketchbook/sketchbook_tool.cpp
   DEPENDS cache json)
 skein_area(session SOURCES session/mesh_source.cpp session/session.cpp session/auto_rotation.cpp
   DEPENDS tools)
