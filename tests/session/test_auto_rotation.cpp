@@ -97,6 +97,13 @@ TEST(AutoRotation, NotWhenSomethingElseHappenedFirst) {
     EXPECT_FALSE(dueAutoRotation(s, 10000.0));
   }
   {
+    Session s = paperSession();  // oversketching a dry curve: not the first stroke of a curve
+    s.apply(inkStroke(horizontal(), 1000.0));
+    s.apply(inkStroke(horizontal(), 11000.0));
+    ASSERT_EQ(s.document().curveCount(), 1U);
+    EXPECT_FALSE(dueAutoRotation(s, 20000.0));
+  }
+  {
     Session s = paperSession();  // an untimed stroke: no pause to measure
     s.apply(inkStroke(horizontal(), std::nullopt));
     EXPECT_FALSE(pendingAutoRotation(s));
@@ -116,7 +123,14 @@ TEST(AutoRotation, SwitchedOffAndOnAgain) {
   s.apply(inkStroke(horizontal(), 1000.0));
   EXPECT_FALSE(dueAutoRotation(s, 10000.0));
   s.apply(CommandEvent{"paper_auto_rotate", {{"on", true}}, 10000.0});
-  s.apply(inkStroke(horizontal(), 11000.0));  // a new curve (the first one dried long ago)
+  // A new curve, 300 px lower (the same line again would oversketch the dry first one).
+  std::vector<Vec2> lower = horizontal();
+  for (Vec2& p : lower) {
+    p.y() -= 300;
+  }
+  s.apply(inkStroke(lower, 11000.0));
+  ASSERT_EQ(s.document().curveCount(), 2U);
+  EXPECT_FALSE(dueAutoRotation(s, 14399.0));
   ASSERT_TRUE(dueAutoRotation(s, 14400.0));
   EXPECT_EQ(dueAutoRotation(s, 14400.0)->curve, "c2");
 }

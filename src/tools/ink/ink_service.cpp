@@ -3,6 +3,7 @@
 #include "skein/error.h"
 #include "skein/geometry/bounding_box.h"
 #include "skein/tools/ink/wet_curve.h"
+#include "skein/tools/sketchbook/sketchbook.h"
 
 #include <algorithm>
 
@@ -178,8 +179,9 @@ std::vector<Candidate> candidates(const ToolContext& context, const std::string&
   const auto* wet = context.document.toolState.get<WetCurve>(kWetCurveKey);
   for (const document::Curve& c : context.document.layer(layer).curves) {
     const auto* spline = c.data.get<WorldSpline>(kSplineKey);
-    if (c.tool != tool || spline == nullptr || spline->spline.degree != 3) {
-      continue;
+    if (c.tool != tool || spline == nullptr || spline->spline.degree != 3 ||
+        !sketchbook::onCurrentPage(context.document, c)) {
+      continue;  // not a curve of this tool, or on another page of the sketchbook
     }
     std::optional<SeenCurve> seen =
         seenBy(context.camera, spline->spline, c.points, lo, hi, margin);

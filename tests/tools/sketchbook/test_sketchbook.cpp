@@ -204,6 +204,20 @@ TEST(Sketchbook, ReplayGivesTheSameDocument) {
   EXPECT_FALSE(book(replayed).autoRotate);
 }
 
+TEST(Sketchbook, StrokesDoNotOversketchCurvesOfOtherPages) {
+  for (const bool flipped : {false, true}) {
+    session::Session s = paperSession();
+    apply(s, inkArc({0, 0}, 1000.0, "auto"));
+    apply(s, command("ink_dry", nlohmann::json::object(), 2000.0));
+    if (flipped) {
+      apply(s, command("page_flip", nlohmann::json::object(), 2500.0));
+    }
+    // The same arc again, long after: an oversketch of c1 on its page, a new curve on another.
+    apply(s, inkArc({0, 0}, 20000.0, "auto"));
+    EXPECT_EQ(s.document().curveCount(), flipped ? 2U : 1U) << s.timings().back().outcome.detail;
+  }
+}
+
 TEST(Sketchbook, EachPageKeepsTheViewItWasLeftIn) {
   session::Session s = paperSession();
   apply(s, inkArc({0, 0}, 1000.0));

@@ -5,7 +5,7 @@
 // the page its "sketchbook.page" data names, or, without one, to the current page: new curves
 // land on the current page with no help from the tools that draw them, and a page is stamped on
 // its curves when the book leaves it. Curves of other pages are hidden: not drawn, and not seen by
-// the gesture queries (scratch-out, lasso).
+// the gesture queries (scratch-out, lasso) or by inking (oversketch, repair, connection).
 #include "skein/document/document.h"
 #include "skein/view/paper_view.h"
 
