@@ -51,6 +51,7 @@ skein_area(geometry
   SOURCES geometry/plane.cpp geometry/plane_grid.cpp geometry/bspline.cpp geometry/curve_fit.cpp
           geometry/stroke_average.cpp geometry/principal_axis.cpp geometry/extruded_surface.cpp
           geometry/surface_crossings.cpp geometry/ray_triangulation.cpp geometry/curve_splice.cpp
+          geometry/arc_length.cpp
   DEPENDS base)
 skein_area(view
   SOURCES view/camera.cpp view/framing.cpp view/navigation.cpp view/epipolar_geometry.cpp

@@ -1,5 +1,7 @@
 #include "skein/geometry/curve_splice.h"
 
+#include "skein/geometry/arc_length.h"
+
 #include "bspline_basis.h"
 #include "skein/error.h"
 
@@ -73,18 +75,7 @@ struct ArcPoints {
     }
   }
   double length() const { return arc.back(); }
-  VecN<Dim> at(double s) const {
-    if (!(s > 0.0)) {
-      return points.front();
-    }
-    if (!(s < length())) {
-      return points.back();
-    }
-    const auto i =
-        static_cast<std::size_t>(std::upper_bound(arc.begin(), arc.end(), s) - arc.begin());
-    const double f = (s - arc[i - 1]) / (arc[i] - arc[i - 1]);
-    return (1.0 - f) * points[i - 1] + f * points[i];
-  }
+  VecN<Dim> at(double s) const { return pointAtArcLength(points, arc, s); }
 };
 
 // A kept curve continued past its ends along its end tangents, walked at unit speed from the

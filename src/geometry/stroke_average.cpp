@@ -1,5 +1,7 @@
 #include "skein/geometry/stroke_average.h"
 
+#include "skein/geometry/arc_length.h"
+
 #include "skein/error.h"
 
 #include <algorithm>
@@ -18,28 +20,12 @@ struct ArcPolyline {
   PolylineN<Dim> points;
   std::vector<double> arc;
 
-  explicit ArcPolyline(PolylineN<Dim> p) : points(std::move(p)), arc(points.size(), 0.0) {
-    for (std::size_t i = 1; i < points.size(); ++i) {
-      arc[i] = arc[i - 1] + (points[i] - points[i - 1]).norm();
-    }
-  }
+  explicit ArcPolyline(PolylineN<Dim> p) : points(std::move(p)), arc(cumulativeArcLength(points)) {}
 
   double length() const { return arc.back(); }
 
   // The point at arc length s (clamped).
-  VecN<Dim> at(double s) const {
-    if (!(s > 0.0)) {
-      return points.front();
-    }
-    if (!(s < length())) {
-      return points.back();
-    }
-    const auto it = std::upper_bound(arc.begin(), arc.end(), s);
-    const std::size_t i = static_cast<std::size_t>(it - arc.begin());
-    const double h = arc[i] - arc[i - 1];
-    const double f = h > 0.0 ? (s - arc[i - 1]) / h : 0.0;
-    return (1.0 - f) * points[i - 1] + f * points[i];
-  }
+  VecN<Dim> at(double s) const { return pointAtArcLength(points, arc, s); }
 
   // The arc length of the closest point to p (the first one on a tie).
   double project(const VecN<Dim>& p) const {

@@ -1,6 +1,7 @@
 #include "epipolar_matching.h"
 
 #include "skein/error.h"
+#include "skein/geometry/arc_length.h"
 
 #include <algorithm>
 #include <cmath>
@@ -9,18 +10,7 @@
 namespace skein::view::detail {
 
 Vec2 ArcStroke::at(double s) const {
-  const geometry::Polyline2& p = *points;
-  if (s <= 0.0) {
-    return p.front();
-  }
-  if (s >= arc.back()) {
-    return p.back();
-  }
-  const auto it = std::upper_bound(arc.begin(), arc.end(), s);
-  const auto i = static_cast<std::size_t>(it - arc.begin()) - 1;
-  const double len = arc[i + 1] - arc[i];
-  const double u = len > 0 ? (s - arc[i]) / len : 0.0;
-  return p[i] + u * (p[i + 1] - p[i]);
+  return geometry::pointAtArcLength(*points, arc, s);
 }
 
 Vec2 ArcStroke::tangent(double s, double window) const {
@@ -160,10 +150,7 @@ geometry::Polyline2 smoothStroke(const geometry::Polyline2& stroke, double sigma
   if (!(sigmaPx > 0.0) || stroke.size() < 3) {
     return stroke;
   }
-  std::vector<double> arc(stroke.size(), 0.0);
-  for (std::size_t i = 1; i < stroke.size(); ++i) {
-    arc[i] = arc[i - 1] + (stroke[i] - stroke[i - 1]).norm();
-  }
+  const std::vector<double> arc = geometry::cumulativeArcLength(stroke);
   geometry::Polyline2 out(stroke.size());
   std::size_t lo = 0;
   for (std::size_t i = 0; i < stroke.size(); ++i) {

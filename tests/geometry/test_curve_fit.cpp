@@ -385,6 +385,23 @@ TEST(CurveFit, DegenerateInputs) {
   EXPECT_NEAR((line.curve.evaluate(line.curve.startParameter()) - Vec2(0, 0)).norm(), 0, 1e-6);
   EXPECT_NEAR((line.curve.evaluate(line.curve.endParameter()) - Vec2(10, 0)).norm(), 0, 1e-6);
   EXPECT_NEAR(line.curve.evaluate(3.0).y(), 0.0, 1e-9);
+  // Short strokes of a few samples (a quick dab of the pen) stay on their chord: no loop.
+  for (const Polyline2& dab : {Polyline2{{5, 5}, {8, 5}}, Polyline2{{5, 5}, {5.5, 5.2}},
+                               Polyline2{{5, 5}, {6, 5}, {7, 5.5}}, Polyline2{{0, 0}, {3, 1}}}) {
+    const CurveFit<2> fit = fitCurve(dab);
+    fit.curve.validate();
+    double chord = 0.0;
+    for (std::size_t i = 1; i < dab.size(); ++i) {
+      chord += (dab[i] - dab[i - 1]).norm();
+    }
+    const Polyline2 samples = fit.curve.sample(200);
+    double length = 0.0;
+    for (std::size_t i = 1; i < samples.size(); ++i) {
+      length += (samples[i] - samples[i - 1]).norm();
+    }
+    EXPECT_LE(length, 1.05 * chord) << dab.size() << " samples, chord " << chord;
+    EXPECT_LE(fit.maxError, 0.5);
+  }
 }
 
 TEST(CurveFit, IsDeterministic) {

@@ -1,5 +1,7 @@
 #include "skein/tools/gestures/gesture_recognizer.h"
 
+#include "skein/geometry/arc_length.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -44,30 +46,6 @@ double cross(const Vec2& a, const Vec2& b) {
 
 double signedAngle(const Vec2& a, const Vec2& b) {
   return std::atan2(cross(a, b), a.dot(b));
-}
-
-// Cumulative arc length of a polyline (first entry 0).
-std::vector<double> arcLengths(const std::vector<Vec2>& pts) {
-  std::vector<double> s(pts.size(), 0.0);
-  for (std::size_t i = 1; i < pts.size(); ++i) {
-    s[i] = s[i - 1] + (pts[i] - pts[i - 1]).norm();
-  }
-  return s;
-}
-
-// The point at arc length `target` along a polyline with cumulative arc lengths `s`.
-Vec2 pointAtArc(const std::vector<Vec2>& pts, const std::vector<double>& s, double target) {
-  const auto it = std::lower_bound(s.begin(), s.end(), target);
-  if (it == s.begin()) {
-    return pts.front();
-  }
-  if (it == s.end()) {
-    return pts.back();
-  }
-  const auto j = static_cast<std::size_t>(it - s.begin());
-  const double seg = s[j] - s[j - 1];
-  const double u = seg > 0.0 ? (target - s[j - 1]) / seg : 0.0;
-  return pts[j - 1] + u * (pts[j] - pts[j - 1]);
 }
 
 // Points at equal arc-length spacing along the polyline (first and last kept), then smoothed
@@ -190,7 +168,7 @@ struct Loop {
 
 Loop findLoop(const std::vector<Vec2>& q) {
   Loop loop;
-  const std::vector<double> qs = arcLengths(q);
+  const std::vector<double> qs = geometry::cumulativeArcLength(q);
   const std::size_t n = q.size();
   std::size_t bestI = 0;
   std::size_t bestJ = 0;
@@ -362,7 +340,7 @@ Gesture recognizeGesture(const document::Stroke& stroke, const GestureContext& c
     pts.push_back(raw.back());
     progress.back() = arcSoFar;
   }
-  const std::vector<double> s = arcLengths(pts);
+  const std::vector<double> s = geometry::cumulativeArcLength(pts);
   f.samples = static_cast<int>(pts.size());
   f.pathLength = s.back();
   const double chord = (raw.back() - raw.front()).norm();
@@ -390,7 +368,7 @@ Gesture recognizeGesture(const document::Stroke& stroke, const GestureContext& c
   // Resampled, smoothed polyline: turning and cusps.
   const double spacing = std::max(f.pathLength / 96.0, minSpacing);
   const std::vector<Vec2> q = resample(pts, s, spacing);
-  const std::vector<double> qs = arcLengths(q);
+  const std::vector<double> qs = geometry::cumulativeArcLength(q);
   // Turning leaves out the ends, where the pen lands and lifts with short hooks that can turn
   // by anything up to 180 degrees.
   const double endTrim = std::min(std::max(0.04 * f.pathLength, px(3.0)), 0.15 * f.pathLength);
@@ -479,8 +457,8 @@ Gesture recognizeGesture(const document::Stroke& stroke, const GestureContext& c
   {
     const double qLength = qs.back();
     const double trim = 0.08 * qLength;
-    const Vec2 a = pointAtArc(q, qs, trim);
-    const Vec2 b = pointAtArc(q, qs, qLength - trim);
+    const Vec2 a = geometry::pointAtArcLength(q, qs, trim);
+    const Vec2 b = geometry::pointAtArcLength(q, qs, qLength - trim);
     const double inner = (b - a).norm();
     f.straightness = qLength > 0.0 ? inner / std::max(qLength - 2.0 * trim, 1e-9) : 1.0;
     if (inner > 1e-9) {
