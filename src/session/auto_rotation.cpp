@@ -8,8 +8,8 @@ namespace skein::session {
 std::optional<AutoRotation> pendingAutoRotation(const Session& session,
                                                 const AutoRotationOptions& options) {
   const document::Document& doc = session.document();
-  if (!tools::sketchbook::sketchbookOf(doc).autoRotate || !session.hasCamera() ||
-      !view::isPaperCamera(session.camera()) || session.events().empty()) {
+  if (!session.hasCamera() || !tools::sketchbook::autoRotationApplies(doc, session.camera()) ||
+      session.events().empty()) {
     return std::nullopt;
   }
   const auto* stroke = std::get_if<StrokeEvent>(&session.events().back());

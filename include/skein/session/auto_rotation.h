@@ -8,6 +8,7 @@
 // other event comes first. The core only says when and to what; the app animates the turn and
 // records it as a camera event, so replay reproduces it. Nothing here reads a clock.
 #include "skein/session/session.h"
+#include "skein/tools/sketchbook/sketchbook.h"
 #include "skein/view/camera.h"
 #include "skein/view/paper_rotation.h"
 #include "skein/view/paper_view.h"
@@ -17,7 +18,9 @@
 namespace skein::session {
 
 struct AutoRotationOptions {
-  double pauseMs = 3000.0;       // the pause after a curve's first stroke (the designer's 3 s)
+  // The pause after a curve's first stroke (the designer's 3 s); the ink's first-stroke hold
+  // (ink::InkOptions::rotationPauseMs) has the same default.
+  double pauseMs = tools::sketchbook::kAutoRotationPauseMs;
   view::ComfortOptions comfort;  // the comfortable directions (see paper_rotation.h)
   view::PaperNavigationOptions navigation;
 };

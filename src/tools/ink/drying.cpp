@@ -16,7 +16,11 @@ double dryAtMs(const std::vector<StrokeSpan>& strokes, const DryingOptions& opti
   } else if (strokes.size() >= 2) {
     lapse = options.lapseFactor * (last.startMs - strokes[strokes.size() - 2].startMs);
   }
-  return last.endMs + std::max(lapse, options.minimumLapseMs);
+  lapse = std::max(lapse, options.minimumLapseMs);
+  if (strokes.size() == 1) {
+    lapse += options.firstStrokeHoldMs;
+  }
+  return last.endMs + lapse;
 }
 
 double wetness(const std::vector<StrokeSpan>& strokes, std::optional<double> nowMs,

@@ -3,9 +3,13 @@
 #include "skein/error.h"
 #include "skein/geometry/bounding_box.h"
 #include "skein/tools/ink/wet_curve.h"
+#include "skein/tools/plane/plane_tool.h"
 #include "skein/tools/sketchbook/sketchbook.h"
+#include "skein/view/paper_view.h"
 
 #include <algorithm>
+#include <cmath>
+#include <numbers>
 
 namespace skein::tools::ink {
 namespace {
@@ -45,24 +49,94 @@ document::Curve curveThrough(Polyline3 points, const InkOptions& options) {
   return c;
 }
 
+// Whether two planes are one (normals parallel either way round, each point on the other), to
+// rounding: a plane given by another point or a normal computed from another camera is the same.
+bool samePlane(const geometry::Plane& a, const geometry::Plane& b) {
+  const Vec3 na = a.normal.normalized();
+  const Vec3 nb = b.normal.normalized();
+  const double offset = 1e-9 * (1.0 + a.point.norm() + b.point.norm());
+  return std::abs(na.dot(nb)) >= 1.0 - 1e-12 && std::abs(na.dot(b.point - a.point)) <= offset &&
+         std::abs(nb.dot(a.point - b.point)) <= offset;
+}
+
+// Whether `camera` sees the plane well at the world points: each in front of it, its viewing ray
+// within maxAngleDeg of the plane's normal (see InkOptions::maxPlaneViewAngleDeg).
+bool seesPlaneWell(const view::Camera& camera, const geometry::Plane& plane,
+                   const Polyline3& points, double maxAngleDeg) {
+  const double minCos = std::cos(maxAngleDeg * std::numbers::pi / 180.0);
+  const Vec3 n = plane.normal.normalized();
+  const bool perspective = camera.projection == view::Projection::Perspective;
+  for (const Vec3& p : points) {
+    if (perspective && !(camera.viewDepth(p) > 0.0)) {
+      return false;
+    }
+    const Vec3 d = perspective ? Vec3((p - camera.eye).normalized()) : camera.forward();
+    if (!(std::abs(d.dot(n)) >= minCos)) {
+      return false;
+    }
+  }
+  return true;
+}
+
+// The sketch surface a stroke is drawn on: the tool's name for it, and the plane when it is one.
+struct Surface {
+  const std::string& name;
+  const std::optional<geometry::Plane>& plane;
+};
+
+// The wet curve a stroke would refine, and whether its pixels must be mapped into the wet
+// curve's camera first (drawn in another view of the same plane).
+struct Refinable {
+  const WetCurve* wet = nullptr;
+  bool mapped = false;
+};
+
 // The wet curve of the document, when it is the one a stroke of (tool, surface, camera) at
-// `atMs` would refine.
-const WetCurve* refinable(const ToolContext& context, const std::string& layer,
-                          std::string_view tool, const std::string& surface,
-                          const InkOptions& options) {
+// `atMs` would refine: the same tool, layer and surface (on a plane: the same plane; otherwise the
+// same name and camera), not dry yet; from another camera only on a plane both cameras see well
+// at the stroke's points `world`.
+Refinable refinable(const ToolContext& context, const std::string& layer, std::string_view tool,
+                    const Surface& surface, const Polyline3& world, const InkOptions& options) {
   const auto* wet = context.document.toolState.get<WetCurve>(kWetCurveKey);
-  if (wet == nullptr || wet->tool != tool || wet->surface != surface ||
-      !(wet->camera == context.camera)) {
-    return nullptr;
+  if (wet == nullptr || wet->tool != tool || wet->plane.has_value() != surface.plane.has_value()) {
+    return {};
+  }
+  if (surface.plane ? !samePlane(*wet->plane, *surface.plane) : wet->surface != surface.name) {
+    return {};
   }
   const document::Layer* on = context.document.layerOf(wet->curve);
   if (on == nullptr || on->name != layer) {
-    return nullptr;
+    return {};
   }
-  if (!context.atMs || *context.atMs > dryAtMs(wet->spans, options.drying)) {
-    return nullptr;  // dried before this stroke began (an untimed stroke comes long after)
+  if (!context.atMs ||
+      *context.atMs > dryAtMs(wet->spans, wetCurveDrying(context.document, *wet, options))) {
+    return {};  // dried before this stroke began (an untimed stroke comes long after)
   }
-  return wet;
+  if (wet->camera == context.camera) {
+    return {wet, false};
+  }
+  if (!surface.plane ||
+      !seesPlaneWell(context.camera, *surface.plane, world, options.maxPlaneViewAngleDeg) ||
+      !seesPlaneWell(wet->camera, *surface.plane, world, options.maxPlaneViewAngleDeg)) {
+    return {};  // another view of a surface that is no plane, or a plane seen near edge-on
+  }
+  return {wet, true};
+}
+
+// The stroke's pixels as the wet curve's camera sees the same points of the plane (`world`, the
+// stroke's points on it): between two paper cameras the page mapping, otherwise the projection of
+// the points.
+std::vector<Vec2> intoWetCamera(const view::Camera& camera, const WetCurve& wet,
+                                const std::vector<Vec2>& pixels, const Polyline3& world) {
+  if (view::isPaperCamera(camera) && view::isPaperCamera(wet.camera)) {
+    return view::transferPaperPixels(camera, wet.camera, pixels);
+  }
+  std::vector<Vec2> out;
+  out.reserve(world.size());
+  for (const Vec3& p : world) {
+    out.emplace_back(wet.camera.project(p).head<2>());
+  }
+  return out;
 }
 
 // The wet curve made dry: the same curve without its faint stroke curves.
@@ -332,10 +406,19 @@ document::Edit dryWetCurve(const document::Document& doc) {
   return edit;
 }
 
+DryingOptions wetCurveDrying(const document::Document& doc, const WetCurve& wet,
+                             const InkOptions& options) {
+  DryingOptions d = options.drying;
+  if (sketchbook::autoRotationApplies(doc, wet.camera)) {
+    d.firstStrokeHoldMs += options.rotationPauseMs;
+  }
+  return d;
+}
+
 double wetCurveWetness(const document::Document& doc, std::optional<double> nowMs,
                        const InkOptions& options) {
   const auto* wet = doc.toolState.get<WetCurve>(kWetCurveKey);
-  return wet == nullptr ? 0.0 : wetness(wet->spans, nowMs, options.drying);
+  return wet == nullptr ? 0.0 : wetness(wet->spans, nowMs, wetCurveDrying(doc, *wet, options));
 }
 
 std::optional<WetCurveDisplay> wetCurveDisplay(const document::Document& doc,
@@ -346,7 +429,7 @@ std::optional<WetCurveDisplay> wetCurveDisplay(const document::Document& doc,
   if (c == nullptr) {
     return std::nullopt;
   }
-  const double w = wetness(wet->spans, nowMs, options.drying);
+  const double w = wetness(wet->spans, nowMs, wetCurveDrying(doc, *wet, options));
   if (w <= 0.0) {
     return std::nullopt;
   }
@@ -359,11 +442,14 @@ std::optional<WetCurveDisplay> wetCurveDisplay(const document::Document& doc,
   return d;
 }
 
-document::Edit inkStroke(const ToolContext& context, const ToolRequest& request,
-                         std::string_view tool, const std::string& surface, const std::string& type,
-                         const Projector& project, const InkOptions& options) {
+namespace {
+
+document::Edit inkStrokeOn(const ToolContext& context, const ToolRequest& request,
+                           std::string_view tool, const Surface& surface, const std::string& type,
+                           const Projector& project, const InkOptions& options) {
   const std::vector<Vec2> pixels = request.stroke.distinctPositions();
-  project(pixels);  // every sample must reach the surface; the error names the one that does not
+  // Every sample must reach the surface; the error names the one that does not.
+  const Polyline3 world = project(pixels);
   const geometry::Polyline2 samples = pixelsOf(pixels);
   const StrokeSpan span{context.atMs.value_or(0.0),
                         context.atMs.value_or(0.0) + request.stroke.points.back().timeMs};
@@ -373,22 +459,35 @@ document::Edit inkStroke(const ToolContext& context, const ToolRequest& request,
 
   document::Edit edit;
   edit.label = std::string(tool) + " stroke";
-  const WetCurve* wet = refinable(context, request.layer, tool, surface, options);
+  const Refinable r = refinable(context, request.layer, tool, surface, world, options);
+  const WetCurve* wet = r.wet;
+  // The stroke in the wet curve's pixels: as drawn, or, from another view of its plane, mapped
+  // into its camera through the plane (and fitted there again, to be aligned with it).
+  geometry::Polyline2 wetSamples;
+  std::optional<geometry::StrokeEstimate<2>> mappedOwn;
+  if (wet != nullptr && r.mapped) {
+    wetSamples = pixelsOf(intoWetCamera(context.camera, *wet, pixels, world));
+    mappedOwn = geometry::startEstimate<2>(wetSamples, options.average);
+  }
   if (wet != nullptr) {
-    const geometry::StrokeAlignment a =
-        geometry::alignStroke<2>(wet->estimate.curve, own.curve, options.average);
+    const geometry::StrokeAlignment a = geometry::alignStroke<2>(
+        wet->estimate.curve, mappedOwn ? mappedOwn->curve : own.curve, options.average);
     if (!a.overlaps() || a.meanDistance > options.alongDistance) {
       wet = nullptr;  // drawn elsewhere: a new curve
     }
   }
   if (wet != nullptr) {
-    // Refine the wet curve in place.
+    // Refine the wet curve in place, in its camera's pixels.
     WetCurve next = *wet;
-    next.estimate = geometry::refineEstimate<2>(wet->estimate, samples, options.average);
+    next.estimate = geometry::refineEstimate<2>(wet->estimate, mappedOwn ? wetSamples : samples,
+                                                options.average);
     next.spans.push_back(span);
     const document::Curve& old = *context.document.findCurve(wet->curve);
+    const std::vector<Vec2> estimatePx = polylineOf(next.estimate.curve, options.polylineTolerance);
     document::Curve c =
-        curveThrough(project(polylineOf(next.estimate.curve, options.polylineTolerance)), options);
+        curveThrough(mappedOwn ? plane::projectOntoPlane(wet->camera, estimatePx, *wet->plane)
+                               : project(estimatePx),
+                     options);
     c.id = old.id;
     c.tool = old.tool;
     c.type = old.type;
@@ -433,7 +532,8 @@ document::Edit inkStroke(const ToolContext& context, const ToolRequest& request,
   if (context.atMs) {
     // Wet until it dries: later strokes along it refine it.
     c.data.set(kStrokeCurvesKey, document::makeData(kStrokeCurvesKey, StrokeCurves{{ownCurve}}));
-    WetCurve next{newId, std::string(tool), surface, context.camera, {span}, own};
+    WetCurve next{newId, std::string(tool), surface.name, surface.plane, context.camera, {span},
+                  own};
     edit.stateChanges.push_back({kWetCurveKey, document::makeData(kWetCurveKey, next)});
   } else if (!dry.stateChanges.empty()) {
     edit.stateChanges = dry.stateChanges;  // an untimed stroke is long after: nothing stays wet
@@ -469,6 +569,24 @@ document::Edit inkStroke(const ToolContext& context, const ToolRequest& request,
   }
   edit.additions.push_back({request.layer, 0, std::move(c)});
   return edit;
+}
+
+}  // namespace
+
+document::Edit inkStroke(const ToolContext& context, const ToolRequest& request,
+                         std::string_view tool, const std::string& surface, const std::string& type,
+                         const Projector& project, const InkOptions& options) {
+  const std::optional<geometry::Plane> none;
+  return inkStrokeOn(context, request, tool, Surface{surface, none}, type, project, options);
+}
+
+document::Edit inkStroke(const ToolContext& context, const ToolRequest& request,
+                         std::string_view tool, const geometry::Plane& plane,
+                         const std::string& type, const Projector& project,
+                         const InkOptions& options) {
+  static const std::string name = "plane";
+  const std::optional<geometry::Plane> on = plane;
+  return inkStrokeOn(context, request, tool, Surface{name, on}, type, project, options);
 }
 
 }  // namespace skein::tools::ink

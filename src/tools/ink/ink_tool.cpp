@@ -30,8 +30,10 @@ document::Edit InkTool::apply(const ToolContext& context, const ToolRequest& req
   const Projector project = [&context, &plane](const std::vector<Vec2>& pixels) {
     return plane::projectOntoPlane(context.camera, pixels, plane);
   };
-  // The wet curve belongs to one camera (checked by the service), and so to one view plane.
-  document::Edit edit = inkStroke(context, request, name(), "view_plane", "planar", project, ink);
+  // The surface is the view plane itself, compared as a plane: a roll of the camera (the paper
+  // turned) keeps the view direction and so the plane, and a stroke after it refines the wet
+  // curve; another view direction is another plane.
+  document::Edit edit = inkStroke(context, request, name(), plane, "planar", project, ink);
   stages.emplace_back(
       "ink",
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());

@@ -19,8 +19,11 @@ nlohmann::json splineJson(const geometry::BSpline<Dim>& s) {
 }  // namespace
 
 bool WetCurve::operator==(const WetCurve& o) const {
-  return curve == o.curve && tool == o.tool && surface == o.surface && camera == o.camera &&
-         spans == o.spans && estimate.curve == o.estimate.curve &&
+  const bool samePlane =
+      plane.has_value() == o.plane.has_value() &&
+      (!plane || (plane->point == o.plane->point && plane->normal == o.plane->normal));
+  return curve == o.curve && tool == o.tool && surface == o.surface && samePlane &&
+         camera == o.camera && spans == o.spans && estimate.curve == o.estimate.curve &&
          estimate.weights == o.estimate.weights && estimate.strokeCount == o.estimate.strokeCount;
 }
 
@@ -29,11 +32,17 @@ nlohmann::json toJson(const WetCurve& wet) {
   for (const StrokeSpan& s : wet.spans) {
     spans.push_back({s.startMs, s.endMs});
   }
-  return {{"curve", wet.curve},
-          {"tool", wet.tool},
-          {"stroke_times_ms", spans},
-          {"stroke_count", wet.estimate.strokeCount},
-          {"estimate_px", splineJson(wet.estimate.curve)}};
+  nlohmann::json out = {{"curve", wet.curve},
+                        {"tool", wet.tool},
+                        {"stroke_times_ms", spans},
+                        {"stroke_count", wet.estimate.strokeCount},
+                        {"estimate_px", splineJson(wet.estimate.curve)}};
+  if (wet.plane) {
+    const Vec3& p = wet.plane->point;
+    const Vec3& n = wet.plane->normal;
+    out["plane"] = {{"point", {p.x(), p.y(), p.z()}}, {"normal", {n.x(), n.y(), n.z()}}};
+  }
+  return out;
 }
 
 std::vector<document::Id> referencesOf(const WetCurve& wet) {

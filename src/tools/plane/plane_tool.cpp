@@ -3,10 +3,8 @@
 #include "skein/error.h"
 #include "skein/geometry/plane_grid.h"
 
-#include <array>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <string>
 
 namespace skein::tools::plane {
@@ -43,18 +41,9 @@ void requireEyeOffPlane(const view::Camera& camera, const geometry::Plane& plane
   }
 }
 
-// The sketch surface's name for the ink service: the plane, exactly (strokes refine only a wet
-// curve drawn on the same plane).
-std::string surfaceName(const geometry::Plane& plane) {
-  std::array<char, 160> text{};
-  std::snprintf(text.data(), text.size(), "plane %.17g %.17g %.17g / %.17g %.17g %.17g",
-                plane.point.x(), plane.point.y(), plane.point.z(), plane.normal.x(),
-                plane.normal.y(), plane.normal.z());
-  return text.data();
-}
-
 // One inked stroke on the plane (see ink_service.h): fitted, refining the wet curve drawn along
-// it on the same plane, or a new curve.
+// it on the same plane (compared as a plane; from another camera too, when both see it well), or
+// a new curve.
 document::Edit inkOnPlane(const ToolContext& context, const ToolRequest& request,
                           std::string_view tool, const geometry::Plane& plane,
                           const ink::InkOptions& options, StageTimes& stages) {
@@ -62,8 +51,7 @@ document::Edit inkOnPlane(const ToolContext& context, const ToolRequest& request
   const ink::Projector project = [&context, &plane](const std::vector<Vec2>& pixels) {
     return projectOntoPlane(context.camera, pixels, plane);
   };
-  document::Edit edit =
-      ink::inkStroke(context, request, tool, surfaceName(plane), "planar", project, options);
+  document::Edit edit = ink::inkStroke(context, request, tool, plane, "planar", project, options);
   stages.emplace_back("ink", msSince(start));
   return edit;
 }

@@ -132,4 +132,8 @@ void validateSketchbook(const document::Document& doc) {
   }
 }
 
+bool autoRotationApplies(const document::Document& doc, const view::Camera& camera) {
+  return sketchbookOf(doc).autoRotate && view::isPaperCamera(camera);
+}
+
 }  // namespace skein::tools::sketchbook

@@ -51,8 +51,10 @@ struct AutoToolOptions {
 class AutoTool final : public Tool {
  public:
   std::string_view name() const override { return "auto"; }
-  // 2: ink strokes oversketch, repair and connect to dry curves.
-  int version() const override { return 2; }
+  // 2: ink strokes oversketch, repair and connect to dry curves. 3: a wet curve is refined from
+  // another view of its plane (after the paper turned), and a first stroke in the paper holds
+  // through the automatic rotation's pause.
+  int version() const override { return 3; }
   std::string label() const override { return "Auto (gestures + ink)"; }
   std::size_t minStrokePositions() const override { return 1; }  // a click is a tap
   std::vector<std::string> optionNames() const override { return ink_.optionNames(); }

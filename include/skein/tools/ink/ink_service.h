@@ -10,9 +10,12 @@
 
 #include "skein/document/edit.h"
 #include "skein/geometry/curve_splice.h"
+#include "skein/geometry/plane.h"
 #include "skein/geometry/stroke_average.h"
 #include "skein/tools/ink/curve_join.h"
 #include "skein/tools/ink/drying.h"
+#include "skein/tools/ink/wet_curve.h"
+#include "skein/tools/sketchbook/sketchbook.h"
 #include "skein/tools/tool_context.h"
 
 #include <functional>
@@ -39,6 +42,18 @@ struct InkOptions {
                                       // splice, so that its fit follows the curve, not chords
   double onSurfaceDistance = 1.0;  // px: a dry curve lies on the stroke's sketch surface when the
                                    // surface point under each of its pixels is this close to it
+  // ms: while automatic paper rotation applies to a wet curve's first stroke
+  // (sketchbook::autoRotationApplies: on, drawn in the paper camera), that stroke's lapse is this
+  // pause plus the usual one (drying.firstLapseMs), so the curve is still wet when the paper has
+  // turned (session::AutoRotationOptions::pauseMs has the same default, the designer's 3 s).
+  double rotationPauseMs = sketchbook::kAutoRotationPauseMs;
+  // degrees: on a sketch plane, a stroke drawn in another camera than the wet curve's refines it
+  // (mapped into the wet curve's pixels through the plane) only when both cameras see the plane
+  // at most this far from head-on at every point of the stroke. Farther, towards edge-on, the
+  // plane is foreshortened by more than cos 70 = 0.34 (a pixel spans 3 of a head-on view's), so
+  // a pixel's noise or the 25 px "along" distance would mean three times as much across the
+  // plane in one view as in the other.
+  double maxPlaneViewAngleDeg = 70.0;
 };
 
 // Maps stroke pixels to world points on the tool's sketch surface; throws InputError naming the
@@ -55,11 +70,28 @@ document::Edit inkStroke(const ToolContext& context, const ToolRequest& request,
                          std::string_view tool, const std::string& surface, const std::string& type,
                          const Projector& project, const InkOptions& options = {});
 
+// inkStroke() for a tool whose sketch surface is `plane` (`project` maps pixels onto it): the
+// surface is the plane itself, compared as a plane (normal either way round, offset, to rounding),
+// not by the camera or the point it was given by. A stroke drawn in another camera than the wet
+// curve's, on the same plane, refines it when both cameras see the plane well
+// (InkOptions::maxPlaneViewAngleDeg): its pixels are mapped into the wet curve's camera through
+// the plane (view::transferPaperPixels between two paper cameras) and averaged there.
+document::Edit inkStroke(const ToolContext& context, const ToolRequest& request,
+                         std::string_view tool, const geometry::Plane& plane,
+                         const std::string& type, const Projector& project,
+                         const InkOptions& options = {});
+
+// The drying rule of the document's wet curve `wet`: options.drying, and while automatic paper
+// rotation applies to its first stroke (sketchbook::autoRotationApplies with its camera), a first
+// stroke held rotationPauseMs longer.
+DryingOptions wetCurveDrying(const document::Document& doc, const WetCurve& wet,
+                             const InkOptions& options = {});
+
 // The edit that dries the wet curve now (the tap gesture): its stroke curves go and the tool
 // state is cleared. Empty when nothing is wet.
 document::Edit dryWetCurve(const document::Document& doc);
 
-// How wet the document's wet curve is at `nowMs` (0 when none), for drawing.
+// How wet the document's wet curve is at `nowMs` (0 when none), for drawing (by wetCurveDrying).
 double wetCurveWetness(const document::Document& doc, std::optional<double> nowMs,
                        const InkOptions& options = {});
 

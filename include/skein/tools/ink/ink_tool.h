@@ -19,8 +19,10 @@ struct InkToolOptions final : ToolOptions {
 class InkTool final : public Tool {
  public:
   std::string_view name() const override { return "ink"; }
-  // 2: strokes oversketch, repair and connect to dry curves.
-  int version() const override { return 2; }
+  // 2: strokes oversketch, repair and connect to dry curves. 3: a wet curve is refined from
+  // another view of its plane (after the paper turned), and a first stroke in the paper holds
+  // through the automatic rotation's pause.
+  int version() const override { return 3; }
   std::string label() const override { return "Ink (view plane)"; }
   std::vector<std::string> optionNames() const override { return {"point"}; }
   OptionsPtr parseOptions(const json::JsonReader& options) const override;

@@ -1,15 +1,19 @@
 #pragma once
 // The wet curve of multi-stroke inking, kept in the document's tool state under "ink.wet": the
 // curve being refined, its strokes' times, the camera and sketch surface they were drawn on, and
-// the 2D estimate (the weighted average of the strokes, in that camera's pixels).
+// the 2D estimate (the weighted average of the strokes, in that camera's pixels). On a sketch
+// plane, strokes drawn in another camera (the paper turned, the view moved) are mapped into the
+// wet curve's camera through the plane before they refine it.
 
 #include "skein/document/engine_data.h"
+#include "skein/geometry/plane.h"
 #include "skein/geometry/stroke_average.h"
 #include "skein/tools/ink/drying.h"
 #include "skein/view/camera.h"
 
 #include <nlohmann/json.hpp>
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -26,7 +30,9 @@ struct WetCurve {
   document::Id curve;                    // the wet curve in the document
   std::string tool;                      // the tool that draws it ("plane", "ink", ...)
   std::string surface;                   // which sketch surface of that tool (its options)
-  view::Camera camera;                   // the camera every stroke of it was drawn in
+  std::optional<geometry::Plane> plane;  // the surface, when it is a plane (then it names it)
+  view::Camera camera;                   // the camera its estimate is in (its first stroke's);
+                                         // on a plane, later strokes may come from other views
   std::vector<StrokeSpan> spans;         // its strokes' times, oldest first
   geometry::StrokeEstimate<2> estimate;  // the averaged 2D curve, in the camera's pixels
 

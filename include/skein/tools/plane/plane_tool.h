@@ -56,8 +56,10 @@ std::unique_ptr<StrokeOperation> planePreviewOperation(const Tool& tool, const T
 class PlaneTool final : public Tool {
  public:
   std::string_view name() const override { return "plane"; }
-  // 2: strokes are inked (fitted, multi-stroke) instead of projected sample by sample.
-  int version() const override { return 2; }
+  // 2: strokes are inked (fitted, multi-stroke) instead of projected sample by sample. 3: a wet
+  // curve is refined from another camera that sees the same plane well, and a first stroke in
+  // the paper camera holds through the automatic rotation's pause.
+  int version() const override { return 3; }
   std::string label() const override { return "Plane"; }
   std::vector<std::string> optionNames() const override { return {"plane"}; }
   OptionsPtr parseOptions(const json::JsonReader& options) const override;
@@ -77,8 +79,10 @@ class PlaneTool final : public Tool {
 class ViewPlaneTool final : public Tool {
  public:
   std::string_view name() const override { return "view_plane"; }
-  // 2: strokes are inked (fitted, multi-stroke) instead of projected sample by sample.
-  int version() const override { return 2; }
+  // 2: strokes are inked (fitted, multi-stroke) instead of projected sample by sample. 3: a wet
+  // curve is refined from another camera that sees the same plane well, and a first stroke in
+  // the paper camera holds through the automatic rotation's pause.
+  int version() const override { return 3; }
   std::string label() const override { return "View plane"; }
   std::vector<std::string> optionNames() const override { return {"point"}; }
   OptionsPtr parseOptions(const json::JsonReader& options) const override;

@@ -21,6 +21,12 @@ namespace skein::tools::sketchbook {
 inline constexpr const char* kBookKey = "sketchbook.book";
 inline constexpr const char* kPageKey = "sketchbook.page";
 
+// The pause after a curve's first stroke before the paper turns itself (ms): the designer's 3 s
+// (ILoveSketch, Fig. 8; it was 2 x the stroke's duration). Automatic rotation waits this long
+// (session::AutoRotationOptions), and the ink of that stroke holds this much longer
+// (ink::InkOptions), so that the strokes after the rotation still refine it.
+inline constexpr double kAutoRotationPauseMs = 3000.0;
+
 struct Sketchbook {
   std::vector<int> pages{1};  // page numbers in book order, oldest first; holds `current`
   int current = 1;            // the page open on the desk
@@ -64,6 +70,12 @@ std::vector<const document::Curve*> pageCurves(const document::Document& doc, in
 // camera.
 std::optional<view::Camera> currentPageCamera(const document::Document& doc,
                                               const view::Camera& like);
+
+// Whether automatic paper rotation applies to a stroke drawn in `camera`: the book's automatic
+// rotation is on and the camera is the paper's (view::isPaperCamera). The one predicate that both
+// the rotation (session::pendingAutoRotation) and the ink's drying (a first stroke holds through
+// the pause) use.
+bool autoRotationApplies(const document::Document& doc, const view::Camera& camera);
 
 // Throws std::logic_error when the book is invalid or a curve names a page it does not have.
 void validateSketchbook(const document::Document& doc);
