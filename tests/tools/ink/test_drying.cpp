@@ -31,5 +31,20 @@ TEST(Drying, OneStrokeUsesTheFirstLapseAndAFixedTimeoutReplacesTheRhythm) {
   EXPECT_THROW(dryAtMs({}), std::logic_error);
 }
 
+TEST(Drying, TheFirstStrokeHoldLengthensOnlyASingleStrokesLapse) {
+  // The automatic rotation's hold (3 s) comes on top of the first lapse, with a fixed timeout
+  // too, and not once a second stroke has set the rhythm.
+  DryingOptions held;
+  held.firstStrokeHoldMs = 3000.0;
+  const std::vector<StrokeSpan> one = {{100, 400}};
+  EXPECT_DOUBLE_EQ(dryAtMs(one, held), 400 + 1500 + 3000);
+  EXPECT_DOUBLE_EQ(wetness(one, 400.0 + 4500.0 / 2, held), 0.5);
+  const std::vector<StrokeSpan> two = {{0, 300}, {700, 1000}};
+  EXPECT_DOUBLE_EQ(dryAtMs(two, held), 1000 + 2 * 700);
+  held.fixedTimeoutMs = 800.0;
+  EXPECT_DOUBLE_EQ(dryAtMs(one, held), 400 + 800 + 3000);
+  EXPECT_DOUBLE_EQ(dryAtMs(two, held), 1000 + 800);
+}
+
 }  // namespace
 }  // namespace skein::tools::ink

@@ -405,6 +405,108 @@ TEST(PlaneTool, StrokesAlongTheWetCurveRefineItInPlace) {
   }
 }
 
+// The wet curve after the events, checked: the document is valid after each.
+const ink::WetCurve* applyAll(session::Session& s, const std::vector<session::Event>& events) {
+  for (const session::Event& e : events) {
+    s.apply(e);
+    s.document().validate();
+  }
+  return s.document().toolState.get<ink::WetCurve>(ink::kWetCurveKey);
+}
+
+TEST(PlaneTool, AnotherCameraOnTheSamePlaneRefinesTheWetCurveAnEdgeOnOneDoesNot) {
+  // The plane y = 0 seen from {1, 3, 5} (53 to 62 degrees off its normal over the curve); a stroke
+  // along a known curve on it, then a second one from a camera moved a little (at most 57): the
+  // second is mapped into the first camera through the plane and refines the same curve. From a
+  // camera 80 degrees off the normal (near edge-on, past
+  // InkOptions::maxPlaneViewAngleDeg = 70; 78 to 85 over the curve), it does not.
+  const view::Camera first = view::Camera::lookAt({1, 3, 5}, {0, 0, 0}, {0, 1, 0}, 40, 1280, 800);
+  const view::Camera moved =
+      view::Camera::lookAt({1.5, 3.4, 4.6}, {0.1, 0, 0}, {0, 1, 0}, 40, 1280, 800);
+  const view::Camera edgeOn =
+      view::Camera::lookAt({0, 0.9, 5.1}, {0, 0, 0}, {0, 1, 0}, 40, 1280, 800);
+  const Vec3 point(0, 0, 0);
+  const std::vector<Vec3> truth = curveInPlane(point, {1, 0, 0}, {0, 0, 1}, 900);
+  const nlohmann::json ground = planeOptions(point, {0, 1, 0});
+  {
+    session::Session s = sessionWithCamera(first);
+    const ink::WetCurve* wet = applyAll(s, {timedStroke(first, truth, "plane", ground, 1000, 1),
+                                            session::CameraEvent{moved, 2000.0},
+                                            timedStroke(moved, truth, "plane", ground, 2500, 2)});
+    ASSERT_EQ(s.document().curveCount(), 1U);
+    ASSERT_NE(wet, nullptr);
+    EXPECT_EQ(wet->spans.size(), 2U);
+    EXPECT_TRUE(wet->camera == first);
+    EXPECT_EQ(s.document().layers[0].curves[0].strokes.size(), 2U);
+    // In the first camera's pixels (where the estimate is; sigma = 1 px a stroke), within the
+    // bounds of the three strokes of one camera above: 0.75 px RMS, 3.5 px at worst both ways.
+    const std::vector<Vec3> seen = inPixels(first, s.document().layers[0].curves[0].points);
+    const std::vector<Vec3> seenTruth = inPixels(first, dense(point, {1, 0, 0}, {0, 0, 1}, 300));
+    EXPECT_LE(rmsFrom(seen, seenTruth), 0.75);
+    EXPECT_LE(farthestFrom(seen, seenTruth), 3.5);
+    EXPECT_LE(farthestFrom(seenTruth, seen), 3.5);
+    session::Session replayed(session::SceneSpec{});
+    replayed.applyAll(s.events());
+    EXPECT_EQ(replayed.document(), s.document());
+  }
+  {
+    session::Session s = sessionWithCamera(first);
+    const ink::WetCurve* wet = applyAll(s, {timedStroke(first, truth, "plane", ground, 1000, 1),
+                                            session::CameraEvent{edgeOn, 2000.0},
+                                            timedStroke(edgeOn, truth, "plane", ground, 2500, 2)});
+    // Not refined: a new wet curve, or (run along the first, now dry) an oversketch of it.
+    EXPECT_TRUE(wet == nullptr || wet->spans.size() == 1U);
+  }
+  {
+    // Another plane from the moved camera: a new curve.
+    session::Session s = sessionWithCamera(first);
+    const ink::WetCurve* wet = applyAll(
+        s,
+        {timedStroke(first, truth, "plane", ground, 1000, 1), session::CameraEvent{moved, 2000.0},
+         timedStroke(moved, truth, "plane", planeOptions({0, 0.3, 0}, {0, 1, 0}), 2500, 2)});
+    EXPECT_EQ(s.document().curveCount(), 2U);
+    ASSERT_NE(wet, nullptr);
+    EXPECT_EQ(wet->spans.size(), 1U);
+  }
+}
+
+TEST(ViewPlaneTool, ARollOfTheCameraKeepsTheViewPlaneAndRefinesAnOrbitDoesNot) {
+  // The view plane through the origin is the same plane after a roll of the camera about its
+  // view direction (the surface is the plane, not the camera); an orbit gives another plane.
+  const view::Camera first = view::Camera::lookAt({1, 3, 5}, {0, 0, 0}, {0, 1, 0}, 40, 1280, 800);
+  view::Camera rolled = first;
+  const double a = 25.0 * std::numbers::pi / 180.0;
+  rolled.up = std::cos(a) * first.trueUp() + std::sin(a) * first.right();
+  const view::Camera orbit =
+      view::Camera::lookAt({1.3, 3, 4.8}, {0, 0, 0}, {0, 1, 0}, 40, 1280, 800);
+  const nlohmann::json options{{"point", {0.0, 0.0, 0.0}}};
+  const std::vector<Vec3> onPlane = curveInPlane({0, 0, 0}, first.right(), first.trueUp(), 900);
+  {
+    session::Session s = sessionWithCamera(first);
+    const ink::WetCurve* wet =
+        applyAll(s, {timedStroke(first, onPlane, "view_plane", options, 1000, 1),
+                     session::CameraEvent{rolled, 2000.0},
+                     timedStroke(rolled, onPlane, "view_plane", options, 2500, 2)});
+    ASSERT_EQ(s.document().curveCount(), 1U);
+    ASSERT_NE(wet, nullptr);
+    EXPECT_EQ(wet->spans.size(), 2U);
+    const std::vector<Vec3> seen = inPixels(first, s.document().layers[0].curves[0].points);
+    const std::vector<Vec3> seenTruth =
+        inPixels(first, dense({0, 0, 0}, first.right(), first.trueUp(), 300));
+    EXPECT_LE(rmsFrom(seen, seenTruth), 0.75);
+    EXPECT_LE(farthestFrom(seen, seenTruth), 3.5);
+    EXPECT_LE(farthestFrom(seenTruth, seen), 3.5);
+  }
+  {
+    session::Session s = sessionWithCamera(first);
+    const ink::WetCurve* wet =
+        applyAll(s, {timedStroke(first, onPlane, "view_plane", options, 1000, 1),
+                     session::CameraEvent{orbit, 2000.0},
+                     timedStroke(orbit, onPlane, "view_plane", options, 2500, 2)});
+    EXPECT_TRUE(wet == nullptr || wet->spans.size() == 1U);
+  }
+}
+
 TEST(PlaneTool, AWavyPlanarCurveComesBackWithItsWaves) {
   // A wavy curve (ten waves around an ellipse, 4 % of its size high) drawn cleanly: the fitted
   // curve keeps the waves (within 0.5 % of its size), the fairness does not flatten them.
