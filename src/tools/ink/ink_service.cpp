@@ -66,16 +66,13 @@ bool seesPlaneWell(const view::Camera& camera, const geometry::Plane& plane,
   const double minCos = std::cos(maxAngleDeg * std::numbers::pi / 180.0);
   const Vec3 n = plane.normal.normalized();
   const bool perspective = camera.projection == view::Projection::Perspective;
-  for (const Vec3& p : points) {
+  return std::all_of(points.begin(), points.end(), [&](const Vec3& p) {
     if (perspective && !(camera.viewDepth(p) > 0.0)) {
-      return false;
+      return false;  // behind the eye
     }
     const Vec3 d = perspective ? Vec3((p - camera.eye).normalized()) : camera.forward();
-    if (!(std::abs(d.dot(n)) >= minCos)) {
-      return false;
-    }
-  }
-  return true;
+    return std::abs(d.dot(n)) >= minCos;
+  });
 }
 
 // The sketch surface a stroke is drawn on: the tool's name for it, and the plane when it is one.
