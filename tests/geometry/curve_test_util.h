@@ -3,6 +3,7 @@
 // densely, seeded Gaussian noise, and brute-force distances to polylines.
 
 #include "skein/geometry/bspline.h"
+#include "support/polyline_distance.h"
 
 #include <algorithm>
 #include <cmath>
@@ -58,14 +59,7 @@ inline Polyline2 noisy(const Polyline2& p, double sigma, unsigned seed) {
 // The distance from p to the polyline.
 template <int Dim>
 double distanceTo(const VecN<Dim>& p, const PolylineN<Dim>& poly) {
-  double best = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i + 1 < poly.size(); ++i) {
-    const VecN<Dim> ab = poly[i + 1] - poly[i];
-    const double len2 = ab.squaredNorm();
-    const double f = len2 > 0 ? std::clamp((p - poly[i]).dot(ab) / len2, 0.0, 1.0) : 0.0;
-    best = std::min(best, (p - (poly[i] + f * ab)).norm());
-  }
-  return best;
+  return skein::testing::distanceToPolyline(p, poly);
 }
 
 // RMS and max distance of the curve's points (n evenly spaced parameters) from the polyline.

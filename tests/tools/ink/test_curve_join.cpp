@@ -8,6 +8,7 @@
 #include "skein/tools/ink/ink_service.h"
 #include "skein/tools/ink/wet_curve.h"
 
+#include "support/polyline_distance.h"
 #include "support/session_builders.h"
 
 #include <gtest/gtest.h>
@@ -22,7 +23,9 @@
 namespace skein::tools::ink {
 namespace {
 
+using skein::testing::farthestFrom;
 using skein::testing::projectAll;
+using skein::testing::rmsFrom;
 
 constexpr double kPi = std::numbers::pi;
 const view::Camera kCamera = view::Camera::lookAt({0, 4, 5}, {0, 0, 0}, {0, 1, 0}, 40, 1280, 800);
@@ -44,24 +47,6 @@ std::vector<Vec3> arc(double from, double to, const std::function<double(double)
     out.push_back(onCircle(s, offset ? offset(s) : 0.0));
   }
   return out;
-}
-
-double distanceTo(const Vec3& p, const std::vector<Vec3>& b) {
-  double nearest = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i + 1 < b.size(); ++i) {
-    const Vec3 d = b[i + 1] - b[i];
-    const double t = std::clamp((p - b[i]).dot(d) / d.squaredNorm(), 0.0, 1.0);
-    nearest = std::min(nearest, (p - b[i] - t * d).norm());
-  }
-  return nearest;
-}
-
-double farthestFrom(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
-  double worst = 0.0;
-  for (const Vec3& p : a) {
-    worst = std::max(worst, distanceTo(p, b));
-  }
-  return worst;
 }
 
 // World units per pixel on the view plane through the origin.

@@ -4,6 +4,7 @@
 #include "skein/tools/ink/ink_service.h"
 #include "skein/tools/ink/wet_curve.h"
 
+#include "support/polyline_distance.h"
 #include "support/session_builders.h"
 
 #include <gtest/gtest.h>
@@ -17,7 +18,9 @@
 namespace skein::tools::ink {
 namespace {
 
+using skein::testing::farthestFrom;
 using skein::testing::projectAll;
+using skein::testing::rmsFrom;
 
 const view::Camera kCamera = view::Camera::lookAt({0, 4, 5}, {0, 0, 0}, {0, 1, 0}, 40, 1280, 800);
 
@@ -32,41 +35,6 @@ std::vector<Vec3> arc(double from = 0.0, double to = 1.0, int n = 120) {
                   (0.6 - 1.2 * std::sin(a)) * kCamera.trueUp());
   }
   return out;
-}
-
-// The distance from p to the polyline b.
-double distanceTo(const Vec3& p, const std::vector<Vec3>& b) {
-  double nearest = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i + 1 < b.size(); ++i) {
-    const Vec3 d = b[i + 1] - b[i];
-    const double t = std::clamp((p - b[i]).dot(d) / d.squaredNorm(), 0.0, 1.0);
-    nearest = std::min(nearest, (p - b[i] - t * d).norm());
-  }
-  return nearest;
-}
-
-// The root mean square distance from the points of `a` to the polyline `b`.
-double rmsFrom(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
-  double sum = 0.0;
-  for (const Vec3& p : a) {
-    sum += distanceTo(p, b) * distanceTo(p, b);
-  }
-  return std::sqrt(sum / static_cast<double>(a.size()));
-}
-
-// The largest distance from the points of `a` to the polyline `b`.
-double farthestFrom(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
-  double worst = 0.0;
-  for (const Vec3& p : a) {
-    double nearest = std::numeric_limits<double>::infinity();
-    for (std::size_t i = 0; i + 1 < b.size(); ++i) {
-      const Vec3 d = b[i + 1] - b[i];
-      const double t = std::clamp((p - b[i]).dot(d) / d.squaredNorm(), 0.0, 1.0);
-      nearest = std::min(nearest, (p - b[i] - t * d).norm());
-    }
-    worst = std::max(worst, nearest);
-  }
-  return worst;
 }
 
 // A stroke through the projected curve with pixel noise, beginning at `atMs`, 8 ms a sample.

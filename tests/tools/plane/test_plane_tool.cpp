@@ -3,6 +3,7 @@
 #include "skein/tools/ink/wet_curve.h"
 #include "skein/tools/plane/plane_tool.h"
 
+#include "support/polyline_distance.h"
 #include "support/session_builders.h"
 
 #include <gtest/gtest.h>
@@ -16,8 +17,10 @@
 namespace skein::tools::plane {
 namespace {
 
+using skein::testing::farthestFrom;
 using skein::testing::planeOptions;
 using skein::testing::projectAll;
+using skein::testing::rmsFrom;
 using skein::testing::strokeThrough;
 
 // A wavy closed-ish curve in the plane through `origin` spanned by unit u, v: the ground truth.
@@ -50,31 +53,6 @@ double sceneSize(const std::vector<Vec3>& pts) {
     b.extend(p);
   }
   return b.diagonal();
-}
-
-// The largest distance from a point of `a` to the polyline `b`.
-double farthestFrom(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
-  double worst = 0.0;
-  for (const Vec3& p : a) {
-    double nearest = std::numeric_limits<double>::infinity();
-    for (std::size_t i = 0; i + 1 < b.size(); ++i) {
-      const Vec3 d = b[i + 1] - b[i];
-      const double t = std::clamp((p - b[i]).dot(d) / d.squaredNorm(), 0.0, 1.0);
-      nearest = std::min(nearest, (p - b[i] - t * d).norm());
-    }
-    worst = std::max(worst, nearest);
-  }
-  return worst;
-}
-
-// The root mean square distance from the points of `a` to the polyline `b`.
-double rmsFrom(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
-  double sum = 0.0;
-  for (const Vec3& p : a) {
-    const double d = farthestFrom({p}, b);
-    sum += d * d;
-  }
-  return std::sqrt(sum / static_cast<double>(a.size()));
 }
 
 // Where the camera sees the points, as (x, y, 0) pixels.
