@@ -72,7 +72,11 @@ skein_area(tools
   SOURCES tools/tool.cpp tools/preview.cpp tools/stroke_operation.cpp tools/tool_registry.cpp
           tools/plane/plane_tool.cpp tools/ink/drying.cpp tools/ink/wet_curve.cpp
           tools/ink/ink_service.cpp tools/ink/curve_join.cpp tools/ink/ink_tool.cpp tools/gestures/gesture_recognizer.cpp
-          tools/gestures/auto_tool.cpp
+          tools/gestures/auto_tool.cpp tools/methods3d/surface_preview.cpp
+          tools/methods3d/first_stroke.cpp tools/methods3d/extrusion.cpp
+          tools/methods3d/ortho_plane_tool.cpp tools/methods3d/ortho_extrude_tool.cpp
+          tools/methods3d/oblique_extrude_tool.cpp tools/methods3d/symmetric_tool.cpp
+          tools/methods3d/epipolar_tool.cpp
   DEPENDS cache json)
 skein_area(session SOURCES session/mesh_source.cpp session/session.cpp DEPENDS tools)
 skein_area(io

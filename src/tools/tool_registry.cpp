@@ -3,6 +3,11 @@
 #include "skein/error.h"
 #include "skein/tools/gestures/auto_tool.h"
 #include "skein/tools/ink/ink_tool.h"
+#include "skein/tools/methods3d/epipolar_tool.h"
+#include "skein/tools/methods3d/oblique_extrude_tool.h"
+#include "skein/tools/methods3d/ortho_extrude_tool.h"
+#include "skein/tools/methods3d/ortho_plane_tool.h"
+#include "skein/tools/methods3d/symmetric_tool.h"
 #include "skein/tools/plane/plane_tool.h"
 
 #include <algorithm>
@@ -25,6 +30,12 @@ std::shared_ptr<const ToolRegistry> ToolRegistry::builtin() {
     r->add(std::make_unique<plane::PlaneTool>());
     r->add(std::make_unique<ink::InkTool>());
     r->add(std::make_unique<gestures::AutoTool>());
+    // ILoveSketch's 3D curve methods (issue 7); after the first six so keys 1-6 stay put.
+    r->add(std::make_unique<methods3d::SymmetricTool>());
+    r->add(std::make_unique<methods3d::EpipolarTool>());
+    r->add(std::make_unique<methods3d::OrthoPlaneTool>());
+    r->add(std::make_unique<methods3d::OrthoExtrudeTool>());
+    r->add(std::make_unique<methods3d::ObliqueExtrudeTool>());
     return r;
   }();
   return registry;

@@ -137,9 +137,14 @@ TEST_F(AppLogic, SavedCamerasKeepTheDefaultClipRangeForTheRendererToFit) {
 
 TEST_F(AppLogic, PrincipalPlaneToolsShowTheirPlaneAsAGrid) {
   EXPECT_TRUE(input_->sketchGuides().empty());  // the view plane has no fixed plane
-  ASSERT_EQ(input_->toolChoices().size(), 6U);  // the view plane, XY, YZ, ZX, ink, auto
+  // The view plane, XY, YZ, ZX, ink, auto, then the 3D methods (keys 7-9: symmetric, epipolar,
+  // the orthographic plane normal to x; the extrusions appear once there is a curve).
+  ASSERT_EQ(input_->toolChoices().size(), 11U);
   EXPECT_EQ(input_->toolChoices()[4].tool, "ink");
   EXPECT_EQ(input_->toolChoices()[5].tool, "auto");
+  EXPECT_EQ(input_->toolChoices()[6].tool, "symmetric");
+  EXPECT_EQ(input_->toolChoices()[7].tool, "epipolar");
+  EXPECT_EQ(input_->toolChoices()[8].tool, "ortho_plane");
   EXPECT_EQ(input_->toolChoices()[1].label, "XY plane");
   input_->setChoice(1);
   const Vec3 centre = doc_->session().rayScene().bounds().center();

@@ -1,6 +1,10 @@
 skein_add_test(test_tools
   SOURCES plane/test_plane_tool.cpp ink/test_drying.cpp ink/test_ink.cpp ink/test_curve_join.cpp)
 
+# The 3D curve method tools of issue 7 (ortho_plane, extrusions, symmetric, epipolar).
+skein_add_test(test_methods3d_tools
+  SOURCES methods3d/test_sketch_surface_tools.cpp methods3d/test_two_curve_tools.cpp)
+
 # The gesture recognizer, against the committed corpus (tests/data/gestures) and unit cases.
 skein_add_test(test_gestures
   SOURCES gestures/test_gesture_recognizer.cpp gestures/gesture_corpus.cpp

@@ -1,0 +1,45 @@
+#pragma once
+// What the two extruded-surface tools (ortho_extrude, oblique_extrude) share: the generator
+// curve (named in the options, or the auto tool's lasso selection), the surface, its guides, and
+// the inked stroke on it.
+
+#include "skein/geometry/extruded_surface.h"
+#include "skein/tools/ink/ink_service.h"
+#include "skein/tools/tool.h"
+
+#include <optional>
+#include <string>
+
+namespace skein::tools::methods3d {
+
+// The curve an extrusion tool extrudes: `curve` when given, else the curve of the auto tool's
+// selection (auto.selection). Throws InputError (prefixed by `tool`) when neither names a curve
+// of the document.
+const document::Curve& generatorCurve(const ToolContext& context,
+                                      const std::optional<document::Id>& curve,
+                                      std::string_view tool);
+
+// Why an extrusion tool cannot apply: no curve in the document; nullopt otherwise.
+std::optional<std::string> extrusionPoll(const ToolContext& context, std::string_view tool);
+
+// Rulings and offset copies of the generator showing the surface (world polylines): the
+// generator moved by +-half its size along the direction, and a ruling every tenth of it.
+std::vector<Polyline3> extrusionGuides(const geometry::ExtrudedSurface& surface);
+
+// The inked stroke (ink::inkStroke) on the surface, curves of type "extruded".
+document::Edit inkOnExtrusion(const ToolContext& context, const ToolRequest& request,
+                              std::string_view tool, const document::Id& generator,
+                              const geometry::ExtrudedSurface& surface,
+                              const ink::InkOptions& options, StageTimes& stages);
+
+// The live operation of an extrusion tool: samples previewed on the surface, sketchability in
+// the message, finish() = tool.apply(); when the generator is missing, an empty preview naming
+// the problem.
+std::unique_ptr<StrokeOperation> extrusionOperation(
+    const Tool& tool, const ToolContext& context, StrokeStart start,
+    const std::optional<geometry::ExtrudedSurface>& surface, std::string message);
+
+// Parses an optional curve id option ("curve": "c3").
+std::optional<document::Id> parseCurveOption(const json::JsonReader& options);
+
+}  // namespace skein::tools::methods3d

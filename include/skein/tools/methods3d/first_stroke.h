@@ -1,0 +1,59 @@
+#pragma once
+// The first stroke of a two-curve method (symmetric, epipolar), kept in the document's tool state
+// until the second stroke arrives: the stroke as drawn with its camera, its fitted curve in that
+// camera's pixels, and the layer it was drawn for.
+
+#include "skein/document/document.h"
+#include "skein/document/edit.h"
+#include "skein/geometry/bspline.h"
+#include "skein/geometry/curve_fit.h"
+#include "skein/tools/tool_context.h"
+#include "skein/view/epipolar_geometry.h"
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+
+namespace skein::tools::methods3d {
+
+struct FirstStroke {
+  document::DrawnStroke drawn;  // the samples and the camera they were drawn in
+  geometry::BSpline2 fitted;    // geometry::fitCurve of the distinct samples, pixels
+  std::string layer;            // the target layer of the first stroke
+
+  bool operator==(const FirstStroke& o) const;
+};
+
+// The default epipolar options with depthSmoothingPx = px.
+inline view::EpipolarOptions withDepthSmoothing(double px) {
+  view::EpipolarOptions o;
+  o.depthSmoothingPx = px;
+  return o;
+}
+
+// The model's view of the state: camera eye and target, sample count, fitted control points.
+nlohmann::json toJson(const FirstStroke& first);
+
+// How the two-curve methods fit their strokes: the ink service's fit, held closer (0.1 px over
+// 4 px instead of 0.5 px over 20 px; the noise allowance is the same), because depth along the
+// epipolar lines amplifies pixel deviations where the strokes run near the lines.
+geometry::CurveFitOptions twoCurveFitOptions();
+
+// Fits a stroke's distinct samples (pixels). Throws InputError when the stroke cannot be fitted.
+geometry::BSpline2 fitStroke(const document::Stroke& stroke,
+                             const geometry::CurveFitOptions& options);
+
+// The fitted curve as a pixel polyline within 0.25 px.
+geometry::Polyline2 fittedPolyline(const geometry::BSpline2& fitted);
+
+// The edit of a first stroke: the state `key` set to the fitted stroke with its camera and layer;
+// labelled `label`. Throws InputError when the stroke cannot be fitted.
+document::Edit firstStrokeEdit(const ToolContext& context, const ToolRequest& request,
+                               const std::string& key, const std::string& label,
+                               const geometry::CurveFitOptions& fit);
+
+// A curve of `tool` and `type` through `points`, made of `strokes`.
+document::Curve reconstructedCurve(Polyline3 points, std::vector<document::DrawnStroke> strokes,
+                                   std::string_view tool, const std::string& type);
+
+}  // namespace skein::tools::methods3d

@@ -1,0 +1,40 @@
+#pragma once
+// ILoveSketch's oblique extruded surface (Fig. 14): a 3D curve extruded along any direction;
+// each stroke is inked onto that surface.
+
+#include "skein/tools/ink/ink_service.h"
+#include "skein/tools/tool.h"
+
+#include <optional>
+
+namespace skein::tools::methods3d {
+
+// Options of "oblique_extrude": {"curve": ID, "direction": [x, y, z]}.
+struct ObliqueExtrudeOptions final : ToolOptions {
+  std::optional<document::Id> curve;  // default: the auto tool's selected curve
+  Vec3 direction = Vec3::UnitZ();     // required in the file, non-zero; unit here
+};
+
+// Parses the options (known names only); throws InputError naming the field.
+ObliqueExtrudeOptions parseObliqueExtrudeOptions(const json::JsonReader& options);
+
+// Tool "oblique_extrude". No presets: the app takes the direction from a flick.
+class ObliqueExtrudeTool final : public Tool {
+ public:
+  std::string_view name() const override { return "oblique_extrude"; }
+  std::string label() const override { return "Oblique extrusion"; }
+  std::vector<std::string> optionNames() const override { return {"curve", "direction"}; }
+  OptionsPtr parseOptions(const json::JsonReader& options) const override;
+  std::vector<ToolPreset> presets(const ToolContext& context) const override;
+  std::optional<std::string> poll(const ToolContext& context) const override;
+  std::vector<Polyline3> guides(const ToolContext& context,
+                                const ToolOptions& options) const override;
+  document::Edit apply(const ToolContext& context, const ToolRequest& request,
+                       StageTimes& stages) const override;
+  std::unique_ptr<StrokeOperation> begin(const ToolContext& context,
+                                         StrokeStart start) const override;
+
+  ink::InkOptions ink;  // inking (paper values)
+};
+
+}  // namespace skein::tools::methods3d

@@ -1,0 +1,41 @@
+#pragma once
+// ILoveSketch's orthographic extruded surface (Fig. 13): a 3D curve extruded along a principal
+// axis; each stroke is inked onto that surface.
+
+#include "skein/geometry/principal_axis.h"
+#include "skein/tools/ink/ink_service.h"
+#include "skein/tools/tool.h"
+
+#include <optional>
+
+namespace skein::tools::methods3d {
+
+// Options of "ortho_extrude": {"curve": ID, "axis": "x" | "y" | "z"}.
+struct OrthoExtrudeOptions final : ToolOptions {
+  std::optional<document::Id> curve;        // default: the auto tool's selected curve
+  geometry::Axis axis = geometry::Axis::Z;  // required in the file: the extrusion direction
+};
+
+// Parses the options (known names only); throws InputError naming the field.
+OrthoExtrudeOptions parseOrthoExtrudeOptions(const json::JsonReader& options);
+
+// Tool "ortho_extrude". Presets: the selected (else the newest) curve along x, y and z.
+class OrthoExtrudeTool final : public Tool {
+ public:
+  std::string_view name() const override { return "ortho_extrude"; }
+  std::string label() const override { return "Orthographic extrusion"; }
+  std::vector<std::string> optionNames() const override { return {"curve", "axis"}; }
+  OptionsPtr parseOptions(const json::JsonReader& options) const override;
+  std::vector<ToolPreset> presets(const ToolContext& context) const override;
+  std::optional<std::string> poll(const ToolContext& context) const override;
+  std::vector<Polyline3> guides(const ToolContext& context,
+                                const ToolOptions& options) const override;
+  document::Edit apply(const ToolContext& context, const ToolRequest& request,
+                       StageTimes& stages) const override;
+  std::unique_ptr<StrokeOperation> begin(const ToolContext& context,
+                                         StrokeStart start) const override;
+
+  ink::InkOptions ink;  // inking (paper values)
+};
+
+}  // namespace skein::tools::methods3d

@@ -1,0 +1,123 @@
+#include "skein/tools/methods3d/extrusion.h"
+
+#include "skein/error.h"
+#include "skein/geometry/bounding_box.h"
+#include "skein/tools/gestures/auto_tool.h"
+#include "skein/tools/methods3d/surface_preview.h"
+#include "skein/view/stroke_projection.h"
+
+#include <chrono>
+
+namespace skein::tools::methods3d {
+
+const document::Curve& generatorCurve(const ToolContext& context,
+                                      const std::optional<document::Id>& curve,
+                                      std::string_view tool) {
+  const std::string who(tool);
+  if (curve) {
+    const document::Curve* c = context.document.findCurve(*curve);
+    if (c == nullptr) {
+      throw InputError(who + ": curve: expected the id of a curve of the document to extrude; "
+                             "found '" +
+                       *curve + "', which names none");
+    }
+    return *c;
+  }
+  const auto* sel = context.document.toolState.get<gestures::Selection>(gestures::kSelectionKey);
+  if (sel == nullptr) {
+    throw InputError(who + ": no curve to extrude: expected the option 'curve' (a curve id) or a "
+                           "curve selected by a small lasso; found neither");
+  }
+  const document::Curve* c = context.document.findCurve(sel->curve);
+  if (c == nullptr) {
+    throw InputError(who + ": the selected curve '" + sel->curve + "' is not in the document");
+  }
+  return *c;
+}
+
+std::optional<std::string> extrusionPoll(const ToolContext& context, std::string_view tool) {
+  if (context.document.curveCount() == 0) {
+    return std::string(tool) + ": no curve to extrude; draw a 3D curve first (and select it with a "
+                               "small lasso, or name it in the option 'curve')";
+  }
+  return std::nullopt;
+}
+
+std::vector<Polyline3> extrusionGuides(const geometry::ExtrudedSurface& surface) {
+  geometry::BoundingBox box;
+  for (const Vec3& p : surface.generator) {
+    box.extend(p);
+  }
+  const double h = 0.5 * std::max(box.diagonal(), 1e-6);
+  const Vec3 d = h * surface.direction;
+  std::vector<Polyline3> out;
+  for (const double s : {-1.0, 1.0}) {
+    Polyline3 copy;
+    for (const Vec3& p : surface.generator) {
+      copy.push_back(p + s * d);
+    }
+    out.push_back(std::move(copy));
+  }
+  const std::size_t n = surface.generator.size();
+  const std::size_t step = std::max<std::size_t>(1, (n - 1) / 10);
+  for (std::size_t i = 0; i < n; i += step) {
+    out.push_back({surface.generator[i] - d, surface.generator[i] + d});
+  }
+  return out;
+}
+
+document::Edit inkOnExtrusion(const ToolContext& context, const ToolRequest& request,
+                              std::string_view tool, const document::Id& generator,
+                              const geometry::ExtrudedSurface& surface,
+                              const ink::InkOptions& options, StageTimes& stages) {
+  const auto start = std::chrono::steady_clock::now();
+  const ink::Projector project = [&context, &surface](const std::vector<Vec2>& pixels) {
+    return view::projectStroke(context.camera, geometry::Polyline2(pixels.begin(), pixels.end()),
+                               surface);
+  };
+  const Vec3& d = surface.direction;
+  const std::string name = std::string(tool) + " " + generator + " along (" +
+                           std::to_string(d.x()) + ", " + std::to_string(d.y()) + ", " +
+                           std::to_string(d.z()) + ")";
+  document::Edit edit = ink::inkStroke(context, request, tool, name, "extruded", project, options);
+  stages.emplace_back("ink", std::chrono::duration<double, std::milli>(
+                                 std::chrono::steady_clock::now() - start)
+                                 .count());
+  return edit;
+}
+
+std::unique_ptr<StrokeOperation> extrusionOperation(
+    const Tool& tool, const ToolContext& context, StrokeStart start,
+    const std::optional<geometry::ExtrudedSurface>& surface, std::string message) {
+  if (!surface) {
+    return surfacePreviewOperation(
+        tool, context, std::move(start), [](const Vec2& /*px*/) { return std::optional<Vec3>{}; },
+        {}, std::move(message));
+  }
+  const view::Camera camera = context.camera;
+  return surfacePreviewOperation(
+      tool, context, std::move(start),
+      [camera, s = *surface](const Vec2& px) -> std::optional<Vec3> {
+        const std::optional<geometry::SurfaceHit> hit =
+            geometry::intersect(camera.rayThroughPixel(px), s);
+        if (!hit) {
+          return std::nullopt;
+        }
+        return hit->point;
+      },
+      {}, std::move(message));
+}
+
+std::optional<document::Id> parseCurveOption(const json::JsonReader& options) {
+  if (!options.has("curve")) {
+    return std::nullopt;
+  }
+  const json::JsonReader curve = options["curve"];
+  const std::string id = curve.string();
+  if (id.empty()) {
+    curve.fail("a curve id (\"c3\")");
+  }
+  return id;
+}
+
+}  // namespace skein::tools::methods3d

@@ -1,0 +1,65 @@
+#include "skein/tools/methods3d/first_stroke.h"
+
+#include "skein/geometry/curve_fit.h"
+#include "skein/tools/ink/ink_service.h"
+
+namespace skein::tools::methods3d {
+
+bool FirstStroke::operator==(const FirstStroke& o) const {
+  return drawn == o.drawn && layer == o.layer && fitted.degree == o.fitted.degree &&
+         fitted.knots == o.fitted.knots && fitted.controlPoints == o.fitted.controlPoints;
+}
+
+nlohmann::json toJson(const FirstStroke& first) {
+  const view::Camera& c = first.drawn.camera;
+  nlohmann::json points = nlohmann::json::array();
+  for (const Vec2& p : first.fitted.controlPoints) {
+    points.push_back({p.x(), p.y()});
+  }
+  return {{"camera_eye", {c.eye.x(), c.eye.y(), c.eye.z()}},
+          {"camera_target", {c.target.x(), c.target.y(), c.target.z()}},
+          {"samples", first.drawn.stroke.points.size()},
+          {"layer", first.layer},
+          {"fitted_control_points_px", points}};
+}
+
+geometry::CurveFitOptions twoCurveFitOptions() {
+  geometry::CurveFitOptions o = ink::InkOptions{}.average.fit;
+  o.tolerance = 0.1;
+  o.errorWindow = 4.0;
+  return o;
+}
+
+geometry::BSpline2 fitStroke(const document::Stroke& stroke,
+                             const geometry::CurveFitOptions& options) {
+  const std::vector<Vec2> pixels = stroke.distinctPositions();
+  const geometry::Polyline2 samples(pixels.begin(), pixels.end());
+  return geometry::fitCurve<2>(samples, options).curve;
+}
+
+geometry::Polyline2 fittedPolyline(const geometry::BSpline2& fitted) {
+  return fitted.polyline(0.25);
+}
+
+document::Edit firstStrokeEdit(const ToolContext& context, const ToolRequest& request,
+                               const std::string& key, const std::string& label,
+                               const geometry::CurveFitOptions& fit) {
+  FirstStroke first{drawnStroke(context, request), fitStroke(request.stroke, fit), request.layer};
+  document::Edit edit;
+  edit.label = label;
+  edit.stateChanges.push_back({key, document::makeData(key, std::move(first))});
+  return edit;
+}
+
+document::Curve reconstructedCurve(Polyline3 points, std::vector<document::DrawnStroke> strokes,
+                                   std::string_view tool, const std::string& type) {
+  document::Curve c;
+  c.points = std::move(points);
+  c.closed = false;
+  c.tool = std::string(tool);
+  c.type = type;
+  c.strokes = std::move(strokes);
+  return c;
+}
+
+}  // namespace skein::tools::methods3d

@@ -1,0 +1,74 @@
+#include "skein/tools/methods3d/oblique_extrude_tool.h"
+
+#include "skein/error.h"
+#include "skein/tools/methods3d/extrusion.h"
+#include "skein/view/sketchability.h"
+
+#include <cstdio>
+
+namespace skein::tools::methods3d {
+
+ObliqueExtrudeOptions parseObliqueExtrudeOptions(const json::JsonReader& options) {
+  options.requireKnownKeys({"curve", "direction"}, "tool 'oblique_extrude'", "option");
+  ObliqueExtrudeOptions out;
+  out.curve = parseCurveOption(options);
+  const json::JsonReader direction = options["direction"];
+  const Vec3 d = direction.vec3();
+  if (!(d.norm() > 1e-12)) {
+    direction.fail("a non-zero extrusion direction");
+  }
+  out.direction = d.normalized();
+  return out;
+}
+
+OptionsPtr ObliqueExtrudeTool::parseOptions(const json::JsonReader& options) const {
+  return std::make_shared<const ObliqueExtrudeOptions>(parseObliqueExtrudeOptions(options));
+}
+
+std::vector<ToolPreset> ObliqueExtrudeTool::presets(const ToolContext& /*context*/) const {
+  return {};  // the direction comes from a flick (the axis widget), not from a fixed list
+}
+
+std::optional<std::string> ObliqueExtrudeTool::poll(const ToolContext& context) const {
+  return extrusionPoll(context, name());
+}
+
+std::vector<Polyline3> ObliqueExtrudeTool::guides(const ToolContext& context,
+                                                  const ToolOptions& options) const {
+  const auto& o = optionsAs<ObliqueExtrudeOptions>(options);
+  try {
+    const document::Curve& c = generatorCurve(context, o.curve, name());
+    return extrusionGuides(geometry::ExtrudedSurface::fromCurve(c.points, o.direction));
+  } catch (const InputError&) {
+    return {};
+  }
+}
+
+document::Edit ObliqueExtrudeTool::apply(const ToolContext& context, const ToolRequest& request,
+                                         StageTimes& stages) const {
+  const auto& o = optionsAs<ObliqueExtrudeOptions>(request.options);
+  const document::Curve& c = generatorCurve(context, o.curve, name());
+  const geometry::ExtrudedSurface surface =
+      geometry::ExtrudedSurface::fromCurve(c.points, o.direction);
+  return inkOnExtrusion(context, request, name(), c.id, surface, ink, stages);
+}
+
+std::unique_ptr<StrokeOperation> ObliqueExtrudeTool::begin(const ToolContext& context,
+                                                           StrokeStart start) const {
+  const auto& o = optionsAs<ObliqueExtrudeOptions>(*start.options);
+  std::optional<geometry::ExtrudedSurface> surface;
+  std::string message;
+  try {
+    const document::Curve& c = generatorCurve(context, o.curve, name());
+    surface = geometry::ExtrudedSurface::fromCurve(c.points, o.direction);
+    std::array<char, 48> buf{};
+    std::snprintf(buf.data(), buf.size(), "sketchability %.2f",
+                  view::obliqueExtrudeSketchability(context.camera, c.points, o.direction));
+    message = buf.data();
+  } catch (const InputError& e) {
+    message = e.what();
+  }
+  return extrusionOperation(*this, context, std::move(start), surface, std::move(message));
+}
+
+}  // namespace skein::tools::methods3d

@@ -1,0 +1,103 @@
+#include "skein/tools/methods3d/ortho_plane_tool.h"
+
+#include "skein/error.h"
+#include "skein/geometry/plane_grid.h"
+#include "skein/tools/methods3d/surface_preview.h"
+#include "skein/tools/plane/plane_tool.h"
+#include "skein/view/sketchability.h"
+#include "skein/view/stroke_projection.h"
+
+#include <chrono>
+#include <cstdio>
+
+namespace skein::tools::methods3d {
+namespace {
+
+std::string vecText(const Vec3& v) {
+  std::array<char, 96> buf{};
+  std::snprintf(buf.data(), buf.size(), "(%.17g, %.17g, %.17g)", v.x(), v.y(), v.z());
+  return buf.data();
+}
+
+std::string sketchabilityText(double s) {
+  std::array<char, 48> buf{};
+  std::snprintf(buf.data(), buf.size(), "sketchability %.2f", s);
+  return buf.data();
+}
+
+}  // namespace
+
+OrthoPlaneOptions parseOrthoPlaneOptions(const json::JsonReader& options) {
+  options.requireKnownKeys({"point", "axis"}, "tool 'ortho_plane'", "option");
+  OrthoPlaneOptions out;
+  if (options.has("point")) {
+    out.point = options["point"].vec3();
+  }
+  const json::JsonReader axis = options["axis"];
+  try {
+    out.axis = geometry::axisFromName(axis.string());
+  } catch (const InputError&) {
+    axis.fail("\"x\", \"y\" or \"z\" (the plane's normal)");
+  }
+  return out;
+}
+
+geometry::Plane orthoPlaneOf(const ToolContext& context, const OrthoPlaneOptions& options) {
+  return view::orthographicPlane(options.point.value_or(sceneCentreOrOrigin(context)),
+                                 options.axis);
+}
+
+OptionsPtr OrthoPlaneTool::parseOptions(const json::JsonReader& options) const {
+  return std::make_shared<const OrthoPlaneOptions>(parseOrthoPlaneOptions(options));
+}
+
+std::vector<ToolPreset> OrthoPlaneTool::presets(const ToolContext& /*context*/) const {
+  // The point defaults to the scene centre, so the presets follow the scene.
+  return {{"Ortho plane, normal x", {{"axis", "x"}}},
+          {"Ortho plane, normal y", {{"axis", "y"}}},
+          {"Ortho plane, normal z", {{"axis", "z"}}}};
+}
+
+std::vector<Polyline3> OrthoPlaneTool::guides(const ToolContext& context,
+                                              const ToolOptions& options) const {
+  const geometry::Plane plane = orthoPlaneOf(context, optionsAs<OrthoPlaneOptions>(options));
+  const geometry::BoundingBox box = context.scene.bounds();
+  const double halfSize = box.empty() ? 1.0 : 0.6 * box.diagonal();
+  return geometry::gridOnPlane(plane, box.empty() ? plane.point : box.center(), halfSize, 12);
+}
+
+document::Edit OrthoPlaneTool::apply(const ToolContext& context, const ToolRequest& request,
+                                     StageTimes& stages) const {
+  const auto start = std::chrono::steady_clock::now();
+  const auto& options = optionsAs<OrthoPlaneOptions>(request.options);
+  const geometry::Plane plane = orthoPlaneOf(context, options);
+  const ink::Projector project = [&context, &plane](const std::vector<Vec2>& pixels) {
+    return view::projectStroke(context.camera, geometry::Polyline2(pixels.begin(), pixels.end()),
+                               plane);
+  };
+  const std::string surface =
+      "ortho_plane " + geometry::axisName(options.axis) + " through " + vecText(plane.point);
+  document::Edit edit = ink::inkStroke(context, request, name(), surface, "planar", project, ink);
+  stages.emplace_back("ink", std::chrono::duration<double, std::milli>(
+                                 std::chrono::steady_clock::now() - start)
+                                 .count());
+  return edit;
+}
+
+std::unique_ptr<StrokeOperation> OrthoPlaneTool::begin(const ToolContext& context,
+                                                       StrokeStart start) const {
+  const geometry::Plane plane = orthoPlaneOf(context, optionsAs<OrthoPlaneOptions>(*start.options));
+  const view::Camera camera = context.camera;
+  std::string message;
+  try {
+    message = sketchabilityText(view::orthoPlaneSketchability(camera, plane));
+  } catch (const InputError&) {
+    message.clear();
+  }
+  return surfacePreviewOperation(
+      *this, context, std::move(start),
+      [camera, plane](const Vec2& px) { return plane::projectPixel(camera, px, plane); }, {},
+      std::move(message));
+}
+
+}  // namespace skein::tools::methods3d
