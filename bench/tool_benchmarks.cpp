@@ -5,6 +5,8 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <exception>
+#include <functional>
 #include <numbers>
 #include <string>
 
@@ -101,6 +103,96 @@ void registerOversketch(int samples) {
       ->Unit(benchmark::kMillisecond);
 }
 
+// A stroke of n samples along a 3D curve f(u), u in [0, 1], as `camera` sees it, 4 ms apart.
+session::StrokeEvent strokeAlong(const view::Camera& camera, const std::string& tool,
+                                 const std::function<Vec3(double)>& f, int n) {
+  session::StrokeEvent e;
+  e.tool = tool;
+  e.options = nlohmann::json::object();
+  for (int i = 0; i < n; ++i) {
+    const Vec3 p = f(static_cast<double>(i) / (n - 1));
+    e.stroke.points.push_back({camera.project(p).head<2>(), 4.0 * i, 1.0});
+  }
+  return e;
+}
+
+// Applies `e` after `setUp` in each run, then undoes it (the undo is not timed); fails the
+// benchmark when the stroke is refused.
+void registerAfter(const std::string& name, const std::function<void(session::Session&)>& setUp,
+                   const session::StrokeEvent& e) {
+  benchmark::RegisterBenchmark(name.c_str(), [setUp, e](benchmark::State& state) {
+    session::Session s(sphereScene());
+    s.apply(session::CameraEvent{kCamera});
+    setUp(s);
+    for (auto _ : state) {
+      try {
+        s.apply(e);
+      } catch (const std::exception& error) {
+        state.SkipWithError(error.what());
+        break;
+      }
+      state.PauseTiming();
+      s.apply(session::CommandEvent{"undo", nlohmann::json::object()});
+      state.ResumeTiming();
+    }
+  })->Unit(benchmark::kMillisecond);
+}
+
+// The issue-7 tools, 500-sample strokes: an extrusion of a 300-point generator (a curve on the
+// ground drawn with the plane tool), the second stroke of a symmetric pair (helix beside x = 0
+// and its mirror) and of a two-view pair (the second view 40 degrees round).
+void registerMethods3d() {
+  const auto helix = [](double u) {
+    const double t = 1.5 * std::numbers::pi * u;
+    return Vec3(0.8 + 0.4 * std::cos(t), -0.5 + 0.8 * u, 0.4 * std::sin(t));
+  };
+  const auto mirror = [helix](double u) {
+    const Vec3 p = helix(u);
+    return Vec3(-p.x(), p.y(), p.z());
+  };
+  const auto arc = [](double u) {
+    const double a = 0.2 + 1.8 * u;
+    return Vec3(1.6 * std::cos(a), 0.0, 1.6 * std::sin(a));
+  };
+  const auto onWall = [](const Vec3& d) {
+    return [d](double u) {
+      const double a = 0.6 + 1.0 * u;  // the part of the wall facing the camera
+      return Vec3(Vec3(1.6 * std::cos(a), 0.0, 1.6 * std::sin(a)) +
+                  (0.3 + 0.4 * std::sin(1.4 * std::numbers::pi * u)) * d);
+    };
+  };
+  const auto drawGenerator = [arc](session::Session& s) {
+    session::StrokeEvent g = strokeAlong(kCamera, "plane", arc, 300);
+    g.options = {{"plane", {{"point", {0, 0, 0}}, {"normal", {0, 1, 0}}}}};
+    s.apply(g);
+  };
+  session::StrokeEvent ortho = strokeAlong(kCamera, "ortho_extrude", onWall(Vec3::UnitY()), 500);
+  ortho.options = {{"curve", "c1"}, {"axis", "y"}};
+  registerAfter("Stroke/ortho_extrude/apply/500", drawGenerator, ortho);
+  const Vec3 d = Vec3(0.3, 1.0, 0.2).normalized();
+  session::StrokeEvent oblique = strokeAlong(kCamera, "oblique_extrude", onWall(d), 500);
+  oblique.options = {{"curve", "c1"}, {"direction", {d.x(), d.y(), d.z()}}};
+  registerAfter("Stroke/oblique_extrude/apply/500", drawGenerator, oblique);
+
+  const session::StrokeEvent first = strokeAlong(kCamera, "symmetric", helix, 500);
+  registerAfter(
+      "Stroke/symmetric/first/500", [](session::Session& /*s*/) {}, first);
+  registerAfter(
+      "Stroke/symmetric/pair/500", [first](session::Session& s) { s.apply(first); },
+      strokeAlong(kCamera, "symmetric", mirror, 500));
+
+  view::Camera other = kCamera;
+  other.eye = Eigen::AngleAxisd(40.0 * std::numbers::pi / 180.0, Vec3::UnitY()) * kCamera.eye;
+  const session::StrokeEvent firstView = strokeAlong(kCamera, "epipolar", helix, 500);
+  registerAfter(
+      "Stroke/epipolar/pair/500",
+      [firstView, other](session::Session& s) {
+        s.apply(firstView);
+        s.apply(session::CameraEvent{other});
+      },
+      strokeAlong(other, "epipolar", helix, 500));
+}
+
 }  // namespace
 
 void registerToolBenchmarks() {
@@ -110,6 +202,8 @@ void registerToolBenchmarks() {
   registerStroke("ink", nlohmann::json::object(), 500);   // fit + project (untimed: no refining)
   registerStroke("auto", nlohmann::json::object(), 500);  // + gesture recognition
   registerOversketch(500);  // fit + find the curve it runs along + C1 splice in world
+  registerStroke("ortho_plane", {{"axis", "y"}}, 500);  // fit + project onto the ground plane
+  registerMethods3d();
 }
 
 }  // namespace skein::bench

@@ -75,9 +75,9 @@ document::Edit EpipolarTool::apply(const ToolContext& context, const ToolRequest
   if (first == nullptr) {
     document::Edit edit =
         firstStrokeEdit(context, request, kEpipolarFirstKey, "epipolar first stroke", fit);
-    stages.emplace_back("fit", std::chrono::duration<double, std::milli>(
-                                   std::chrono::steady_clock::now() - start)
-                                   .count());
+    stages.emplace_back(
+        "fit", std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+                   .count());
     return edit;
   }
   if (first->drawn.camera == context.camera) {
@@ -94,14 +94,14 @@ document::Edit EpipolarTool::apply(const ToolContext& context, const ToolRequest
   }
   document::Edit edit;
   edit.label = "epipolar curve";
-  edit.additions.push_back({request.layer, 0,
-                            reconstructedCurve(curve.curve,
-                                               {first->drawn, drawnStroke(context, request)},
-                                               name(), "epipolar")});
+  edit.additions.push_back(
+      {request.layer, 0,
+       reconstructedCurve(curve.curve, {first->drawn, drawnStroke(context, request)}, name(),
+                          "epipolar")});
   edit.stateChanges.push_back({kEpipolarFirstKey, nullptr});
-  stages.emplace_back("reconstruct", std::chrono::duration<double, std::milli>(
-                                         std::chrono::steady_clock::now() - start)
-                                         .count());
+  stages.emplace_back(
+      "reconstruct",
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
   return edit;
 }
 

@@ -17,16 +17,18 @@ const document::Curve& generatorCurve(const ToolContext& context,
   if (curve) {
     const document::Curve* c = context.document.findCurve(*curve);
     if (c == nullptr) {
-      throw InputError(who + ": curve: expected the id of a curve of the document to extrude; "
-                             "found '" +
+      throw InputError(who +
+                       ": curve: expected the id of a curve of the document to extrude; "
+                       "found '" +
                        *curve + "', which names none");
     }
     return *c;
   }
   const auto* sel = context.document.toolState.get<gestures::Selection>(gestures::kSelectionKey);
   if (sel == nullptr) {
-    throw InputError(who + ": no curve to extrude: expected the option 'curve' (a curve id) or a "
-                           "curve selected by a small lasso; found neither");
+    throw InputError(who +
+                     ": no curve to extrude: expected the option 'curve' (a curve id) or a "
+                     "curve selected by a small lasso; found neither");
   }
   const document::Curve* c = context.document.findCurve(sel->curve);
   if (c == nullptr) {
@@ -37,8 +39,9 @@ const document::Curve& generatorCurve(const ToolContext& context,
 
 std::optional<std::string> extrusionPoll(const ToolContext& context, std::string_view tool) {
   if (context.document.curveCount() == 0) {
-    return std::string(tool) + ": no curve to extrude; draw a 3D curve first (and select it with a "
-                               "small lasso, or name it in the option 'curve')";
+    return std::string(tool) +
+           ": no curve to extrude; draw a 3D curve first (and select it with a "
+           "small lasso, or name it in the option 'curve')";
   }
   return std::nullopt;
 }
@@ -80,9 +83,9 @@ document::Edit inkOnExtrusion(const ToolContext& context, const ToolRequest& req
                            std::to_string(d.x()) + ", " + std::to_string(d.y()) + ", " +
                            std::to_string(d.z()) + ")";
   document::Edit edit = ink::inkStroke(context, request, tool, name, "extruded", project, options);
-  stages.emplace_back("ink", std::chrono::duration<double, std::milli>(
-                                 std::chrono::steady_clock::now() - start)
-                                 .count());
+  stages.emplace_back(
+      "ink",
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
   return edit;
 }
 

@@ -78,9 +78,9 @@ document::Edit OrthoPlaneTool::apply(const ToolContext& context, const ToolReque
   const std::string surface =
       "ortho_plane " + geometry::axisName(options.axis) + " through " + vecText(plane.point);
   document::Edit edit = ink::inkStroke(context, request, name(), surface, "planar", project, ink);
-  stages.emplace_back("ink", std::chrono::duration<double, std::milli>(
-                                 std::chrono::steady_clock::now() - start)
-                                 .count());
+  stages.emplace_back(
+      "ink",
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
   return edit;
 }
 

@@ -55,9 +55,8 @@ std::unique_ptr<StrokeOperation> surfacePreviewOperation(const Tool& tool,
                                                          StrokeStart start, PixelProjector project,
                                                          std::vector<PreviewCurve> fixed,
                                                          std::string message) {
-  return std::make_unique<SurfacePreviewOperation>(tool, context, std::move(start),
-                                                   std::move(project), std::move(fixed),
-                                                   std::move(message));
+  return std::make_unique<SurfacePreviewOperation>(
+      tool, context, std::move(start), std::move(project), std::move(fixed), std::move(message));
 }
 
 Vec3 pixelInWorld(const view::Camera& camera, const Vec2& pixel, const Vec3& depthPoint) {

@@ -64,8 +64,8 @@ std::vector<Polyline3> SymmetricTool::guides(const ToolContext& context,
   std::vector<Polyline3> out = geometry::gridOnPlane(plane, plane.point, halfSize, 4);
   if (const FirstStroke* first = pending(context.document)) {
     const geometry::Polyline2 px = fittedPolyline(first->fitted);
-    out.push_back(pixelsInWorld(first->drawn.camera, {px.begin(), px.end()},
-                                first->drawn.camera.target));
+    out.push_back(
+        pixelsInWorld(first->drawn.camera, {px.begin(), px.end()}, first->drawn.camera.target));
   }
   return out;
 }
@@ -81,9 +81,9 @@ document::Edit SymmetricTool::apply(const ToolContext& context, const ToolReques
     view::recedingLines(context.camera, geometry::Polyline2(px.begin(), px.end()), plane);
     document::Edit edit =
         firstStrokeEdit(context, request, kSymmetricFirstKey, "symmetric first stroke", fit);
-    stages.emplace_back("fit", std::chrono::duration<double, std::milli>(
-                                   std::chrono::steady_clock::now() - start)
-                                   .count());
+    stages.emplace_back(
+        "fit", std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+                   .count());
     return edit;
   }
   if (!(first->drawn.camera == context.camera)) {
@@ -102,13 +102,13 @@ document::Edit SymmetricTool::apply(const ToolContext& context, const ToolReques
   edit.label = "symmetric pair";
   edit.additions.push_back(
       {request.layer, 0, reconstructedCurve(pair.curve, {first->drawn}, name(), "symmetric")});
-  edit.additions.push_back({request.layer, 0,
-                            reconstructedCurve(pair.mirror, {drawnStroke(context, request)},
-                                               name(), "symmetric")});
+  edit.additions.push_back(
+      {request.layer, 0,
+       reconstructedCurve(pair.mirror, {drawnStroke(context, request)}, name(), "symmetric")});
   edit.stateChanges.push_back({kSymmetricFirstKey, nullptr});
-  stages.emplace_back("reconstruct", std::chrono::duration<double, std::milli>(
-                                         std::chrono::steady_clock::now() - start)
-                                         .count());
+  stages.emplace_back(
+      "reconstruct",
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
   return edit;
 }
 
@@ -131,8 +131,8 @@ std::unique_ptr<StrokeOperation> SymmetricTool::begin(const ToolContext& context
   }
   const geometry::Polyline2 firstPx = fittedPolyline(first->fitted);
   std::vector<PreviewCurve> fixed;
-  fixed.push_back({pixelsInWorld(camera, {firstPx.begin(), firstPx.end()}, depth),
-                   PreviewRole::Construction});
+  fixed.push_back(
+      {pixelsInWorld(camera, {firstPx.begin(), firstPx.end()}, depth), PreviewRole::Construction});
   std::string message = "symmetric: draw the mirror image of the first stroke";
   try {
     const view::RecedingLines lines = view::recedingLines(camera, firstPx, plane);

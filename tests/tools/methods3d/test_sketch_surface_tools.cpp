@@ -36,8 +36,8 @@ Curve3 curveInPlane(const Vec3& p, const Vec3& k) {
 // as sketched curves do. The ink service fits strokes within 0.5 px (a few px at the ends), so
 // the 0.5 % bound needs curves of a few hundred pixels.
 view::Camera nearPerspective(const Vec3& direction) {
-  return view::Camera::lookAt(3.6 * direction.normalized(), Vec3::Zero(), Vec3::UnitY(), 40.0,
-                              1280, 800);
+  return view::Camera::lookAt(3.6 * direction.normalized(), Vec3::Zero(), Vec3::UnitY(), 40.0, 1280,
+                              800);
 }
 view::Camera nearOrthographic(const Vec3& direction) {
   view::Camera c = nearPerspective(direction);
@@ -70,7 +70,8 @@ std::vector<view::Camera> cameras() {
 }
 
 std::string cameraName(const view::Camera& c) {
-  return (c.projection == view::Projection::Perspective ? "perspective from " : "orthographic from ") +
+  return (c.projection == view::Projection::Perspective ? "perspective from "
+                                                        : "orthographic from ") +
          std::to_string(c.eye.x()) + "," + std::to_string(c.eye.y()) + "," +
          std::to_string(c.eye.z());
 }
@@ -134,8 +135,8 @@ TEST(OrthoPlaneTool, RaysMissingThePlaneNameTheSample) {
   const view::Camera edgeOn = orthographicFrom({0.0, 0.0, 5.0});
   session::Session o = sessionWithCamera(edgeOn);
   const std::string edge = errorOf([&] {
-    o.apply(skein::testing::strokeThrough({{300, 200}, {500, 420}}, "ortho_plane",
-                                          {{"axis", "y"}}));
+    o.apply(
+        skein::testing::strokeThrough({{300, 200}, {500, 420}}, "ortho_plane", {{"axis", "y"}}));
   });
   EXPECT_NE(edge.find("sample"), std::string::npos) << edge;
 }
@@ -156,7 +157,9 @@ TEST(OrthoPlaneTool, BadOptionsAreClearErrors) {
   EXPECT_NE(badAxis.find("\"x\""), std::string::npos) << badAxis;
   const std::string noAxis = errorOf([&] { s.apply(stroke(nlohmann::json::object())); });
   EXPECT_NE(noAxis.find("axis"), std::string::npos) << noAxis;
-  const std::string badPoint = errorOf([&] { s.apply(stroke({{"axis", "x"}, {"point", {1, 2}}})); });
+  const std::string badPoint = errorOf([&] {
+    s.apply(stroke({{"axis", "x"}, {"point", {1, 2}}}));
+  });
   EXPECT_NE(badPoint.find("point"), std::string::npos) << badPoint;
   EXPECT_EQ(s.events().size(), 1U);
 }
@@ -256,8 +259,9 @@ TEST(OrthoExtrudeTool, NeedsACurve) {
   // Without a curve option and without a selection: says what it expected.
   const std::string none = errorOf([&] { s.apply(stroke({{"axis", "y"}})); });
   EXPECT_NE(none.find("curve"), std::string::npos) << none;
-  const std::string unknown =
-      errorOf([&] { s.apply(stroke({{"curve", "c1"}, {"axis", "y"}, {"height", 2}})); });
+  const std::string unknown = errorOf([&] {
+    s.apply(stroke({{"curve", "c1"}, {"axis", "y"}, {"height", 2}}));
+  });
   EXPECT_NE(unknown.find("height"), std::string::npos) << unknown;
   EXPECT_NE(unknown.find("curve, axis"), std::string::npos) << unknown;
   const std::string zero = errorOf([&] {
@@ -296,14 +300,15 @@ TEST(ExtrudeTools, TheLiveStrokeGivesTheEditOfReplay) {
     } else {
       options["direction"] = {d.x(), d.y(), d.z()};
     }
-    const auto e = strokeEvent(camera, curveOnExtrusion(tool == "ortho_extrude" ? Vec3::UnitY() : d),
-                               400, tool, options, 0.8, 2);
+    const auto e =
+        strokeEvent(camera, curveOnExtrusion(tool == "ortho_extrude" ? Vec3::UnitY() : d), 400,
+                    tool, options, 0.8, 2);
     const auto op = live.beginStroke(e, camera);
     op->extend(e.stroke.points);
     EXPECT_EQ(op->preview().curvesOf(PreviewRole::Result).front().size(), e.stroke.points.size());
-    EXPECT_FALSE(live.tools().get(tool).guides(live.toolContext(), *parseToolOptions(
-                                                                       live.tools().get(tool),
-                                                                       options))
+    EXPECT_FALSE(live.tools()
+                     .get(tool)
+                     .guides(live.toolContext(), *parseToolOptions(live.tools().get(tool), options))
                      .empty());
     expectLiveEqualsReplay(live, replayed, e);
   }

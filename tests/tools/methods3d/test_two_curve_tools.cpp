@@ -95,7 +95,8 @@ TEST(SymmetricTool, AnOffCentrePlaneFromTheOptions) {
     const Vec3 p = curve(u);
     return Vec3(p - 2.0 * (p - Vec3(0.3, 0.0, 0.0)).dot(n) * n);
   };
-  const nlohmann::json options = {{"plane", {{"point", {0.3, 0, 0}}, {"normal", {1.0, 0.2, -0.1}}}}};
+  const nlohmann::json options = {
+      {"plane", {{"point", {0.3, 0, 0}}, {"normal", {1.0, 0.2, -0.1}}}}};
   session::Session s = sessionWithCamera(camera);
   s.apply(strokeEvent(camera, curve, 500, "symmetric", options));
   // Drawn backwards: the matching follows.
@@ -176,13 +177,14 @@ struct TwoViewCase {
 };
 
 std::vector<TwoViewCase> twoViewCases() {
-  return {{"helix/p-p", helixPiece(), perspectiveFrom({3.5, 2.0, 5.0}),
-           perspectiveFrom({-2.0, 3.0, 4.5})},
-          {"helix/o-p", helixPiece(), orthographicFrom({3.0, 1.0, 5.0}),
-           perspectiveFrom({5.0, 2.5, -1.0})},
-          {"arc/p-o", tiltedArc(), perspectiveFrom({4.0, 2.0, 3.0}),
-           orthographicFrom({-1.0, 4.0, 4.0})},
-          {"s/o-o", sCurve(), orthographicFrom({5.0, 0.5, 1.0}), orthographicFrom({1.0, 1.0, 5.0})}};
+  return {
+      {"helix/p-p", helixPiece(), perspectiveFrom({3.5, 2.0, 5.0}),
+       perspectiveFrom({-2.0, 3.0, 4.5})},
+      {"helix/o-p", helixPiece(), orthographicFrom({3.0, 1.0, 5.0}),
+       perspectiveFrom({5.0, 2.5, -1.0})},
+      {"arc/p-o", tiltedArc(), perspectiveFrom({4.0, 2.0, 3.0}),
+       orthographicFrom({-1.0, 4.0, 4.0})},
+      {"s/o-o", sCurve(), orthographicFrom({5.0, 0.5, 1.0}), orthographicFrom({1.0, 1.0, 5.0})}};
 }
 
 TEST(EpipolarTool, TheSameCurveFromTwoViewsComesBackWithinHalfAPercent) {
@@ -253,9 +255,9 @@ TEST(EpipolarTool, ThePreviewShowsEpipolarLinesAndCrossingsAndTheLiveStrokeEqual
   const Vec3 across = c.first.forward().cross(Vec3::UnitY()).normalized();
   const Polyline3 crossing = {mid - 0.3 * across, mid + 0.3 * across};
   const auto setUp = [&](session::Session& s) {
-    s.apply(skein::testing::strokeThrough(skein::testing::projectAll(c.first, crossing), "plane",
-                                          skein::testing::planeOptions(
-                                              mid, c.first.forward().cross(across))));
+    s.apply(skein::testing::strokeThrough(
+        skein::testing::projectAll(c.first, crossing), "plane",
+        skein::testing::planeOptions(mid, c.first.forward().cross(across))));
     s.apply(strokeEvent(c.first, c.curve, 500, "epipolar", {}));
     s.apply(session::CameraEvent{c.second});
   };
@@ -292,8 +294,9 @@ TEST(EpipolarTool, ThePreviewShowsEpipolarLinesAndCrossingsAndTheLiveStrokeEqual
 TEST(EpipolarTool, BadInputIsAClearError) {
   const view::Camera camera = perspectiveFrom({3.5, 2.0, 5.0});
   session::Session s = sessionWithCamera(camera);
-  const std::string unknown =
-      errorOf([&] { s.apply(strokeEvent(camera, helixPiece(), 50, "epipolar", {{"x", 1}})); });
+  const std::string unknown = errorOf([&] {
+    s.apply(strokeEvent(camera, helixPiece(), 50, "epipolar", {{"x", 1}}));
+  });
   EXPECT_NE(unknown.find("'x'"), std::string::npos) << unknown;
   s.apply(strokeEvent(camera, helixPiece(), 50, "epipolar", {}));
   const std::string same =

@@ -14,7 +14,7 @@ namespace skein::tools::methods3d {
 
 // Options of "ortho_plane": {"point": [x, y, z], "axis": "x" | "y" | "z"} (the plane's normal).
 struct OrthoPlaneOptions final : ToolOptions {
-  std::optional<Vec3> point;            // default: the scene centre (the origin when empty)
+  std::optional<Vec3> point;                // default: the scene centre (the origin when empty)
   geometry::Axis axis = geometry::Axis::Z;  // required in the file
 };
 
