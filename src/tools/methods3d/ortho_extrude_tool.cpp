@@ -36,7 +36,7 @@ OrthoExtrudeOptions parseOrthoExtrudeOptions(const json::JsonReader& options) {
   try {
     out.axis = geometry::axisFromName(axis.string());
   } catch (const InputError&) {
-    axis.fail("\"x\", \"y\" or \"z\" (the extrusion direction)");
+    axis.fail(R"txt("x", "y" or "z" (the extrusion direction))txt");
   }
   return out;
 }

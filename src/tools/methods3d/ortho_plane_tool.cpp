@@ -37,7 +37,7 @@ OrthoPlaneOptions parseOrthoPlaneOptions(const json::JsonReader& options) {
   try {
     out.axis = geometry::axisFromName(axis.string());
   } catch (const InputError&) {
-    axis.fail("\"x\", \"y\" or \"z\" (the plane's normal)");
+    axis.fail(R"txt("x", "y" or "z" (the plane's normal))txt");
   }
   return out;
 }
