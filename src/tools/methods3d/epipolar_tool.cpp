@@ -33,6 +33,29 @@ std::vector<Polyline3> documentCurves(const document::Document& doc) {
 
 }  // namespace
 
+document::Edit twoViewEdit(const ToolContext& context, const ToolRequest& request,
+                           const FirstStroke& first, std::string_view tool,
+                           const std::string& key, const view::EpipolarOptions& epipolar,
+                           int samples, const geometry::CurveFitOptions& fit) {
+  const geometry::BSpline2 second = fitStroke(request.stroke, fit);
+  const view::TwoViewCurve curve = view::reconstructTwoView(
+      first.drawn.camera, first.fitted, context.camera, second, epipolar, samples);
+  if (request.outcome != nullptr) {
+    request.outcome->detail = "two-view curve: " + std::to_string(curve.stats.matched) +
+                              " matched, " + std::to_string(curve.stats.interpolated) +
+                              " interpolated, " + std::to_string(curve.stats.unmatched) +
+                              " unmatched, " + std::to_string(curve.stats.dropped) + " dropped";
+  }
+  document::Edit edit;
+  edit.label = "epipolar curve";
+  edit.additions.push_back(
+      {request.layer, 0,
+       reconstructedCurve(curve.curve, {first.drawn, drawnStroke(context, request)}, tool,
+                          "epipolar")});
+  edit.stateChanges.push_back({key, nullptr});
+  return edit;
+}
+
 OptionsPtr EpipolarTool::parseOptions(const json::JsonReader& options) const {
   options.requireKnownKeys({}, "tool 'epipolar'", "option");
   return std::make_shared<const EpipolarToolOptions>();
@@ -83,22 +106,8 @@ document::Edit EpipolarTool::apply(const ToolContext& context, const ToolRequest
   if (first->drawn.camera == context.camera) {
     throw InputError(viewUnchanged());
   }
-  const geometry::BSpline2 second = fitStroke(request.stroke, fit);
-  const view::TwoViewCurve curve = view::reconstructTwoView(
-      first->drawn.camera, first->fitted, context.camera, second, epipolar, samples);
-  if (request.outcome != nullptr) {
-    request.outcome->detail = "two-view curve: " + std::to_string(curve.stats.matched) +
-                              " matched, " + std::to_string(curve.stats.interpolated) +
-                              " interpolated, " + std::to_string(curve.stats.unmatched) +
-                              " unmatched, " + std::to_string(curve.stats.dropped) + " dropped";
-  }
-  document::Edit edit;
-  edit.label = "epipolar curve";
-  edit.additions.push_back(
-      {request.layer, 0,
-       reconstructedCurve(curve.curve, {first->drawn, drawnStroke(context, request)}, name(),
-                          "epipolar")});
-  edit.stateChanges.push_back({kEpipolarFirstKey, nullptr});
+  document::Edit edit =
+      twoViewEdit(context, request, *first, name(), kEpipolarFirstKey, epipolar, samples, fit);
   stages.emplace_back(
       "reconstruct",
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());

@@ -24,6 +24,31 @@ std::string viewChanged() {
 
 }  // namespace
 
+document::Edit symmetricPairEdit(const ToolContext& context, const ToolRequest& request,
+                                 const FirstStroke& first, const geometry::Plane& plane,
+                                 std::string_view tool, const std::string& key,
+                                 const view::EpipolarOptions& epipolar, int samples,
+                                 const geometry::CurveFitOptions& fit) {
+  const geometry::BSpline2 second = fitStroke(request.stroke, fit);
+  const view::SymmetricCurves pair =
+      view::reconstructSymmetric(context.camera, first.fitted, second, plane, epipolar, samples);
+  if (request.outcome != nullptr) {
+    request.outcome->detail = "symmetric pair: " + std::to_string(pair.stats.matched) +
+                              " matched, " + std::to_string(pair.stats.interpolated) +
+                              " interpolated, " + std::to_string(pair.stats.unmatched) +
+                              " unmatched, " + std::to_string(pair.stats.dropped) + " dropped";
+  }
+  document::Edit edit;
+  edit.label = "symmetric pair";
+  edit.additions.push_back(
+      {request.layer, 0, reconstructedCurve(pair.curve, {first.drawn}, tool, "symmetric")});
+  edit.additions.push_back(
+      {request.layer, 0,
+       reconstructedCurve(pair.mirror, {drawnStroke(context, request)}, tool, "symmetric")});
+  edit.stateChanges.push_back({key, nullptr});
+  return edit;
+}
+
 SymmetricOptions parseSymmetricOptions(const json::JsonReader& options) {
   options.requireKnownKeys({"plane"}, "tool 'symmetric'", "option");
   SymmetricOptions out;
@@ -89,23 +114,8 @@ document::Edit SymmetricTool::apply(const ToolContext& context, const ToolReques
   if (!(first->drawn.camera == context.camera)) {
     throw InputError(viewChanged());
   }
-  const geometry::BSpline2 second = fitStroke(request.stroke, fit);
-  const view::SymmetricCurves pair =
-      view::reconstructSymmetric(context.camera, first->fitted, second, plane, epipolar, samples);
-  if (request.outcome != nullptr) {
-    request.outcome->detail = "symmetric pair: " + std::to_string(pair.stats.matched) +
-                              " matched, " + std::to_string(pair.stats.interpolated) +
-                              " interpolated, " + std::to_string(pair.stats.unmatched) +
-                              " unmatched, " + std::to_string(pair.stats.dropped) + " dropped";
-  }
-  document::Edit edit;
-  edit.label = "symmetric pair";
-  edit.additions.push_back(
-      {request.layer, 0, reconstructedCurve(pair.curve, {first->drawn}, name(), "symmetric")});
-  edit.additions.push_back(
-      {request.layer, 0,
-       reconstructedCurve(pair.mirror, {drawnStroke(context, request)}, name(), "symmetric")});
-  edit.stateChanges.push_back({kSymmetricFirstKey, nullptr});
+  document::Edit edit = symmetricPairEdit(context, request, *first, plane, name(),
+                                          kSymmetricFirstKey, epipolar, samples, fit);
   stages.emplace_back(
       "reconstruct",
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());

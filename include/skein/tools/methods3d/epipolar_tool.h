@@ -16,6 +16,15 @@ inline constexpr const char* kEpipolarFirstKey = "epipolar.first";
 // Options of "epipolar": none.
 struct EpipolarToolOptions final : ToolOptions {};
 
+// The edit of a second stroke drawn with context.camera (another view than the first's) along the
+// curve of `first`: the curve of `tool`, type "epipolar", with both strokes, added to the
+// request's layer, and the state `key` cleared; the outcome's detail counts the sample fates.
+// Throws InputError like view::reconstructTwoView, or when the stroke cannot be fitted.
+document::Edit twoViewEdit(const ToolContext& context, const ToolRequest& request,
+                           const FirstStroke& first, std::string_view tool,
+                           const std::string& key, const view::EpipolarOptions& epipolar,
+                           int samples, const geometry::CurveFitOptions& fit);
+
 // Tool "epipolar". The first stroke's edit only sets the state; the second, drawn after a camera
 // change, adds the curve (type "epipolar", both strokes) and clears the state. Its preview shows
 // the epipolar lines through the first stroke's end points and the points where existing curves

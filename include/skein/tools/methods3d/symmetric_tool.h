@@ -22,6 +22,16 @@ struct SymmetricOptions final : ToolOptions {
 // Parses the options (known names only); throws InputError naming the field.
 SymmetricOptions parseSymmetricOptions(const json::JsonReader& options);
 
+// The edit of a second stroke drawn (with context.camera, the first stroke's) as the mirror image
+// of `first` about `plane`: the pair of curves of `tool`, type "symmetric", added to the request's
+// layer in one edit, and the state `key` cleared; the outcome's detail counts the sample fates.
+// Throws InputError like view::reconstructSymmetric, or when the stroke cannot be fitted.
+document::Edit symmetricPairEdit(const ToolContext& context, const ToolRequest& request,
+                                 const FirstStroke& first, const geometry::Plane& plane,
+                                 std::string_view tool, const std::string& key,
+                                 const view::EpipolarOptions& epipolar, int samples,
+                                 const geometry::CurveFitOptions& fit);
+
 // Tool "symmetric". The first stroke's edit only sets the state; the second, drawn with the same
 // camera, adds the two curves (types "symmetric": the first stroke's curve, then its mirror) in
 // one edit and clears the state. Its preview shows the first stroke and the receding lines (the
