@@ -1,6 +1,10 @@
 #include "skein/tools/gestures/auto_tool.h"
 
 #include "skein/tools/ink/ink_service.h"
+#include "skein/tools/methods3d/epipolar_tool.h"
+#include "skein/tools/methods3d/first_stroke.h"
+#include "skein/tools/methods3d/symmetric_tool.h"
+#include "skein/view/symmetric_reconstruction.h"
 
 #include <chrono>
 #include <limits>
@@ -169,6 +173,45 @@ std::vector<document::Id> referencesOf(const SurfaceChoice& c) {
   return {c.curve};
 }
 
+OptionsPtr AutoTool::parseOptions(const json::JsonReader& reader) const {
+  auto out = std::make_shared<AutoStrokeOptions>();
+  if (reader.has("point")) {
+    out->point = reader["point"].vec3();
+  }
+  if (reader.has("method")) {
+    const json::JsonReader method = reader["method"];
+    const std::string m = method.string();
+    if (m != "ink" && m != "epipolar") {
+      method.fail(R"txt("ink" or "epipolar")txt");
+    }
+    out->epipolar = m == "epipolar";
+  }
+  return out;
+}
+
+namespace {
+
+// A stroke of the epipolar method: the first of a pair, or the second, which gives the symmetric
+// pair (no view change since the first) or the two-view curve (after one).
+document::Edit epipolarStroke(const ToolContext& context, const ToolRequest& request,
+                              std::string_view tool, StrokeOutcome& outcome) {
+  const auto* first = context.document.toolState.get<methods3d::FirstStroke>(kAutoFirstKey);
+  const geometry::CurveFitOptions fit = methods3d::twoCurveFitOptions();
+  const view::EpipolarOptions epipolar = methods3d::withDepthSmoothing(4.0);
+  const ToolRequest r{request.stroke, request.options, request.layer, &outcome};
+  if (first == nullptr) {
+    outcome.detail = "epipolar: first stroke";
+    return methods3d::firstStrokeEdit(context, r, kAutoFirstKey, "auto first stroke", fit);
+  }
+  if (first->drawn.camera == context.camera) {
+    return methods3d::symmetricPairEdit(context, r, *first, view::defaultSymmetryPlane(), tool,
+                                        kAutoFirstKey, epipolar, 300, fit);
+  }
+  return methods3d::twoViewEdit(context, r, *first, tool, kAutoFirstKey, epipolar, 300, fit);
+}
+
+}  // namespace
+
 document::Edit AutoTool::apply(const ToolContext& context, const ToolRequest& request,
                                StageTimes& stages) const {
   const auto start = Clock::now();
@@ -210,6 +253,9 @@ document::Edit AutoTool::apply(const ToolContext& context, const ToolRequest& re
     }
     case GestureKind::None:
       break;
+  }
+  if (optionsAs<AutoStrokeOptions>(request.options).epipolar) {
+    return epipolarStroke(context, request, name(), outcome);
   }
   return ink_.apply(context, request, stages);
 }

@@ -4,6 +4,7 @@
 
 #include "methods3d_tool_test_util.h"
 #include "skein/error.h"
+#include "skein/tools/gestures/auto_tool.h"
 #include "skein/tools/methods3d/epipolar_tool.h"
 #include "skein/tools/methods3d/first_stroke.h"
 #include "skein/tools/methods3d/symmetric_tool.h"
@@ -303,6 +304,48 @@ TEST(EpipolarTool, BadInputIsAClearError) {
       errorOf([&] { s.apply(strokeEvent(camera, helixPiece(), 50, "epipolar", {})); });
   EXPECT_NE(same.find("not changed"), std::string::npos) << same;
   EXPECT_EQ(s.events().size(), 2U);
+}
+
+TEST(AutoTool, TheEpipolarMethodChoosesSymmetricOrTwoViewsByTheViewChange) {
+  const nlohmann::json options = {{"method", "epipolar"}};
+  // No view change before the second stroke: the symmetric pair about x = 0.
+  {
+    const SymmetricCase c = symmetricCases()[0];
+    session::Session s = sessionWithCamera(c.camera);
+    s.apply(strokeEvent(c.camera, c.curve, 500, "auto", options));
+    EXPECT_EQ(s.document().curveCount(), 0U);
+    ASSERT_NE(s.document().toolState.get<FirstStroke>(gestures::kAutoFirstKey), nullptr);
+    s.apply(strokeEvent(c.camera, mirroredX(c.curve), 431, "auto", options));
+    ASSERT_EQ(s.document().curveCount(), 2U);
+    EXPECT_EQ(s.document().layers[0].curves[0].type, "symmetric");
+    EXPECT_EQ(s.document().layers[0].curves[0].tool, "auto");
+    expectClean(s.document().layers[0].curves[0].points, c.curve);
+    expectClean(s.document().layers[0].curves[1].points, mirroredX(c.curve));
+    EXPECT_EQ(s.document().toolState.get<FirstStroke>(gestures::kAutoFirstKey), nullptr);
+    EXPECT_EQ(s.timings().back().outcome.gesture, "none");
+  }
+  // A view change before it: the two-view curve.
+  {
+    const TwoViewCase c = twoViewCases()[0];
+    session::Session s = sessionWithCamera(c.first);
+    s.apply(strokeEvent(c.first, c.curve, 500, "auto", options));
+    s.apply(session::CameraEvent{c.second});
+    s.apply(strokeEvent(c.second, c.curve, 470, "auto", options));
+    ASSERT_EQ(s.document().curveCount(), 1U);
+    EXPECT_EQ(s.document().layers[0].curves[0].type, "epipolar");
+    expectClean(s.document().layers[0].curves[0].points, c.curve);
+    s.apply(session::CommandEvent{"undo"});
+    EXPECT_NE(s.document().toolState.get<FirstStroke>(gestures::kAutoFirstKey), nullptr);
+  }
+  // Without the option, auto inks as before; a bad method is an error naming the choices.
+  const view::Camera camera = perspectiveFrom({3.5, 2.0, 5.0});
+  session::Session s = sessionWithCamera(camera);
+  s.apply(strokeEvent(camera, helixPiece(), 300, "auto", nlohmann::json::object()));
+  EXPECT_EQ(s.document().curveCount(), 1U);
+  const std::string bad = errorOf([&] {
+    s.apply(strokeEvent(camera, helixPiece(), 300, "auto", {{"method", "twoview"}}));
+  });
+  EXPECT_NE(bad.find("epipolar"), std::string::npos) << bad;
 }
 
 }  // namespace

@@ -10,6 +10,10 @@
 // - span and flick, only right after a lasso: recorded as the sketch-surface choice
 //   ("auto.surface_choice") that the 3D sketching methods act on.
 // The model's event entry says which gesture (or "none").
+// With the option "method": "epipolar", every other stroke is instead one of a pair of strokes
+// of ILoveSketch's epipolar methods, the choice implicit: the first stroke is kept ("auto.first",
+// its fit and camera); a second stroke drawn without a view change gives the symmetric pair
+// about x = 0, one drawn after a view change the two-view curve (docs/methods3d.md).
 
 #include "skein/tools/gestures/gesture_recognizer.h"
 #include "skein/tools/ink/ink_tool.h"
@@ -18,6 +22,8 @@
 namespace skein::tools::gestures {
 
 inline constexpr const char* kSelectionKey = "auto.selection";
+// The pending first stroke of the epipolar method (a methods3d::FirstStroke).
+inline constexpr const char* kAutoFirstKey = "auto.first";
 inline constexpr const char* kSurfaceChoiceKey = "auto.surface_choice";
 
 // A small-lasso selection: a curve and the point on it nearest the lasso.
@@ -48,6 +54,12 @@ struct AutoToolOptions {
   int trimMaxCusps = 5;             // more cusps than this delete the whole curve
 };
 
+// The options of a stroke of "auto": the ink tool's ("point"), and "method": "ink" (default) or
+// "epipolar" (the two-curve methods for the strokes that are not gestures).
+struct AutoStrokeOptions final : ink::InkToolOptions {
+  bool epipolar = false;  // "method": "epipolar"
+};
+
 class AutoTool final : public Tool {
  public:
   std::string_view name() const override { return "auto"; }
@@ -55,10 +67,8 @@ class AutoTool final : public Tool {
   int version() const override { return 2; }
   std::string label() const override { return "Auto (gestures + ink)"; }
   std::size_t minStrokePositions() const override { return 1; }  // a click is a tap
-  std::vector<std::string> optionNames() const override { return ink_.optionNames(); }
-  OptionsPtr parseOptions(const json::JsonReader& reader) const override {
-    return ink_.parseOptions(reader);
-  }
+  std::vector<std::string> optionNames() const override { return {"point", "method"}; }
+  OptionsPtr parseOptions(const json::JsonReader& reader) const override;
   document::Edit apply(const ToolContext& context, const ToolRequest& request,
                        StageTimes& stages) const override;
   Preview preview(const ToolContext& context, const ToolRequest& request) const override {

@@ -11,8 +11,8 @@
 
 namespace skein::tools::ink {
 
-// Options of the "ink" tool: {"point": [x, y, z]}.
-struct InkToolOptions final : ToolOptions {
+// Options of the "ink" tool: {"point": [x, y, z]} (extended by the auto tool's).
+struct InkToolOptions : ToolOptions {
   std::optional<Vec3> point;  // default: the centre of the scene's bounds (camera target if empty)
 };
 
