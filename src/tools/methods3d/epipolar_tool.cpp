@@ -34,9 +34,9 @@ std::vector<Polyline3> documentCurves(const document::Document& doc) {
 }  // namespace
 
 document::Edit twoViewEdit(const ToolContext& context, const ToolRequest& request,
-                           const FirstStroke& first, std::string_view tool,
-                           const std::string& key, const view::EpipolarOptions& epipolar,
-                           int samples, const geometry::CurveFitOptions& fit) {
+                           const FirstStroke& first, std::string_view tool, const std::string& key,
+                           const view::EpipolarOptions& epipolar, int samples,
+                           const geometry::CurveFitOptions& fit) {
   const geometry::BSpline2 second = fitStroke(request.stroke, fit);
   const view::TwoViewCurve curve = view::reconstructTwoView(
       first.drawn.camera, first.fitted, context.camera, second, epipolar, samples);

@@ -21,9 +21,9 @@ struct EpipolarToolOptions final : ToolOptions {};
 // request's layer, and the state `key` cleared; the outcome's detail counts the sample fates.
 // Throws InputError like view::reconstructTwoView, or when the stroke cannot be fitted.
 document::Edit twoViewEdit(const ToolContext& context, const ToolRequest& request,
-                           const FirstStroke& first, std::string_view tool,
-                           const std::string& key, const view::EpipolarOptions& epipolar,
-                           int samples, const geometry::CurveFitOptions& fit);
+                           const FirstStroke& first, std::string_view tool, const std::string& key,
+                           const view::EpipolarOptions& epipolar, int samples,
+                           const geometry::CurveFitOptions& fit);
 
 // Tool "epipolar". The first stroke's edit only sets the state; the second, drawn after a camera
 // change, adds the curve (type "epipolar", both strokes) and clears the state. Its preview shows
