@@ -75,6 +75,10 @@ skein_area(tools
           tools/ink/ink_service.cpp tools/ink/curve_join.cpp tools/ink/ink_tool.cpp
           tools/gestures/gesture_recognizer.cpp tools/gestures/auto_tool.cpp
           tools/sketchbook/sketchbook.cpp tools/sketchbook/sketchbook_tool.cpp
+          tools/methods3d/surface_preview.cpp tools/methods3d/first_stroke.cpp
+          tools/methods3d/extrusion.cpp tools/methods3d/ortho_plane_tool.cpp
+          tools/methods3d/ortho_extrude_tool.cpp tools/methods3d/oblique_extrude_tool.cpp
+          tools/methods3d/symmetric_tool.cpp tools/methods3d/epipolar_tool.cpp
   DEPENDS cache json)
 skein_area(session SOURCES session/mesh_source.cpp session/session.cpp session/auto_rotation.cpp
   DEPENDS tools)
