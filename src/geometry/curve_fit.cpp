@@ -326,6 +326,15 @@ CurveFit<Dim> fitCurve(const PolylineN<Dim>& samples, const CurveFitOptions& opt
   std::vector<Point> tangent(n);  // the curve's derivative at each sample
   std::vector<Point> probe;       // control points of the nearly energy-free solve
 
+  // The system is solved for control points relative to the samples' centroid, so that the
+  // ridge below pulls poorly determined control points towards the samples (on a straight
+  // stroke: onto its line), not towards the coordinate origin: the fit is translation
+  // invariant.
+  Point origin = Point::Zero();
+  for (std::size_t i = 0; i < n; ++i) {
+    origin += s[i];
+  }
+  origin /= static_cast<double>(n);
   while (true) {
     curve.knots = knotVector(simple, cornerT, length);
     const int count = static_cast<int>(curve.knots.size()) - kDegree - 1;
@@ -347,7 +356,7 @@ CurveFit<Dim> fitCurve(const PolylineN<Dim>& samples, const CurveFitOptions& opt
         for (int b = 0; b <= kDegree; ++b) {
           data(k - kDegree + a, k - kDegree + b) += na * ders[0][b];
         }
-        rhs.row(k - kDegree + a) += na * s[i].transpose();
+        rhs.row(k - kDegree + a) += na * (s[i] - origin).transpose();
       }
     }
     // A faint bending energy int |C''(u)|^2 du decides what the data leave free (a piece between
@@ -396,7 +405,7 @@ CurveFit<Dim> fitCurve(const PolylineN<Dim>& samples, const CurveFitOptions& opt
       const Eigen::MatrixXd solution = m.llt().solve(rhs);
       out.resize(static_cast<std::size_t>(count));
       for (int j = 0; j < count; ++j) {
-        out[static_cast<std::size_t>(j)] = solution.row(j).transpose();
+        out[static_cast<std::size_t>(j)] = solution.row(j).transpose() + origin;
       }
     };
     solve(1.0, curve.controlPoints);

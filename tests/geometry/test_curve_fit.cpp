@@ -277,6 +277,25 @@ TEST(CurveFit, CleanCornersAreKeptAndTheLegsFollowed) {
   EXPECT_LE(deviation(z.curve, legs(zig, 2000), 4000).max, 1.0);
 }
 
+TEST(CurveFit, IsTranslationInvariant) {
+  // The same stroke far from the origin gives the same curve moved (pixels of a large canvas, or
+  // a world polyline far out): nothing in the fit pulls towards the coordinate origin.
+  for (const Polyline2& stroke : {noisy(trueS(), kSigma, 4), Polyline2{{0, 0}, {400, 30}}}) {
+    const Vec2 shift(30000.0, -20000.0);
+    Polyline2 moved = stroke;
+    for (Vec2& p : moved) {
+      p += shift;
+    }
+    const CurveFit<2> a = fitCurve(stroke);
+    const CurveFit<2> b = fitCurve(moved);
+    ASSERT_EQ(a.controlPointCount, b.controlPointCount);
+    for (int i = 0; i <= 100; ++i) {
+      const double t = a.curve.endParameter() * i / 100;
+      EXPECT_LE((b.curve.evaluate(t) - shift - a.curve.evaluate(t)).norm(), 1e-6);
+    }
+  }
+}
+
 TEST(CurveFit, IsScaleInvariant) {
   // The same stroke 10 times larger, with every length option 10 times larger, gives the same
   // curve 10 times larger: the fairness energy is on the normalised length and the noise
@@ -387,6 +406,7 @@ TEST(CurveFit, DegenerateInputs) {
   EXPECT_NEAR(line.curve.evaluate(3.0).y(), 0.0, 1e-9);
   // Short strokes of a few samples (a quick dab of the pen) stay on their chord: no loop.
   for (const Polyline2& dab : {Polyline2{{5, 5}, {8, 5}}, Polyline2{{5, 5}, {5.5, 5.2}},
+                               Polyline2{{100, 300}, {500, 320}}, Polyline2{{10, 300}, {300, 310}},
                                Polyline2{{5, 5}, {6, 5}, {7, 5.5}}, Polyline2{{0, 0}, {3, 1}}}) {
     const CurveFit<2> fit = fitCurve(dab);
     fit.curve.validate();
@@ -400,6 +420,13 @@ TEST(CurveFit, DegenerateInputs) {
       length += (samples[i] - samples[i - 1]).norm();
     }
     EXPECT_LE(length, 1.05 * chord) << dab.size() << " samples, chord " << chord;
+    // Two samples: the segment between them, wherever it is (far from the origin too).
+    if (dab.size() == 2) {
+      const Vec2 d = (dab[1] - dab[0]).normalized();
+      for (const Vec2& p : samples) {
+        EXPECT_LT(std::abs((p - dab[0]).x() * d.y() - (p - dab[0]).y() * d.x()), 1e-6);
+      }
+    }
     EXPECT_LE(fit.maxError, 0.5);
   }
 }
