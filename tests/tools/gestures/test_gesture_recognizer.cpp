@@ -253,6 +253,41 @@ TEST(GestureRecognizer, CorpusAccuracyAndFalsePositives) {
 
 // Fresh corpora from the same generator with other seeds, never used to set the thresholds:
 // what to expect from strokes like these that the recognizer has not seen.
+// Strokes recorded by the app (scripts/record_app_gestures.py: pointer input through the app's
+// input path with the auto tool, read back from its journal): mouse strokes at the app's 60 Hz,
+// pressure 1, from shapes generated apart from the corpus generator. Taps, rolls, lassos, spans
+// and design strokes meet the corpus bounds. Scratch-outs and flicks do NOT yet (docs/gestures.md,
+// "What remains"): at 60 Hz a scratch-out's reversals are rounded over a few samples and its
+// cusps go unseen, and a flick of 4-6 samples is judged on its last interval alone; their rates
+// are printed, not asserted, until the recognizer handles mouse-rate sampling.
+TEST(GestureRecognizer, AppRecordedStrokes) {
+  const std::vector<corpus::CorpusStroke> strokes = loadClass("app_recorded");
+  ASSERT_GE(strokes.size(), 140U);
+  std::map<std::string, std::pair<int, int>> byLabel;  // label: right, total
+  for (const corpus::CorpusStroke& cs : strokes) {
+    GestureContext context;
+    context.afterLasso = cs.afterLasso;
+    const Gesture g = recognizeGesture(cs.stroke, context);
+    const std::string seen(gestureKindName(g.kind));
+    const std::string expected = cs.label == "design" ? "none" : cs.label;
+    auto& [right, total] = byLabel[cs.label];
+    ++total;
+    right += seen == expected ? 1 : 0;
+    if (seen != expected && cs.label != "scratch_out" && cs.label != "flick") {
+      ADD_FAILURE() << cs.id << " recognized as " << seen << ": " << g.reason;
+    }
+  }
+  for (const auto& [label, counts] : byLabel) {
+    std::printf("app-recorded %-24s %d / %d right\n", label.c_str(), counts.first, counts.second);
+    EXPECT_GE(counts.second, 15) << label;
+    if (label == "design") {
+      EXPECT_LE(counts.second - counts.first, 0.01 * counts.second);  // false positives
+    } else if (label != "scratch_out" && label != "flick") {
+      EXPECT_GE(counts.first, 0.98 * counts.second) << label;
+    }
+  }
+}
+
 TEST(GestureRecognizer, HeldOutCorporaFromOtherSeeds) {
   int gestures = 0;
   int correct = 0;
