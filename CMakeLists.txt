@@ -17,7 +17,10 @@ option(SKEIN_WERROR "Treat compiler warnings in Skein's own targets as errors (C
 if(SKEIN_SANITIZE)
   # -O1 keeps the checks and the stack traces, and runs the Eigen-heavy fitting tests several
   # times faster than -O0 does.
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined -O1)
+  # GCC 12 with the sanitizers at -O1 reports -Wmaybe-uninitialized inside libstdc++'s
+  # std::regex and std::function (false positives); the release build keeps the warning.
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined -O1
+                      -Wno-maybe-uninitialized)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
