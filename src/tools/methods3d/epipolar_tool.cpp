@@ -41,10 +41,7 @@ document::Edit twoViewEdit(const ToolContext& context, const ToolRequest& reques
   const view::TwoViewCurve curve = view::reconstructTwoView(
       first.drawn.camera, first.fitted, context.camera, second, epipolar, samples);
   if (request.outcome != nullptr) {
-    request.outcome->detail = "two-view curve: " + std::to_string(curve.stats.matched) +
-                              " matched, " + std::to_string(curve.stats.interpolated) +
-                              " interpolated, " + std::to_string(curve.stats.unmatched) +
-                              " unmatched, " + std::to_string(curve.stats.dropped) + " dropped";
+    request.outcome->detail = reconstructionDetail("two-view curve", curve.stats);
   }
   document::Edit edit;
   edit.label = "epipolar curve";

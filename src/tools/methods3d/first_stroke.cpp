@@ -51,6 +51,12 @@ document::Edit firstStrokeEdit(const ToolContext& context, const ToolRequest& re
   return edit;
 }
 
+std::string reconstructionDetail(const std::string& what, const view::ReconstructionStats& stats) {
+  return what + ": " + std::to_string(stats.matched) + " matched, " +
+         std::to_string(stats.interpolated) + " interpolated, " + std::to_string(stats.unmatched) +
+         " unmatched, " + std::to_string(stats.dropped) + " dropped";
+}
+
 document::Curve reconstructedCurve(Polyline3 points, std::vector<document::DrawnStroke> strokes,
                                    std::string_view tool, const std::string& type) {
   document::Curve c;

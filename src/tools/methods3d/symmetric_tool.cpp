@@ -33,10 +33,7 @@ document::Edit symmetricPairEdit(const ToolContext& context, const ToolRequest& 
   const view::SymmetricCurves pair =
       view::reconstructSymmetric(context.camera, first.fitted, second, plane, epipolar, samples);
   if (request.outcome != nullptr) {
-    request.outcome->detail = "symmetric pair: " + std::to_string(pair.stats.matched) +
-                              " matched, " + std::to_string(pair.stats.interpolated) +
-                              " interpolated, " + std::to_string(pair.stats.unmatched) +
-                              " unmatched, " + std::to_string(pair.stats.dropped) + " dropped";
+    request.outcome->detail = reconstructionDetail("symmetric pair", pair.stats);
   }
   document::Edit edit;
   edit.label = "symmetric pair";

@@ -52,6 +52,10 @@ document::Edit firstStrokeEdit(const ToolContext& context, const ToolRequest& re
                                const std::string& key, const std::string& label,
                                const geometry::CurveFitOptions& fit);
 
+// What happened to the samples of a reconstruction, for the model's event detail:
+// "<what>: N matched, N interpolated, N unmatched, N dropped".
+std::string reconstructionDetail(const std::string& what, const view::ReconstructionStats& stats);
+
 // A curve of `tool` and `type` through `points`, made of `strokes`.
 document::Curve reconstructedCurve(Polyline3 points, std::vector<document::DrawnStroke> strokes,
                                    std::string_view tool, const std::string& type);
