@@ -169,6 +169,21 @@ void InputController::tick(double clockMs) {
   }
 }
 
+void InputController::appendLift(const InputEvent& e) {
+  if (!live_ || live_->event().stroke.points.empty()) {
+    return;
+  }
+  const document::StrokePoint& last = live_->event().stroke.points.back();
+  const double t = std::max(0.0, e.timeMs - strokeStartMs_);
+  // A release with no motion since the last sample is a sample of its own only after a rest:
+  // within kLiftWithMotionMs it is the end of that motion (a flick leaves the paper moving).
+  if (e.position == last.position && t - last.timeMs < kLiftWithMotionMs) {
+    return;
+  }
+  const document::StrokePoint lift{e.position, std::max(t, last.timeMs), 1.0};
+  live_->extend(std::span(&lift, 1));
+}
+
 void InputController::handle(const InputEvent& e) {
   using Kind = InputEvent::Kind;
   lastInputMs_ = std::max(lastInputMs_, e.timeMs);
@@ -223,6 +238,7 @@ void InputController::handle(const InputEvent& e) {
     case Kind::MouseUp:
       if (drag_ == Drag::Stroke) {
         drag_ = Drag::None;
+        appendLift(e);
         // A stroke is drawn in the camera the user sees, or not at all.
         // The camera was set before the stroke began: its event takes the stroke's time.
         // A click is no curve; it is a stroke only for a tool that reads taps.

@@ -27,6 +27,9 @@ struct ToolChoice {
   nlohmann::json options = nlohmann::json::object();
 };
 
+// A release this soon after the last motion sample (ms; two 60 Hz frames) belongs to that motion.
+inline constexpr double kLiftWithMotionMs = 30.0;
+
 class InputController {
  public:
   explicit InputController(DocumentController& document);
@@ -78,6 +81,10 @@ class InputController {
   bool syncCamera(double atMs);
   // The session time of the latest input event (for commands from the panel's buttons).
   double nowMs();
+  // Ends the stroke at the release: a sample at the release position and time when the pointer
+  // moved since the last sample or rested there for kLiftWithMotionMs or more (a stroke drawn to
+  // a stop then records its stop, as a tablet's pen-up does).
+  void appendLift(const InputEvent& e);
   // The fewest distinct positions the current tool takes in a stroke (1: it reads taps).
   std::size_t minStrokePositions() const;
 

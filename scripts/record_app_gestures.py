@@ -66,8 +66,10 @@ def tap(rng):
 
 def scratch(rng):
     c = centre(rng)
+    # As the corpus defines a scratch-out (docs/gestures.md): swings that advance 0.2 to 1.2 x
+    # their height in all, so that each reversal turns by well over 135 degrees.
     amp, cusps = rng.uniform(30, 90), rng.randint(4, 9)
-    width = rng.uniform(60, 200)
+    width = rng.uniform(0.2, 1.2) * amp
     pts = []
     for k in range(cusps + 1):
         x = c[0] - width / 2 + width * k / cusps + rng.gauss(0, 4)
@@ -158,13 +160,18 @@ def main():
     plan = []
     for label in LABELS:
         for _ in range(40 if label == "design" else 15):
-            plan.append((label, [[round(x, 1), round(y, 1)] for x, y in make(rng, label)]))
+            pts = [[round(x, 1), round(y, 1)] for x, y in make(rng, label)]
+            # A span is drawn to a stop: the pointer rests 2 to 5 frames before the release.
+            rest = rng.randint(2, 5) if label == "span" else 0
+            plan.append((label, pts, rest))
     rng.shuffle(plan)
     events = [{"type": "key", "key": "6"}]
-    for _, pts in plan:
+    for _, pts, rest in plan:
         events.append({"type": "mouse_down", "x": pts[0][0], "y": pts[0][1], "button": "left"})
         for p in pts[1:]:
             events.append({"type": "mouse_move", "x": p[0], "y": p[1]})
+        if rest:
+            events.append({"type": "wait", "frames": rest})
         events.append({"type": "mouse_up", "x": pts[-1][0], "y": pts[-1][1], "button": "left"})
         events.append({"type": "wait", "frames": 20})
     with tempfile.TemporaryDirectory() as tmp:
@@ -185,7 +192,7 @@ def main():
         sys.exit(f"the journal holds {len(strokes)} strokes, {len(plan)} were drawn")
     counts = {}
     rows = []
-    for (label, _), pts in zip(plan, strokes):
+    for (label, _, _), pts in zip(plan, strokes):
         counts[label] = counts.get(label, 0) + 1
         rows.append({"id": f"{label}-app-{counts[label]:02d}", "label": label,
                      "after_lasso": label in ("span", "flick"), "variation": "app-recorded",

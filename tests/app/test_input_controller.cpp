@@ -83,6 +83,36 @@ TEST_F(AppLogic, ALeftDragBecomesACurveOnTheViewPlaneThroughTheSceneCentre) {
   EXPECT_EQ(replayed->document().layers[0].curves[0], c);
 }
 
+// The release ends the stroke where and when the pen lifted: a rest before it (longer than
+// kLiftWithMotionMs) is a last sample at the same place; a release within a frame of the last
+// motion (a flick leaving the paper moving) adds nothing; a release elsewhere is a last move.
+TEST_F(AppLogic, TheReleaseRecordsARestButNotTheEndOfAMotion) {
+  double base = 1000.0;  // the input clock at each stroke's start, 10 s apart
+  const auto draw = [this, &base](double releaseMs, Vec2 releaseAt) {
+    base += 10000.0;
+    input_->handle(mouse(InputEvent::Kind::MouseDown, {700, 600}, base));
+    for (int i = 1; i <= 6; ++i) {
+      input_->handle(mouse(InputEvent::Kind::MouseMove, {700.0 + 30 * i, 600.0}, base + 16.0 * i));
+    }
+    input_->handle(mouse(InputEvent::Kind::MouseUp, releaseAt, base + releaseMs));
+    const auto& s = doc_->session();
+    const document::Curve& c = s.document().layers[0].curves.back();
+    return c.strokes.back().stroke.points;
+  };
+  const Vec2 last(880, 600);
+  const std::vector<document::StrokePoint> moving = draw(96.0 + 16.0, last);
+  ASSERT_EQ(moving.size(), 7U);
+  EXPECT_EQ(moving.back().timeMs, 96.0);
+  const std::vector<document::StrokePoint> rested = draw(96.0 + 64.0, last);
+  ASSERT_EQ(rested.size(), 8U);
+  EXPECT_EQ(rested.back().position, last);
+  EXPECT_EQ(rested.back().timeMs, 160.0);
+  const std::vector<document::StrokePoint> moved = draw(96.0 + 8.0, Vec2(890, 600));
+  ASSERT_EQ(moved.size(), 8U);
+  EXPECT_EQ(moved.back().position, Vec2(890, 600));
+  EXPECT_EQ(moved.back().timeMs, 104.0);
+}
+
 TEST_F(AppLogic, AClickIsNotAStrokeAndOrbitingEmitsOneCameraEvent) {
   const std::size_t events = doc_->session().events().size();
   input_->handle(mouse(InputEvent::Kind::MouseDown, {500, 500}, 0));

@@ -216,21 +216,28 @@ Loop findLoop(const std::vector<Vec2>& q) {
   return loop;
 }
 
-// Indices (into q) of the cusps: runs of points whose turn over +-k samples is at least
-// minAngle, one cusp per run at its sharpest point.
-std::vector<std::size_t> findCusps(const std::vector<Vec2>& q, std::size_t k, double minAngle) {
+// Indices (into q) of the cusps: runs of points where the direction of the k samples before
+// point i - gap and that of the k samples after point i + gap differ by at least minAngle, and
+// those of the k samples right before and after point i by at least minSharpAngle; one cusp per
+// run, at its sharpest point. The gap steps over a reversal that sparse samples (a mouse at
+// 60 Hz) cut off with a chord, so that the directions are those of the swings on either side;
+// the second test keeps smooth bends (a small loop) out, which turn little next to any point.
+std::vector<std::size_t> findCusps(const std::vector<Vec2>& q, std::size_t k, std::size_t gap,
+                                   double minAngle, double minSharpAngle) {
   std::vector<std::size_t> cusps;
-  if (q.size() < 2 * k + 1) {
+  const std::size_t reach = k + gap;
+  if (q.size() < 2 * reach + 1) {
     return cusps;
   }
+  const auto turn = [](const Vec2& in, const Vec2& out) {
+    return (in.norm() > 1e-9 && out.norm() > 1e-9) ? std::abs(signedAngle(in, out)) : 0.0;
+  };
   double runBest = -1.0;
   std::size_t runAt = 0;
-  for (std::size_t i = k; i + k < q.size(); ++i) {
-    const Vec2 in = q[i] - q[i - k];
-    const Vec2 out = q[i + k] - q[i];
-    const double angle =
-        (in.norm() > 1e-9 && out.norm() > 1e-9) ? std::abs(signedAngle(in, out)) : 0.0;
-    if (angle >= minAngle) {
+  for (std::size_t i = reach; i + reach < q.size(); ++i) {
+    const double angle = turn(q[i - gap] - q[i - reach], q[i + reach] - q[i + gap]);
+    const double sharp = turn(q[i] - q[i - k], q[i + k] - q[i]);
+    if (angle >= minAngle && sharp >= minSharpAngle) {
       if (angle > runBest) {
         runBest = angle;
         runAt = i;
@@ -386,14 +393,37 @@ Gesture recognizeGesture(const document::Stroke& stroke, const GestureContext& c
   const double qSpacing = f.pathLength / static_cast<double>(q.size() - 1);
   const auto window = static_cast<std::size_t>(
       std::max(1.0, std::round(o.cuspWindowFraction * f.extent / std::max(qSpacing, 1e-9))));
-  const std::vector<std::size_t> cuspAt = findCusps(q, window, o.cuspMinAngleDeg / kDegPerRad);
+  const std::vector<std::size_t> cuspAt = findCusps(
+      q, window, static_cast<std::size_t>(o.cuspGapFraction * static_cast<double>(window)),
+      o.cuspMinAngleDeg / kDegPerRad, o.cuspMinSharpDeg / kDegPerRad);
   f.cusps = static_cast<int>(cuspAt.size());
 
-  // Speed at the end relative to the mean speed (flicks end in motion).
+  // Speed at the end relative to the mean speed (flicks end in motion), over the last
+  // flickEndWindow of the duration and at least the last interval. A last interval that moved,
+  // but less than flickCutLastRatio x the one before it, is left out: the release cut that
+  // frame short (at 60 Hz it is a fifth of a flick). One without motion (a rest) is kept.
   if (f.durationMs > 0.0 && f.pathLength > 0.0) {
-    const double tw = sampleTimes.back() - o.flickEndWindow * f.durationMs;
+    std::size_t end = sampleTimes.size() - 1;
+    while (end > 0 && sampleTimes[end - 1] == sampleTimes[end]) {
+      --end;
+    }
+    if (end >= 2) {
+      std::size_t prev = end - 1;
+      while (prev > 0 && sampleTimes[prev - 1] == sampleTimes[prev]) {
+        --prev;
+      }
+      const double last = progress[end] - progress[prev];
+      const double before = prev > 0 ? progress[prev] - progress[prev - 1] : 0.0;
+      if (prev > 0 && last > 0.0 && last < o.flickCutLastRatio * before) {
+        end = prev;
+      }
+    }
+    const double endTime = sampleTimes[end];
+    const double endWindow =
+        std::max(o.flickEndWindow * f.durationMs, end > 0 ? endTime - sampleTimes[end - 1] : 0.0);
+    const double tw = endTime - endWindow;
     double arcAt = 0.0;
-    for (std::size_t i = 1; i < sampleTimes.size(); ++i) {
+    for (std::size_t i = 1; i <= end; ++i) {
       if (sampleTimes[i] >= tw) {
         const double dt = sampleTimes[i] - sampleTimes[i - 1];
         const double u = dt > 0.0 ? std::clamp((tw - sampleTimes[i - 1]) / dt, 0.0, 1.0) : 1.0;
@@ -401,7 +431,9 @@ Gesture recognizeGesture(const document::Stroke& stroke, const GestureContext& c
         break;
       }
     }
-    f.endSpeedRatio = std::max(0.0, progress.back() - arcAt) / (o.flickEndWindow * progress.back());
+    const double meanSpeed = progress.back() / f.durationMs;
+    f.endSpeedRatio =
+        endWindow > 0.0 ? std::max(0.0, progress[end] - arcAt) / endWindow / meanSpeed : 0.0;
   }
 
   // 2. Scratch-out: several sharp reversals in a compact region, much path for its extent.

@@ -23,9 +23,14 @@ struct GestureOptions {
   double tapMaxDurationMs = 350.0;  // longer is a press-and-hold, not a tap
 
   // Cusps: a cusp is a point where the direction over `cuspWindowFraction` x extent of arc before
-  // it and after it differs by at least cuspMinAngleDeg.
+  // it and after it differs by at least cuspMinAngleDeg, the two stretches of arc leaving out
+  // cuspGapFraction x that much on either side of the point (where sparse samples cut the
+  // reversal short with a chord); and the turn is sharp: the stretches right next to the point
+  // differ by at least cuspMinSharpDeg (a smooth bend, such as a small loop, turns less there).
   double cuspMinAngleDeg = 135.0;
   double cuspWindowFraction = 0.18;  // of the stroke's extent (bounding-box diagonal)
+  double cuspGapFraction = 0.5;      // of the window
+  double cuspMinSharpDeg = 90.0;
 
   // Scratch-out: several sharp reversals in a compact region.
   int scratchMinCusps = 3;           // fewer is a design stroke with a corner or two
@@ -60,9 +65,12 @@ struct GestureOptions {
   double spanMaxLength = 300.0;        // chord, px; longer straight strokes are design lines
   double flickMinLength = 15.0;        // chord, px
   double flickMaxLength = 300.0;       // chord, px
-  // A flick ends in motion: the speed over the last `flickEndWindow` of the duration is at least
-  // flickMinEndSpeedRatio x the mean speed (a span, drawn to a stop, slows down at its end).
+  // A flick ends in motion: the speed over the last `flickEndWindow` of the duration (at least the
+  // last interval) is at least flickMinEndSpeedRatio x the mean speed (a span, drawn to a stop,
+  // slows down at its end). A last interval that moved less than flickCutLastRatio x the one
+  // before it is left out (the release cut it short); a last interval at rest is kept.
   double flickEndWindow = 0.2;
+  double flickCutLastRatio = 0.85;
   double flickMinEndSpeedRatio = 0.85;
   double flickMaxDurationMs = 400.0;  // slower is a span
 
