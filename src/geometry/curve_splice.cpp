@@ -275,6 +275,45 @@ BSpline<Dim> reversed(const BSpline<Dim>& curve) {
   return out;
 }
 
+namespace {
+
+// The kept piece of a head (the curve up to its parameter) or a tail (from it), and the junction
+// there: its point and derivative. Throws InputError when the curve has no tangent there.
+template <int Dim>
+struct KeptJunction {
+  std::optional<BSpline<Dim>> piece;  // none when nothing of the curve is kept
+  JunctionEnd<Dim> end;
+  double parameter = 0.0;  // the junction's parameter on the kept curve, clamped to its range
+};
+
+template <int Dim>
+KeptJunction<Dim> keptJunction(const KeptPart<Dim>& kept, bool isHead) {
+  const char* name = isHead ? "head" : "tail";
+  checkKept(kept, name);
+  const BSpline<Dim>& c = *kept.curve;
+  KeptJunction<Dim> k;
+  k.parameter = std::clamp(kept.parameter, c.startParameter(), c.endParameter());
+  const double a = k.parameter;
+  if (a > c.startParameter() && a < c.endParameter()) {
+    k.piece = isHead ? splitHead(c, a) : splitTail(c, a);
+  } else if (a == (isHead ? c.endParameter() : c.startParameter())) {
+    k.piece = c;
+  }
+  if (k.piece) {
+    k.end.point = isHead ? k.piece->controlPoints.back() : k.piece->controlPoints.front();
+    k.end.derivative = k.piece->derivative(a);
+  } else {
+    k.end.point = c.evaluate(a);
+    k.end.derivative = c.derivative(a);
+  }
+  if (!(k.end.derivative.norm() > 0.0)) {
+    throw InputError(std::string("curve splice: the ") + name + " has no tangent at the junction");
+  }
+  return k;
+}
+
+}  // namespace
+
 template <int Dim>
 BSpline<Dim> spliceCurves(const std::optional<KeptPart<Dim>>& head, const PolylineN<Dim>& part,
                           const std::optional<KeptPart<Dim>>& tail,
@@ -289,51 +328,17 @@ BSpline<Dim> spliceCurves(const std::optional<KeptPart<Dim>>& head, const Polyli
   Continuation<Dim> t;
   double startParameter = 0.0;
   if (head) {
-    checkKept(*head, "head");
-    const BSpline<Dim>& c = *head->curve;
-    const double a = std::clamp(head->parameter, c.startParameter(), c.endParameter());
-    JunctionEnd<Dim> j;
-    if (a > c.startParameter() && a < c.endParameter()) {
-      headPiece = splitHead(c, a);
-    } else if (a == c.endParameter()) {
-      headPiece = c;
-    }
-    if (headPiece) {
-      j.point = headPiece->controlPoints.back();
-      j.derivative = headPiece->derivative(a);
-    } else {
-      j.point = c.evaluate(a);
-      j.derivative = c.derivative(a);
-    }
-    if (!(j.derivative.norm() > 0.0)) {
-      throw InputError("curve splice: the head has no tangent at the junction");
-    }
-    start = j;
-    h = {&c, a, j.derivative.norm()};
-    startParameter = a;
+    const KeptJunction<Dim> k = keptJunction(*head, true);
+    headPiece = k.piece;
+    start = k.end;
+    h = {head->curve, k.parameter, k.end.derivative.norm()};
+    startParameter = k.parameter;
   }
   if (tail) {
-    checkKept(*tail, "tail");
-    const BSpline<Dim>& c = *tail->curve;
-    const double b = std::clamp(tail->parameter, c.startParameter(), c.endParameter());
-    JunctionEnd<Dim> j;
-    if (b > c.startParameter() && b < c.endParameter()) {
-      tailPiece = splitTail(c, b);
-    } else if (b == c.startParameter()) {
-      tailPiece = c;
-    }
-    if (tailPiece) {
-      j.point = tailPiece->controlPoints.front();
-      j.derivative = tailPiece->derivative(b);
-    } else {
-      j.point = c.evaluate(b);
-      j.derivative = c.derivative(b);
-    }
-    if (!(j.derivative.norm() > 0.0)) {
-      throw InputError("curve splice: the tail has no tangent at the junction");
-    }
-    end = j;
-    t = {&c, b, j.derivative.norm()};
+    const KeptJunction<Dim> k = keptJunction(*tail, false);
+    tailPiece = k.piece;
+    end = k.end;
+    t = {tail->curve, k.parameter, k.end.derivative.norm()};
   }
 
   // The blended points: the part fading in from the head and out into the tail.
