@@ -2,6 +2,7 @@
 
 #include "skein/error.h"
 #include "skein/geometry/arc_length.h"
+#include "skein/geometry/ray_triangulation.h"
 
 #include <algorithm>
 #include <cmath>
@@ -185,6 +186,16 @@ double conditioningWeight(double sinTangent, double sinRays, const EpipolarOptio
     return r * r;
   };
   return ramp(sinTangent, options.minTangentAngleDeg) * ramp(sinRays, options.minRayAngleDeg);
+}
+
+void triangulate(const geometry::Ray& query, const geometry::Ray& partner, double sinTangent,
+                 const EpipolarOptions& options, DepthCandidate& c) {
+  const auto closest = geometry::closestPoints(query, partner);
+  if (!closest || !(closest->ta > 0.0) || !(closest->tb > 0.0)) {
+    return;  // behind a camera: weight 0
+  }
+  c.depth = closest->ta;
+  c.weight = conditioningWeight(sinTangent, closest->sinAngle, options);
 }
 
 void resolveDepths(const std::vector<DepthCandidate>& candidates,

@@ -3,6 +3,7 @@
 // epipolar lines against a stroke, and filling ill-conditioned samples.
 
 #include "skein/geometry/bspline.h"
+#include "skein/geometry/ray.h"
 #include "skein/types.h"
 #include "skein/view/epipolar_geometry.h"
 
@@ -66,6 +67,12 @@ void resolveDepths(const std::vector<DepthCandidate>& candidates,
 // The conditioning weight from the sines of the smaller stroke/epipolar-line angle and of the
 // ray angle: 1 at or above the options' angles, 0 below a fifth of them, quadratic between.
 double conditioningWeight(double sinTangent, double sinRays, const EpipolarOptions& options);
+
+// Fills candidate c's depth (along `query`) and weight from the closest points of the query ray
+// and its partner's ray; leaves c's weight 0 when they meet behind either origin. sinTangent is
+// the smaller sine of the strokes' angles to their epipolar lines.
+void triangulate(const geometry::Ray& query, const geometry::Ray& partner, double sinTangent,
+                 const EpipolarOptions& options, DepthCandidate& c);
 
 // Counts the fates.
 ReconstructionStats countFates(const std::vector<SampleFate>& fates);

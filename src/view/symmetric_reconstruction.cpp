@@ -90,13 +90,7 @@ SymmetricCurves reconstructSymmetric(const Camera& camera, const geometry::Polyl
     const geometry::Ray partner = camera.rayThroughPixel(matches[i].pixel);
     const geometry::Ray mirrored{mirrorPoint(plane, partner.origin),
                                  mirrorDirection(plane, partner.direction)};
-    const auto closest = geometry::closestPoints(rays[i], mirrored);
-    if (!closest || !(closest->ta > 0.0) || !(closest->tb > 0.0)) {
-      continue;  // behind the camera: weight 0
-    }
-    c.depth = closest->ta;
-    c.weight = detail::conditioningWeight(std::min(sinQuery, matches[i].sinTarget),
-                                          closest->sinAngle, options);
+    detail::triangulate(rays[i], mirrored, std::min(sinQuery, matches[i].sinTarget), options, c);
   }
   std::vector<SampleFate> fates;
   std::vector<double> depth;

@@ -80,13 +80,7 @@ TwoViewCurve reconstructTwoView(const Camera& first, const geometry::Polyline2& 
       sinQuery = std::abs(cross2(b.tangent(b.arc[j], options.tangentWindowPx), own->direction));
     }
     const geometry::Ray partner = first.rayThroughPixel(matches[j].pixel);
-    const auto closest = geometry::closestPoints(rays[j], partner);
-    if (!closest || !(closest->ta > 0.0) || !(closest->tb > 0.0)) {
-      continue;  // behind a camera: weight 0
-    }
-    c.depth = closest->ta;
-    c.weight = detail::conditioningWeight(std::min(sinQuery, matches[j].sinTarget),
-                                          closest->sinAngle, options);
+    detail::triangulate(rays[j], partner, std::min(sinQuery, matches[j].sinTarget), options, c);
   }
   std::vector<SampleFate> fates;
   std::vector<double> depth;
