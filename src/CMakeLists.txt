@@ -51,7 +51,8 @@ skein_area(geometry
   SOURCES geometry/plane.cpp geometry/plane_grid.cpp geometry/bspline.cpp geometry/curve_fit.cpp
           geometry/stroke_average.cpp geometry/principal_axis.cpp geometry/extruded_surface.cpp
           geometry/surface_crossings.cpp geometry/ray_triangulation.cpp geometry/curve_splice.cpp
-          geometry/arc_length.cpp
+          geometry/arc_length.cpp geometry/polyline_closest_points.cpp
+          geometry/local_displacement.cpp
   DEPENDS base)
 skein_area(view
   SOURCES view/camera.cpp view/framing.cpp view/navigation.cpp view/epipolar_geometry.cpp
@@ -73,7 +74,8 @@ skein_area(tools
   SOURCES tools/tool.cpp tools/preview.cpp tools/stroke_operation.cpp tools/tool_registry.cpp
           tools/plane/plane_tool.cpp tools/ink/drying.cpp tools/ink/wet_curve.cpp
           tools/ink/ink_service.cpp tools/ink/curve_join.cpp tools/ink/ink_tool.cpp
-          tools/gestures/gesture_recognizer.cpp tools/gestures/auto_tool.cpp
+          tools/gestures/gesture_recognizer.cpp tools/gestures/axis_widget.cpp
+          tools/gestures/auto_tool.cpp
           tools/sketchbook/sketchbook.cpp tools/sketchbook/sketchbook_tool.cpp
           tools/methods3d/surface_preview.cpp tools/methods3d/first_stroke.cpp
           tools/methods3d/extrusion.cpp tools/methods3d/ortho_plane_tool.cpp

@@ -1,14 +1,26 @@
 #include "skein/tools/gestures/auto_tool.h"
 
+#include "skein/geometry/arc_length.h"
+#include "skein/geometry/local_displacement.h"
+#include "skein/geometry/polyline_closest_points.h"
 #include "skein/tools/ink/ink_service.h"
+#include "skein/tools/ink/wet_curve.h"
 #include "skein/tools/methods3d/epipolar_tool.h"
 #include "skein/tools/methods3d/first_stroke.h"
 #include "skein/tools/methods3d/symmetric_tool.h"
 #include "skein/tools/sketchbook/sketchbook.h"
+#include "skein/tools/tool_registry.h"
+#include "skein/view/sketchability.h"
+#include "skein/view/stroke_projection.h"
 #include "skein/view/symmetric_reconstruction.h"
 
+#include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <limits>
+#include <map>
+#include <set>
+#include <span>
 
 namespace skein::tools::gestures {
 namespace {
@@ -19,8 +31,14 @@ double msSince(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
 }
 
-nlohmann::json vec(const Vec2& v) {
-  return {v.x(), v.y()};
+nlohmann::json vec(const Vec3& v) {
+  return {v.x(), v.y(), v.z()};
+}
+
+std::string fmt(const char* format, double a, double b = 0.0, double c = 0.0) {
+  std::array<char, 160> buffer{};
+  std::snprintf(buffer.data(), buffer.size(), format, a, b, c);
+  return buffer.data();
 }
 
 // Even-odd point-in-polygon test (the polygon closes implicitly).
@@ -58,6 +76,21 @@ document::Edit scratchOut(const ToolContext& context, const ScratchOutData& scra
                           const AutoToolOptions& options, StrokeOutcome& outcome) {
   document::Edit edit;
   edit.label = "scratch-out";
+  // Over the selection's axis widget (its origin in the region): erases the widget, and with it
+  // the chosen method, and nothing else (the paper's escape from the selection-and-action
+  // phrase, Fig. 15c).
+  const bool hasMethod = context.document.toolState.find(kMethodKey) != nullptr;
+  if (const auto* sel = context.document.toolState.get<Selection>(kSelectionKey)) {
+    const std::optional<Vec2> px = seen(context.camera, sel->point);
+    if (px && inside(scratch.region, *px)) {
+      edit.label = "erase the axis widget";
+      edit.stateChanges.push_back({kSelectionKey, nullptr});
+      edit.stateChanges.push_back({kMethodKey, nullptr});
+      outcome.detail += hasMethod ? "; erased the axis widget: back to the default method"
+                                  : "; erased the axis widget";
+      return edit;
+    }
+  }
   std::vector<document::Id> removed;
   std::vector<document::Id> replaced;
   std::vector<document::PlacedItem> pieces;
@@ -108,12 +141,14 @@ document::Edit scratchOut(const ToolContext& context, const ScratchOutData& scra
       }
     }
   }
-  // The selection's axis widget is scratched out too when it lies in the region.
-  if (const auto* sel = context.document.toolState.get<Selection>(kSelectionKey)) {
-    const std::optional<Vec2> px = seen(context.camera, sel->point);
+  // Over the global axes at the world origin, covering no curve: erases the chosen method.
+  if (removed.empty() && replaced.empty() && hasMethod) {
+    const std::optional<Vec2> px = seen(context.camera, Vec3::Zero());
     if (px && inside(scratch.region, *px)) {
-      edit.stateChanges.push_back({kSelectionKey, nullptr});
-      edit.stateChanges.push_back({kSurfaceChoiceKey, nullptr});
+      edit.label = "erase the sketch method";
+      edit.stateChanges.push_back({kMethodKey, nullptr});
+      outcome.detail += "; erased the global axes' method: back to the default method";
+      return edit;
     }
   }
   edit.removals = document::withDependents(context.document, removed);
@@ -126,9 +161,161 @@ document::Edit scratchOut(const ToolContext& context, const ScratchOutData& scra
   return edit;
 }
 
-// Small lasso: select the curve nearest the lasso and its point nearest the lasso's centre.
+// A curve as the camera sees it, and its segments near the lasso.
+struct SeenCurve {
+  const document::Curve* curve = nullptr;
+  std::vector<Vec2> px;
+  std::vector<std::size_t> near;  // segments whose pixel bounds meet the lasso's
+  geometry::SegmentRange range;   // [first near, last near + 1)
+};
+
+// Small lasso over curves whose projections cross inside it: the tightening edit, or nullopt
+// when fewer than two curves cross there.
+std::optional<document::Edit> tighten(const ToolContext& context, const LassoData& data,
+                                      const AutoToolOptions& options, StrokeOutcome& outcome) {
+  Vec2 lo = data.centre;
+  Vec2 hi = data.centre;
+  for (const Vec2& p : data.polygon) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  std::vector<SeenCurve> seenCurves;
+  for (const document::Layer& layer : context.document.layers) {
+    for (const document::Curve& c : layer.curves) {
+      if (c.points.size() < 2 || !sketchbook::onCurrentPage(context.document, c)) {
+        continue;
+      }
+      SeenCurve sc;
+      sc.curve = &c;
+      bool front = true;
+      for (const Vec3& p : c.points) {
+        const std::optional<Vec2> px = seen(context.camera, p);
+        front = front && px.has_value();
+        sc.px.push_back(px.value_or(Vec2::Zero()));
+      }
+      if (!front) {
+        continue;  // partly behind the eye: its crossings are not seen
+      }
+      for (std::size_t i = 0; i + 1 < sc.px.size(); ++i) {
+        const Vec2 a = sc.px[i].cwiseMin(sc.px[i + 1]);
+        const Vec2 b = sc.px[i].cwiseMax(sc.px[i + 1]);
+        if ((a.array() <= hi.array()).all() && (b.array() >= lo.array()).all()) {
+          sc.near.push_back(i);
+        }
+      }
+      if (!sc.near.empty()) {
+        sc.range = {sc.near.front(), sc.near.back() + 1};
+        seenCurves.push_back(std::move(sc));
+      }
+    }
+  }
+  // Pairs of curves whose images cross inside the lasso.
+  std::vector<std::pair<std::size_t, std::size_t>> pairs;
+  for (std::size_t i = 0; i < seenCurves.size(); ++i) {
+    for (std::size_t j = i + 1; j < seenCurves.size(); ++j) {
+      const SeenCurve& a = seenCurves[i];
+      const SeenCurve& b = seenCurves[j];
+      bool crosses = false;
+      for (std::size_t si : a.near) {
+        for (std::size_t sj : b.near) {
+          const auto x = segmentCrossing(a.px[si], a.px[si + 1], b.px[sj], b.px[sj + 1]);
+          if (x && inside(data.polygon, a.px[si] + x->first * (a.px[si + 1] - a.px[si]))) {
+            crosses = true;
+            break;
+          }
+        }
+        if (crosses) {
+          break;
+        }
+      }
+      if (crosses) {
+        pairs.emplace_back(i, j);
+      }
+    }
+  }
+  std::set<std::size_t> involved;
+  for (const auto& [i, j] : pairs) {
+    involved.insert(i);
+    involved.insert(j);
+  }
+  if (involved.size() < 2) {
+    return std::nullopt;
+  }
+  // Each curve's point: with two curves their closest points (near the lasso); with more, the
+  // point of each nearest the mean of every crossing pair's closest-point midpoint.
+  std::map<std::size_t, geometry::PolylinePoint> anchor;
+  if (involved.size() == 2) {
+    const auto [i, j] = pairs.front();
+    const geometry::PolylineClosest closest =
+        geometry::closestPointsBetween(seenCurves[i].curve->points, seenCurves[i].range,
+                                       seenCurves[j].curve->points, seenCurves[j].range);
+    anchor[i] = closest.a;
+    anchor[j] = closest.b;
+  } else {
+    Vec3 mean = Vec3::Zero();
+    for (const auto& [i, j] : pairs) {
+      const geometry::PolylineClosest closest =
+          geometry::closestPointsBetween(seenCurves[i].curve->points, seenCurves[i].range,
+                                         seenCurves[j].curve->points, seenCurves[j].range);
+      mean += 0.5 * (closest.a.point + closest.b.point);
+    }
+    mean /= static_cast<double>(pairs.size());
+    for (std::size_t i : involved) {
+      anchor[i] = geometry::closestPointOn(seenCurves[i].curve->points, seenCurves[i].range, mean);
+    }
+  }
+  Vec3 target = Vec3::Zero();
+  for (const auto& [i, at] : anchor) {
+    target += at.point;
+  }
+  target /= static_cast<double>(anchor.size());
+
+  document::Edit edit;
+  edit.label = "tighten";
+  Selection sel;
+  sel.point = target;
+  double moved = 0.0;
+  for (const auto& [i, at] : anchor) {
+    const document::Curve& c = *seenCurves[i].curve;
+    auto [points, index] = geometry::withVertexAt(c.points, at);
+    const Vec3 offset = target - points[index];
+    const std::vector<double> arc = geometry::cumulativeArcLength(points);
+    const double radius = std::max(options.tightenRadiusFactor * offset.norm(),
+                                   options.tightenMinRadius * arc.back());
+    if (radius > 0.0) {
+      points = geometry::displaceLocally(points, index, offset, radius);
+    }
+    points[index] = target;  // exactly
+    moved = std::max(moved, offset.norm());
+    document::Curve kept = c;
+    kept.points = std::move(points);
+    kept.data.set(ink::kSplineKey, nullptr);  // the fitted spline no longer matches it
+    edit.replacements.emplace_back(std::move(kept));
+    if (sel.tightened.empty()) {
+      sel.curve = c.id;
+      sel.pointIndex = index;
+    }
+    sel.tightened.push_back(c.id);
+  }
+  clearStateFor(context.document, sel.tightened, edit);
+  edit.stateChanges.push_back({kSelectionKey, document::makeData(kSelectionKey, sel)});
+  std::string names;
+  for (const document::Id& id : sel.tightened) {
+    names += (names.empty() ? "" : ", ") + id;
+  }
+  outcome.detail += "; tightened " + names + " to (" +
+                    fmt("%.6g, %.6g, %.6g", target.x(), target.y(), target.z()) +
+                    fmt(") (moved at most %.6g)", moved);
+  return edit;
+}
+
+// Small lasso: tighten the curves crossing inside it, or else select the curve nearest the
+// lasso and its point nearest the lasso's centre.
 document::Edit lasso(const ToolContext& context, const LassoData& data,
                      const AutoToolOptions& options, StrokeOutcome& outcome) {
+  if (std::optional<document::Edit> tightened = tighten(context, data, options, outcome)) {
+    return std::move(*tightened);
+  }
   document::Edit edit;
   edit.label = "select";
   double best = data.radius + options.lassoPickDistance;
@@ -153,31 +340,83 @@ document::Edit lasso(const ToolContext& context, const LassoData& data,
   }
   outcome.detail += "; selected " + pick->curve;
   edit.stateChanges.push_back({kSelectionKey, document::makeData(kSelectionKey, *pick)});
-  edit.stateChanges.push_back({kSurfaceChoiceKey, nullptr});
   return edit;
 }
 
 }  // namespace
 
 nlohmann::json toJson(const Selection& s) {
-  return {{"curve", s.curve},
-          {"point_index", s.pointIndex},
-          {"point", {s.point.x(), s.point.y(), s.point.z()}}};
+  nlohmann::json j = {{"curve", s.curve},
+                      {"point_index", s.pointIndex},
+                      {"point", {s.point.x(), s.point.y(), s.point.z()}}};
+  if (!s.tightened.empty()) {
+    j["tightened"] = s.tightened;
+  }
+  return j;
 }
 
 std::vector<document::Id> referencesOf(const Selection& s) {
-  return {s.curve};
+  std::vector<document::Id> ids = {s.curve};
+  for (const document::Id& id : s.tightened) {
+    if (id != s.curve) {
+      ids.push_back(id);
+    }
+  }
+  return ids;
 }
 
-nlohmann::json toJson(const SurfaceChoice& c) {
-  return {{"gesture", c.gesture},
-          {"start_px", vec(c.start)},
-          {"end_px", vec(c.end)},
-          {"curve", c.curve}};
+nlohmann::json toJson(const Method& m) {
+  const view::Camera& c = m.camera;
+  return {{"tool", m.tool},
+          {"options", m.options},
+          {"gesture", m.gesture},
+          {"camera",
+           {{"eye", vec(c.eye)},
+            {"target", vec(c.target)},
+            {"up", vec(c.up)},
+            {"projection",
+             c.projection == view::Projection::Perspective ? "perspective" : "orthographic"},
+            {"fov_y_deg", c.fovYDeg},
+            {"ortho_height", c.orthoHeight},
+            {"viewport", {c.width, c.height}}}}};
 }
 
-std::vector<document::Id> referencesOf(const SurfaceChoice& c) {
-  return {c.curve};
+std::vector<document::Id> referencesOf(const Method& m) {
+  if (m.options.contains("curve") && m.options["curve"].is_string()) {
+    return {m.options["curve"].get<std::string>()};
+  }
+  return {};
+}
+
+std::string describe(const Method& m) {
+  return m.tool + " " + m.options.dump();
+}
+
+std::optional<double> methodSketchability(const document::Document& doc, const Method& method,
+                                          const view::Camera& camera) {
+  const auto vec3 = [](const nlohmann::json& j) {
+    return Vec3(j.at(0).get<double>(), j.at(1).get<double>(), j.at(2).get<double>());
+  };
+  if (method.tool == "ortho_plane") {
+    const Vec3 point =
+        method.options.contains("point") ? vec3(method.options["point"]) : Vec3::Zero();
+    const geometry::Axis axis =
+        geometry::axisFromName(method.options.at("axis").get<std::string>());
+    return view::orthoPlaneSketchability(camera, view::orthographicPlane(point, axis));
+  }
+  const document::Curve* curve = method.options.contains("curve")
+                                     ? doc.findCurve(method.options["curve"].get<std::string>())
+                                     : nullptr;
+  if (curve == nullptr) {
+    return std::nullopt;
+  }
+  if (method.tool == "ortho_extrude") {
+    return view::orthoExtrudeSketchability(
+        camera, curve->points,
+        geometry::axisFromName(method.options.at("axis").get<std::string>()));
+  }
+  return view::obliqueExtrudeSketchability(camera, curve->points,
+                                           vec3(method.options.at("direction")));
 }
 
 OptionsPtr AutoTool::parseOptions(const json::JsonReader& reader) const {
@@ -207,7 +446,7 @@ document::Edit epipolarStroke(const ToolContext& context, const ToolRequest& req
   const view::EpipolarOptions epipolar = methods3d::withDepthSmoothing(4.0);
   const ToolRequest r{request.stroke, request.options, request.layer, &outcome};
   if (first == nullptr) {
-    outcome.detail = "epipolar: first stroke";
+    outcome.detail += "; epipolar: first stroke";
     return methods3d::firstStrokeEdit(context, r, kAutoFirstKey, "auto first stroke", fit);
   }
   if (first->drawn.camera == context.camera) {
@@ -217,7 +456,145 @@ document::Edit epipolarStroke(const ToolContext& context, const ToolRequest& req
   return methods3d::twoViewEdit(context, r, *first, tool, kAutoFirstKey, epipolar, 300, fit);
 }
 
+// The method a design stroke uses now: the chosen one (nullptr: the default) and what to say.
+struct MethodUse {
+  const Method* method = nullptr;
+  bool fellBack = false;  // a method was chosen, but the view changed and it is not sketchable
+  std::string detail;
+};
+
+MethodUse methodFor(const ToolContext& context, double minSketchability) {
+  MethodUse use;
+  const auto* method = context.document.toolState.get<Method>(kMethodKey);
+  if (method == nullptr) {
+    return use;
+  }
+  use.method = method;
+  use.detail = "method " + describe(*method);
+  if (method->camera == context.camera) {
+    return use;
+  }
+  const std::optional<double> s = methodSketchability(context.document, *method, context.camera);
+  if (!s || *s < minSketchability) {
+    use.method = nullptr;
+    use.fellBack = true;
+    use.detail += s ? fmt(": sketchability %.4f < %.4f after a view change, falls back to the "
+                          "default method",
+                          *s, minSketchability)
+                    : ": its curve is gone, falls back to the default method";
+    return use;
+  }
+  use.detail += fmt(" (sketchability %.4f after a view change)", *s);
+  return use;
+}
+
+// A span or flick on the axis widget: the chosen method, or an empty edit saying why not.
+document::Edit chooseMethod(const ToolContext& context, const Gesture& g,
+                            const Selection* selection, const AutoToolOptions& options,
+                            StrokeOutcome& outcome) {
+  document::Edit edit;
+  edit.label = "choose sketch method";
+  Method m;
+  m.gesture = std::string(gestureKindName(g.kind));
+  m.camera = context.camera;
+  std::string reason;
+  if (g.kind == GestureKind::Span) {
+    const auto& d = *g.dataAs<SpanData>();
+    WidgetChoice c;
+    Vec3 point = Vec3::Zero();
+    if (selection != nullptr) {
+      c = classifySpan(context.camera,
+                       axisWidgetImage(context.camera, selection->point, options.widget), d.start,
+                       d.end, options.widget);
+      point = selection->point;
+      reason = "selection widget: " + c.reason;
+    }
+    if (c.kind == WidgetChoiceKind::None) {
+      const WidgetChoice global = classifySpan(
+          context.camera, axisWidgetImage(context.camera, Vec3::Zero(), options.widget), d.start,
+          d.end, options.widget);
+      if (global.kind != WidgetChoiceKind::None || selection == nullptr) {
+        c = global;
+        point = Vec3::Zero();
+        reason = "global axes: " + c.reason;
+      } else {
+        reason += "; global axes: " + global.reason;
+      }
+    }
+    if (c.kind == WidgetChoiceKind::None) {
+      outcome.detail += "; ignored (" + reason + ")";
+      return {};
+    }
+    m.tool = "ortho_plane";
+    m.options = {{"point", vec(point)}, {"axis", geometry::axisName(c.axis)}};
+  } else {
+    if (selection == nullptr) {
+      outcome.detail += "; ignored (no axis widget)";
+      return {};
+    }
+    if (!selection->tightened.empty()) {
+      outcome.detail +=
+          "; ignored: a flick extrudes one curve, and the selection is the common point of " +
+          std::to_string(selection->tightened.size()) +
+          " tightened curves (its widget offers only orthographic planes: span two axes)";
+      return {};
+    }
+    const auto& d = *g.dataAs<FlickData>();
+    const WidgetChoice c = classifyFlick(
+        context.camera, axisWidgetImage(context.camera, selection->point, options.widget), d.start,
+        d.start + d.length * d.direction, options.widget);
+    reason = c.reason;
+    if (c.kind == WidgetChoiceKind::OrthoExtrude) {
+      m.tool = "ortho_extrude";
+      m.options = {{"curve", selection->curve}, {"axis", geometry::axisName(c.axis)}};
+    } else if (c.kind == WidgetChoiceKind::ObliqueExtrude) {
+      m.tool = "oblique_extrude";
+      m.options = {{"curve", selection->curve}, {"direction", vec(c.direction)}};
+    } else {
+      outcome.detail += "; ignored (" + reason + ")";
+      return {};
+    }
+  }
+  outcome.detail += "; chose " + describe(m) + " (" + reason + ")";
+  edit.stateChanges.push_back({kMethodKey, document::makeData(kMethodKey, m)});
+  return edit;
+}
+
+// The live stroke of a chosen method: the methods3d tool's own incremental preview, finished by
+// the auto tool's apply() (which makes the same choice and calls that tool's apply()).
+class MethodOperation final : public StrokeOperation {
+ public:
+  MethodOperation(const Tool& finisher, const ToolContext& context, StrokeStart start,
+                  std::unique_ptr<StrokeOperation> inner)
+      : StrokeOperation(context, std::move(start)), finisher_(finisher), inner_(std::move(inner)) {}
+
+  document::Edit finish(StageTimes& stages) override {
+    return finisher_.apply(context(), request(), stages);
+  }
+
+ private:
+  void extended(std::size_t firstNew) override {
+    inner_->extend(std::span(stroke().points).subspan(firstNew));
+    preview_ = inner_->preview();
+  }
+
+  const Tool& finisher_;
+  std::unique_ptr<StrokeOperation> inner_;
+};
+
 }  // namespace
+
+std::unique_ptr<StrokeOperation> AutoTool::begin(const ToolContext& context,
+                                                 StrokeStart start) const {
+  const MethodUse use = methodFor(context, options.minSketchability);
+  if (use.method != nullptr) {
+    const Tool& tool = ToolRegistry::builtin()->get(use.method->tool);
+    StrokeStart inner{parseToolOptions(tool, use.method->options), start.layer, start.modifiers};
+    std::unique_ptr<StrokeOperation> op = tool.begin(context, std::move(inner));
+    return std::make_unique<MethodOperation>(*this, context, std::move(start), std::move(op));
+  }
+  return ink::beginInkStroke(*this, context, std::move(start));
+}
 
 document::Edit AutoTool::apply(const ToolContext& context, const ToolRequest& request,
                                StageTimes& stages) const {
@@ -228,7 +605,24 @@ document::Edit AutoTool::apply(const ToolContext& context, const ToolRequest& re
   GestureContext gc;
   gc.afterLasso = selection != nullptr;
   gc.viewportSize = Vec2(context.camera.width, context.camera.height);
-  const Gesture g = recognizeGesture(request.stroke, gc, options.gestures);
+  Gesture g = recognizeGesture(request.stroke, gc, options.gestures);
+  if (g.kind == GestureKind::None && selection == nullptr) {
+    // The global axes at the world origin are always there: a span across two of them is a
+    // gesture even outside a lasso phrase.
+    GestureContext phrase = gc;
+    phrase.afterLasso = true;
+    Gesture span = recognizeGesture(request.stroke, phrase, options.gestures);
+    if (span.kind == GestureKind::Span) {
+      const auto& d = *span.dataAs<SpanData>();
+      const WidgetChoice c = classifySpan(
+          context.camera, axisWidgetImage(context.camera, Vec3::Zero(), options.widget), d.start,
+          d.end, options.widget);
+      if (c.kind != WidgetChoiceKind::None) {
+        g = std::move(span);
+        g.reason += " (across the global axes)";
+      }
+    }
+  }
   stages.emplace_back("recognize", msSince(start));
   outcome.gesture = std::string(gestureKindName(g.kind));
   outcome.detail = g.reason;
@@ -246,25 +640,28 @@ document::Edit AutoTool::apply(const ToolContext& context, const ToolRequest& re
     case GestureKind::Lasso:
       return lasso(context, *g.dataAs<LassoData>(), options, outcome);
     case GestureKind::Span:
-    case GestureKind::Flick: {
-      SurfaceChoice choice;
-      choice.gesture = outcome.gesture;
-      choice.start = request.stroke.points.front().position;
-      choice.end = request.stroke.points.back().position;
-      choice.curve = selection->curve;
-      document::Edit edit;
-      edit.label = "choose sketch surface";
-      edit.stateChanges.push_back(
-          {kSurfaceChoiceKey, document::makeData(kSurfaceChoiceKey, choice)});
-      return edit;
-    }
+    case GestureKind::Flick:
+      return chooseMethod(context, g, selection, options, outcome);
     case GestureKind::None:
       break;
   }
-  if (optionsAs<AutoStrokeOptions>(request.options).epipolar) {
-    return epipolarStroke(context, request, name(), outcome);
+  const MethodUse use = methodFor(context, options.minSketchability);
+  if (!use.detail.empty()) {
+    outcome.detail += "; " + use.detail;
   }
-  return ink_.apply(context, request, stages);
+  if (use.method != nullptr) {
+    const Tool& tool = ToolRegistry::builtin()->get(use.method->tool);
+    const OptionsPtr methodOptions = parseToolOptions(tool, use.method->options);
+    const ToolRequest r{request.stroke, *methodOptions, request.layer, &outcome};
+    return tool.apply(context, r, stages);
+  }
+  document::Edit edit = optionsAs<AutoStrokeOptions>(request.options).epipolar
+                            ? epipolarStroke(context, request, name(), outcome)
+                            : ink_.apply(context, request, stages);
+  if (use.fellBack) {
+    edit.stateChanges.push_back({kMethodKey, nullptr});  // the implicit mode change
+  }
+  return edit;
 }
 
 }  // namespace skein::tools::gestures

@@ -213,15 +213,10 @@ TEST(AutoTool, TheLassoSpanPhraseReplaysFromPlainStrokes) {
       EXPECT_EQ(sel->curve, "c1");
       EXPECT_LE((kCamera.project(sel->point).head<2>() - Vec2(800, 520)).norm(), 15.0);
     }
-    // Right after it, a span is a choice of sketch surface, recorded in the document.
+    // Right after it, a span is a gesture even far from the widget (it chooses nothing there).
     s.apply(autoEvent(gestureAt("span", {800, 380}), 10000));
     EXPECT_EQ(lastGesture(s), "span");
-    const SurfaceChoice* choice = s.document().toolState.get<SurfaceChoice>(kSurfaceChoiceKey);
-    EXPECT_NE(choice, nullptr);
-    if (choice != nullptr) {
-      EXPECT_EQ(choice->gesture, "span");
-      EXPECT_EQ(choice->curve, "c1");
-    }
+    EXPECT_EQ(s.document().toolState.find(kMethodKey), nullptr);
     s.document().validate();
     return s.document();
   };
