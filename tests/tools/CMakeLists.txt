@@ -8,7 +8,7 @@ skein_add_test(test_methods3d_tools
 # The gesture recognizer, against the committed corpus (tests/data/gestures) and unit cases.
 skein_add_test(test_gestures
   SOURCES gestures/test_gesture_recognizer.cpp gestures/gesture_corpus.cpp
-          gestures/test_auto_tool.cpp)
+          gestures/test_auto_tool.cpp gestures/test_axis_widget.cpp gestures/test_auto_methods.cpp)
 
 # Regenerates the corpus: generate_gesture_corpus tests/data/gestures (not run by the tests).
 add_executable(generate_gesture_corpus

@@ -22,6 +22,14 @@ double displacementFalloff(double x);
 // (or 0 for a one-point polyline).
 std::pair<Polyline3, std::size_t> withVertexAt(const Polyline3& line, const PolylinePoint& at);
 
+// `line` with every segment that starts or ends within arc-length distance `radius` of vertex
+// `anchor` cut into equal pieces no longer than maxSegment (so that a displacement of that
+// stretch is drawn smoothly); the other vertices are kept bit for bit. Returns the polyline and
+// the anchor's new index. Throws InputError for an anchor out of range or a non-positive
+// maxSegment.
+std::pair<Polyline3, std::size_t> subdividedNear(const Polyline3& line, std::size_t anchor,
+                                                 double radius, double maxSegment);
+
 // `line` with vertex `anchor` moved by exactly `offset` and every vertex at arc-length distance
 // d < radius from it (along the polyline) by displacementFalloff(d / radius) * offset; vertices
 // farther away are returned bit for bit. A closed curve is treated as open (distances do not wrap

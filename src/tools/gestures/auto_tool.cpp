@@ -21,6 +21,7 @@
 #include <map>
 #include <set>
 #include <span>
+#include <tuple>
 
 namespace skein::tools::gestures {
 namespace {
@@ -283,6 +284,9 @@ std::optional<document::Edit> tighten(const ToolContext& context, const LassoDat
     const double radius = std::max(options.tightenRadiusFactor * offset.norm(),
                                    options.tightenMinRadius * arc.back());
     if (radius > 0.0) {
+      // Vertices every twentieth of the radius where the curve moves, so that the bump is drawn
+      // smoothly however sparse the curve's vertices are.
+      std::tie(points, index) = geometry::subdividedNear(points, index, radius, radius / 20.0);
       points = geometry::displaceLocally(points, index, offset, radius);
     }
     points[index] = target;  // exactly

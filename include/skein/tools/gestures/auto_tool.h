@@ -74,7 +74,7 @@ struct AutoToolOptions {
   double minSketchability = 0.2;
   // Tightening: each curve moves within this many times its displacement of arc length around
   // the common point, and at least within tightenMinRadius of its length (geometry::
-  // displaceLocally).
+  // displaceLocally; the stretch is first cut into pieces of a twentieth of that radius).
   double tightenRadiusFactor = 5.0;
   double tightenMinRadius = 0.1;
 };
