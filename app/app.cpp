@@ -2,6 +2,7 @@
 // that includes GLFW and ImGui.
 #include "app.h"
 
+#include "axis_widget_view.h"
 #include "document_controller.h"
 #include "input_controller.h"
 #include "input_script.h"
@@ -380,6 +381,9 @@ void drawPanel(DocumentController& doc, InputController& input, std::array<char,
     }
   }
   ImGui::TextDisabled("planes pass through the scene centre");
+  if (input.choice().tool == "auto") {  // what the axis widget chose
+    ImGui::TextWrapped("%s", methodLabel(s.document()).c_str());
+  }
 
   ImGui::Separator();
   ImGui::BeginDisabled(!s.canUndo());
@@ -517,6 +521,10 @@ int runApp(const AppOptions& options) {
         ImGui_ImplGlfw_NewFrame();
         ImGui::NewFrame();
         drawPaperOverlay(input->paperOverlay(), fw);
+        const bool autoTool = !input->paperMode() && input->choice().tool == "auto";
+        if (autoTool) {  // the axis widget and the global axes
+          drawPaperOverlay(axisWidgetOverlay(doc.session().document(), input->viewCamera()), fw);
+        }
         drawPanel(doc, *input, saveAs, clock, panelPlacedFor);
         if (drawPrompts(doc, state, prompts)) {
           // A recovered document: look at it through its own camera, with the same tool.
@@ -534,6 +542,11 @@ int runApp(const AppOptions& options) {
 
         render::Overlay overlay;
         overlay.guides = input->sketchGuides();
+        if (autoTool) {  // the sketch surface of the method chosen on the widget
+          for (Polyline3& g : methodGuides(doc.session(), input->viewCamera())) {
+            overlay.guides.push_back(std::move(g));
+          }
+        }
         overlay.hiddenItems = tools::sketchbook::hiddenItems(doc.session().document());
         // The wet curve dries from pale violet-red to the ink colour; its strokes show faintly.
         if (const auto wet =

@@ -393,7 +393,26 @@ std::vector<document::Id> referencesOf(const Method& m) {
 }
 
 std::string describe(const Method& m) {
-  return m.tool + " " + m.options.dump();
+  const auto triple = [](const nlohmann::json& v) {
+    return v.is_array() && v.size() == 3 ? fmt("(%.4g, %.4g, %.4g)", v[0].get<double>(),
+                                               v[1].get<double>(), v[2].get<double>())
+                                         : v.dump();
+  };
+  std::string out = m.tool + " (";
+  if (m.options.contains("curve")) {
+    out += "curve " + m.options["curve"].get<std::string>() + ", ";
+  }
+  if (m.options.contains("axis")) {
+    out += std::string(m.tool == "ortho_plane" ? "normal " : "along ") +
+           m.options["axis"].get<std::string>();
+  }
+  if (m.options.contains("point")) {
+    out += " through " + triple(m.options["point"]);
+  }
+  if (m.options.contains("direction")) {
+    out += "along " + triple(m.options["direction"]);
+  }
+  return out + ")";
 }
 
 std::optional<double> methodSketchability(const document::Document& doc, const Method& method,

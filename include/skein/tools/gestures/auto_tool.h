@@ -60,7 +60,8 @@ struct Method {
 };
 nlohmann::json toJson(const Method& m);
 std::vector<document::Id> referencesOf(const Method& m);
-// One line for the app's panel and the event entry: "ortho_plane {"axis":"z",...}".
+// One line for the app's panel and the event entry: "ortho_plane (normal z through (0, 0, 0))",
+// "ortho_extrude (curve c1, along z)", "oblique_extrude (curve c1, along (0.6, 0, 0.8))".
 std::string describe(const Method& m);
 
 struct AutoToolOptions {
