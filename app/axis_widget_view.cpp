@@ -41,7 +41,7 @@ void addWidget(PaperOverlay& out, const AxisWidgetImage& w, float width, float a
     constexpr int kSides = 16;
     for (int i = 0; i < kSides; ++i) {
       const double t = 2.0 * std::numbers::pi * i / kSides;
-      disc.points.push_back(w.originPx + 4.0 * Vec2(std::cos(t), std::sin(t)));
+      disc.points.emplace_back(w.originPx + 4.0 * Vec2(std::cos(t), std::sin(t)));
     }
     out.shapes.push_back(std::move(disc));
   }
