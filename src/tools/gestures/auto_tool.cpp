@@ -1,5 +1,6 @@
 #include "skein/tools/gestures/auto_tool.h"
 
+#include "skein/error.h"
 #include "skein/geometry/arc_length.h"
 #include "skein/geometry/local_displacement.h"
 #include "skein/geometry/polyline_closest_points.h"
@@ -276,6 +277,7 @@ std::optional<document::Edit> tighten(const ToolContext& context, const LassoDat
   Selection sel;
   sel.point = target;
   double moved = 0.0;
+  std::vector<document::Id> replaced;
   for (const auto& [i, at] : anchor) {
     const document::Curve& c = *seenCurves[i].curve;
     auto [points, index] = geometry::withVertexAt(c.points, at);
@@ -283,7 +285,8 @@ std::optional<document::Edit> tighten(const ToolContext& context, const LassoDat
     const std::vector<double> arc = geometry::cumulativeArcLength(points);
     const double radius = std::max(options.tightenRadiusFactor * offset.norm(),
                                    options.tightenMinRadius * arc.back());
-    if (radius > 0.0) {
+    const bool moves = offset.norm() > 0.0;
+    if (moves && radius > 0.0) {
       // Vertices every twentieth of the radius where the curve moves, so that the bump is drawn
       // smoothly however sparse the curve's vertices are.
       std::tie(points, index) = geometry::subdividedNear(points, index, radius, radius / 20.0);
@@ -291,17 +294,22 @@ std::optional<document::Edit> tighten(const ToolContext& context, const LassoDat
     }
     points[index] = target;  // exactly
     moved = std::max(moved, offset.norm());
-    document::Curve kept = c;
-    kept.points = std::move(points);
-    kept.data.set(ink::kSplineKey, nullptr);  // the fitted spline no longer matches it
-    edit.replacements.emplace_back(std::move(kept));
+    if (moves || points.size() != c.points.size()) {  // else already through it (a junction)
+      document::Curve kept = c;
+      kept.points = std::move(points);
+      if (moves) {
+        kept.data.set(ink::kSplineKey, nullptr);  // the fitted spline no longer matches it
+      }
+      edit.replacements.emplace_back(std::move(kept));
+      replaced.push_back(c.id);
+    }
     if (sel.tightened.empty()) {
       sel.curve = c.id;
       sel.pointIndex = index;
     }
     sel.tightened.push_back(c.id);
   }
-  clearStateFor(context.document, sel.tightened, edit);
+  clearStateFor(context.document, replaced, edit);
   edit.stateChanges.push_back({kSelectionKey, document::makeData(kSelectionKey, sel)});
   std::string names;
   for (const document::Id& id : sel.tightened) {
@@ -497,7 +505,12 @@ MethodUse methodFor(const ToolContext& context, double minSketchability) {
   if (method->camera == context.camera) {
     return use;
   }
-  const std::optional<double> s = methodSketchability(context.document, *method, context.camera);
+  std::optional<double> s;
+  try {
+    s = methodSketchability(context.document, *method, context.camera);
+  } catch (const InputError&) {
+    s = 0.0;  // no surface to measure (a curve with no extent across the extrusion): not sketchable
+  }
   if (!s || *s < minSketchability) {
     use.method = nullptr;
     use.fellBack = true;

@@ -466,6 +466,13 @@ TEST(AutoMethods, ALassoOverCrossingCurvesTightensThemToOnePoint) {
   s.apply(session::CommandEvent{"undo", nlohmann::json::object()});
   EXPECT_EQ(s.document(), before);
   s.apply(session::CommandEvent{"redo", nlohmann::json::object()});
+  // A lasso over the junction again selects it and moves nothing.
+  const std::vector<document::Layer> tightened = s.document().layers;
+  s.apply(autoEvent(gestureAt("lasso", px(kCamera, t))));
+  ASSERT_NE(selectionOf(s), nullptr);
+  EXPECT_EQ(selectionOf(s)->tightened.size(), 2U) << lastOutcome(s).detail;
+  EXPECT_LT((selectionOf(s)->point - t).norm(), 1e-12);
+  EXPECT_EQ(s.document().layers, tightened);
   // The widget at the tightened point offers only orthographic planes: a flick is ignored.
   const Vec2 o = px(kCamera, t);
   const Vec2 dz = (tipPx(kCamera, t, Axis::Z) - o).normalized();
