@@ -1,6 +1,7 @@
 #include "tool_benchmarks.h"
 
 #include "skein/session/session.h"
+#include "skein/tools/gestures/axis_widget.h"
 
 #include <benchmark/benchmark.h>
 
@@ -8,6 +9,7 @@
 #include <exception>
 #include <functional>
 #include <numbers>
+#include <stdexcept>
 #include <string>
 
 namespace skein::bench {
@@ -191,6 +193,29 @@ void registerMethods3d() {
         s.apply(session::CameraEvent{other});
       },
       strokeAlong(other, "epipolar", helix, 500));
+
+  // auto with the method chosen by a span across the global x and z axes (the ground plane through
+  // the origin): recognition, the method's sketchability check skipped (same camera), ortho_plane.
+  registerAfter(
+      "Stroke/auto/ortho_plane/500",
+      [](session::Session& s) {
+        const tools::gestures::AxisWidgetImage w =
+            tools::gestures::axisWidgetImage(kCamera, Vec3::Zero());
+        const Vec2 a = 0.5 * (w.axes[0].start + w.axes[0].end);
+        const Vec2 b = 0.5 * (w.axes[2].start + w.axes[2].end);
+        session::StrokeEvent span;
+        span.tool = "auto";
+        for (int i = 0; i < 40; ++i) {
+          const double t = i / 39.0;
+          const double f = t * t * t * (10 - 15 * t + 6 * t * t);  // slows to a stop
+          span.stroke.points.push_back({a + 0.3 * (a - b) + f * 1.6 * (b - a), 15.0 * i, 1.0});
+        }
+        s.apply(span);
+        if (s.document().toolState.find("auto.method") == nullptr) {
+          throw std::logic_error("the span chose no method: " + s.timings().back().outcome.detail);
+        }
+      },
+      wavyStroke("auto", nlohmann::json::object(), 500));
 }
 
 }  // namespace
