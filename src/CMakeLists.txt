@@ -81,6 +81,7 @@ skein_area(tools
           tools/methods3d/symmetric_tool.cpp tools/methods3d/epipolar_tool.cpp
   DEPENDS cache json)
 skein_area(session SOURCES session/mesh_source.cpp session/session.cpp session/auto_rotation.cpp
+          session/auto_tumble_events.cpp
   DEPENDS tools)
 skein_area(io
   SOURCES io/text_file.cpp io/camera_json.cpp io/session_json.cpp io/model_json.cpp

@@ -19,6 +19,16 @@ std::vector<Polyline3> Tool::guides(const ToolContext& /*context*/,
   return {};
 }
 
+mesh::TriangleMesh Tool::surfaceFill(const ToolContext& /*context*/,
+                                     const ToolOptions& /*options*/) const {
+  return {};
+}
+
+std::optional<double> Tool::sketchability(const ToolContext& /*context*/,
+                                          const ToolOptions& /*options*/) const {
+  return std::nullopt;
+}
+
 Preview Tool::preview(const ToolContext& /*context*/, const ToolRequest& /*request*/) const {
   return {};
 }

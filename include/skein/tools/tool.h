@@ -7,6 +7,7 @@
 
 #include "skein/document/edit.h"
 #include "skein/json/json_reader.h"
+#include "skein/mesh/triangle_mesh.h"
 #include "skein/tools/preview.h"
 #include "skein/tools/stroke_operation.h"
 #include "skein/tools/tool_context.h"
@@ -66,6 +67,16 @@ class Tool {
   // while no stroke is drawn; world polylines.
   virtual std::vector<Polyline3> guides(const ToolContext& context,
                                         const ToolOptions& options) const;
+  // The sketch surface as world triangles for a translucent fill (the patch the guides outline),
+  // or an empty mesh (the default) when the tool has none to show.
+  virtual mesh::TriangleMesh surfaceFill(const ToolContext& context,
+                                         const ToolOptions& options) const;
+  // How well context.camera shows the tool's sketch surface (ILoveSketch's sketchability,
+  // view/sketchability.h), in [0, 1]; nullopt (the default) when the tool has no sketch surface
+  // now (a tool without one, a two-curve method without a pending first stroke, a missing curve).
+  // Never throws for a camera or document in which it is undefined.
+  virtual std::optional<double> sketchability(const ToolContext& context,
+                                              const ToolOptions& options) const;
 
   // Turns a finished stroke into an edit whose new items have no ids yet (the session assigns
   // them). Precondition: request.stroke.validate() passes (the session checks it). Deterministic.

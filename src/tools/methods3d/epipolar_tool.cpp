@@ -88,6 +88,20 @@ std::vector<Polyline3> EpipolarTool::guides(const ToolContext& context,
   return out;
 }
 
+std::optional<double> EpipolarTool::sketchability(const ToolContext& context,
+                                                  const ToolOptions& /*options*/) const {
+  const FirstStroke* first = pending(context.document);
+  if (first == nullptr) {
+    return std::nullopt;  // no first stroke: no stroke surface to judge yet
+  }
+  try {
+    return view::twoViewSketchability(context.camera, first->drawn.camera,
+                                      fittedPolyline(first->fitted));
+  } catch (const InputError&) {
+    return std::nullopt;
+  }
+}
+
 document::Edit EpipolarTool::apply(const ToolContext& context, const ToolRequest& request,
                                    StageTimes& stages) const {
   const auto start = std::chrono::steady_clock::now();

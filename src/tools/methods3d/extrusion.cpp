@@ -46,13 +46,21 @@ std::optional<std::string> extrusionPoll(const ToolContext& context, std::string
   return std::nullopt;
 }
 
-std::vector<Polyline3> extrusionGuides(const geometry::ExtrudedSurface& surface) {
+namespace {
+
+// How far the guides and the fill reach along the direction: half the generator's size.
+Vec3 guideOffset(const geometry::ExtrudedSurface& surface) {
   geometry::BoundingBox box;
   for (const Vec3& p : surface.generator) {
     box.extend(p);
   }
-  const double h = 0.5 * std::max(box.diagonal(), 1e-6);
-  const Vec3 d = h * surface.direction;
+  return 0.5 * std::max(box.diagonal(), 1e-6) * surface.direction;
+}
+
+}  // namespace
+
+std::vector<Polyline3> extrusionGuides(const geometry::ExtrudedSurface& surface) {
+  const Vec3 d = guideOffset(surface);
   std::vector<Polyline3> out;
   for (const double s : {-1.0, 1.0}) {
     Polyline3 copy;
@@ -65,6 +73,20 @@ std::vector<Polyline3> extrusionGuides(const geometry::ExtrudedSurface& surface)
   const std::size_t step = std::max<std::size_t>(1, (n - 1) / 10);
   for (std::size_t i = 0; i < n; i += step) {
     out.push_back({surface.generator[i] - d, surface.generator[i] + d});
+  }
+  return out;
+}
+
+mesh::TriangleMesh extrusionFill(const geometry::ExtrudedSurface& surface) {
+  const Vec3 d = guideOffset(surface);
+  mesh::TriangleMesh out;
+  for (const Vec3& p : surface.generator) {
+    out.vertices.push_back(p - d);  // 2 i
+    out.vertices.push_back(p + d);  // 2 i + 1
+  }
+  for (int i = 0; i + 1 < static_cast<int>(surface.generator.size()); ++i) {
+    out.triangles.emplace_back(2 * i, 2 * i + 2, 2 * i + 3);
+    out.triangles.emplace_back(2 * i, 2 * i + 3, 2 * i + 1);
   }
   return out;
 }

@@ -44,6 +44,28 @@ std::vector<Polyline3> ObliqueExtrudeTool::guides(const ToolContext& context,
   }
 }
 
+mesh::TriangleMesh ObliqueExtrudeTool::surfaceFill(const ToolContext& context,
+                                                   const ToolOptions& options) const {
+  const auto& o = optionsAs<ObliqueExtrudeOptions>(options);
+  try {
+    const document::Curve& c = generatorCurve(context, o.curve, name());
+    return extrusionFill(geometry::ExtrudedSurface::fromCurve(c.points, o.direction));
+  } catch (const InputError&) {
+    return {};
+  }
+}
+
+std::optional<double> ObliqueExtrudeTool::sketchability(const ToolContext& context,
+                                                        const ToolOptions& options) const {
+  const auto& o = optionsAs<ObliqueExtrudeOptions>(options);
+  try {
+    const document::Curve& c = generatorCurve(context, o.curve, name());
+    return view::obliqueExtrudeSketchability(context.camera, c.points, o.direction);
+  } catch (const InputError&) {
+    return std::nullopt;  // no such curve, or one without extent across the direction
+  }
+}
+
 document::Edit ObliqueExtrudeTool::apply(const ToolContext& context, const ToolRequest& request,
                                          StageTimes& stages) const {
   const auto& o = optionsAs<ObliqueExtrudeOptions>(request.options);

@@ -73,6 +73,29 @@ std::vector<Polyline3> OrthoExtrudeTool::guides(const ToolContext& context,
   }
 }
 
+mesh::TriangleMesh OrthoExtrudeTool::surfaceFill(const ToolContext& context,
+                                                 const ToolOptions& options) const {
+  const auto& o = optionsAs<OrthoExtrudeOptions>(options);
+  try {
+    const document::Curve& c = generatorCurve(context, o.curve, name());
+    return extrusionFill(
+        geometry::ExtrudedSurface::fromCurve(c.points, geometry::axisVector(o.axis)));
+  } catch (const InputError&) {
+    return {};
+  }
+}
+
+std::optional<double> OrthoExtrudeTool::sketchability(const ToolContext& context,
+                                                      const ToolOptions& options) const {
+  const auto& o = optionsAs<OrthoExtrudeOptions>(options);
+  try {
+    const document::Curve& c = generatorCurve(context, o.curve, name());
+    return view::orthoExtrudeSketchability(context.camera, c.points, o.axis);
+  } catch (const InputError&) {
+    return std::nullopt;  // no such curve, or one without extent across the direction
+  }
+}
+
 document::Edit OrthoExtrudeTool::apply(const ToolContext& context, const ToolRequest& request,
                                        StageTimes& stages) const {
   const auto& o = optionsAs<OrthoExtrudeOptions>(request.options);

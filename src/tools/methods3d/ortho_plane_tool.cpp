@@ -7,6 +7,7 @@
 #include "skein/view/sketchability.h"
 #include "skein/view/stroke_projection.h"
 
+#include <array>
 #include <chrono>
 #include <cstdio>
 
@@ -17,6 +18,19 @@ std::string vecText(const Vec3& v) {
   std::array<char, 96> buf{};
   std::snprintf(buf.data(), buf.size(), "(%.17g, %.17g, %.17g)", v.x(), v.y(), v.z());
   return buf.data();
+}
+
+// Where the guides' grid (and the fill) lies on the plane: about the scene's centre, 0.6 of its
+// diagonal each way (a unit square about the plane's point in an empty scene).
+struct GuideSquare {
+  Vec3 centre;
+  double halfSize = 1.0;
+};
+
+GuideSquare guideSquare(const ToolContext& context, const geometry::Plane& plane) {
+  const geometry::BoundingBox box = context.scene.bounds();
+  return box.empty() ? GuideSquare{plane.point, 1.0}
+                     : GuideSquare{box.center(), 0.6 * box.diagonal()};
 }
 
 std::string sketchabilityText(double s) {
@@ -61,9 +75,27 @@ std::vector<ToolPreset> OrthoPlaneTool::presets(const ToolContext& /*context*/) 
 std::vector<Polyline3> OrthoPlaneTool::guides(const ToolContext& context,
                                               const ToolOptions& options) const {
   const geometry::Plane plane = orthoPlaneOf(context, optionsAs<OrthoPlaneOptions>(options));
-  const geometry::BoundingBox box = context.scene.bounds();
-  const double halfSize = box.empty() ? 1.0 : 0.6 * box.diagonal();
-  return geometry::gridOnPlane(plane, box.empty() ? plane.point : box.center(), halfSize, 12);
+  const GuideSquare square = guideSquare(context, plane);
+  return geometry::gridOnPlane(plane, square.centre, square.halfSize, 12);
+}
+
+mesh::TriangleMesh OrthoPlaneTool::surfaceFill(const ToolContext& context,
+                                               const ToolOptions& options) const {
+  const geometry::Plane plane = orthoPlaneOf(context, optionsAs<OrthoPlaneOptions>(options));
+  const GuideSquare square = guideSquare(context, plane);
+  const std::array<Vec3, 4> corners =
+      geometry::squareOnPlane(plane, square.centre, square.halfSize);
+  return {{corners.begin(), corners.end()}, {{0, 1, 2}, {0, 2, 3}}};
+}
+
+std::optional<double> OrthoPlaneTool::sketchability(const ToolContext& context,
+                                                    const ToolOptions& options) const {
+  try {
+    return view::orthoPlaneSketchability(
+        context.camera, orthoPlaneOf(context, optionsAs<OrthoPlaneOptions>(options)));
+  } catch (const InputError&) {
+    return std::nullopt;  // the eye at the plane's point
+  }
 }
 
 document::Edit OrthoPlaneTool::apply(const ToolContext& context, const ToolRequest& request,

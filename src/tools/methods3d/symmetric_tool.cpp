@@ -92,6 +92,21 @@ std::vector<Polyline3> SymmetricTool::guides(const ToolContext& context,
   return out;
 }
 
+std::optional<double> SymmetricTool::sketchability(const ToolContext& context,
+                                                   const ToolOptions& options) const {
+  const FirstStroke* first = pending(context.document);
+  if (first == nullptr) {
+    return std::nullopt;  // no first stroke: no stroke surface to judge yet
+  }
+  try {
+    return view::symmetricSketchability(context.camera, first->drawn.camera,
+                                        fittedPolyline(first->fitted),
+                                        optionsAs<SymmetricOptions>(options).plane);
+  } catch (const InputError&) {
+    return std::nullopt;
+  }
+}
+
 document::Edit SymmetricTool::apply(const ToolContext& context, const ToolRequest& request,
                                     StageTimes& stages) const {
   const auto start = std::chrono::steady_clock::now();

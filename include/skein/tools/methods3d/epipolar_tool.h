@@ -39,6 +39,8 @@ class EpipolarTool final : public Tool {
   std::optional<std::string> poll(const ToolContext& context) const override;
   std::vector<Polyline3> guides(const ToolContext& context,
                                 const ToolOptions& options) const override;
+  std::optional<double> sketchability(const ToolContext& context,
+                                      const ToolOptions& options) const override;
   document::Edit apply(const ToolContext& context, const ToolRequest& request,
                        StageTimes& stages) const override;
   std::unique_ptr<StrokeOperation> begin(const ToolContext& context,

@@ -26,6 +26,10 @@ std::optional<std::string> extrusionPoll(const ToolContext& context, std::string
 // generator moved by +-half its size along the direction, and a ruling every tenth of it.
 std::vector<Polyline3> extrusionGuides(const geometry::ExtrudedSurface& surface);
 
+// The band between those two offset copies as triangles (two per generator segment), for the
+// app's translucent fill of the surface.
+mesh::TriangleMesh extrusionFill(const geometry::ExtrudedSurface& surface);
+
 // The inked stroke (ink::inkStroke) on the surface, curves of type "extruded".
 document::Edit inkOnExtrusion(const ToolContext& context, const ToolRequest& request,
                               std::string_view tool, const document::Id& generator,
