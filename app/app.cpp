@@ -380,6 +380,17 @@ void drawPanel(DocumentController& doc, InputController& input, std::array<char,
     }
   }
   ImGui::TextDisabled("planes pass through the scene centre");
+  const SketchSurfaceView surface = input.sketchSurface();
+  if (surface.sketchability) {
+    ImGui::Text("sketchability %.2f%s", *surface.sketchability,
+                *surface.sketchability < 0.2 ? "  (poor view)" : "");
+  } else {
+    ImGui::TextDisabled("sketchability: no sketch surface");
+  }
+  bool tumble = input.autoTumble();
+  if (ImGui::Checkbox("Auto-tumble to a sketchable view  [A]", &tumble)) {
+    input.setAutoTumble(tumble);
+  }
 
   ImGui::Separator();
   ImGui::BeginDisabled(!s.canUndo());
@@ -408,7 +419,8 @@ void drawPanel(DocumentController& doc, InputController& input, std::array<char,
   ImGui::Separator();
   ImGui::TextWrapped("%s", doc.status().c_str());
   ImGui::Separator();
-  ImGui::TextDisabled("left drag: draw   right drag / alt+left: orbit");
+  ImGui::TextDisabled("left drag: draw   right drag / alt+left: tumble");
+  ImGui::TextDisabled("ctrl+right drag: dolly-zoom (up: more perspective)");
   ImGui::TextDisabled("middle / shift+right drag: pan   wheel: zoom");
   ImGui::End();
 }
@@ -522,7 +534,7 @@ int runApp(const AppOptions& options) {
           // A recovered document: look at it through its own camera, with the same tool.
           const std::size_t choice = input->choiceIndex();
           input = std::make_unique<InputController>(doc);
-          input->setChoice(choice);
+          input->setChoice(choice, false);
           input->setViewport(fw, fh);
           state.input = input.get();
         }
@@ -533,7 +545,12 @@ int runApp(const AppOptions& options) {
         ImGui::Render();
 
         render::Overlay overlay;
-        overlay.guides = input->sketchGuides();
+        SketchSurfaceView surface = input->sketchSurface();
+        overlay.guides = std::move(surface.guides);
+        overlay.guideOpacity = surface.opacity;
+        if (!surface.fill.vertices.empty()) {
+          overlay.fills.push_back({std::move(surface.fill), surface.fillColor});
+        }
         overlay.hiddenItems = tools::sketchbook::hiddenItems(doc.session().document());
         // The wet curve dries from pale violet-red to the ink colour; its strokes show faintly.
         if (const auto wet =

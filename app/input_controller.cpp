@@ -1,6 +1,7 @@
 #include "input_controller.h"
 
 #include "skein/error.h"
+#include "skein/session/auto_tumble_events.h"
 #include "skein/view/framing.h"
 #include "skein/view/navigation.h"
 
@@ -64,9 +65,59 @@ ToolChoice InputController::choice() const {
   return choice_ < all.size() ? all[choice_] : ToolChoice{};
 }
 
-void InputController::setChoice(std::size_t index) {
-  if (index < toolChoices().size()) {
-    choice_ = index;
+void InputController::setChoice(std::size_t index, bool tumble) {
+  const std::vector<ToolChoice> all = toolChoices();
+  if (index >= all.size()) {
+    return;
+  }
+  const bool changed = index != choice_;
+  choice_ = index;
+  if (changed && tumble) {
+    startAutoTumble(all[index].tool, all[index].options);
+  }
+}
+
+void InputController::setAutoTumble(bool on) {
+  autoTumble_ = on;
+  if (!on) {
+    tumblePath_.clear();
+  }
+}
+
+std::size_t InputController::startAutoTumble(const std::string& tool,
+                                             const nlohmann::json& options) {
+  tumblePath_.clear();
+  if (!autoTumble_ || paper_.enabled() || drag_ != Drag::None) {
+    return 0;
+  }
+  try {
+    // The path starts from the camera the user sees: the session must have it.
+    const session::Session& s = document_.session();
+    if (!s.hasCamera() || !(s.camera() == camera_)) {
+      if (!syncCamera(nowMs())) {
+        return 0;
+      }
+    }
+    for (const session::CameraEvent& e : session::autoTumbleEvents(s, tool, options).events) {
+      tumblePath_.push_back(e.camera);
+    }
+  } catch (const InputError&) {
+    tumblePath_.clear();  // a tool or options the session does not know: no tumble
+  }
+  return tumblePath_.size();
+}
+
+SketchSurfaceView InputController::sketchSurface() const {
+  const ToolChoice c = choice();
+  const session::Session& s = document_.session();
+  try {
+    const tools::Tool& tool = s.tools().get(c.tool);
+    const tools::OptionsPtr options = tools::parseToolOptions(tool, c.options);
+    const tools::ToolContext context = s.toolContext(camera_);
+    return sketchSurfaceView(tool.guides(context, *options), tool.surfaceFill(context, *options),
+                             tool.sketchability(context, *options));
+  } catch (const InputError&) {
+    return {};
   }
 }
 
@@ -164,15 +215,28 @@ void InputController::openPage(int number) {
 }
 
 void InputController::tick(double clockMs) {
-  if (drag_ == Drag::None) {
-    paper_.tick(clockMs, camera_, document_);
+  if (drag_ != Drag::None) {
+    return;
   }
+  if (!tumblePath_.empty()) {
+    // One camera of the path a frame, recorded as it is shown.
+    camera_ = tumblePath_.front();
+    tumblePath_.pop_front();
+    if (!syncCamera(document_.sessionTime(clockMs))) {
+      tumblePath_.clear();
+    }
+    return;
+  }
+  paper_.tick(clockMs, camera_, document_);
 }
 
 void InputController::handle(const InputEvent& e) {
   using Kind = InputEvent::Kind;
   lastInputMs_ = std::max(lastInputMs_, e.timeMs);
   if (drag_ == Drag::None) {
+    if (e.kind == Kind::MouseDown || e.kind == Kind::Scroll) {
+      tumblePath_.clear();  // the user takes over: the tumble stops where it is
+    }
     if (e.kind == Kind::Key && e.key == 'p' && !e.modifiers.ctrl) {
       setPaperMode(!paper_.enabled(), e.timeMs);
       return;
@@ -203,18 +267,23 @@ void InputController::handle(const InputEvent& e) {
       } else if (e.button == MouseButton::Middle ||
                  (e.button == MouseButton::Right && e.modifiers.shift)) {
         drag_ = Drag::Pan;
+      } else if (e.modifiers.ctrl) {
+        drag_ = Drag::DollyZoom;
       } else {
-        drag_ = Drag::Orbit;
+        drag_ = Drag::Tumble;
       }
       break;
     case Kind::MouseMove: {
+      const Vec2 from = last_;
       const Vec2 delta = e.position - last_;
       last_ = e.position;
       if (drag_ == Drag::Stroke && live_) {
         const document::StrokePoint p{e.position, std::max(0.0, e.timeMs - strokeStartMs_), 1.0};
         live_->extend(std::span(&p, 1));
-      } else if (drag_ == Drag::Orbit) {
-        camera_ = view::orbit(camera_, delta.x(), delta.y());
+      } else if (drag_ == Drag::Tumble) {
+        camera_ = view::trackball(camera_, from, e.position);
+      } else if (drag_ == Drag::DollyZoom) {
+        camera_ = view::dollyZoomDrag(camera_, delta.y());
       } else if (drag_ == Drag::Pan) {
         camera_ = view::pan(camera_, delta.x(), delta.y());
       }
@@ -250,6 +319,8 @@ void InputController::handle(const InputEvent& e) {
         document_.save();
       } else if (!e.modifiers.ctrl && e.key >= '1' && e.key <= '9') {
         setChoice(static_cast<std::size_t>(e.key - '1'));
+      } else if (!e.modifiers.ctrl && e.key == 'a') {
+        setAutoTumble(!autoTumble_);
       }
       break;
   }

@@ -1,18 +1,26 @@
 #pragma once
 // Turns input into session events: a left drag draws a stroke with the current sketch tool;
-// right drag (or Alt + left) orbits, middle drag (or Shift + right) pans, the wheel dollies;
-// Ctrl+Z / Ctrl+Shift+Z / Ctrl+Y undo and redo, Ctrl+S saves, 1-9 pick a tool choice, P toggles
-// paper mode (2D sketching on the sketchbook's page; see paper_mode.h for its input). The tools
-// and their presets come from the session's tool registry; the controller builds no options.
+// right drag (or Alt + left) tumbles the view with a virtual trackball, Ctrl + right drag (or
+// Ctrl + Alt + left) dolly-zooms (vertical motion: up widens the perspective, the target's plane
+// keeps its size), middle drag (or Shift + right) pans, the wheel dollies; Ctrl+Z / Ctrl+Shift+Z /
+// Ctrl+Y undo and redo, Ctrl+S saves, 1-9 pick a tool choice, A turns auto-tumble on or off, P
+// toggles paper mode (2D sketching on the sketchbook's page; see paper_mode.h for its input). The
+// tools and their presets come from the session's tool registry; the controller builds no options.
 // The view camera follows navigation live; a camera event is submitted when a navigation
 // gesture ends and before any stroke drawn in a camera the session has not seen.
+//
+// Auto-tumble (ILoveSketch): when a choice with a sketch surface is picked, the camera follows
+// session::autoTumbleEvents' path towards sketchability 0.8, one camera event a frame (tick()),
+// so the journal holds the path and replay reaches the same camera. Any mouse press stops it.
 
 #include "document_controller.h"
 #include "input_event.h"
 #include "paper_mode.h"
+#include "sketch_surface_view.h"
 
 #include "skein/view/camera.h"
 
+#include <deque>
 #include <memory>
 #include <optional>
 #include <string>
@@ -40,8 +48,9 @@ class InputController {
   // The current choice (an index into toolChoices()) and its entry.
   std::size_t choiceIndex() const { return choice_; }
   ToolChoice choice() const;
-  // Picks a choice; out-of-range indices are ignored.
-  void setChoice(std::size_t index);
+  // Picks a choice; out-of-range indices are ignored. A different choice starts the auto-tumble
+  // for it (when on, and `tumble`).
+  void setChoice(std::size_t index, bool tumble = true);
   void undo();
   void redo();
   // The input clock (ms) at the latest input event.
@@ -56,6 +65,19 @@ class InputController {
   // The current tool's guides for its options (a plane's grid), for drawing; empty for the view
   // plane, which faces whatever camera the stroke is drawn in.
   std::vector<Polyline3> sketchGuides() const;
+  // The current tool's sketch surface as drawn: guides, fill and sketchability in the view camera
+  // (sketch_surface_view.h).
+  SketchSurfaceView sketchSurface() const;
+
+  // Auto-tumble on or off (on by default; key A); turning it off stops a tumble under way.
+  bool autoTumble() const { return autoTumble_; }
+  void setAutoTumble(bool on);
+  // Starts the auto-tumble for `tool` with `options` (a stroke event's options): a choice picked
+  // here, or a method the auto tool stores. Submits the view camera first; does nothing when
+  // auto-tumble is off, in paper mode or during a drag. Returns the number of cameras queued.
+  std::size_t startAutoTumble(const std::string& tool, const nlohmann::json& options);
+  // True while an auto-tumble is animating.
+  bool tumbling() const { return !tumblePath_.empty(); }
 
   // Paper mode: on or off (entering it makes the camera the paper camera and picks the auto
   // tool). `clockMs` is the input clock.
@@ -65,13 +87,14 @@ class InputController {
   void turnPage(PageAction action);
   // Opens page `number` of the sketchbook (page_leaf), shown as it was left.
   void openPage(int number);
-  // Advances paper mode's animations (page turns, the automatic rotation) to the input clock.
+  // Advances the auto-tumble (one camera event a call) and paper mode's animations (page turns,
+  // the automatic rotation) to the input clock.
   void tick(double clockMs);
   // What paper mode draws over the frame (empty outside it).
   PaperOverlay paperOverlay() const { return paper_.overlay(camera_, document_); }
 
  private:
-  enum class Drag { None, Stroke, Orbit, Pan };
+  enum class Drag { None, Stroke, Tumble, DollyZoom, Pan };
   // The start of a stroke event for the current choice (tool, options, modifiers; no points).
   session::StrokeEvent strokeHeader(const std::vector<std::string>& modifiers) const;
   // Submits the view camera if the session has not seen it; false when it was rejected.
@@ -91,6 +114,8 @@ class InputController {
   double lastInputMs_ = 0.0;                   // the input clock at the latest input event
   double strokeStartMs_ = 0.0;                 // the input clock at the stroke's first sample
   double strokeSessionMs_ = 0.0;               // the same moment in session time
+  bool autoTumble_ = true;                     // auto-tumble on a new sketch surface
+  std::deque<view::Camera> tumblePath_;        // the auto-tumble's cameras still to submit
 };
 
 }  // namespace skein::app

@@ -302,6 +302,13 @@ void appendTriangles(const std::vector<Vec3>& vertices, const std::vector<Vec3i>
   }
 }
 
+// The triangles of one overlay fill, in one colour.
+struct FillGeometry {
+  Color color{0.0f, 0.0f, 0.0f, 1.0f};
+  std::vector<float> positions;
+  std::vector<std::uint32_t> indices;
+};
+
 // A range of the line vertex buffer drawn as one polyline.
 struct LineRun {
   GLint first = 0;
@@ -482,6 +489,14 @@ void Renderer::draw(const document::Document& doc, const view::Camera& camera,
   for (const Polyline3& guide : overlay.guides) {
     frame.addLine(guide, false, frame.guides);
   }
+  // The fills: their own triangles, after the document's surfaces.
+  std::vector<FillGeometry> fills(overlay.fills.size());
+  for (std::size_t i = 0; i < fills.size(); ++i) {
+    const TintedSurface& fill = overlay.fills[i];
+    fills[i].color = fill.color;
+    appendTriangles(fill.mesh.vertices, fill.mesh.triangles, fills[i].positions, fills[i].indices,
+                    frame.bounds);
+  }
   for (const Polyline3& preview : overlay.previewCurves) {
     frame.addLine(preview, false, frame.previews);
   }
@@ -528,6 +543,13 @@ void Renderer::draw(const document::Document& doc, const view::Camera& camera,
     impl.frameTriangles.upload(frame.triangles, frame.triangleIndices, GL_STREAM_DRAW);
     impl.frameTriangles.drawTriangles();
   }
+  for (const FillGeometry& fill : fills) {
+    if (!fill.indices.empty()) {
+      impl.meshProgram.set("color", fill.color);
+      impl.frameTriangles.upload(fill.positions, fill.indices, GL_STREAM_DRAW);
+      impl.frameTriangles.drawTriangles();
+    }
+  }
 
   if (!frame.lines.empty()) {
     const double pull = depthPullPixels(halfWidth) * camera.pixelSizeAt(1.0);
@@ -556,7 +578,8 @@ void Renderer::draw(const document::Document& doc, const view::Camera& camera,
     glDepthFunc(GL_LEQUAL);
     if (!frame.guides.empty()) {
       lines.set("halfWidth", static_cast<float>(0.5 * style.guideWidth));
-      lines.set("color", style.guideColor);
+      const Color& g = style.guideColor;
+      lines.set("color", Color{g[0], g[1], g[2], overlay.guideOpacity.value_or(g[3])});
       drawRuns(frame.guides);
       lines.set("halfWidth", halfWidth);
     }

@@ -5,12 +5,14 @@
 #include "skein/error.h"
 #include "skein/io/model_json.h"
 #include "skein/io/session_replay.h"
+#include "skein/view/navigation.h"
 
 #include "support/test_output.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -83,7 +85,7 @@ TEST_F(AppLogic, ALeftDragBecomesACurveOnTheViewPlaneThroughTheSceneCentre) {
   EXPECT_EQ(replayed->document().layers[0].curves[0], c);
 }
 
-TEST_F(AppLogic, AClickIsNotAStrokeAndOrbitingEmitsOneCameraEvent) {
+TEST_F(AppLogic, AClickIsNotAStrokeAndTumblingEmitsOneCameraEvent) {
   const std::size_t events = doc_->session().events().size();
   input_->handle(mouse(InputEvent::Kind::MouseDown, {500, 500}, 0));
   input_->handle(mouse(InputEvent::Kind::MouseUp, {500, 500}, 90));
@@ -99,11 +101,101 @@ TEST_F(AppLogic, AClickIsNotAStrokeAndOrbitingEmitsOneCameraEvent) {
   EXPECT_TRUE(std::holds_alternative<session::CameraEvent>(doc_->session().events().back()));
   // Timed in session time, which began at the click (input clock 0).
   EXPECT_EQ(session::eventTime(doc_->session().events().back()), 200.0);
-  // Orbiting keeps the distance to the target and turns the eye about the up axis.
+  // The trackball tumble keeps the target and the distance to it, turning the eye; the event
+  // holds the camera of the drag's trackball turns, one per mouse move.
   const view::Camera after = doc_->session().camera();
   EXPECT_NEAR((after.eye - after.target).norm(), (before.eye - before.target).norm(), 1e-9);
-  EXPECT_NEAR(after.eye.y(), before.eye.y(), 1e-9);
+  EXPECT_EQ(after.target, before.target);
   EXPECT_GT((after.eye - before.eye).norm(), 0.1);
+  view::Camera expected = before;
+  for (int i = 1; i <= 5; ++i) {
+    expected = view::trackball(expected, {500.0 + 10 * (i - 1), 500}, {500.0 + 10 * i, 500});
+  }
+  EXPECT_EQ(after, expected);
+}
+
+TEST_F(AppLogic, CtrlRightDragDollyZoomsKeepingTheTargetPlanesSize) {
+  const view::Camera before = input_->viewCamera();
+  InputEvent down = mouse(InputEvent::Kind::MouseDown, {800, 600}, 0, MouseButton::Right);
+  down.modifiers.ctrl = true;
+  input_->handle(down);
+  input_->handle(mouse(InputEvent::Kind::MouseMove, {800, 500}, 16));
+  input_->handle(mouse(InputEvent::Kind::MouseMove, {800, 400}, 32));
+  input_->handle(mouse(InputEvent::Kind::MouseUp, {800, 400}, 48, MouseButton::Right));
+  const view::Camera after = doc_->session().camera();
+  // 200 px up: the fov grows by exp(0.7); distance * tan(fov / 2) stays.
+  EXPECT_NEAR(after.fovYDeg, before.fovYDeg * std::exp(0.7), 1e-9);
+  const auto kept = [](const view::Camera& c) {
+    return (c.target - c.eye).norm() * std::tan(0.5 * c.fovYDeg * M_PI / 180.0);
+  };
+  EXPECT_NEAR(kept(after), kept(before), 1e-9);
+  EXPECT_EQ(after.target, before.target);
+}
+
+// |n . v| of the plane z = centre.z (normal z) seen from `c`, v from the scene centre to the eye.
+double planeZSketchability(const view::Camera& c, const Vec3& centre) {
+  return std::abs((c.eye - centre).normalized().z());
+}
+
+TEST_F(AppLogic, ChoosingASketchSurfaceAutoTumblesOneCameraEventAFrame) {
+  // Look at the scene centre nearly edge-on to the plane z = centre.z (sketchability 0.1).
+  const Vec3 centre = doc_->session().rayScene().bounds().center();
+  const view::Camera poor = view::Camera::lookAt(centre + 6.0 * Vec3(std::sqrt(0.99), 0.0, 0.1),
+                                                 centre, {0, 1, 0}, 40, 1600, 1000);
+  ASSERT_TRUE(doc_->submit(session::CameraEvent{poor, 0.0}));
+  input_ = std::make_unique<InputController>(*doc_);
+  input_->setViewport(1600, 1000);
+  std::size_t planeZ = 0;
+  const std::vector<ToolChoice> choices = input_->toolChoices();
+  for (std::size_t i = 0; i < choices.size(); ++i) {
+    if (choices[i].tool == "ortho_plane" && choices[i].options.value("axis", "") == "z") {
+      planeZ = i;
+    }
+  }
+  ASSERT_GT(planeZ, 0U);
+  EXPECT_TRUE(input_->autoTumble());  // on by default
+  const std::size_t before = doc_->session().events().size();
+  input_->setChoice(planeZ);
+  ASSERT_TRUE(input_->tumbling());
+  EXPECT_NEAR(*input_->sketchSurface().sketchability, 0.1, 1e-9);
+  EXPECT_NEAR(*input_->sketchSurface().opacity, 0.1, 1e-6);
+  EXPECT_EQ(input_->sketchSurface().fill.triangles.size(), 2U);
+  int frames = 0;
+  for (double clock = 100; input_->tumbling() && frames < 200; clock += 16, ++frames) {
+    input_->tick(clock);
+    EXPECT_EQ(doc_->session().events().size(), before + static_cast<std::size_t>(frames) + 1);
+    EXPECT_EQ(doc_->session().camera(), input_->viewCamera());  // each frame's camera recorded
+  }
+  EXPECT_GE(frames, 16);
+  EXPECT_LE(frames, 20);
+  EXPECT_GT(planeZSketchability(doc_->session().camera(), centre), 0.8);
+  EXPECT_GT(*input_->sketchSurface().sketchability, 0.8);
+  // The journal replays to the same camera.
+  const auto replayed = io::replaySessionFile(journal_);
+  EXPECT_EQ(replayed->camera(), doc_->session().camera());
+
+  // Off (key A): choosing again does not turn the view.
+  InputEvent a;
+  a.kind = InputEvent::Kind::Key;
+  a.key = 'a';
+  a.timeMs = 5000;
+  input_->handle(a);
+  EXPECT_FALSE(input_->autoTumble());
+  input_->setChoice(0);
+  const std::size_t events = doc_->session().events().size();
+  input_->setChoice(planeZ - 1);  // the plane normal to y, seen from the side
+  EXPECT_FALSE(input_->tumbling());
+  input_->tick(6000);
+  EXPECT_EQ(doc_->session().events().size(), events);
+  // On again: a mouse press stops a tumble under way where it is.
+  input_->handle(a);
+  EXPECT_TRUE(input_->autoTumble());
+  input_->setChoice(planeZ - 2);  // the plane normal to x
+  input_->tick(6100);
+  EXPECT_TRUE(input_->tumbling());
+  input_->handle(mouse(InputEvent::Kind::MouseDown, {10, 10}, 6200, MouseButton::Middle));
+  EXPECT_FALSE(input_->tumbling());
+  input_->handle(mouse(InputEvent::Kind::MouseUp, {10, 10}, 6210, MouseButton::Middle));
 }
 
 TEST_F(AppLogic, StrokesWithoutNavigationAddNoCameraEvents) {

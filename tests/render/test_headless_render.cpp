@@ -403,6 +403,35 @@ TEST(HeadlessRender, SurfaceIsTranslucent) {
   EXPECT_TRUE(isBackground(renderToImage(doc, camera, hidden), kWidth / 2, kHeight / 2));
 }
 
+TEST(HeadlessRender, FillOpacityAndGuideOpacityScaleHowMuchShowsThrough) {
+  // The same quad as a fill at opacity 0.1 and 0.9 over the background: the tint of the pixel
+  // grows with the opacity (alpha blending: background + alpha (colour - background)).
+  const view::Camera camera = frontCamera();
+  document::Document doc;
+  doc.addLayer("base");
+  const RenderStyle style;
+  const auto tintAt = [&](float alpha, int x, int y) {
+    Overlay overlay;
+    TintedSurface fill;
+    fill.mesh.vertices = {{-0.5, -0.5, 0}, {0.5, -0.5, 0}, {0.5, 0.5, 0}, {-0.5, 0.5, 0}};
+    fill.mesh.triangles = {{0, 1, 2}, {0, 2, 3}};
+    fill.color = {0.1f, 0.3f, 0.9f, alpha};
+    overlay.fills.push_back(fill);
+    overlay.guides.push_back({{-0.9, 0.7, 0}, {0.9, 0.7, 0}});
+    overlay.guideOpacity = alpha;
+    const Image image = renderToImage(doc, camera, style, overlay);
+    const std::size_t at = 4 * (static_cast<std::size_t>(y) * kWidth + x);
+    return image.rgba[at + 2] - image.rgba[at];  // blue over red
+  };
+  const Vec3 guide = camera.project({0.8, 0.7, 0});
+  const auto [gx, gy] = pixelAt(guide);
+  const int faint = tintAt(0.1f, kWidth / 2, kHeight / 2);
+  const int strong = tintAt(0.9f, kWidth / 2, kHeight / 2);
+  EXPECT_GT(faint, 2);
+  EXPECT_GT(strong, 4 * faint);
+  EXPECT_GT(tintAt(0.9f, gx, gy), 4 * tintAt(0.1f, gx, gy));
+}
+
 TEST(HeadlessRender, RendererCachesMeshesWhileTheyAreAlive) {
   const view::Camera camera = frontCamera();
   HeadlessContext context(kWidth, kHeight);

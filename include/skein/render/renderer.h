@@ -3,6 +3,7 @@
 // and the in-progress overlay. The app draws with it into its window, the CLI into PNG files.
 
 #include "skein/document/document.h"
+#include "skein/mesh/triangle_mesh.h"
 #include "skein/render/image.h"
 #include "skein/render/render_style.h"
 #include "skein/types.h"
@@ -10,6 +11,7 @@
 
 #include <cstddef>
 #include <memory>
+#include <optional>
 #include <vector>
 
 namespace skein::render {
@@ -21,11 +23,21 @@ struct TintedCurves {
   Color color{0.0f, 0.0f, 0.0f, 1.0f};
 };
 
+// World triangles drawn translucent in one colour (lit like surfaces, hidden behind meshes,
+// writing no depth): the active sketch surface's fill.
+struct TintedSurface {
+  mesh::TriangleMesh mesh;
+  Color color{0.0f, 0.0f, 0.0f, 1.0f};  // alpha = opacity
+};
+
 // Transient things drawn over the document while the user works.
 struct Overlay {
   std::vector<TintedCurves> tinted;  // drawn after the curves, in order
   std::vector<Polyline3> guides;  // world polylines in the guide colour (the sketch plane's grid),
                                   // hidden behind meshes
+  // The guides' opacity instead of the style's guide alpha (the sketch surface's sketchability).
+  std::optional<float> guideOpacity;
+  std::vector<TintedSurface> fills;          // drawn after the document's surfaces, in order
   std::vector<Polyline3> previewCurves;      // world polylines in the preview colour, never hidden
   std::vector<std::vector<Vec2>> strokes2d;  // viewport-pixel polylines (y down), drawn on top
   std::vector<document::Id> hiddenItems;     // curves, surfaces, volumes not to draw (other pages)
