@@ -9,9 +9,11 @@
 
 #include <sys/wait.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <variant>
 
 namespace {
 
@@ -157,6 +159,36 @@ TEST(AppWindow, PaperModeTurnsPagesAndTheJournalReplaysThem) {
   EXPECT_EQ(state, nlohmann::json::parse(R"({"pages": [1, 2], "current": 1, "next_number": 3,
                                              "auto_rotate": false})"));
   EXPECT_EQ(replayed->camera().projection, skein::view::Projection::Orthographic);
+}
+
+// Auto-tumble in the real app: two spheres seen nearly edge-on to the plane x = 0 between them
+// (sketchability 0.15); key 9 picks that orthographic plane, the view tumbles one camera event a
+// frame until it exceeds 0.8, and a stroke then lands on the plane. The screenshots of this
+// script and of app_sketchability_low.json (auto-tumble off) are in docs/methods3d.md.
+TEST(AppWindow, PickingASketchSurfaceTumblesTheViewAndTheJournalHoldsThePath) {
+  const fs::path dir = skein::testing::freshTestDir();
+  fs::copy_file(fs::path(SKEIN_TEST_DATA_DIR) / "sessions" / "two_spheres_edge_on.json",
+                dir / "spheres.json");
+  const AppRun run =
+      runAppIn(dir, "spheres.json --input-script " +
+                        (fs::path(SKEIN_TEST_DATA_DIR) / "app_auto_tumble.json").string() +
+                        " --screenshot " + (dir / "tumbled.png").string() + " --journal " +
+                        (dir / "tumble.journal.jsonl").string());
+  ASSERT_EQ(run.exitCode, 0) << run.log;
+  EXPECT_GT(fs::file_size(dir / "tumbled.png"), 10000U);
+  const auto replayed = skein::io::replaySessionFile(dir / "tumble.journal.jsonl");
+  std::size_t cameras = 0;
+  for (const skein::session::Event& e : replayed->events()) {
+    cameras += std::holds_alternative<skein::session::CameraEvent>(e) ? 1 : 0;
+  }
+  EXPECT_GE(cameras, 1U + 12U);  // the file's camera, then the path
+  // |x . v| from the scene centre (the origin) to the eye: above 0.8 at the end.
+  const skein::view::Camera& c = replayed->camera();
+  EXPECT_GT(std::abs(c.eye.normalized().x()), 0.8);
+  ASSERT_EQ(replayed->document().curveCount(), 1U);
+  for (const skein::Vec3& p : replayed->document().layers[0].curves[0].points) {
+    EXPECT_NEAR(p.x(), 0.0, 1e-9);
+  }
 }
 
 // Oversketching in the real app: an arc with the auto tool, a tap to dry it, and a stroke over its
