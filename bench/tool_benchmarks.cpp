@@ -1,5 +1,6 @@
 #include "tool_benchmarks.h"
 
+#include "skein/session/auto_tumble_events.h"
 #include "skein/session/session.h"
 
 #include <benchmark/benchmark.h>
@@ -191,6 +192,39 @@ void registerMethods3d() {
         s.apply(session::CameraEvent{other});
       },
       strokeAlong(other, "epipolar", helix, 500));
+
+  // Auto-tumble as camera events (session::autoTumbleEvents): the extrusion along y of the
+  // 300-point generator seen from 75 degrees above (nearly edge-on), and a pending two-view first
+  // stroke (500 samples) seen from its own view, where every probe re-reads the stroke.
+  benchmark::RegisterBenchmark(
+      "Session/autoTumbleEvents/ortho_extrude",
+      [drawGenerator](benchmark::State& state) {
+        session::Session s(sphereScene());
+        s.apply(session::CameraEvent{kCamera});
+        drawGenerator(s);
+        const double up = 75.0 * std::numbers::pi / 180.0;
+        s.apply(session::CameraEvent{
+            view::Camera::lookAt(6.0 * Vec3(0.6 * std::cos(up), std::sin(up), 0.8 * std::cos(up)),
+                                 {0, 0, 0}, {0, 0, -1}, 40, 1600, 1000)});
+        const nlohmann::json options = {{"curve", "c1"}, {"axis", "y"}};
+        for (auto _ : state) {
+          benchmark::DoNotOptimize(session::autoTumbleEvents(s, "ortho_extrude", options));
+        }
+        state.counters["cameras"] = static_cast<double>(
+            session::autoTumbleEvents(s, "ortho_extrude", options).events.size());
+      })
+      ->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("Session/autoTumbleEvents/epipolar", [firstView](
+                                                                        benchmark::State& state) {
+    session::Session s(sphereScene());
+    s.apply(session::CameraEvent{kCamera});
+    s.apply(firstView);
+    for (auto _ : state) {
+      benchmark::DoNotOptimize(session::autoTumbleEvents(s, "epipolar", nlohmann::json::object()));
+    }
+    state.counters["cameras"] = static_cast<double>(
+        session::autoTumbleEvents(s, "epipolar", nlohmann::json::object()).events.size());
+  })->Unit(benchmark::kMillisecond);
 }
 
 }  // namespace

@@ -81,8 +81,8 @@ mesh::TriangleMesh extrusionFill(const geometry::ExtrudedSurface& surface) {
   const Vec3 d = guideOffset(surface);
   mesh::TriangleMesh out;
   for (const Vec3& p : surface.generator) {
-    out.vertices.push_back(p - d);  // 2 i
-    out.vertices.push_back(p + d);  // 2 i + 1
+    out.vertices.emplace_back(p - d);  // 2 i
+    out.vertices.emplace_back(p + d);  // 2 i + 1
   }
   for (int i = 0; i + 1 < static_cast<int>(surface.generator.size()); ++i) {
     out.triangles.emplace_back(2 * i, 2 * i + 2, 2 * i + 3);
