@@ -91,8 +91,15 @@ std::size_t InputController::startAutoTumble(const std::string& tool,
     return 0;
   }
   try {
-    // The path starts from the camera the user sees: the session must have it.
     const session::Session& s = document_.session();
+    // Nothing to do (and no camera event) without a surface or when the view is good already.
+    const tools::Tool& t = s.tools().get(tool);
+    const std::optional<double> now =
+        t.sketchability(s.toolContext(camera_), *tools::parseToolOptions(t, options));
+    if (!now || *now > view::AutoTumbleOptions{}.targetSketchability) {
+      return 0;
+    }
+    // The path starts from the camera the user sees: the session must have it.
     if (!s.hasCamera() || !(s.camera() == camera_)) {
       if (!syncCamera(nowMs())) {
         return 0;

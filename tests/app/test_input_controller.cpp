@@ -174,6 +174,13 @@ TEST_F(AppLogic, ChoosingASketchSurfaceAutoTumblesOneCameraEventAFrame) {
   const auto replayed = io::replaySessionFile(journal_);
   EXPECT_EQ(replayed->camera(), doc_->session().camera());
 
+  // A choice without a sketch surface, or one seen well already, adds no event.
+  const std::size_t settled = doc_->session().events().size();
+  input_->setChoice(0);
+  input_->setChoice(planeZ);
+  EXPECT_FALSE(input_->tumbling());
+  EXPECT_EQ(doc_->session().events().size(), settled);
+
   // Off (key A): choosing again does not turn the view.
   InputEvent a;
   a.kind = InputEvent::Kind::Key;
