@@ -384,6 +384,17 @@ void drawPanel(DocumentController& doc, InputController& input, std::array<char,
   if (input.choice().tool == "auto") {  // what the axis widget chose
     ImGui::TextWrapped("%s", methodLabel(s.document()).c_str());
   }
+  const SketchSurfaceView surface = input.sketchSurface();
+  if (surface.sketchability) {
+    ImGui::Text("sketchability %.2f%s", *surface.sketchability,
+                *surface.sketchability < 0.2 ? "  (poor view)" : "");
+  } else {
+    ImGui::TextDisabled("sketchability: no sketch surface");
+  }
+  bool tumble = input.autoTumble();
+  if (ImGui::Checkbox("Auto-tumble to a sketchable view  [A]", &tumble)) {
+    input.setAutoTumble(tumble);
+  }
 
   ImGui::Separator();
   ImGui::BeginDisabled(!s.canUndo());
@@ -412,7 +423,8 @@ void drawPanel(DocumentController& doc, InputController& input, std::array<char,
   ImGui::Separator();
   ImGui::TextWrapped("%s", doc.status().c_str());
   ImGui::Separator();
-  ImGui::TextDisabled("left drag: draw   right drag / alt+left: orbit");
+  ImGui::TextDisabled("left drag: draw   right drag / alt+left: tumble");
+  ImGui::TextDisabled("ctrl+right drag: dolly-zoom (up: more perspective)");
   ImGui::TextDisabled("middle / shift+right drag: pan   wheel: zoom");
   ImGui::End();
 }
@@ -530,7 +542,7 @@ int runApp(const AppOptions& options) {
           // A recovered document: look at it through its own camera, with the same tool.
           const std::size_t choice = input->choiceIndex();
           input = std::make_unique<InputController>(doc);
-          input->setChoice(choice);
+          input->setChoice(choice, false);
           input->setViewport(fw, fh);
           state.input = input.get();
         }
@@ -541,7 +553,12 @@ int runApp(const AppOptions& options) {
         ImGui::Render();
 
         render::Overlay overlay;
-        overlay.guides = input->sketchGuides();
+        SketchSurfaceView surface = input->sketchSurface();
+        overlay.guides = std::move(surface.guides);
+        overlay.guideOpacity = surface.opacity;
+        if (!surface.fill.vertices.empty()) {
+          overlay.fills.push_back({std::move(surface.fill), surface.fillColor});
+        }
         if (autoTool) {  // the sketch surface of the method chosen on the widget
           for (Polyline3& g : methodGuides(doc.session(), input->viewCamera())) {
             overlay.guides.push_back(std::move(g));
