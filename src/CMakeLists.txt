@@ -51,7 +51,7 @@ skein_area(geometry
   SOURCES geometry/plane.cpp geometry/plane_grid.cpp geometry/bspline.cpp geometry/curve_fit.cpp
           geometry/stroke_average.cpp geometry/principal_axis.cpp geometry/extruded_surface.cpp
           geometry/surface_crossings.cpp geometry/ray_triangulation.cpp geometry/curve_splice.cpp
-          geometry/arc_length.cpp
+          geometry/arc_length.cpp geometry/curve_end_pull.cpp
   DEPENDS base)
 skein_area(view
   SOURCES view/camera.cpp view/framing.cpp view/navigation.cpp view/epipolar_geometry.cpp
@@ -79,6 +79,7 @@ skein_area(tools
           tools/methods3d/extrusion.cpp tools/methods3d/ortho_plane_tool.cpp
           tools/methods3d/ortho_extrude_tool.cpp tools/methods3d/oblique_extrude_tool.cpp
           tools/methods3d/symmetric_tool.cpp tools/methods3d/epipolar_tool.cpp
+          tools/methods3d/crossing_snap.cpp
   DEPENDS cache json)
 skein_area(session SOURCES session/mesh_source.cpp session/session.cpp session/auto_rotation.cpp
   DEPENDS tools)

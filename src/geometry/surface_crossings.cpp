@@ -21,7 +21,50 @@ void addCrossing(std::vector<CurveCrossing>& out, int curve, int segment, double
   out.push_back({curve, segment, u, p});
 }
 
+// The plane orthogonal to unit d: coordinates along two unit vectors orthogonal to it.
+struct AcrossDirection {
+  Vec3 b1;
+  Vec3 b2;
+  explicit AcrossDirection(const Vec3& d) {
+    const Vec3 seed = std::abs(d.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY();
+    b1 = d.cross(seed).normalized();
+    b2 = d.cross(b1);
+  }
+  Vec2 operator()(const Vec3& p) const { return {b1.dot(p), b2.dot(p)}; }
+};
+
+double distanceToSegment(const Vec2& p, const Vec2& a, const Vec2& b) {
+  const Vec2 ab = b - a;
+  const double len2 = ab.squaredNorm();
+  const double t = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+  return (p - (a + t * ab)).norm();
+}
+
 }  // namespace
+
+bool liesOn(const Polyline3& curve, const Plane& plane, double tolerance) {
+  return !curve.empty() && std::all_of(curve.begin(), curve.end(), [&](const Vec3& p) {
+    return std::abs(plane.signedDistance(p)) <= tolerance;
+  });
+}
+
+bool liesOn(const Polyline3& curve, const ExtrudedSurface& surface, double tolerance) {
+  const AcrossDirection flat(surface.direction);
+  std::vector<Vec2> gen;
+  gen.reserve(surface.generator.size());
+  for (const Vec3& p : surface.generator) {
+    gen.push_back(flat(p));
+  }
+  return !curve.empty() && std::all_of(curve.begin(), curve.end(), [&](const Vec3& p) {
+    const Vec2 q = flat(p);
+    for (std::size_t k = 0; k + 1 < gen.size(); ++k) {
+      if (distanceToSegment(q, gen[k], gen[k + 1]) <= tolerance) {
+        return true;
+      }
+    }
+    return gen.size() == 1 && (q - gen[0]).norm() <= tolerance;
+  });
+}
 
 std::vector<CurveCrossing> crossings(const std::vector<Polyline3>& curves, const Plane& plane) {
   std::vector<CurveCrossing> out;

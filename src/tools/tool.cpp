@@ -19,6 +19,11 @@ std::vector<Polyline3> Tool::guides(const ToolContext& /*context*/,
   return {};
 }
 
+std::vector<Vec3> Tool::markers(const ToolContext& /*context*/,
+                                const ToolOptions& /*options*/) const {
+  return {};
+}
+
 Preview Tool::preview(const ToolContext& /*context*/, const ToolRequest& /*request*/) const {
   return {};
 }

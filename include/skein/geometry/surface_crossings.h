@@ -31,4 +31,11 @@ std::vector<CurveCrossing> crossings(const std::vector<Polyline3>& curves, const
 std::vector<CurveCrossing> crossings(const std::vector<Polyline3>& curves,
                                      const ExtrudedSurface& surface);
 
+// Whether every point of `curve` lies within `tolerance` (world units) of the plane, or of the
+// extruded surface (the distance across the extrusion direction to the generator): a curve drawn
+// on the surface, whose "crossings" would be rounding noise. False for an empty curve.
+// Precondition: the surface is valid.
+bool liesOn(const Polyline3& curve, const Plane& plane, double tolerance);
+bool liesOn(const Polyline3& curve, const ExtrudedSurface& surface, double tolerance);
+
 }  // namespace skein::geometry

@@ -38,7 +38,8 @@ struct Preview {
   std::vector<document::Id> changes;  // items the stroke would replace (oversketch, join)
   std::vector<document::Id> deletes;  // items it would remove (scratch-out)
   std::vector<PreviewPatch> patches;
-  std::string message;  // what would happen, for the status line ("trim c3"); may be empty
+  std::vector<Vec3> markers;  // world points to mark (where curves cross the sketch surface)
+  std::string message;        // what would happen, for the status line ("trim c3"); may be empty
 
   bool operator==(const Preview&) const = default;
   // The points of every curve of this role, in order (for drawing and tests).

@@ -66,6 +66,10 @@ class Tool {
   // while no stroke is drawn; world polylines.
   virtual std::vector<Polyline3> guides(const ToolContext& context,
                                         const ToolOptions& options) const;
+  // Points the app marks on the sketch surface for these options while no stroke is drawn:
+  // where existing curves cross it (strokes ending near one snap to it); world points. Default:
+  // none.
+  virtual std::vector<Vec3> markers(const ToolContext& context, const ToolOptions& options) const;
 
   // Turns a finished stroke into an edit whose new items have no ids yet (the session assigns
   // them). Precondition: request.stroke.validate() passes (the session checks it). Deterministic.

@@ -72,7 +72,8 @@ std::vector<Polyline3> extrusionGuides(const geometry::ExtrudedSurface& surface)
 document::Edit inkOnExtrusion(const ToolContext& context, const ToolRequest& request,
                               std::string_view tool, const document::Id& generator,
                               const geometry::ExtrudedSurface& surface,
-                              const ink::InkOptions& options, StageTimes& stages) {
+                              const ink::InkOptions& options, const SnapOptions& snap,
+                              StageTimes& stages) {
   const auto start = std::chrono::steady_clock::now();
   const ink::Projector project = [&context, &surface](const std::vector<Vec2>& pixels) {
     return view::projectStroke(context.camera, geometry::Polyline2(pixels.begin(), pixels.end()),
@@ -83,15 +84,38 @@ document::Edit inkOnExtrusion(const ToolContext& context, const ToolRequest& req
                            std::to_string(d.x()) + ", " + std::to_string(d.y()) + ", " +
                            std::to_string(d.z()) + ")";
   document::Edit edit = ink::inkStroke(context, request, tool, name, "extruded", project, options);
+  // Pulled points go back onto the (curved) surface through their pixels.
+  const view::Camera camera = context.camera;
+  snapToCrossings(
+      context, request, edit, surfaceCrossings(context.document, surface, generator, snap),
+      [&camera, &surface](const Vec2& px) -> std::optional<Vec3> {
+        const std::optional<geometry::SurfaceHit> hit =
+            geometry::intersect(camera.rayThroughPixel(px), surface);
+        return hit ? std::optional<Vec3>(hit->point) : std::nullopt;
+      },
+      snap);
   stages.emplace_back(
       "ink",
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
   return edit;
 }
 
+std::vector<Vec3> extrusionMarkers(const ToolContext& context,
+                                   const std::optional<document::Id>& curve, const Vec3& direction,
+                                   std::string_view tool, const SnapOptions& snap) {
+  try {
+    const document::Curve& c = generatorCurve(context, curve, tool);
+    return crossingPoints(surfaceCrossings(
+        context.document, geometry::ExtrudedSurface::fromCurve(c.points, direction), c.id, snap));
+  } catch (const InputError&) {
+    return {};
+  }
+}
+
 std::unique_ptr<StrokeOperation> extrusionOperation(
     const Tool& tool, const ToolContext& context, StrokeStart start,
-    const std::optional<geometry::ExtrudedSurface>& surface, std::string message) {
+    const std::optional<geometry::ExtrudedSurface>& surface, std::string message,
+    std::vector<Vec3> markers) {
   if (!surface) {
     return surfacePreviewOperation(
         tool, context, std::move(start), [](const Vec2& /*px*/) { return std::optional<Vec3>{}; },
@@ -108,7 +132,7 @@ std::unique_ptr<StrokeOperation> extrusionOperation(
         }
         return hit->point;
       },
-      {}, std::move(message));
+      {}, std::move(message), std::move(markers));
 }
 
 std::optional<document::Id> parseCurveOption(const json::JsonReader& options) {

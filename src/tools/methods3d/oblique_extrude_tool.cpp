@@ -44,13 +44,19 @@ std::vector<Polyline3> ObliqueExtrudeTool::guides(const ToolContext& context,
   }
 }
 
+std::vector<Vec3> ObliqueExtrudeTool::markers(const ToolContext& context,
+                                              const ToolOptions& options) const {
+  const auto& o = optionsAs<ObliqueExtrudeOptions>(options);
+  return extrusionMarkers(context, o.curve, o.direction, name(), snap);
+}
+
 document::Edit ObliqueExtrudeTool::apply(const ToolContext& context, const ToolRequest& request,
                                          StageTimes& stages) const {
   const auto& o = optionsAs<ObliqueExtrudeOptions>(request.options);
   const document::Curve& c = generatorCurve(context, o.curve, name());
   const geometry::ExtrudedSurface surface =
       geometry::ExtrudedSurface::fromCurve(c.points, o.direction);
-  return inkOnExtrusion(context, request, name(), c.id, surface, ink, stages);
+  return inkOnExtrusion(context, request, name(), c.id, surface, ink, snap, stages);
 }
 
 std::unique_ptr<StrokeOperation> ObliqueExtrudeTool::begin(const ToolContext& context,
@@ -68,7 +74,12 @@ std::unique_ptr<StrokeOperation> ObliqueExtrudeTool::begin(const ToolContext& co
   } catch (const InputError& e) {
     message = e.what();
   }
-  return extrusionOperation(*this, context, std::move(start), surface, std::move(message));
+  std::vector<Vec3> marks;
+  if (surface) {
+    marks = extrusionMarkers(context, o.curve, surface->direction, name(), snap);
+  }
+  return extrusionOperation(*this, context, std::move(start), surface, std::move(message),
+                            std::move(marks));
 }
 
 }  // namespace skein::tools::methods3d

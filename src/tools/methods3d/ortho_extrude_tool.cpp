@@ -73,13 +73,19 @@ std::vector<Polyline3> OrthoExtrudeTool::guides(const ToolContext& context,
   }
 }
 
+std::vector<Vec3> OrthoExtrudeTool::markers(const ToolContext& context,
+                                            const ToolOptions& options) const {
+  const auto& o = optionsAs<OrthoExtrudeOptions>(options);
+  return extrusionMarkers(context, o.curve, geometry::axisVector(o.axis), name(), snap);
+}
+
 document::Edit OrthoExtrudeTool::apply(const ToolContext& context, const ToolRequest& request,
                                        StageTimes& stages) const {
   const auto& o = optionsAs<OrthoExtrudeOptions>(request.options);
   const document::Curve& c = generatorCurve(context, o.curve, name());
   const geometry::ExtrudedSurface surface =
       geometry::ExtrudedSurface::fromCurve(c.points, geometry::axisVector(o.axis));
-  return inkOnExtrusion(context, request, name(), c.id, surface, ink, stages);
+  return inkOnExtrusion(context, request, name(), c.id, surface, ink, snap, stages);
 }
 
 std::unique_ptr<StrokeOperation> OrthoExtrudeTool::begin(const ToolContext& context,
@@ -97,7 +103,12 @@ std::unique_ptr<StrokeOperation> OrthoExtrudeTool::begin(const ToolContext& cont
   } catch (const InputError& e) {
     message = e.what();
   }
-  return extrusionOperation(*this, context, std::move(start), surface, std::move(message));
+  std::vector<Vec3> marks;
+  if (surface) {
+    marks = extrusionMarkers(context, o.curve, surface->direction, name(), snap);
+  }
+  return extrusionOperation(*this, context, std::move(start), surface, std::move(message),
+                            std::move(marks));
 }
 
 }  // namespace skein::tools::methods3d

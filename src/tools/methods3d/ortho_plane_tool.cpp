@@ -66,6 +66,12 @@ std::vector<Polyline3> OrthoPlaneTool::guides(const ToolContext& context,
   return geometry::gridOnPlane(plane, box.empty() ? plane.point : box.center(), halfSize, 12);
 }
 
+std::vector<Vec3> OrthoPlaneTool::markers(const ToolContext& context,
+                                          const ToolOptions& options) const {
+  return crossingPoints(surfaceCrossings(
+      context.document, orthoPlaneOf(context, optionsAs<OrthoPlaneOptions>(options)), snap));
+}
+
 document::Edit OrthoPlaneTool::apply(const ToolContext& context, const ToolRequest& request,
                                      StageTimes& stages) const {
   const auto start = std::chrono::steady_clock::now();
@@ -78,6 +84,9 @@ document::Edit OrthoPlaneTool::apply(const ToolContext& context, const ToolReque
   const std::string surface =
       "ortho_plane " + geometry::axisName(options.axis) + " through " + vecText(plane.point);
   document::Edit edit = ink::inkStroke(context, request, name(), surface, "planar", project, ink);
+  // On a plane the pulled points stay on it: no reprojection.
+  snapToCrossings(context, request, edit, surfaceCrossings(context.document, plane, snap), {},
+                  snap);
   stages.emplace_back(
       "ink",
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
@@ -97,7 +106,7 @@ std::unique_ptr<StrokeOperation> OrthoPlaneTool::begin(const ToolContext& contex
   return surfacePreviewOperation(
       *this, context, std::move(start),
       [camera, plane](const Vec2& px) { return plane::projectPixel(camera, px, plane); }, {},
-      std::move(message));
+      std::move(message), crossingPoints(surfaceCrossings(context.document, plane, snap)));
 }
 
 }  // namespace skein::tools::methods3d

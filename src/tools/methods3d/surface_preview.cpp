@@ -11,9 +11,10 @@ class SurfacePreviewOperation final : public StrokeOperation {
  public:
   SurfacePreviewOperation(const Tool& tool, const ToolContext& context, StrokeStart start,
                           PixelProjector project, std::vector<PreviewCurve> fixed,
-                          std::string message)
+                          std::string message, std::vector<Vec3> markers)
       : StrokeOperation(context, std::move(start)), tool_(tool), project_(std::move(project)) {
     preview_.curves = std::move(fixed);
+    preview_.markers = std::move(markers);
     resultIndex_ = preview_.curves.size();
     preview_.curves.push_back({{}, PreviewRole::Result});
     preview_.message = std::move(message);
@@ -50,13 +51,12 @@ class SurfacePreviewOperation final : public StrokeOperation {
 
 }  // namespace
 
-std::unique_ptr<StrokeOperation> surfacePreviewOperation(const Tool& tool,
-                                                         const ToolContext& context,
-                                                         StrokeStart start, PixelProjector project,
-                                                         std::vector<PreviewCurve> fixed,
-                                                         std::string message) {
-  return std::make_unique<SurfacePreviewOperation>(
-      tool, context, std::move(start), std::move(project), std::move(fixed), std::move(message));
+std::unique_ptr<StrokeOperation> surfacePreviewOperation(
+    const Tool& tool, const ToolContext& context, StrokeStart start, PixelProjector project,
+    std::vector<PreviewCurve> fixed, std::string message, std::vector<Vec3> markers) {
+  return std::make_unique<SurfacePreviewOperation>(tool, context, std::move(start),
+                                                   std::move(project), std::move(fixed),
+                                                   std::move(message), std::move(markers));
 }
 
 Vec3 pixelInWorld(const view::Camera& camera, const Vec2& pixel, const Vec3& depthPoint) {

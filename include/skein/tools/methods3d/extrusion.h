@@ -5,6 +5,7 @@
 
 #include "skein/geometry/extruded_surface.h"
 #include "skein/tools/ink/ink_service.h"
+#include "skein/tools/methods3d/crossing_snap.h"
 #include "skein/tools/tool.h"
 
 #include <optional>
@@ -26,18 +27,27 @@ std::optional<std::string> extrusionPoll(const ToolContext& context, std::string
 // generator moved by +-half its size along the direction, and a ruling every tenth of it.
 std::vector<Polyline3> extrusionGuides(const geometry::ExtrudedSurface& surface);
 
-// The inked stroke (ink::inkStroke) on the surface, curves of type "extruded".
+// The inked stroke (ink::inkStroke) on the surface, curves of type "extruded", snapped to the
+// crossings of the other curves with the surface (snapToCrossings).
 document::Edit inkOnExtrusion(const ToolContext& context, const ToolRequest& request,
                               std::string_view tool, const document::Id& generator,
                               const geometry::ExtrudedSurface& surface,
-                              const ink::InkOptions& options, StageTimes& stages);
+                              const ink::InkOptions& options, const SnapOptions& snap,
+                              StageTimes& stages);
+
+// The markers of an extrusion tool: the crossings of the other curves with the surface of
+// `generator` along `direction`; none when the generator is missing.
+std::vector<Vec3> extrusionMarkers(const ToolContext& context,
+                                   const std::optional<document::Id>& curve, const Vec3& direction,
+                                   std::string_view tool, const SnapOptions& snap);
 
 // The live operation of an extrusion tool: samples previewed on the surface, sketchability in
-// the message, finish() = tool.apply(); when the generator is missing, an empty preview naming
-// the problem.
+// the message, `markers` (the crossings), finish() = tool.apply(); when the generator is missing,
+// an empty preview naming the problem.
 std::unique_ptr<StrokeOperation> extrusionOperation(
     const Tool& tool, const ToolContext& context, StrokeStart start,
-    const std::optional<geometry::ExtrudedSurface>& surface, std::string message);
+    const std::optional<geometry::ExtrudedSurface>& surface, std::string message,
+    std::vector<Vec3> markers = {});
 
 // Parses an optional curve id option ("curve": "c3").
 std::optional<document::Id> parseCurveOption(const json::JsonReader& options);

@@ -4,6 +4,7 @@
 
 #include "skein/geometry/principal_axis.h"
 #include "skein/tools/ink/ink_service.h"
+#include "skein/tools/methods3d/crossing_snap.h"
 #include "skein/tools/tool.h"
 
 #include <optional>
@@ -23,6 +24,8 @@ OrthoExtrudeOptions parseOrthoExtrudeOptions(const json::JsonReader& options);
 class OrthoExtrudeTool final : public Tool {
  public:
   std::string_view name() const override { return "ortho_extrude"; }
+  // 2: stroke ends snap to the crossings of the other curves with the surface.
+  int version() const override { return 2; }
   std::string label() const override { return "Orthographic extrusion"; }
   std::vector<std::string> optionNames() const override { return {"curve", "axis"}; }
   OptionsPtr parseOptions(const json::JsonReader& options) const override;
@@ -30,12 +33,15 @@ class OrthoExtrudeTool final : public Tool {
   std::optional<std::string> poll(const ToolContext& context) const override;
   std::vector<Polyline3> guides(const ToolContext& context,
                                 const ToolOptions& options) const override;
+  // Where the other curves cross the extruded surface (crossing_snap.h).
+  std::vector<Vec3> markers(const ToolContext& context, const ToolOptions& options) const override;
   document::Edit apply(const ToolContext& context, const ToolRequest& request,
                        StageTimes& stages) const override;
   std::unique_ptr<StrokeOperation> begin(const ToolContext& context,
                                          StrokeStart start) const override;
 
   ink::InkOptions ink;  // inking (paper values)
+  SnapOptions snap;     // stroke ends snap to the other curves' crossings with the surface
 };
 
 }  // namespace skein::tools::methods3d

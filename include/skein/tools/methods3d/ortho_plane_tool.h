@@ -6,6 +6,7 @@
 #include "skein/geometry/plane.h"
 #include "skein/geometry/principal_axis.h"
 #include "skein/tools/ink/ink_service.h"
+#include "skein/tools/methods3d/crossing_snap.h"
 #include "skein/tools/tool.h"
 
 #include <optional>
@@ -28,18 +29,23 @@ geometry::Plane orthoPlaneOf(const ToolContext& context, const OrthoPlaneOptions
 class OrthoPlaneTool final : public Tool {
  public:
   std::string_view name() const override { return "ortho_plane"; }
+  // 2: stroke ends snap to the crossings of the other curves with the surface.
+  int version() const override { return 2; }
   std::string label() const override { return "Orthographic plane"; }
   std::vector<std::string> optionNames() const override { return {"point", "axis"}; }
   OptionsPtr parseOptions(const json::JsonReader& options) const override;
   std::vector<ToolPreset> presets(const ToolContext& context) const override;
   std::vector<Polyline3> guides(const ToolContext& context,
                                 const ToolOptions& options) const override;
+  // Where the document's curves cross the plane (crossing_snap.h).
+  std::vector<Vec3> markers(const ToolContext& context, const ToolOptions& options) const override;
   document::Edit apply(const ToolContext& context, const ToolRequest& request,
                        StageTimes& stages) const override;
   std::unique_ptr<StrokeOperation> begin(const ToolContext& context,
                                          StrokeStart start) const override;
 
   ink::InkOptions ink;  // inking (paper values)
+  SnapOptions snap;     // stroke ends snap to the curves' crossings with the plane
 };
 
 }  // namespace skein::tools::methods3d

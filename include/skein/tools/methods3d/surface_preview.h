@@ -18,13 +18,12 @@ namespace skein::tools::methods3d {
 using PixelProjector = std::function<std::optional<Vec3>(const Vec2&)>;
 
 // An operation whose preview is `fixed` (drawn as given) plus a Result curve of the stroke's
-// distinct samples mapped by `project` (each new sample once; misses skipped), with `message`;
-// finish() is `tool`'s apply() on the whole stroke, so it equals replay. `tool` must outlive it.
-std::unique_ptr<StrokeOperation> surfacePreviewOperation(const Tool& tool,
-                                                         const ToolContext& context,
-                                                         StrokeStart start, PixelProjector project,
-                                                         std::vector<PreviewCurve> fixed,
-                                                         std::string message);
+// distinct samples mapped by `project` (each new sample once; misses skipped), with `message`
+// and `markers` (Preview::markers); finish() is `tool`'s apply() on the whole stroke, so it
+// equals replay. `tool` must outlive it.
+std::unique_ptr<StrokeOperation> surfacePreviewOperation(
+    const Tool& tool, const ToolContext& context, StrokeStart start, PixelProjector project,
+    std::vector<PreviewCurve> fixed, std::string message, std::vector<Vec3> markers = {});
 
 // Where a pixel of `camera` lies on the plane facing it through `depthPoint` (for drawing pixel
 // geometry in the world: it images back onto the pixel). Precondition: a valid camera whose
