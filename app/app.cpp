@@ -346,6 +346,27 @@ void drawPaperPanel(DocumentController& doc, InputController& input, double cloc
   ImGui::TextDisabled("rotate about the pin; shift+right: pan; O: upright");
 }
 
+// Markers at world points (where curves cross the sketch surface): a diamond 7 px across each
+// way, in the view plane through the point, for Overlay::tinted.
+std::vector<Polyline3> markerDiamonds(const view::Camera& camera, const std::vector<Vec3>& points) {
+  constexpr double kRadiusPx = 7.0;
+  std::vector<Polyline3> out;
+  for (const Vec3& p : points) {
+    const double depth = camera.viewDepth(p);
+    if (camera.projection == view::Projection::Perspective && !(depth > 0.0)) {
+      continue;
+    }
+    const Vec2 q = camera.project(p).head<2>();
+    Polyline3 d;
+    for (const Vec2& o : {Vec2(kRadiusPx, 0), Vec2(0, kRadiusPx), Vec2(-kRadiusPx, 0),
+                          Vec2(0, -kRadiusPx), Vec2(kRadiusPx, 0)}) {
+      d.push_back(camera.unproject(q + o, depth));
+    }
+    out.push_back(std::move(d));
+  }
+  return out;
+}
+
 // `placedFor`: the mode the panel was last placed for; a change of mode places it again (in paper
 // mode on the right, since the pin and the indicator are in the upper-left corner).
 void drawPanel(DocumentController& doc, InputController& input, std::array<char, 512>& saveAs,
@@ -380,6 +401,19 @@ void drawPanel(DocumentController& doc, InputController& input, std::array<char,
     }
   }
   ImGui::TextDisabled("planes pass through the scene centre");
+  if (input.choice().tool == "auto") {
+    // The auto tool's strokes that are not gestures: ink, or epipolar pairs (symmetric about
+    // x = 0 in one view, two-view after a view change), sent as the stroke's "method" option.
+    ImGui::TextUnformatted("Auto strokes  [E]");
+    ImGui::SameLine();
+    if (ImGui::RadioButton("ink", !input.autoEpipolar())) {
+      input.setAutoEpipolar(false);
+    }
+    ImGui::SameLine();
+    if (ImGui::RadioButton("epipolar pair", input.autoEpipolar())) {
+      input.setAutoEpipolar(true);
+    }
+  }
 
   ImGui::Separator();
   ImGui::BeginDisabled(!s.canUndo());
@@ -548,9 +582,13 @@ int runApp(const AppOptions& options) {
               {wet->strokeCurves, {kWetInk[0], kWetInk[1], kWetInk[2], 0.3f * w}});
           overlay.tinted.push_back({{wet->curve}, ink});
         }
+        // Where the curves cross the sketch surface (strokes ending there snap to them).
+        constexpr render::Color kMarker{0.95f, 0.45f, 0.05f, 1.0f};  // orange
+        std::vector<Vec3> markers = input->sketchMarkers();
         if (std::vector<Vec2> pixels = input->strokePixels(); !pixels.empty()) {
           overlay.strokes2d.push_back(std::move(pixels));
           const tools::Preview preview = input->strokePreview();
+          markers.insert(markers.end(), preview.markers.begin(), preview.markers.end());
           overlay.previewCurves = preview.curvesOf(tools::PreviewRole::Result);
           for (Polyline3& c : preview.curvesOf(tools::PreviewRole::Construction)) {
             overlay.previewCurves.push_back(std::move(c));
@@ -558,6 +596,9 @@ int runApp(const AppOptions& options) {
           for (Polyline3& c : preview.curvesOf(tools::PreviewRole::Guide)) {
             overlay.guides.push_back(std::move(c));
           }
+        }
+        if (!markers.empty()) {
+          overlay.tinted.push_back({markerDiamonds(input->viewCamera(), markers), kMarker});
         }
         glBindFramebuffer(GL_FRAMEBUFFER, 0);
         renderer.draw(doc.session().document(), input->viewCamera(),

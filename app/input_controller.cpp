@@ -70,12 +70,30 @@ void InputController::setChoice(std::size_t index) {
   }
 }
 
-std::vector<Polyline3> InputController::sketchGuides() const {
+nlohmann::json InputController::choiceOptions() const {
   const ToolChoice c = choice();
+  nlohmann::json options = c.options;
+  if (c.tool == "auto" && autoEpipolar_) {
+    options["method"] = "epipolar";
+  }
+  return options;
+}
+
+std::vector<Polyline3> InputController::sketchGuides() const {
   const session::Session& s = document_.session();
   try {
-    const tools::Tool& tool = s.tools().get(c.tool);
-    return tool.guides(s.toolContext(camera_), *tools::parseToolOptions(tool, c.options));
+    const tools::Tool& tool = s.tools().get(choice().tool);
+    return tool.guides(s.toolContext(camera_), *tools::parseToolOptions(tool, choiceOptions()));
+  } catch (const InputError&) {
+    return {};
+  }
+}
+
+std::vector<Vec3> InputController::sketchMarkers() const {
+  const session::Session& s = document_.session();
+  try {
+    const tools::Tool& tool = s.tools().get(choice().tool);
+    return tool.markers(s.toolContext(camera_), *tools::parseToolOptions(tool, choiceOptions()));
   } catch (const InputError&) {
     return {};
   }
@@ -86,7 +104,7 @@ session::StrokeEvent InputController::strokeHeader(
   const ToolChoice c = choice();
   session::StrokeEvent e;
   e.tool = c.tool;
-  e.options = c.options;
+  e.options = choiceOptions();
   e.stroke.modifiers = modifiers;
   return e;
 }
@@ -248,6 +266,8 @@ void InputController::handle(const InputEvent& e) {
         undo();
       } else if (e.modifiers.ctrl && e.key == 's') {
         document_.save();
+      } else if (!e.modifiers.ctrl && e.key == 'e') {
+        autoEpipolar_ = !autoEpipolar_;
       } else if (!e.modifiers.ctrl && e.key >= '1' && e.key <= '9') {
         setChoice(static_cast<std::size_t>(e.key - '1'));
       }

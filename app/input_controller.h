@@ -2,7 +2,8 @@
 // Turns input into session events: a left drag draws a stroke with the current sketch tool;
 // right drag (or Alt + left) orbits, middle drag (or Shift + right) pans, the wheel dollies;
 // Ctrl+Z / Ctrl+Shift+Z / Ctrl+Y undo and redo, Ctrl+S saves, 1-9 pick a tool choice, P toggles
-// paper mode (2D sketching on the sketchbook's page; see paper_mode.h for its input). The tools
+// paper mode (2D sketching on the sketchbook's page; see paper_mode.h for its input), E switches
+// the auto tool's strokes between ink and the epipolar pair ("method": "epipolar"). The tools
 // and their presets come from the session's tool registry; the controller builds no options.
 // The view camera follows navigation live; a camera event is submitted when a navigation
 // gesture ends and before any stroke drawn in a camera the session has not seen.
@@ -56,6 +57,16 @@ class InputController {
   // The current tool's guides for its options (a plane's grid), for drawing; empty for the view
   // plane, which faces whatever camera the stroke is drawn in.
   std::vector<Polyline3> sketchGuides() const;
+  // The current tool's markers for its options (where curves cross the sketch surface).
+  std::vector<Vec3> sketchMarkers() const;
+  // The options stroke events of the current choice carry: the preset's, plus "method":
+  // "epipolar" for the auto tool when autoEpipolar() is on.
+  nlohmann::json choiceOptions() const;
+
+  // Whether the auto tool's strokes that are not gestures make epipolar pairs (symmetric in one
+  // view, two-view after a view change) instead of ink; off by default.
+  bool autoEpipolar() const { return autoEpipolar_; }
+  void setAutoEpipolar(bool on) { autoEpipolar_ = on; }
 
   // Paper mode: on or off (entering it makes the camera the paper camera and picks the auto
   // tool). `clockMs` is the input clock.
@@ -85,6 +96,7 @@ class InputController {
   view::Camera camera_;
   PaperMode paper_;
   std::size_t choice_ = 0;
+  bool autoEpipolar_ = false;  // the auto tool's "method": "epipolar"
   Drag drag_ = Drag::None;
   Vec2 last_ = Vec2::Zero();
   std::unique_ptr<session::LiveStroke> live_;  // the stroke being drawn

@@ -267,4 +267,13 @@ document::Edit AutoTool::apply(const ToolContext& context, const ToolRequest& re
   return ink_.apply(context, request, stages);
 }
 
+std::vector<Polyline3> AutoTool::guides(const ToolContext& context,
+                                        const ToolOptions& stroke) const {
+  const auto* first = context.document.toolState.get<methods3d::FirstStroke>(kAutoFirstKey);
+  if (!optionsAs<AutoStrokeOptions>(stroke).epipolar || first == nullptr) {
+    return {};
+  }
+  return methods3d::pendingPairGuides(context.camera, *first, view::defaultSymmetryPlane());
+}
+
 }  // namespace skein::tools::gestures

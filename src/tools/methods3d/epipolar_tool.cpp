@@ -72,20 +72,11 @@ std::vector<Polyline3> EpipolarTool::guides(const ToolContext& context,
   if (first == nullptr) {
     return {};
   }
-  std::vector<Polyline3> out;
-  const geometry::Polyline2 firstPx = fittedPolyline(first->fitted);
   try {
-    for (const view::ImageLine& line :
-         view::epipolarGuideLines(first->drawn.camera, firstPx, context.camera)) {
-      Polyline3 world = imageLineInWorld(context.camera, line, context.camera.target);
-      if (!world.empty()) {
-        out.push_back(std::move(world));
-      }
-    }
+    return epipolarLinesInWorld(context.camera, *first);
   } catch (const InputError&) {
-    // The same view (or a ray through the eye): no lines to show.
+    return {};  // the same view (or a ray through the eye): no lines to show
   }
-  return out;
 }
 
 document::Edit EpipolarTool::apply(const ToolContext& context, const ToolRequest& request,

@@ -1,7 +1,11 @@
 #include "skein/tools/methods3d/first_stroke.h"
 
+#include "skein/error.h"
 #include "skein/geometry/curve_fit.h"
 #include "skein/tools/ink/ink_service.h"
+#include "skein/tools/methods3d/surface_preview.h"
+#include "skein/view/symmetric_reconstruction.h"
+#include "skein/view/two_view_reconstruction.h"
 
 namespace skein::tools::methods3d {
 
@@ -66,6 +70,49 @@ document::Curve reconstructedCurve(Polyline3 points, std::vector<document::Drawn
   c.type = type;
   c.strokes = std::move(strokes);
   return c;
+}
+
+namespace {
+
+template <typename Lines>
+std::vector<Polyline3> linesInWorld(const view::Camera& camera, const Lines& lines) {
+  std::vector<Polyline3> out;
+  for (const view::ImageLine& line : lines) {
+    Polyline3 world = imageLineInWorld(camera, line, camera.target);
+    if (!world.empty()) {
+      out.push_back(std::move(world));
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<Polyline3> recedingLinesInWorld(const view::Camera& camera, const FirstStroke& first,
+                                            const geometry::Plane& plane) {
+  return linesInWorld(camera,
+                      view::recedingLines(camera, fittedPolyline(first.fitted), plane).lines);
+}
+
+std::vector<Polyline3> epipolarLinesInWorld(const view::Camera& camera, const FirstStroke& first) {
+  return linesInWorld(
+      camera, view::epipolarGuideLines(first.drawn.camera, fittedPolyline(first.fitted), camera));
+}
+
+std::vector<Polyline3> pendingPairGuides(const view::Camera& camera, const FirstStroke& first,
+                                         const geometry::Plane& plane) {
+  const geometry::Polyline2 px = fittedPolyline(first.fitted);
+  std::vector<Polyline3> out = {
+      pixelsInWorld(first.drawn.camera, {px.begin(), px.end()}, first.drawn.camera.target)};
+  try {
+    const std::vector<Polyline3> lines = first.drawn.camera == camera
+                                             ? recedingLinesInWorld(camera, first, plane)
+                                             : epipolarLinesInWorld(camera, first);
+    out.insert(out.end(), lines.begin(), lines.end());
+  } catch (const InputError&) {
+    // A view along the plane normal, or a ray through the eye: no lines to show.
+  }
+  return out;
 }
 
 }  // namespace skein::tools::methods3d

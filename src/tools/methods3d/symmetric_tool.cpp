@@ -142,12 +142,8 @@ std::unique_ptr<StrokeOperation> SymmetricTool::begin(const ToolContext& context
       {pixelsInWorld(camera, {firstPx.begin(), firstPx.end()}, depth), PreviewRole::Construction});
   std::string message = "symmetric: draw the mirror image of the first stroke";
   try {
-    const view::RecedingLines lines = view::recedingLines(camera, firstPx, plane);
-    for (const view::ImageLine& line : lines.lines) {
-      Polyline3 world = imageLineInWorld(camera, line, depth);
-      if (!world.empty()) {
-        fixed.push_back({std::move(world), PreviewRole::Guide});
-      }
+    for (Polyline3& line : recedingLinesInWorld(camera, *first, plane)) {
+      fixed.push_back({std::move(line), PreviewRole::Guide});
     }
     std::array<char, 48> buf{};
     std::snprintf(buf.data(), buf.size(), "; sketchability %.2f",

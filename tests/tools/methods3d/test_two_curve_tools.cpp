@@ -348,5 +348,51 @@ TEST(AutoTool, TheEpipolarMethodChoosesSymmetricOrTwoViewsByTheViewChange) {
   EXPECT_NE(bad.find("epipolar"), std::string::npos) << bad;
 }
 
+// Distance in pixels from p to the image of the two-point world line g in `camera`.
+double pixelDistanceToLine(const view::Camera& camera, const Polyline3& g, const Vec2& p) {
+  const Vec2 a = camera.project(g[0]).head<2>();
+  const Vec2 dir = (camera.project(g[1]).head<2>() - a).normalized();
+  const Vec2 r = p - a;
+  return std::abs(r.x() * dir.y() - r.y() * dir.x());
+}
+
+TEST(AutoTool, TheEpipolarMethodsGuidesShowTheFirstStrokeAndItsLines) {
+  const nlohmann::json epipolar = {{"method", "epipolar"}};
+  const TwoViewCase c = twoViewCases()[0];
+  session::Session s = sessionWithCamera(c.first);
+  const Tool& tool = s.tools().get("auto");
+  const auto guidesIn = [&](const nlohmann::json& options) {
+    return tool.guides(s.toolContext(), *parseToolOptions(tool, options));
+  };
+  EXPECT_TRUE(guidesIn(epipolar).empty());  // nothing pending yet
+  const auto first = strokeEvent(c.first, c.curve, 500, "auto", epipolar);
+  s.apply(first);
+  EXPECT_TRUE(guidesIn(nlohmann::json::object()).empty());  // ink: no pair guides
+  const Vec2 startPx = first.stroke.points.front().position;
+  const Vec2 endPx = first.stroke.points.back().position;
+  // The same view: the first stroke and the receding lines through its ends.
+  {
+    const std::vector<Polyline3> g = guidesIn(epipolar);
+    ASSERT_EQ(g.size(), 3U);
+    EXPECT_LT((c.first.project(g[0].back()).head<2>() - endPx).norm(), 3.0);
+    EXPECT_LT(std::min(pixelDistanceToLine(c.first, g[1], startPx),
+                       pixelDistanceToLine(c.first, g[2], startPx)),
+              3.0);
+    EXPECT_LT(std::min(pixelDistanceToLine(c.first, g[1], endPx),
+                       pixelDistanceToLine(c.first, g[2], endPx)),
+              3.0);
+  }
+  // Another view: the epipolar lines, through the images of the curve's ends.
+  s.apply(session::CameraEvent{c.second});
+  const std::vector<Polyline3> g = guidesIn(epipolar);
+  ASSERT_EQ(g.size(), 3U);
+  for (const Vec3& end : {c.curve(0.0), c.curve(1.0)}) {
+    const Vec2 p = c.second.project(end).head<2>();
+    EXPECT_LT(
+        std::min(pixelDistanceToLine(c.second, g[1], p), pixelDistanceToLine(c.second, g[2], p)),
+        3.0);
+  }
+}
+
 }  // namespace
 }  // namespace skein::tools::methods3d

@@ -71,6 +71,10 @@ class AutoTool final : public Tool {
   std::size_t minStrokePositions() const override { return 1; }  // a click is a tap
   std::vector<std::string> optionNames() const override { return {"point", "method"}; }
   OptionsPtr parseOptions(const json::JsonReader& reader) const override;
+  // With "method": "epipolar" and a first stroke pending: the first stroke, and the receding
+  // lines (same view) or epipolar lines (another view) the second is drawn along.
+  std::vector<Polyline3> guides(const ToolContext& context,
+                                const ToolOptions& stroke) const override;
   document::Edit apply(const ToolContext& context, const ToolRequest& request,
                        StageTimes& stages) const override;
   Preview preview(const ToolContext& context, const ToolRequest& request) const override {

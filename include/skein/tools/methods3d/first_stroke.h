@@ -7,6 +7,7 @@
 #include "skein/document/edit.h"
 #include "skein/geometry/bspline.h"
 #include "skein/geometry/curve_fit.h"
+#include "skein/geometry/plane.h"
 #include "skein/tools/tool_context.h"
 #include "skein/view/epipolar_geometry.h"
 
@@ -55,6 +56,24 @@ document::Edit firstStrokeEdit(const ToolContext& context, const ToolRequest& re
 // What happened to the samples of a reconstruction, for the model's event detail:
 // "<what>: N matched, N interpolated, N unmatched, N dropped".
 std::string reconstructionDetail(const std::string& what, const view::ReconstructionStats& stats);
+
+// The receding lines of a pending symmetric first stroke seen in its own camera `camera` (the
+// epipolar lines towards the vanishing point of the plane normal through its end points),
+// clipped to the viewport and placed on the view plane through the camera's target. Throws
+// InputError like view::recedingLines (a view along the plane normal).
+std::vector<Polyline3> recedingLinesInWorld(const view::Camera& camera, const FirstStroke& first,
+                                            const geometry::Plane& plane);
+
+// The epipolar lines in `camera` (another view) through the first stroke's end points, clipped
+// and placed likewise. Throws InputError like view::epipolarGuideLines (the same view).
+std::vector<Polyline3> epipolarLinesInWorld(const view::Camera& camera, const FirstStroke& first);
+
+// What to show in `camera` while the second stroke of a pair is drawn: the first stroke (on the
+// view plane through its camera's target), then in the first stroke's view the receding lines
+// about `plane`, in any other view the epipolar lines. Never throws: lines that do not exist are
+// left out.
+std::vector<Polyline3> pendingPairGuides(const view::Camera& camera, const FirstStroke& first,
+                                         const geometry::Plane& plane);
 
 // A curve of `tool` and `type` through `points`, made of `strokes`.
 document::Curve reconstructedCurve(Polyline3 points, std::vector<document::DrawnStroke> strokes,
