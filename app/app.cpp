@@ -124,6 +124,8 @@ void onKey(GLFWwindow* w, int key, int /*scancode*/, int action, int mods) {
     c = static_cast<char>('a' + (key - GLFW_KEY_A));
   } else if (key >= GLFW_KEY_0 && key <= GLFW_KEY_9) {
     c = static_cast<char>('0' + (key - GLFW_KEY_0));
+  } else if (key == GLFW_KEY_LEFT_BRACKET || key == GLFW_KEY_RIGHT_BRACKET) {
+    c = key == GLFW_KEY_LEFT_BRACKET ? '[' : ']';
   } else {
     return;
   }
@@ -393,7 +395,7 @@ void drawPanel(DocumentController& doc, InputController& input, std::array<char,
   }
 
   ImGui::Separator();
-  ImGui::TextUnformatted("Sketch with  [1-9]");
+  ImGui::TextUnformatted("Sketch with  [1-9, ] next, [ previous]");
   const std::vector<ToolChoice> choices = input.toolChoices();
   for (std::size_t i = 0; i < choices.size(); ++i) {
     if (ImGui::RadioButton(choices[i].label.c_str(), input.choiceIndex() == i)) {

@@ -268,6 +268,12 @@ void InputController::handle(const InputEvent& e) {
         document_.save();
       } else if (!e.modifiers.ctrl && e.key == 'e') {
         autoEpipolar_ = !autoEpipolar_;
+      } else if (!e.modifiers.ctrl && (e.key == ']' || e.key == '[')) {
+        // The next or previous choice (beyond the nine of the number keys), wrapping around.
+        const std::size_t n = toolChoices().size();
+        if (n > 0) {
+          choice_ = (std::min(choice_, n - 1) + (e.key == ']' ? 1 : n - 1)) % n;
+        }
       } else if (!e.modifiers.ctrl && e.key >= '1' && e.key <= '9') {
         setChoice(static_cast<std::size_t>(e.key - '1'));
       }

@@ -1,7 +1,8 @@
 #pragma once
 // Turns input into session events: a left drag draws a stroke with the current sketch tool;
 // right drag (or Alt + left) orbits, middle drag (or Shift + right) pans, the wheel dollies;
-// Ctrl+Z / Ctrl+Shift+Z / Ctrl+Y undo and redo, Ctrl+S saves, 1-9 pick a tool choice, P toggles
+// Ctrl+Z / Ctrl+Shift+Z / Ctrl+Y undo and redo, Ctrl+S saves, 1-9 pick a tool choice and ] / [
+// the next / previous one, P toggles
 // paper mode (2D sketching on the sketchbook's page; see paper_mode.h for its input), E switches
 // the auto tool's strokes between ink and the epipolar pair ("method": "epipolar"). The tools
 // and their presets come from the session's tool registry; the controller builds no options.

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <limits>
 #include <optional>
@@ -49,14 +50,64 @@ void candidateCurves(const document::Document& doc, const document::Id* generato
   }
 }
 
+// Whether the curve stays within `tol` of the surface (`distanceTo`) from the crossing on its
+// segment `i` at `point` over arc length `window` forwards or backwards (or to its end).
+template <typename DistanceTo>
+bool runsAlong(const Polyline3& poly, std::size_t i, const Vec3& point, double window, double tol,
+               const DistanceTo& distanceTo) {
+  const auto stays = [&](bool forward) {
+    double arc = 0.0;
+    Vec3 previous = point;
+    for (std::size_t k = forward ? i + 1 : i; k < poly.size(); k = forward ? k + 1 : k - 1) {
+      if (distanceTo(poly[k]) > tol) {
+        return false;
+      }
+      arc += (poly[k] - previous).norm();
+      previous = poly[k];
+      if (arc >= window || (!forward && k == 0)) {
+        break;
+      }
+    }
+    return true;
+  };
+  return stays(true) || stays(false);
+}
+
+// The crossings with their curves' ids, leaving out those where the curve runs along the surface
+// (SnapOptions::alongShare).
+template <typename DistanceTo>
 std::vector<SurfaceCrossing> named(const std::vector<geometry::CurveCrossing>& found,
-                                   const std::vector<const document::Id*>& ids) {
+                                   const std::vector<Polyline3>& polylines,
+                                   const std::vector<const document::Id*>& ids,
+                                   const DistanceTo& distanceTo, const SnapOptions& options) {
   std::vector<SurfaceCrossing> out;
   out.reserve(found.size());
   for (const geometry::CurveCrossing& c : found) {
+    const Polyline3& poly = polylines[static_cast<std::size_t>(c.curve)];
+    const double size = sizeOf(poly);
+    if (runsAlong(poly, static_cast<std::size_t>(c.segment), c.point, options.alongShare * size,
+                  options.onSurfaceShare * size, distanceTo)) {
+      continue;
+    }
     out.push_back({*ids[static_cast<std::size_t>(c.curve)], c.point});
   }
   return out;
+}
+
+// The distance from p to the extruded surface: across the direction, to the generator.
+double distanceToExtrusion(const geometry::ExtrudedSurface& surface, const Vec3& p) {
+  const Vec3& d = surface.direction;
+  const auto flat = [&d](const Vec3& v) { return Vec3(v - d.dot(v) * d); };
+  const Vec3 q = flat(p);
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k + 1 < surface.generator.size(); ++k) {
+    const Vec3 a = flat(surface.generator[k]);
+    const Vec3 ab = flat(surface.generator[k + 1]) - a;
+    const double len2 = ab.squaredNorm();
+    const double t = len2 > 0.0 ? std::clamp((q - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+    best = std::min(best, (q - (a + t * ab)).norm());
+  }
+  return best;
 }
 
 std::string pointText(const Vec3& p) {
@@ -257,7 +308,9 @@ std::vector<SurfaceCrossing> surfaceCrossings(const document::Document& doc,
         return geometry::liesOn(p, plane, options.onSurfaceShare * sizeOf(p));
       },
       polylines, ids);
-  return named(geometry::crossings(polylines, plane), ids);
+  return named(
+      geometry::crossings(polylines, plane), polylines, ids,
+      [&plane](const Vec3& p) { return std::abs(plane.signedDistance(p)); }, options);
 }
 
 std::vector<SurfaceCrossing> surfaceCrossings(const document::Document& doc,
@@ -272,7 +325,9 @@ std::vector<SurfaceCrossing> surfaceCrossings(const document::Document& doc,
         return geometry::liesOn(p, surface, options.onSurfaceShare * sizeOf(p));
       },
       polylines, ids);
-  return named(geometry::crossings(polylines, surface), ids);
+  return named(
+      geometry::crossings(polylines, surface), polylines, ids,
+      [&surface](const Vec3& p) { return distanceToExtrusion(surface, p); }, options);
 }
 
 Polyline3 crossingPoints(const std::vector<SurfaceCrossing>& crossings) {

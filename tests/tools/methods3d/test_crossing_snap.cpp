@@ -246,6 +246,12 @@ TEST(CrossingSnap, ExtrudedSurfaceStrokesSnapAndStayOnTheSurface) {
     for (const Vec3& p : c.points) {
       EXPECT_LT(distanceToExtrusion(p, generator.points), 1e-9);
     }
+    // The generator runs along the new curve's own extrusion (both lie on the cylinder), part of
+    // the way: no crossings from it there.
+    for (const SurfaceCrossing& k : surfaceCrossings(
+             s.document(), geometry::ExtrudedSurface::fromCurve(c.points, Vec3::UnitY()), c.id)) {
+      EXPECT_NE(k.curve, generator.id) << k.point.transpose();
+    }
     if (px < 12.0) {
       EXPECT_LT((c.points.back() - x).norm(), 1e-9);
       EXPECT_LT((splineEnd(c, false) - x).norm(), 1e-9);

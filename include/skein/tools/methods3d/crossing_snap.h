@@ -26,6 +26,11 @@ struct SnapOptions {
   // A curve whose every point lies this close to the surface (a share of the curve's size) is
   // on it (drawn on it, to the ink's fitting tolerances): it has no crossings with it.
   double onSurfaceShare = 0.005;
+  // A crossing where the curve stays that close to the surface for this share of its size on
+  // either side runs along the surface (a curve drawn partly on it, whose polyline and the
+  // surface's cross back and forth by rounding): no crossing. True crossings at less than about
+  // 3 degrees (asin(0.005 / 0.1)) are left out with them; they are ill-conditioned anyway.
+  double alongShare = 0.1;
 };
 
 // Where a curve of the document crosses the active sketch surface.
@@ -37,7 +42,8 @@ struct SurfaceCrossing {
 };
 
 // The crossings of `plane` with the document's curves on the current sketchbook page, in layer
-// and curve order, leaving out curves that lie on the plane (SnapOptions::onSurfaceShare).
+// and curve order, leaving out curves that lie on the plane (SnapOptions::onSurfaceShare) and
+// crossings of curves that run along it there (alongShare).
 std::vector<SurfaceCrossing> surfaceCrossings(const document::Document& doc,
                                               const geometry::Plane& plane,
                                               const SnapOptions& options = {});
