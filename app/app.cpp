@@ -590,7 +590,9 @@ int runApp(const AppOptions& options) {
         if (std::vector<Vec2> pixels = input->strokePixels(); !pixels.empty()) {
           overlay.strokes2d.push_back(std::move(pixels));
           const tools::Preview preview = input->strokePreview();
-          markers.insert(markers.end(), preview.markers.begin(), preview.markers.end());
+          if (!preview.markers.empty()) {
+            markers = preview.markers;  // the same crossings, as the stroke's tool sees them
+          }
           overlay.previewCurves = preview.curvesOf(tools::PreviewRole::Result);
           for (Polyline3& c : preview.curvesOf(tools::PreviewRole::Construction)) {
             overlay.previewCurves.push_back(std::move(c));

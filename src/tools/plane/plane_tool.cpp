@@ -188,10 +188,19 @@ std::vector<Polyline3> PlaneTool::guides(const ToolContext& context,
   return geometry::gridOnPlane(plane, box.empty() ? plane.point : box.center(), halfSize, 12);
 }
 
+std::vector<Vec3> PlaneTool::markers(const ToolContext& context, const ToolOptions& options) const {
+  return methods3d::crossingPoints(methods3d::surfaceCrossings(
+      context.document, optionsAs<PlaneToolOptions>(options).plane, snap));
+}
+
 document::Edit PlaneTool::apply(const ToolContext& context, const ToolRequest& request,
                                 StageTimes& stages) const {
-  return inkOnPlane(context, request, name(), optionsAs<PlaneToolOptions>(request.options).plane,
-                    ink, stages);
+  const geometry::Plane& plane = optionsAs<PlaneToolOptions>(request.options).plane;
+  document::Edit edit = inkOnPlane(context, request, name(), plane, ink, stages);
+  // On a plane the pulled points stay on it: no reprojection.
+  methods3d::snapToCrossings(context, request, edit,
+                             methods3d::surfaceCrossings(context.document, plane, snap), {}, snap);
+  return edit;
 }
 
 std::unique_ptr<StrokeOperation> PlaneTool::begin(const ToolContext& context,

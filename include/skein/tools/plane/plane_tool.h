@@ -6,6 +6,7 @@
 
 #include "skein/geometry/plane.h"
 #include "skein/tools/ink/ink_service.h"
+#include "skein/tools/methods3d/crossing_snap.h"
 #include "skein/tools/tool.h"
 
 #include <optional>
@@ -58,21 +59,25 @@ class PlaneTool final : public Tool {
   std::string_view name() const override { return "plane"; }
   // 2: strokes are inked (fitted, multi-stroke) instead of projected sample by sample. 3: a wet
   // curve is refined from another camera that sees the same plane well, and a first stroke in
-  // the paper camera holds through the automatic rotation's pause.
-  int version() const override { return 3; }
+  // the paper camera holds through the automatic rotation's pause. 4: stroke ends snap to the
+  // crossings of the other curves with the plane (methods3d/crossing_snap.h).
+  int version() const override { return 4; }
   std::string label() const override { return "Plane"; }
   std::vector<std::string> optionNames() const override { return {"plane"}; }
   OptionsPtr parseOptions(const json::JsonReader& options) const override;
   std::vector<ToolPreset> presets(const ToolContext& context) const override;
   std::vector<Polyline3> guides(const ToolContext& context,
                                 const ToolOptions& options) const override;
+  // Where the document's curves cross the plane.
+  std::vector<Vec3> markers(const ToolContext& context, const ToolOptions& options) const override;
   document::Edit apply(const ToolContext& context, const ToolRequest& request,
                        StageTimes& stages) const override;
   // Previews the raw stroke on the plane, each sample projected once; finishes with apply().
   std::unique_ptr<StrokeOperation> begin(const ToolContext& context,
                                          StrokeStart start) const override;
 
-  ink::InkOptions ink;  // fitting, averaging and drying (the paper's values)
+  ink::InkOptions ink;          // fitting, averaging and drying (the paper's values)
+  methods3d::SnapOptions snap;  // stroke ends snap to the other curves' crossings with the plane
 };
 
 // Tool "view_plane": inks the stroke on the plane facing the camera through a point.
