@@ -166,9 +166,10 @@ TEST(AppMethods3d, ASymmetricPairWithTheAutoToolsEpipolarMethod) {
   const auto& curves = doc.layers[0].curves;
   EXPECT_EQ(curves[0].tool, "auto");
   EXPECT_EQ(curves[0].type, "symmetric");
-  // The strokes were drawn at mouse rate (60 samples): within 1 % of the curve's size (1.3).
-  EXPECT_LT(rmsTo(curves[0].points, f), 0.013);
-  EXPECT_LT(rmsTo(curves[1].points, mirror), 0.013);
+  // The strokes were drawn at mouse rate (60 samples): within 1 % of the curve's size (its
+  // bounding box's diagonal, 1.13) RMS.
+  EXPECT_LT(rmsTo(curves[0].points, f), 0.0113) << rmsTo(curves[0].points, f);
+  EXPECT_LT(rmsTo(curves[1].points, mirror), 0.0113) << rmsTo(curves[1].points, mirror);
   expectSameModel(dir / "pair.json", dir / "pair.journal.jsonl");
 }
 

@@ -106,50 +106,57 @@ Vec3 splineEnd(const document::Curve& c, bool start) {
 }
 
 TEST(CrossingSnap, AStrokeEndingFivePixelsOffTheCrossingEndsExactlyAtIt) {
-  for (const bool reversed : {false, true}) {
-    SCOPED_TRACE(reversed ? "stroke starting at the crossing" : "stroke ending at the crossing");
-    session::Session s = planeSession(true);
-    const document::Curve crossed = s.document().layers[0].curves[0];
-    const Vec3 x = crossingWithZ0(crossed.points);
-    // The marker the app draws is the crossing.
-    const Tool& tool = s.tools().get("ortho_plane");
-    const nlohmann::json options = {{"axis", "z"}, {"point", {0, 0, 0}}};
-    const std::vector<Vec3> markers =
-        tool.markers(s.toolContext(), *parseToolOptions(tool, options));
-    ASSERT_EQ(markers.size(), 1U);
-    EXPECT_LT((markers[0] - x).norm(), 1e-12);
+  // The orthographic plane z = 0, and the plane tool's plane z = 0.
+  for (const auto& [name, options] :
+       {std::pair<std::string, nlohmann::json>{"ortho_plane",
+                                               {{"axis", "z"}, {"point", {0, 0, 0}}}},
+        std::pair<std::string, nlohmann::json>{
+            "plane", skein::testing::planeOptions(Vec3::Zero(), Vec3::UnitZ())}}) {
+    for (const bool reversed : {false, true}) {
+      SCOPED_TRACE(name + (reversed ? ": stroke starting at the crossing"
+                                    : ": stroke ending at the crossing"));
+      session::Session s = planeSession(true);
+      const document::Curve crossed = s.document().layers[0].curves[0];
+      const Vec3 x = crossingWithZ0(crossed.points);
+      // The marker the app draws is the crossing.
+      const Tool& tool = s.tools().get(name);
+      const std::vector<Vec3> markers =
+          tool.markers(s.toolContext(), *parseToolOptions(tool, options));
+      ASSERT_EQ(markers.size(), 1U);
+      EXPECT_LT((markers[0] - x).norm(), 1e-12);
 
-    const auto e = shiftedStroke(planeCamera(), curveEndingAt(x, reversed), {3.0, -4.0},
-                                 "ortho_plane", options);
-    s.apply(e);
-    s.document().validate();
-    ASSERT_EQ(s.document().curveCount(), 2U);
-    const document::Curve& c = newest(s);
-    const Vec3& end = reversed ? c.points.front() : c.points.back();
-    EXPECT_LT((end - x).norm(), 1e-9);
-    EXPECT_LT((splineEnd(c, reversed) - x).norm(), 1e-9);
-    for (const Vec3& p : c.points) {
-      EXPECT_NEAR(p.z(), 0.0, 1e-9);  // still on the plane
-    }
-    const std::string& detail = s.timings().back().outcome.detail;
-    EXPECT_NE(detail.find(std::string("snapped ") + (reversed ? "start" : "end")),
-              std::string::npos)
-        << detail;
-    EXPECT_NE(detail.find(crossed.id), std::string::npos) << detail;
+      const auto e =
+          shiftedStroke(planeCamera(), curveEndingAt(x, reversed), {3.0, -4.0}, name, options);
+      s.apply(e);
+      s.document().validate();
+      ASSERT_EQ(s.document().curveCount(), 2U);
+      const document::Curve& c = newest(s);
+      const Vec3& end = reversed ? c.points.front() : c.points.back();
+      EXPECT_LT((end - x).norm(), 1e-9);
+      EXPECT_LT((splineEnd(c, reversed) - x).norm(), 1e-9);
+      for (const Vec3& p : c.points) {
+        EXPECT_NEAR(p.z(), 0.0, 1e-9);  // still on the plane
+      }
+      const std::string& detail = s.timings().back().outcome.detail;
+      EXPECT_NE(detail.find(std::string("snapped ") + (reversed ? "start" : "end")),
+                std::string::npos)
+          << detail;
+      EXPECT_NE(detail.find(crossed.id), std::string::npos) << detail;
 
-    // Away from the snapped end, the curve is the one drawn without the crossing curve.
-    session::Session plain = planeSession(false);
-    plain.apply(e);
-    const document::Curve& u = newest(plain);
-    ASSERT_EQ(u.points.size(), c.points.size());
-    const double pull = ((reversed ? u.points.front() : u.points.back()) - x).norm();
-    EXPECT_GT(pull, 1e-4);  // it did move
-    std::size_t same = 0;
-    for (std::size_t i = 0; i < c.points.size(); ++i) {
-      EXPECT_LE((c.points[i] - u.points[i]).norm(), pull * (1.0 + 1e-9));
-      same += c.points[i] == u.points[i] ? 1 : 0;
+      // Away from the snapped end, the curve is the one drawn without the crossing curve.
+      session::Session plain = planeSession(false);
+      plain.apply(e);
+      const document::Curve& u = newest(plain);
+      ASSERT_EQ(u.points.size(), c.points.size());
+      const double pull = ((reversed ? u.points.front() : u.points.back()) - x).norm();
+      EXPECT_GT(pull, 1e-4);  // it did move
+      std::size_t same = 0;
+      for (std::size_t i = 0; i < c.points.size(); ++i) {
+        EXPECT_LE((c.points[i] - u.points[i]).norm(), pull * (1.0 + 1e-9));
+        same += c.points[i] == u.points[i] ? 1 : 0;
+      }
+      EXPECT_GT(same, c.points.size() / 2);
     }
-    EXPECT_GT(same, c.points.size() / 2);
   }
 }
 
