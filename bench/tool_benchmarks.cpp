@@ -169,6 +169,25 @@ void registerMethods3d() {
   session::StrokeEvent ortho = strokeAlong(kCamera, "ortho_extrude", onWall(Vec3::UnitY()), 500);
   ortho.options = {{"curve", "c1"}, {"axis", "y"}};
   registerAfter("Stroke/ortho_extrude/apply/500", drawGenerator, ortho);
+  // The same stroke with 20 more curves crossing the wall (radial, on planes y = const): the
+  // crossings are computed and the stroke's ends snapped.
+  const auto drawCrossingCurves = [drawGenerator](session::Session& s) {
+    drawGenerator(s);
+    for (int i = 0; i < 20; ++i) {
+      const double y = 0.05 + 0.04 * i;
+      const double a = 0.65 + 0.045 * i;
+      session::StrokeEvent c = strokeAlong(
+          kCamera, "plane",
+          [y, a](double u) {
+            const double r = 1.2 + 0.8 * u;
+            return Vec3(r * std::cos(a), y, r * std::sin(a));
+          },
+          300);
+      c.options = {{"plane", {{"point", {0, y, 0}}, {"normal", {0, 1, 0}}}}};
+      s.apply(c);
+    }
+  };
+  registerAfter("Stroke/ortho_extrude/apply_20_crossings/500", drawCrossingCurves, ortho);
   const Vec3 d = Vec3(0.3, 1.0, 0.2).normalized();
   session::StrokeEvent oblique = strokeAlong(kCamera, "oblique_extrude", onWall(d), 500);
   oblique.options = {{"curve", "c1"}, {"direction", {d.x(), d.y(), d.z()}}};
