@@ -160,6 +160,27 @@ TEST(CrossingSnap, AStrokeEndingFivePixelsOffTheCrossingEndsExactlyAtIt) {
   }
 }
 
+TEST(CrossingSnap, ARefinedWetCurveKeepsItsSnappedEnd) {
+  session::Session s = planeSession(true);
+  const Vec3 x = crossingWithZ0(s.document().layers[0].curves[0].points);
+  const nlohmann::json options = {{"axis", "z"}, {"point", {0, 0, 0}}};
+  // Timed strokes: the second, along the middle of the wet curve, refines it.
+  session::StrokeEvent first =
+      shiftedStroke(planeCamera(), curveEndingAt(x, false), {3.0, -4.0}, "ortho_plane", options);
+  first.atMs = 10000.0;
+  s.apply(first);
+  ASSERT_LT((newest(s).points.back() - x).norm(), 1e-9);
+  const Curve3 whole = curveEndingAt(x, false);
+  const Curve3 middle = [&whole](double u) { return whole(0.1 + 0.6 * u); };
+  session::StrokeEvent second =
+      shiftedStroke(planeCamera(), middle, {1.0, 1.0}, "ortho_plane", options);
+  second.atMs = *first.atMs + first.stroke.points.back().timeMs + 300.0;
+  s.apply(second);
+  ASSERT_EQ(s.document().curveCount(), 2U);  // refined in place, not a new curve
+  EXPECT_EQ(newest(s).strokes.size(), 2U);
+  EXPECT_LT((newest(s).points.back() - x).norm(), 1e-9);
+}
+
 TEST(CrossingSnap, ThirtyPixelsOffOrFarAwayNothingChanges) {
   const Vec3 x = crossingWithZ0(planeSession(true).document().layers[0].curves[0].points);
   for (const Vec2& offset : {Vec2(18.0, -24.0), Vec2(-150.0, 90.0)}) {
