@@ -29,6 +29,11 @@ std::optional<double> Tool::sketchability(const ToolContext& /*context*/,
   return std::nullopt;
 }
 
+std::vector<Vec3> Tool::markers(const ToolContext& /*context*/,
+                                const ToolOptions& /*options*/) const {
+  return {};
+}
+
 Preview Tool::preview(const ToolContext& /*context*/, const ToolRequest& /*request*/) const {
   return {};
 }
