@@ -227,6 +227,7 @@ TEST(AppMethods3d, AnExtrusionStrokeSnapsToTheCrossingMarked) {
     return Vec3(0.8 * std::cos(a), h, 0.8 * std::sin(a));
   };
   nlohmann::json events = nlohmann::json::array();
+  addKey(events, "a");  // auto-tumble off: the stroke is drawn in the view it was planned for
   addKey(events, "9");  // the orthographic plane normal to x, then on to the extrusions
   for (int i = 0; i < 4; ++i) {
     addKey(events, "]");  // normal y, normal z, extrude along x, extrude along y
