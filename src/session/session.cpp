@@ -3,6 +3,7 @@
 #include "skein/error.h"
 #include "skein/json/json_reader.h"
 #include "skein/session/mesh_source.h"
+#include "skein/tools/ink/ink_service.h"
 
 #include <chrono>
 #include <cmath>
@@ -220,16 +221,39 @@ void Session::applyStroke(const StrokeEvent& e, EventTiming& timing, LiveStroke*
     edit = tool->apply(context, tools::ToolRequest{e.stroke, *options, layer, &timing.outcome},
                        timing.stages);
   }
-  switch (timing.outcome.action) {
-    case tools::SessionAction::Undo:
-      applyCommand(CommandEvent{"undo", nlohmann::json::object(), std::nullopt});
-      break;
-    case tools::SessionAction::Redo:
-      applyCommand(CommandEvent{"redo", nlohmann::json::object(), std::nullopt});
-      break;
-    case tools::SessionAction::None:
-      commitSteps(std::move(edit), std::move(timing.outcome.followUps));
-      break;
+  // A stroke that finds the wet curve dried, or dries it, lets it settle first, with its
+  // connection (its own undo step), and is made again for the settled document.
+  std::optional<Settled> settled;
+  if (timing.outcome.action == tools::SessionAction::None && settleDue(e.atMs, &edit)) {
+    settled = settleWetCurve();
+  }
+  if (settled) {
+    try {
+      timing = EventTiming{timing.index};
+      edit = tool->apply(toolContext(camera_, e.atMs),
+                         tools::ToolRequest{e.stroke, *options, layer, &timing.outcome},
+                         timing.stages);
+      timing.outcome.detail =
+          settled->detail + (timing.outcome.detail.empty() ? "" : "; " + timing.outcome.detail);
+      if (timing.outcome.action == tools::SessionAction::None) {
+        commitSteps(std::move(edit), std::move(timing.outcome.followUps));
+      }
+    } catch (const InputError&) {
+      unsettle(*settled);
+      throw;
+    }
+  } else {
+    switch (timing.outcome.action) {
+      case tools::SessionAction::Undo:
+        applyCommand(CommandEvent{"undo", nlohmann::json::object(), e.atMs});
+        break;
+      case tools::SessionAction::Redo:
+        applyCommand(CommandEvent{"redo", nlohmann::json::object(), e.atMs});
+        break;
+      case tools::SessionAction::None:
+        commitSteps(std::move(edit), std::move(timing.outcome.followUps));
+        break;
+    }
   }
   timing.outcome.followUps.clear();  // committed: the timing keeps only what the tool reported
   // Only once the stroke is applied: a failed event leaves the session as it was.
@@ -283,7 +307,7 @@ void Session::commit(document::Edit edit) {
         added.item);
   }
   try {
-    done_.push_back(applyAndTrack(edit));
+    done_.push_back({applyAndTrack(edit)});
   } catch (const InputError&) {
     document_.restoreIdCounters(counters);  // keep the strong guarantee: ids as before
     throw;
@@ -301,7 +325,7 @@ void Session::commitSteps(document::Edit edit, std::vector<document::Edit> follo
   }
   // Several undo steps from one event: all of them or none (strong guarantee).
   const document::Document::IdCounters counters = document_.idCounters();
-  const std::vector<document::AppliedEdit> redo = undone_;
+  const std::vector<UndoStep> redo = undone_;
   std::size_t committed = 0;
   try {
     if (!edit.empty()) {
@@ -316,13 +340,76 @@ void Session::commitSteps(document::Edit edit, std::vector<document::Edit> follo
     }
   } catch (const InputError&) {
     for (; committed > 0; --committed) {
-      revertAndTrack(done_.back());
+      revertStep(done_.back());
       done_.pop_back();
     }
     document_.restoreIdCounters(counters);
     undone_ = redo;
     throw;
   }
+}
+
+void Session::revertStep(const UndoStep& step) {
+  for (auto it = step.rbegin(); it != step.rend(); ++it) {
+    revertAndTrack(*it);
+  }
+}
+
+bool Session::settleDue(std::optional<double> atMs, const document::Edit* edit) const {
+  if (tools::ink::wetCurveDriedBy(document_, atMs)) {
+    return undone_.empty();  // restored by an undo, it dries unconnected
+  }
+  return edit != nullptr && tools::ink::editDriesWetCurve(document_, *edit);
+}
+
+std::optional<Session::Settled> Session::settleWetCurve() {
+  std::optional<tools::ink::Settling> s = tools::ink::settleWetCurve(document_);
+  if (!s) {
+    return std::nullopt;
+  }
+  Settled settled{done_, undone_, document_.idCounters(), 0, s->detail};
+  // The step that made the wet state takes its drying, so that undoing the connection gives the
+  // unconnected result and no wet curve to connect again.
+  const document::EngineDataPtr wet = document_.toolState.find(tools::ink::kWetCurveKey);
+  const bool fold =
+      !done_.empty() && std::ranges::any_of(done_.back().back().edit.stateChanges,
+                                            [&wet](const document::StateChange& c) {
+                                              return c.key == tools::ink::kWetCurveKey &&
+                                                     c.value == wet;
+                                            });
+  try {
+    document::AppliedEdit dried = applyAndTrack(s->dry);
+    ++settled.applied;
+    if (fold) {
+      done_.back().push_back(std::move(dried));
+    } else {
+      done_.push_back({std::move(dried)});
+    }
+    done_.push_back({applyAndTrack(s->connect)});
+    ++settled.applied;
+    undone_.clear();
+  } catch (const InputError&) {
+    unsettle(settled);
+    throw;
+  }
+  return settled;
+}
+
+void Session::unsettle(const Settled& settled) {
+  // The settling's edits are the last ones applied before the event's own, which were reverted.
+  std::vector<const document::AppliedEdit*> applied;
+  for (auto step = done_.rbegin(); step != done_.rend() && applied.size() < settled.applied;
+       ++step) {
+    for (auto it = step->rbegin(); it != step->rend() && applied.size() < settled.applied; ++it) {
+      applied.push_back(&*it);
+    }
+  }
+  for (const document::AppliedEdit* a : applied) {
+    revertAndTrack(*a);
+  }
+  done_ = settled.done;
+  undone_ = settled.undone;
+  document_.restoreIdCounters(settled.counters);
 }
 
 void Session::applyCommand(const CommandEvent& e) {
@@ -333,15 +420,23 @@ void Session::applyCommand(const CommandEvent& e) {
   };
   if (e.name == "undo") {
     only({});
+    if (settleDue(e.atMs, nullptr)) {
+      // Dried by now, the wet curve connected then: this undo gives the unconnected result.
+      settleWetCurve();
+    }
     if (!done_.empty()) {
-      revertAndTrack(done_.back());
+      revertStep(done_.back());
       undone_.push_back(std::move(done_.back()));
       done_.pop_back();
     }
   } else if (e.name == "redo") {
     only({});
     if (!undone_.empty()) {
-      done_.push_back(applyAndTrack(undone_.back().edit));
+      UndoStep step;
+      for (const document::AppliedEdit& part : undone_.back()) {
+        step.push_back(applyAndTrack(part.edit));
+      }
+      done_.push_back(std::move(step));
       undone_.pop_back();
     }
   } else if (e.name == "delete") {
@@ -396,7 +491,23 @@ void Session::applyCommand(const CommandEvent& e) {
         only(spec.args);
       }
     }
-    commit(owner->command(toolContext(camera_, e.atMs), e.name, args));
+    document::Edit edit = owner->command(toolContext(camera_, e.atMs), e.name, args);
+    // A command that dries the wet curve (ink_dry, a page turn) lets it settle first, with its
+    // connection, and then runs on the settled document.
+    std::optional<Settled> settled = settleDue(e.atMs, &edit) ? settleWetCurve() : std::nullopt;
+    try {
+      if (settled) {
+        edit = owner->command(toolContext(camera_, e.atMs), e.name, args);
+      }
+      if (!settled || !edit.empty()) {  // ink_dry has nothing left to dry: no empty step
+        commit(std::move(edit));
+      }
+    } catch (const InputError&) {
+      if (settled) {
+        unsettle(*settled);
+      }
+      throw;
+    }
   } else {
     std::string known;
     for (const std::string& n : tools::ToolRegistry::reservedCommands()) {

@@ -105,8 +105,31 @@ class Session {
   std::string activeLayer_;
   std::uint64_t revision_ = 0;
   std::optional<double> lastEventTime_;
-  std::vector<document::AppliedEdit> done_;
-  std::vector<document::AppliedEdit> undone_;
+  // One undo step: the edits applied in it, in order (one, or the step that made a wet curve with
+  // its drying folded in when the curve settled with a connection).
+  using UndoStep = std::vector<document::AppliedEdit>;
+  // What settling the wet curve did (settleWetCurve), to take back if the event fails.
+  struct Settled {
+    std::vector<UndoStep> done;
+    std::vector<UndoStep> undone;
+    document::Document::IdCounters counters;
+    std::size_t applied = 0;  // edits applied: the drying, the connection
+    std::string detail;
+  };
+  // Whether the wet curve settles with its connection at an event at `atMs` that would apply
+  // `edit` (nullptr: the event changes nothing itself, an undo): when it has dried by then (and
+  // was not restored by an undo: the redo stack is empty), or when `edit` dries it.
+  bool settleDue(std::optional<double> atMs, const document::Edit* edit) const;
+  // Settles the wet curve (tools::ink::settleWetCurve): its drying folded into the undo step that
+  // made it wet when that is the last step (else a step of its own), the connection its own step.
+  // Nullopt when it does not connect.
+  std::optional<Settled> settleWetCurve();
+  // Takes back a settling (strong guarantee of the event that failed after it).
+  void unsettle(const Settled& settled);
+  void revertStep(const UndoStep& step);
+
+  std::vector<UndoStep> done_;
+  std::vector<UndoStep> undone_;
   std::vector<Event> events_;
   std::vector<EventTiming> timings_;
   std::vector<std::string> warnings_;

@@ -356,4 +356,49 @@ std::optional<Connection> findConnection(const std::vector<Vec2>& stroke,
   return best;
 }
 
+std::optional<StrokeJoin> findCurveConnection(const std::vector<Vec2>& curve,
+                                              const std::vector<SeenCurve>& curves,
+                                              const JoinOptions& options) {
+  const std::optional<Connection> start = findConnection(curve, curves, options);
+  const std::vector<Vec2> backwards(curve.rbegin(), curve.rend());
+  std::optional<Connection> end = findConnection(backwards, curves, options);
+  if (start && end && end->curve == start->curve) {
+    end.reset();  // a loop back onto the same curve: only the start connects
+  }
+  if (!start && !end) {
+    return std::nullopt;
+  }
+  StrokeJoin j;
+  const auto endOf = [](const Connection& c, bool forward) {
+    return JoinEnd{c.curve, c.parameter, forward};
+  };
+  if (start && end) {
+    // A repair of the two, run the start curve's way: out of its end along the curve, or, when
+    // the curve leaves its start, along the curve reversed into it.
+    j.repair = true;
+    j.reverseStroke = !start->atEnd;
+    if (start->atEnd) {
+      j.head = endOf(*start, true);
+      j.tail = endOf(*end, !end->atEnd);  // the curve enters the end curve's start: its way
+    } else {
+      j.head = endOf(*end, end->atEnd);  // reversed, the curve leaves the end curve's end
+      j.tail = endOf(*start, true);
+    }
+    j.target = j.head->curve;  // the joined curve's first part keeps its id
+    return j;
+  }
+  const Connection& c = start ? *start : *end;
+  j.target = c.curve;
+  // Out of the target's end (the curve's start there, or its end reversed) the target is the
+  // head; into its start, the tail. The curve is reversed when its own direction runs against.
+  if (c.atEnd) {
+    j.head = endOf(c, true);
+    j.reverseStroke = !start;
+  } else {
+    j.tail = endOf(c, true);
+    j.reverseStroke = start.has_value();
+  }
+  return j;
+}
+
 }  // namespace skein::tools::ink

@@ -291,13 +291,14 @@ geometry::CurveSpliceOptions worldSplice(const InkOptions& options, double world
   return o;
 }
 
-// `base` with a new spline (and its polyline) and one more stroke; dry (no stroke curves).
+// `base` with a new spline (and its polyline) and more strokes; dry (no stroke curves).
 document::Curve withSpline(const document::Curve& base, geometry::BSpline3 spline,
-                           const document::DrawnStroke& stroke, double polylineTolerance) {
+                           const std::vector<document::DrawnStroke>& strokes,
+                           double polylineTolerance) {
   document::Curve c = base;
   const std::vector<Vec3> p = spline.polyline(polylineTolerance);
   c.points.assign(p.begin(), p.end());
-  c.strokes.push_back(stroke);
+  c.strokes.insert(c.strokes.end(), strokes.begin(), strokes.end());
   c.data.set(kStrokeCurvesKey, nullptr);
   c.data.set(kSplineKey, document::makeData(kSplineKey, WorldSpline{std::move(spline)}));
   return c;
@@ -309,14 +310,16 @@ bool referenced(const document::Document& doc, const document::Id& id) {
   return document::withDependents(doc, {id}).size() > 1;
 }
 
-// The edit of an oversketch or repair: the target replaced by the splice, a repair's other curve
-// removed, whatever was wet dried. Nullopt when a repair would remove a curve something is built
-// on (both curves are).
-std::optional<document::Edit> joinEdit(const ToolContext& context, const ToolRequest& request,
-                                       const StrokeJoin& join, const std::vector<Candidate>& cs,
-                                       Polyline3 part, double worldPerPixel,
-                                       const InkOptions& options, StrokeOutcome* outcome) {
-  const document::Document& doc = context.document;
+// A splice of dry curves (`cs`) and `part` (world points in the stroke's direction; reversed here
+// when join.reverseStroke): the target replaced by the kept parts and the part between them, C1,
+// gaining the strokes `added` (a repair's target also the other curve's, before them); a repair's
+// other curve removed, with the tool state naming it but the wet curve's. `what` says what was
+// done. Nullopt when a repair would remove a curve something is built on (both curves are).
+std::optional<document::Edit> spliceEdit(const document::Document& doc, const StrokeJoin& join,
+                                         const std::vector<Candidate>& cs, Polyline3 part,
+                                         double worldPerPixel, const InkOptions& options,
+                                         const std::vector<document::DrawnStroke>& added,
+                                         std::string& what) {
   if (join.reverseStroke) {
     std::reverse(part.begin(), part.end());
   }
@@ -353,23 +356,15 @@ std::optional<document::Edit> joinEdit(const ToolContext& context, const ToolReq
       std::swap(target, other);  // keep the curve that is built on (its id), remove the other
     }
   }
-  edit.label = join.repair ? "repair stroke" : "oversketch";
-  document::Curve c = withSpline(*target, spline, drawnStroke(context, request),
-                                 options.polylineTolerance * worldPerPixel);
-  if (join.repair) {
-    // The joined curve keeps both curves' strokes.
-    c.strokes.insert(c.strokes.end() - 1, other->strokes.begin(), other->strokes.end());
+  std::vector<document::DrawnStroke> strokes;
+  if (other != nullptr) {
+    strokes = other->strokes;  // the joined curve keeps both curves' strokes
   }
-  // Whatever was wet dries, unless it is the curve replaced or removed here (already dried).
-  const document::Edit dry = dryWetCurve(doc);
-  for (const document::Item& r : dry.replacements) {
-    const document::Id& id = document::itemId(r);
-    if (id != target->id && (other == nullptr || id != other->id)) {
-      edit.replacements.push_back(r);
-    }
-  }
-  edit.replacements.emplace_back(std::move(c));
-  edit.stateChanges = dry.stateChanges;
+  strokes.insert(strokes.end(), added.begin(), added.end());
+  edit.replacements.emplace_back(
+      withSpline(*target, spline, strokes, options.polylineTolerance * worldPerPixel));
+  what = join.repair ? "joined " + target->id + " and " + other->id + " into " + target->id
+                     : target->id;
   if (other != nullptr) {
     edit.removals.push_back(other->id);
     for (document::StateChange& s : document::clearStateReferring(doc, {other->id})) {
@@ -378,13 +373,110 @@ std::optional<document::Edit> joinEdit(const ToolContext& context, const ToolReq
       }
     }
   }
+  return edit;
+}
+
+// The edit of an oversketch or repair: the target replaced by the splice, a repair's other curve
+// removed, whatever was wet dried. Nullopt when a repair would remove a curve something is built
+// on (both curves are).
+std::optional<document::Edit> joinEdit(const ToolContext& context, const ToolRequest& request,
+                                       const StrokeJoin& join, const std::vector<Candidate>& cs,
+                                       Polyline3 part, double worldPerPixel,
+                                       const InkOptions& options, StrokeOutcome* outcome) {
+  const document::Document& doc = context.document;
+  std::string what;
+  std::optional<document::Edit> edit = spliceEdit(doc, join, cs, std::move(part), worldPerPixel,
+                                                  options, {drawnStroke(context, request)}, what);
+  if (!edit) {
+    return std::nullopt;
+  }
+  edit->label = join.repair ? "repair stroke" : "oversketch";
+  // Whatever was wet dries, unless it is the curve replaced or removed here (already dried).
+  const document::Edit dry = dryWetCurve(doc);
+  for (const document::Item& r : dry.replacements) {
+    const document::Id& id = document::itemId(r);
+    if (std::none_of(edit->replacements.begin(), edit->replacements.end(),
+                     [&id](const document::Item& i) { return document::itemId(i) == id; }) &&
+        std::find(edit->removals.begin(), edit->removals.end(), id) == edit->removals.end()) {
+      edit->replacements.insert(edit->replacements.begin(), r);
+    }
+  }
+  edit->stateChanges.insert(edit->stateChanges.begin(), dry.stateChanges.begin(),
+                            dry.stateChanges.end());
   if (outcome != nullptr) {
     outcome->detail +=
-        (outcome->detail.empty() ? "" : "; ") +
-        (join.repair ? "joined " + target->id + " and " + other->id + " into " + target->id
-                     : "oversketched " + target->id);
+        (outcome->detail.empty() ? "" : "; ") + (join.repair ? what : "oversketched " + what);
   }
   return edit;
+}
+
+// The connection of the dry curve `curve` (a new curve that has settled: dry, `part` its world
+// points finely, `pixels` its pixels in the camera `cs` are seen in, `worldPerPixel` there) to
+// the curves of `cs` it starts or ends tangentially at the end of: the splice, the curve removed
+// and the tool state naming it cleared. Nullopt when it connects to none, or when something is
+// built on the curve or on both curves it would join.
+std::optional<document::Edit> connectionEdit(const document::Document& doc,
+                                             const document::Curve& curve,
+                                             const std::vector<Vec2>& pixels, Polyline3 part,
+                                             const std::vector<Candidate>& cs, double worldPerPixel,
+                                             const InkOptions& options, std::string& what) {
+  const std::optional<StrokeJoin> join = findCurveConnection(pixels, seenCurves(cs), options.join);
+  if (!join || referenced(doc, curve.id)) {
+    return std::nullopt;
+  }
+  std::optional<document::Edit> edit =
+      spliceEdit(doc, *join, cs, std::move(part), worldPerPixel, options, curve.strokes, what);
+  if (!edit) {
+    return std::nullopt;
+  }
+  edit->label = "connect curves";
+  edit->removals.push_back(curve.id);
+  for (document::StateChange& s : document::clearStateReferring(doc, {curve.id})) {
+    if (s.key != kWetCurveKey &&  // the curve has dried: nothing is wet
+        std::none_of(edit->stateChanges.begin(), edit->stateChanges.end(),
+                     [&s](const document::StateChange& t) { return t.key == s.key; })) {
+      edit->stateChanges.push_back(std::move(s));
+    }
+  }
+  return edit;
+}
+
+// The ids of the curves a connection joins.
+std::vector<document::Id> joinedIds(const StrokeJoin& join, const std::vector<Candidate>& cs) {
+  std::vector<document::Id> ids;
+  for (const std::optional<JoinEnd>& end : {join.head, join.tail}) {
+    if (end) {
+      ids.push_back(cs[end->curve].curve->id);
+    }
+  }
+  return ids;
+}
+
+// The dry curves the wet curve (its world points `points`, refined by the stroke) would connect to
+// if it settled now, seen by the stroke's camera (the wet curve itself is no candidate).
+std::vector<document::Id> connectableCurves(const ToolContext& context, const std::string& layer,
+                                            std::string_view tool, const Polyline3& points,
+                                            const Projector& project, const InkOptions& options) {
+  std::vector<Vec2> px;
+  px.reserve(points.size());
+  for (const Vec3& p : points) {
+    if (context.camera.projection == view::Projection::Perspective &&
+        !(context.camera.viewDepth(p) > 0.0)) {
+      return {};  // behind the eye: not seen, no connection
+    }
+    px.emplace_back(context.camera.project(p).head<2>());
+  }
+  const double pxLength = lengthOf(px);
+  const double worldPerPixel = pxLength > 0.0 ? lengthOf(points) / pxLength : 1.0;
+  std::optional<document::Curve> dried;
+  std::vector<Candidate> cs =
+      candidates(context, layer, tool, px, project, worldPerPixel, options, dried);
+  if (dried) {
+    const document::Id& self = dried->id;
+    std::erase_if(cs, [&self](const Candidate& k) { return k.curve->id == self; });
+  }
+  const std::optional<StrokeJoin> link = findCurveConnection(px, seenCurves(cs), options.join);
+  return link ? joinedIds(*link, cs) : std::vector<document::Id>{};
 }
 
 }  // namespace
@@ -401,6 +493,77 @@ document::Edit dryWetCurve(const document::Document& doc) {
   }
   edit.stateChanges.push_back({kWetCurveKey, nullptr});
   return edit;
+}
+
+std::optional<Settling> settleWetCurve(const document::Document& doc, const InkOptions& options) {
+  const auto* wet = doc.toolState.get<WetCurve>(kWetCurveKey);
+  const document::Curve* curve = wet != nullptr ? doc.findCurve(wet->curve) : nullptr;
+  const auto* own = curve != nullptr ? curve->data.get<WorldSpline>(kSplineKey) : nullptr;
+  if (own == nullptr || wet->connectable.empty()) {
+    return std::nullopt;
+  }
+  // The curve as its estimate is: pixels of the wet curve's camera, and the dry curves it named,
+  // seen there (its strokes may have come from other views of its plane; the estimate is there).
+  const std::vector<Vec2> px = polylineOf(wet->estimate.curve, options.polylineTolerance);
+  Vec2 lo = Vec2::Constant(std::numeric_limits<double>::infinity());
+  Vec2 hi = -lo;
+  for (const Vec2& p : px) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  const double margin = std::max(options.join.nearDistance, options.join.connectDistance);
+  const document::Layer* layer = doc.layerOf(curve->id);
+  std::vector<Candidate> cs;
+  for (const document::Id& id : wet->connectable) {
+    const document::Curve* c = doc.findCurve(id);
+    const auto* spline = c != nullptr ? c->data.get<WorldSpline>(kSplineKey) : nullptr;
+    if (spline == nullptr || id == curve->id || doc.layerOf(id) != layer || c->tool != wet->tool ||
+        spline->spline.degree != 3 || !sketchbook::onCurrentPage(doc, *c)) {
+      continue;  // gone, moved or changed since the stroke that named it
+    }
+    if (std::optional<SeenCurve> seen =
+            seenBy(wet->camera, spline->spline, c->points, lo, hi, margin)) {
+      cs.push_back(Candidate{c, spline->spline, std::move(*seen)});
+    }
+  }
+  const double pxLength = lengthOf(px);
+  const double worldPerPixel = pxLength > 0.0 ? lengthOf(curve->points) / pxLength : 1.0;
+  const std::vector<Vec3> fine = own->spline.polyline(options.splicePartTolerance * worldPerPixel);
+  Settling out;
+  out.dry = dryWetCurve(doc);
+  std::string what;
+  std::optional<document::Edit> connect =
+      connectionEdit(doc, driedCurve(*curve), px, Polyline3(fine.begin(), fine.end()), cs,
+                     worldPerPixel, options, what);
+  if (!connect) {
+    return std::nullopt;
+  }
+  out.connect = std::move(*connect);
+  out.detail = "settled: connected " + curve->id + " to " + what;
+  return out;
+}
+
+bool wetCurveDriedBy(const document::Document& doc, std::optional<double> atMs,
+                     const InkOptions& options) {
+  const auto* wet = doc.toolState.get<WetCurve>(kWetCurveKey);
+  return wet != nullptr &&
+         (!atMs || *atMs > dryAtMs(wet->spans, wetCurveDrying(doc, *wet, options)));
+}
+
+bool editDriesWetCurve(const document::Document& doc, const document::Edit& edit) {
+  const auto* wet = doc.toolState.get<WetCurve>(kWetCurveKey);
+  if (wet == nullptr ||
+      std::find(edit.removals.begin(), edit.removals.end(), wet->curve) != edit.removals.end()) {
+    return false;
+  }
+  return std::any_of(
+      edit.stateChanges.begin(), edit.stateChanges.end(), [wet](const document::StateChange& s) {
+        if (s.key != kWetCurveKey) {
+          return false;
+        }
+        const auto* next = dynamic_cast<const document::TypedData<WetCurve>*>(s.value.get());
+        return next == nullptr || next->value().curve != wet->curve;
+      });
 }
 
 DryingOptions wetCurveDrying(const document::Document& doc, const WetCurve& wet,
@@ -497,6 +660,8 @@ document::Edit inkStrokeOn(const ToolContext& context, const ToolRequest& reques
     }
     strokes.curves.push_back(ownCurve);
     c.data.set(kStrokeCurvesKey, document::makeData(kStrokeCurvesKey, strokes));
+    // The curves it would connect to if it settled now, as this stroke's camera sees them.
+    next.connectable = connectableCurves(context, request.layer, tool, c.points, project, options);
     edit.replacements.emplace_back(std::move(c));
     edit.stateChanges.push_back({kWetCurveKey, document::makeData(kWetCurveKey, next)});
     return edit;
@@ -526,43 +691,38 @@ document::Edit inkStrokeOn(const ToolContext& context, const ToolRequest& reques
   c.type = type;
   c.strokes = {drawnStroke(context, request)};
   const document::Id newId = context.document.peekId(document::ItemKind::Curve);
+  // Starting or ending tangentially at curves' ends, it connects to them when it settles: while
+  // wet, the wet curve names them; an untimed stroke settles at once (long after: nothing stays
+  // wet), and connects in a second edit, its own undo step.
+  const std::optional<StrokeJoin> link = findCurveConnection(ownPx, seen, options.join);
   if (context.atMs) {
     // Wet until it dries: later strokes along it refine it.
     c.data.set(kStrokeCurvesKey, document::makeData(kStrokeCurvesKey, StrokeCurves{{ownCurve}}));
-    WetCurve next{newId, std::string(tool), surface.name, surface.plane, context.camera, {span},
-                  own};
+    WetCurve next{newId,
+                  std::string(tool),
+                  surface.name,
+                  surface.plane,
+                  context.camera,
+                  {span},
+                  own,
+                  link ? joinedIds(*link, cs) : std::vector<document::Id>{}};
     edit.stateChanges.push_back({kWetCurveKey, document::makeData(kWetCurveKey, next)});
-  } else if (!dry.stateChanges.empty()) {
-    edit.stateChanges = dry.stateChanges;  // an untimed stroke is long after: nothing stays wet
-  }
-  // Starting tangentially at a curve's end, it connects to it: a second edit, its own undo step.
-  const std::optional<Connection> link =
-      request.outcome != nullptr ? findConnection(ownPx, seen, options.join) : std::nullopt;
-  if (link) {
-    const Candidate& to = cs[link->curve];
-    Polyline3 part = splicePart();
-    std::optional<geometry::KeptPart<3>> head;
-    std::optional<geometry::KeptPart<3>> tail;
-    if (link->atEnd) {
-      head = geometry::KeptPart<3>{&to.spline, link->parameter};
-    } else {
-      std::reverse(part.begin(), part.end());  // the stroke runs into the curve's start
-      tail = geometry::KeptPart<3>{&to.spline, link->parameter};
+  } else {
+    if (!dry.stateChanges.empty()) {
+      edit.stateChanges = dry.stateChanges;
     }
-    const geometry::BSpline3 spline =
-        geometry::spliceCurves<3>(head, part, tail, worldSplice(options, worldPerPixel));
-    document::Edit connect;
-    connect.label = "connect curves";
-    // The document after the first edit: the wet curve dried (`to` is already its dried copy).
-    connect.replacements.emplace_back(withSpline(*to.curve, spline, drawnStroke(context, request),
-                                                 options.polylineTolerance * worldPerPixel));
-    connect.removals.push_back(newId);
-    if (context.atMs) {
-      connect.stateChanges.push_back({kWetCurveKey, nullptr});  // the connected curve is dry
+    if (link && request.outcome != nullptr) {
+      // The document after the first edit: the wet curve dried (`cs` has its dried copy).
+      document::Curve added = c;
+      added.id = newId;
+      std::string what;
+      if (std::optional<document::Edit> connect = connectionEdit(
+              context.document, added, ownPx, splicePart(), cs, worldPerPixel, options, what)) {
+        request.outcome->followUps.push_back(std::move(*connect));
+        request.outcome->detail +=
+            (request.outcome->detail.empty() ? "" : "; ") + ("connected to " + what);
+      }
     }
-    request.outcome->followUps.push_back(std::move(connect));
-    request.outcome->detail +=
-        (request.outcome->detail.empty() ? "" : "; ") + ("connected to " + to.curve->id);
   }
   edit.additions.push_back({request.layer, 0, std::move(c)});
   return edit;

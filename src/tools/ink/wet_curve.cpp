@@ -24,7 +24,8 @@ bool WetCurve::operator==(const WetCurve& o) const {
       (!plane || (plane->point == o.plane->point && plane->normal == o.plane->normal));
   return curve == o.curve && tool == o.tool && surface == o.surface && samePlane &&
          camera == o.camera && spans == o.spans && estimate.curve == o.estimate.curve &&
-         estimate.weights == o.estimate.weights && estimate.strokeCount == o.estimate.strokeCount;
+         estimate.weights == o.estimate.weights && estimate.strokeCount == o.estimate.strokeCount &&
+         connectable == o.connectable;
 }
 
 nlohmann::json toJson(const WetCurve& wet) {
@@ -37,6 +38,9 @@ nlohmann::json toJson(const WetCurve& wet) {
                         {"stroke_times_ms", spans},
                         {"stroke_count", wet.estimate.strokeCount},
                         {"estimate_px", splineJson(wet.estimate.curve)}};
+  if (!wet.connectable.empty()) {
+    out["connects_to"] = wet.connectable;
+  }
   if (wet.plane) {
     const Vec3& p = wet.plane->point;
     const Vec3& n = wet.plane->normal;

@@ -145,12 +145,15 @@ TEST(AutoTool, RollsStepBackOverAnAutomaticConnection) {
   const document::Document before = s.document();
   s.apply(autoEvent(quarter(0.5, 1.0), 5000));  // from its end, on along the circle
   EXPECT_EQ(lastGesture(s), "none");
-  EXPECT_NE(s.timings().back().outcome.detail.find("connected to c1"), std::string::npos);
-  ASSERT_EQ(s.document().curveCount(), 1U);
-  const document::Document connected = s.document();
+  EXPECT_EQ(s.document().curveCount(), 2U);  // wet: it connects when it settles (dries)
+  const document::Document wet = s.document();
+  // The roll comes after it dried (1.5 s after the stroke's end): it has connected, and the roll
+  // steps back over the connection.
   s.apply(autoEvent(gestureAt("roll_counter_clockwise", {1400, 150}), 8000));
   EXPECT_EQ(lastGesture(s), "roll_counter_clockwise");
-  EXPECT_EQ(s.document().curveCount(), 2U);  // the unconnected result
+  EXPECT_EQ(s.document().curveCount(), 2U);  // the unconnected result, dry
+  EXPECT_EQ(s.document().layers[0].curves[1].points, wet.layers[0].curves[1].points);
+  EXPECT_EQ(s.document().toolState.find(ink::kWetCurveKey), nullptr);
   s.document().validate();
   s.apply(autoEvent(gestureAt("roll_counter_clockwise", {1400, 150}), 9000));
   EXPECT_EQ(lastGesture(s), "roll_counter_clockwise");
@@ -162,7 +165,12 @@ TEST(AutoTool, RollsStepBackOverAnAutomaticConnection) {
   EXPECT_EQ(s.document().toolState, before.toolState);
   s.apply(autoEvent(gestureAt("roll_clockwise", {1400, 150}), 10000));
   s.apply(autoEvent(gestureAt("roll_clockwise", {1400, 150}), 11000));
-  EXPECT_EQ(s.document(), connected);
+  ASSERT_EQ(s.document().curveCount(), 1U);  // connected again
+  EXPECT_EQ(s.document().layers[0].curves[0].strokes.size(), 2U);
+  // Replay gives the same.
+  session::Session r = emptySession();
+  r.applyAll(std::vector<session::Event>(s.events().begin() + 1, s.events().end()));
+  EXPECT_EQ(r.document(), s.document());
   s.document().validate();
 }
 

@@ -347,55 +347,236 @@ TEST(Repair, ACurveASurfaceIsBuiltOnIsKept) {
   EXPECT_EQ(none.additions.size(), 1U);
 }
 
-TEST(Connection, ANewCurveStartingTangentiallyAtAnEndConnectsInASecondStep) {
+// The junction of a joined spline with an old curve's end point `p` (tangent `d` there, along the
+// old curve): the spline's interior knot nearest `p`, the distance to it, and the worst angle
+// between the spline's left and right derivatives there and the old tangent (either way round).
+struct Junction {
+  double gap = std::numeric_limits<double>::infinity();
+  double angle = std::numeric_limits<double>::infinity();
+};
+Junction junctionAt(const geometry::BSpline3& c, const Vec3& p, const Vec3& d) {
+  Junction j;
+  const double eps = 1e-9 * (c.endParameter() - c.startParameter());
+  for (double k : c.knots) {
+    if (!(k > c.startParameter() && k < c.endParameter()) ||
+        !((c.evaluate(k) - p).norm() < j.gap)) {
+      continue;
+    }
+    j.gap = (c.evaluate(k) - p).norm();
+    const auto angle = [](const Vec3& a, const Vec3& b) {
+      return std::acos(std::clamp(std::abs(a.normalized().dot(b.normalized())), 0.0, 1.0));
+    };
+    const Vec3 left = c.derivative(k - eps);
+    const Vec3 right = c.derivative(k + eps);
+    j.angle = std::max({angle(left, right), angle(left, d), angle(right, d)});
+  }
+  return j;
+}
+
+// The end (or start) point of a curve's spline and its tangent there.
+std::pair<Vec3, Vec3> endOf(const document::Curve& c, bool atEnd) {
+  const geometry::BSpline3& s = splineOf(c);
+  const double t = atEnd ? s.endParameter() : s.startParameter();
+  return {s.evaluate(t), s.derivative(t)};
+}
+
+session::CommandEvent command(const std::string& name, double atMs) {
+  return session::CommandEvent{name, nlohmann::json::object(), atMs};
+}
+
+// A session with c1, the arc from `from` to `to`, drawn at 1000 ms and dried by a tap at 3000 ms.
+session::Session withDryArc(double from, double to) {
   session::Session s = groundSession();
-  s.apply(inkStrokeEvent(arc(0.0, 0.5), 0.5, 1, 1000.0));
-  const document::Document dryFirst = [] {
-    session::Session t = groundSession();
-    t.apply(inkStrokeEvent(arc(0.0, 0.5), 0.5, 1, 1000.0));
-    t.apply(session::CommandEvent{"ink_dry", nlohmann::json::object(), 1500.0});
-    return t.document();
-  }();
-  // Long after, a stroke from the first curve's end on along the circle: a new curve (wet), then
-  // connected to the first (dry): two undo steps.
+  s.apply(inkStrokeEvent(arc(from, to), 0.5, 1, 1000.0));
+  s.apply(command("ink_dry", 3000.0));
+  return s;
+}
+
+TEST(Connection, ANewCurveStaysWetAndRefinableAndConnectsWhenItSettles) {
+  session::Session s = withDryArc(0.0, 0.5);
+  const document::Document dryFirst = s.document();
+  const auto [end, tangent] = endOf(dryFirst.layers[0].curves[0], true);
+  // A stroke from c1's end on along the circle (1.28 s long): a new curve, wet, naming c1.
   s.apply(inkStrokeEvent(arc(0.5, 1.0), 0.5, 2, 9000.0));
   s.document().validate();
-  ASSERT_EQ(s.document().curveCount(), 1U);
-  const document::Curve c = s.document().layers[0].curves[0];
+  ASSERT_EQ(s.document().curveCount(), 2U);
+  const auto* wet = s.document().toolState.get<WetCurve>(kWetCurveKey);
+  ASSERT_NE(wet, nullptr);
+  EXPECT_EQ(wet->curve, "c2");
+  EXPECT_EQ(wet->connectable, std::vector<document::Id>{"c1"});
+  // A second stroke along it before it dries (2.5 s < 1.28 + 1.5 s) averages with it: no
+  // oversketch, c2 still wet, refined from two strokes.
+  s.apply(inkStrokeEvent(arc(0.5, 1.0), 0.5, 3, 11500.0));
+  s.document().validate();
+  ASSERT_EQ(s.document().curveCount(), 2U);
+  wet = s.document().toolState.get<WetCurve>(kWetCurveKey);
+  ASSERT_NE(wet, nullptr);
+  EXPECT_EQ(wet->estimate.strokeCount, 2);
+  EXPECT_EQ(s.document().findCurve("c2")->strokes.size(), 2U);
+  EXPECT_EQ(s.document().layers[0].curves[0], dryFirst.layers[0].curves[0]);  // not yet joined
+  const document::Document refined = s.document();
+  // It dries by time (2 x 2.5 s after the second stroke's end): the next event, long after,
+  // finds it settled and connected.
+  s.apply(inkStrokeEvent(arc(0.0, 1.0, [](double) { return 0.6; }), 0.5, 4, 30000.0));
+  s.document().validate();
+  ASSERT_EQ(s.document().curveCount(), 2U);  // the joined c1 and the new c3
+  const document::Curve& c = s.document().layers[0].curves[0];
   EXPECT_EQ(c.id, "c1");
-  EXPECT_EQ(c.strokes.size(), 2U);
-  EXPECT_EQ(s.document().toolState.find(kWetCurveKey), nullptr);
+  EXPECT_EQ(c.strokes.size(), 3U);  // c1's stroke and both of c2's
+  EXPECT_EQ(s.document().findCurve("c2"), nullptr);
+  EXPECT_EQ(s.document().layers[0].curves[1].id, "c3");
+  EXPECT_NE(s.timings().back().outcome.detail.find("settled: connected c2 to c1"),
+            std::string::npos);
   const std::vector<Vec3> truth = arc(0.0, 1.0, {}, 400);
   EXPECT_LT(farthestFrom(c.points, truth), 2.0 * pixel());
   EXPECT_LT(farthestFrom(truth, c.points), 2.0 * pixel());
-  const KnotGaps g = knotGaps(splineOf(c));
-  EXPECT_LT(g.angle, 1e-5);
-  EXPECT_LT(g.speed, 1e-5);
+  // C1 at the join, numerically, and at every knot.
+  const Junction j = junctionAt(splineOf(c), end, tangent);
+  EXPECT_LT(j.gap, 1e-9);
+  EXPECT_LT(j.angle, 1e-4);
+  EXPECT_LT(knotGaps(splineOf(c)).angle, 1e-5);
+  EXPECT_LT(knotGaps(splineOf(c)).speed, 1e-5);
+  // Undo: the stroke c3 goes (the connection stays); again: the unconnected result, dry, two
+  // strokes; again: before c2's second stroke.
+  s.apply(command("undo", 31000.0));
+  ASSERT_EQ(s.document().curveCount(), 1U);
   const document::Document connected = s.document();
-  // One undo: the unconnected result (the new curve c2, wet; c1 dried).
-  s.apply(session::CommandEvent{"undo", nlohmann::json::object(), 9500.0});
+  s.apply(command("undo", 31100.0));
   s.document().validate();
   ASSERT_EQ(s.document().curveCount(), 2U);
-  EXPECT_EQ(s.document().layers[0].curves[1].id, "c2");
-  EXPECT_EQ(s.document().toolState.get<WetCurve>(kWetCurveKey)->curve, "c2");
+  EXPECT_EQ(s.document().toolState.find(kWetCurveKey), nullptr);  // dry: nothing to connect again
+  EXPECT_EQ(s.document().findCurve("c2")->data.get<StrokeCurves>(kStrokeCurvesKey), nullptr);
+  EXPECT_EQ(s.document().findCurve("c2")->points, refined.findCurve("c2")->points);
   EXPECT_EQ(s.document().layers[0].curves[0], dryFirst.layers[0].curves[0]);
   const document::Document unconnected = s.document();
-  // A second: before the curve.
-  s.apply(session::CommandEvent{"undo", nlohmann::json::object(), 9600.0});
-  ASSERT_EQ(s.document().curveCount(), 1U);
-  EXPECT_NE(s.document().toolState.find(kWetCurveKey), nullptr);  // c1 wet again, as it was
-  s.apply(session::CommandEvent{"redo", nlohmann::json::object(), 9700.0});
+  s.apply(command("undo", 31200.0));
+  EXPECT_EQ(s.document().findCurve("c2")->strokes.size(), 1U);
+  // Redo twice: the unconnected result, then the connection.
+  s.apply(command("redo", 31300.0));
   EXPECT_EQ(s.document(), unconnected);
-  s.apply(session::CommandEvent{"redo", nlohmann::json::object(), 9800.0});
+  s.apply(command("redo", 31400.0));
   EXPECT_EQ(s.document(), connected);
-  // Replay: the model is a function of the events; an undo after the stroke is the unconnected
-  // result.
-  session::Session r = groundSession();
-  r.apply(inkStrokeEvent(arc(0.0, 0.5), 0.5, 1, 1000.0));
-  r.apply(inkStrokeEvent(arc(0.5, 1.0), 0.5, 2, 9000.0));
-  EXPECT_EQ(r.document(), connected);
-  r.apply(session::CommandEvent{"undo", nlohmann::json::object(), 9500.0});
-  EXPECT_EQ(r.document(), unconnected);
+  // A stroke after the unconnected result does not connect it again.
+  s.apply(command("undo", 31500.0));
+  s.apply(inkStrokeEvent(arc(0.0, 1.0, [](double) { return 0.6; }), 0.5, 5, 40000.0));
+  EXPECT_EQ(s.document().curveCount(), 3U);
+  s.document().validate();
+  // Replay: the model is a function of the events.
+  session::Session r = withDryArc(0.0, 0.5);
+  for (std::size_t i = 3; i < s.events().size(); ++i) {
+    r.apply(s.events()[i]);
+  }
+  EXPECT_EQ(r.document(), s.document());
+}
+
+TEST(Connection, OneRollBackGivesTheUnconnectedResultASecondTheStateBeforeTheCurve) {
+  for (const bool tap : {false, true}) {
+    SCOPED_TRACE(tap ? "dried by a tap" : "dried by time");
+    session::Session s = withDryArc(0.0, 0.5);
+    const document::Document before = s.document();
+    s.apply(inkStrokeEvent(arc(0.5, 1.0), 0.5, 2, 9000.0));
+    const document::Document unconnectedWet = s.document();
+    if (tap) {
+      s.apply(command("ink_dry", 10500.0));  // a tap dries at once
+      ASSERT_EQ(s.document().curveCount(), 1U);
+    }
+    // Long after: the undo finds the curve settled (connected), and gives the unconnected result.
+    s.apply(command("undo", 20000.0));
+    s.document().validate();
+    ASSERT_EQ(s.document().curveCount(), 2U);
+    EXPECT_EQ(s.document().toolState.find(kWetCurveKey), nullptr);
+    EXPECT_EQ(s.document().findCurve("c2")->points, unconnectedWet.findCurve("c2")->points);
+    EXPECT_EQ(s.document().findCurve("c2")->data.get<StrokeCurves>(kStrokeCurvesKey), nullptr);
+    s.apply(command("undo", 20100.0));
+    EXPECT_EQ(s.document().layers, before.layers);  // before the curve (ids are never reused)
+    EXPECT_EQ(s.document().toolState, before.toolState);
+    s.apply(command("redo", 20200.0));
+    s.apply(command("redo", 20300.0));
+    ASSERT_EQ(s.document().curveCount(), 1U);
+    EXPECT_EQ(s.document().layers[0].curves[0].strokes.size(), 2U);
+    s.document().validate();
+  }
+}
+
+TEST(Connection, ANewCurveEndingTangentiallyAtACurvesEndConnects) {
+  struct Case {
+    const char* name;
+    double from, to;  // the dry curve c1
+    double drawFrom, drawTo;
+    bool reversed;   // the new stroke drawn back to front
+    bool joinAtEnd;  // where the new curve meets c1: its end (else its start)
+  };
+  for (const Case& k : {Case{"into c1's start", 0.5, 1.0, 0.0, 0.5, false, false},
+                        Case{"into c1's end", 0.0, 0.5, 0.5, 1.0, true, true}}) {
+    SCOPED_TRACE(k.name);
+    session::Session s = withDryArc(k.from, k.to);
+    const document::Curve old = s.document().layers[0].curves[0];
+    const auto [p, d] = endOf(old, k.joinAtEnd);
+    const auto [far, farD] = endOf(old, !k.joinAtEnd);
+    s.apply(inkStrokeEvent(arc(k.drawFrom, k.drawTo), 0.5, 2, 9000.0, k.reversed));
+    ASSERT_EQ(s.document().curveCount(), 2U);  // wet, not yet connected
+    EXPECT_EQ(s.document().toolState.get<WetCurve>(kWetCurveKey)->connectable,
+              std::vector<document::Id>{"c1"});
+    s.apply(command("ink_dry", 9500.0));
+    s.document().validate();
+    ASSERT_EQ(s.document().curveCount(), 1U);
+    const document::Curve& c = s.document().layers[0].curves[0];
+    EXPECT_EQ(c.id, "c1");
+    // c1 keeps its direction: its other end is where it was.
+    const geometry::BSpline3& spline = splineOf(c);
+    const Vec3 kept =
+        spline.evaluate(k.joinAtEnd ? spline.startParameter() : spline.endParameter());
+    EXPECT_LT((kept - far).norm(), 1e-9);
+    const Junction j = junctionAt(spline, p, d);
+    EXPECT_LT(j.gap, 1e-9);
+    EXPECT_LT(j.angle, 1e-4);
+    EXPECT_LT(knotGaps(spline).angle, 1e-5);
+    const std::vector<Vec3> truth = arc(0.0, 1.0, {}, 400);
+    EXPECT_LT(farthestFrom(c.points, truth), 2.0 * pixel());
+    EXPECT_LT(farthestFrom(truth, c.points), 2.0 * pixel());
+  }
+}
+
+TEST(Connection, ANewCurveStartingAndEndingAtCurveEndsJoinsBoth) {
+  for (const bool reversed : {false, true}) {
+    SCOPED_TRACE(reversed ? "drawn back to front" : "drawn front to back");
+    session::Session s = groundSession();
+    s.apply(inkStrokeEvent(arc(0.0, 0.3), 0.5, 1, 1000.0));
+    s.apply(inkStrokeEvent(arc(0.7, 1.0), 0.5, 2, 5000.0));  // c1 dries (another place)
+    s.apply(command("ink_dry", 7000.0));
+    const document::Curve c1 = *s.document().findCurve("c1");
+    const document::Curve c2 = *s.document().findCurve("c2");
+    // The gap between them, drawn tangent to both.
+    s.apply(inkStrokeEvent(arc(0.3, 0.7), 0.5, 3, 9000.0, reversed));
+    ASSERT_EQ(s.document().curveCount(), 3U);
+    std::vector<document::Id> named =
+        s.document().toolState.get<WetCurve>(kWetCurveKey)->connectable;
+    std::sort(named.begin(), named.end());
+    EXPECT_EQ(named, (std::vector<document::Id>{"c1", "c2"}));
+    s.apply(command("ink_dry", 9500.0));
+    s.document().validate();
+    ASSERT_EQ(s.document().curveCount(), 1U);
+    const document::Curve& c = s.document().layers[0].curves[0];
+    EXPECT_EQ(c.id, "c1");  // the curve it starts with keeps its id, whichever way it was drawn
+    EXPECT_EQ(c.strokes.size(), 3U);
+    const geometry::BSpline3& spline = splineOf(c);
+    EXPECT_LT((spline.evaluate(spline.startParameter()) - endOf(c1, false).first).norm(), 1e-9);
+    EXPECT_LT((spline.evaluate(spline.endParameter()) - endOf(c2, true).first).norm(), 1e-9);
+    for (const auto& [p, d] : {endOf(c1, true), endOf(c2, false)}) {
+      const Junction j = junctionAt(spline, p, d);
+      EXPECT_LT(j.gap, 1e-9);
+      EXPECT_LT(j.angle, 1e-4);
+    }
+    EXPECT_LT(knotGaps(spline).angle, 1e-5);
+    const std::vector<Vec3> truth = arc(0.0, 1.0, {}, 400);
+    EXPECT_LT(farthestFrom(c.points, truth), 2.0 * pixel());
+    EXPECT_LT(farthestFrom(truth, c.points), 2.0 * pixel());
+    // One undo: the three curves, unconnected and dry.
+    s.apply(command("undo", 9600.0));
+    EXPECT_EQ(s.document().curveCount(), 3U);
+    EXPECT_EQ(s.document().toolState.find(kWetCurveKey), nullptr);
+    s.document().validate();
+  }
 }
 
 TEST(Connection, StartingAtTheCurvesStartOrAcrossItsEnd) {

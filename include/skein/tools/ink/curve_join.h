@@ -2,7 +2,8 @@
 // How a new stroke meets the dry curves, seen in the pixels of the stroke's camera (ILoveSketch's
 // pen-and-paper curves): an oversketch (Baudel) replaces the part of one curve drawn over, or
 // extends it past an end; a repair stroke over the ends of two tangent curves joins them; a new
-// curve that starts tangentially at a curve's end connects to it automatically. Pure 2D decisions
+// curve that starts or ends tangentially at a curve's end connects to it automatically when it
+// settles. Pure 2D decisions
 // on plain data; the ink service turns them into edits (see ink_service.h, docs/ink.md).
 
 #include "skein/types.h"
@@ -79,5 +80,17 @@ struct Connection {
 std::optional<Connection> findConnection(const std::vector<Vec2>& stroke,
                                          const std::vector<SeenCurve>& curves,
                                          const JoinOptions& options = {});
+
+// How a new curve (pixels, in its own direction) connects when it settles: it starts
+// tangentially at an end of one curve (findConnection), ends tangentially at an end of one
+// (findConnection of it reversed), or both. As a StrokeJoin of the curve: one end gives the target
+// and its kept part (the target's direction kept: the curve reversed when it runs into the
+// target's start or out of its end backwards); both, on two curves, a repair joining them (in
+// the start curve's direction; the target is the head's curve, whichever way the new curve was
+// drawn); both on one curve (a loop) only the start connects. Nullopt when
+// neither end connects. Deterministic.
+std::optional<StrokeJoin> findCurveConnection(const std::vector<Vec2>& curve,
+                                              const std::vector<SeenCurve>& curves,
+                                              const JoinOptions& options = {});
 
 }  // namespace skein::tools::ink

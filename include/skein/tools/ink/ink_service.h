@@ -4,9 +4,9 @@
 // drawn along the wet curve, before it dries, refines it (weighted average, older strokes losing
 // weight), replacing it in place; any other stroke dries the wet curve and then oversketches a dry
 // curve it runs along (replacing the part drawn over, C1 blends), joins two tangent curves it
-// repairs, or starts a new curve, which connects automatically to a curve it starts tangentially
-// at the end of (a second undo step). The tool says how pixels reach its sketch surface (a
-// Projector). See docs/ink.md.
+// repairs, or starts a new curve, which connects automatically, when it settles, to the curves it
+// starts or ends tangentially at the end of (a second undo step, see settleWetCurve). The tool says
+// how pixels reach its sketch surface (a Projector). See docs/ink.md.
 
 #include "skein/document/edit.h"
 #include "skein/geometry/curve_splice.h"
@@ -19,6 +19,7 @@
 #include "skein/tools/tool_context.h"
 
 #include <functional>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -63,8 +64,10 @@ using Projector = std::function<Polyline3(const std::vector<Vec2>&)>;
 // The edit of one inked stroke for `tool` on the sketch surface named `surface` (strokes refine
 // only a wet curve of the same tool, surface and camera; they oversketch, repair and connect to
 // dry curves of the same tool in the target layer that lie on the stroke's sketch surface, as
-// `project` finds it). Curves get type `type`. An automatic connection is a second edit, its own
-// undo step, put in `request.outcome->followUps` (no connection without an outcome). Throws
+// `project` finds it). Curves get type `type`. A timed new curve is wet and names the curves it
+// would connect to (WetCurve::connectable; each refinement names them again), and connects when it
+// settles (settleWetCurve); an untimed one is dry at once, and its connection is a second edit,
+// its own undo step, put in `request.outcome->followUps` (no connection without an outcome). Throws
 // InputError when the stroke cannot be fitted or a pixel misses the surface. Deterministic.
 document::Edit inkStroke(const ToolContext& context, const ToolRequest& request,
                          std::string_view tool, const std::string& surface, const std::string& type,
@@ -88,8 +91,35 @@ DryingOptions wetCurveDrying(const document::Document& doc, const WetCurve& wet,
                              const InkOptions& options = {});
 
 // The edit that dries the wet curve now (the tap gesture): its stroke curves go and the tool
-// state is cleared. Empty when nothing is wet.
+// state is cleared. Empty when nothing is wet. It does not connect: see settleWetCurve.
 document::Edit dryWetCurve(const document::Document& doc);
+
+// A wet curve settling with its automatic connection (ILoveSketch connects a new curve when it
+// settles): two edits, each its own undo step once the session has folded `dry` into the step
+// that made the wet state (so one undo gives the unconnected result, dry, and a second the state
+// before the curve's last stroke).
+struct Settling {
+  document::Edit dry;      // the wet curve dried, unconnected (dryWetCurve)
+  document::Edit connect;  // the connection, for the document after `dry`: the dry curve(s) it
+                           // starts or ends tangentially at the end of replaced by the C1 splice
+                           // (keeping the first's id and direction), the new curve removed
+  std::string detail;      // what it did: "settled: connected c2 to c1"
+};
+// The settling of the document's wet curve, when it connects (WetCurve::connectable, checked
+// again in the pixels of its estimate's camera against the curves as they are now); nullopt when
+// nothing is wet or it connects to nothing. Does not look at time: the session calls it when the
+// wet curve dries (wetCurveDriedBy, editDriesWetCurve). Deterministic.
+std::optional<Settling> settleWetCurve(const document::Document& doc,
+                                       const InkOptions& options = {});
+
+// Whether the document's wet curve has dried by `atMs` (session ms; nullopt: long after, dry).
+// False when nothing is wet.
+bool wetCurveDriedBy(const document::Document& doc, std::optional<double> atMs,
+                     const InkOptions& options = {});
+
+// Whether `edit` dries the document's wet curve: it clears the wet state or makes another curve
+// wet, and does not remove the wet curve.
+bool editDriesWetCurve(const document::Document& doc, const document::Edit& edit);
 
 // How wet the document's wet curve is at `nowMs` (0 when none), for drawing (by wetCurveDrying).
 double wetCurveWetness(const document::Document& doc, std::optional<double> nowMs,

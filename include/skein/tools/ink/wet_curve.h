@@ -1,9 +1,10 @@
 #pragma once
 // The wet curve of multi-stroke inking, kept in the document's tool state under "ink.wet": the
 // curve being refined, its strokes' times, the camera and sketch surface they were drawn on, and
-// the 2D estimate (the weighted average of the strokes, in that camera's pixels). On a sketch
-// plane, strokes drawn in another camera (the paper turned, the view moved) are mapped into the
-// wet curve's camera through the plane before they refine it.
+// the 2D estimate (the weighted average of the strokes, in that camera's pixels), and the dry
+// curves it will connect to when it settles. On a sketch plane, strokes drawn in another camera
+// (the paper turned, the view moved) are mapped into the wet curve's camera through the plane
+// before they refine it.
 
 #include "skein/document/engine_data.h"
 #include "skein/geometry/plane.h"
@@ -35,6 +36,9 @@ struct WetCurve {
                                          // on a plane, later strokes may come from other views
   std::vector<StrokeSpan> spans;         // its strokes' times, oldest first
   geometry::StrokeEstimate<2> estimate;  // the averaged 2D curve, in the camera's pixels
+  // The dry curves it starts or ends tangentially at an end of, as its latest stroke found them
+  // (on its sketch surface): it connects to them when it settles (ink_service.h, settleWetCurve).
+  std::vector<document::Id> connectable;
 
   bool operator==(const WetCurve& o) const;
 };
