@@ -18,6 +18,8 @@ constexpr render::Color kPageBeneath{0.985f, 0.978f, 0.955f, 1.0f};  // a blank 
 constexpr render::Color kPageBack{0.88f, 0.86f, 0.82f, 1.0f};        // the back of a sheet
 constexpr render::Color kTornBack{0.91f, 0.87f, 0.83f, 1.0f};
 constexpr render::Color kShadow{0.0f, 0.0f, 0.0f, 0.18f};
+const render::RenderStyle
+    kCurveStyle;  // the curves of the page beneath, drawn as the renderer does
 
 double smooth(double t) {
   t = std::clamp(t, 0.0, 1.0);
@@ -87,6 +89,72 @@ PageFold foldPage(const Vec2& lo, const Vec2& hi, const Vec2& corner, const Vec2
   for (const Vec2& p : out.lifted) {
     out.flap.emplace_back(p - 2.0 * side(p) * n);
   }
+  return out;
+}
+
+std::vector<std::vector<Vec2>> clipToConvex(const std::vector<Vec2>& line,
+                                            const std::vector<Vec2>& convex) {
+  std::vector<std::vector<Vec2>> out;
+  if (convex.size() < 3 || line.size() < 2) {
+    return out;
+  }
+  // The polygon's turn: positive when counter-clockwise (y up), so "inside" is on its left.
+  double area = 0.0;
+  for (std::size_t i = 0; i < convex.size(); ++i) {
+    const Vec2& a = convex[i];
+    const Vec2& b = convex[(i + 1) % convex.size()];
+    area += a.x() * b.y() - b.x() * a.y();
+  }
+  const double turn = area >= 0.0 ? 1.0 : -1.0;
+  std::vector<Vec2> run;
+  const auto flush = [&out, &run] {
+    if (run.size() >= 2) {
+      out.push_back(run);
+    }
+    run.clear();
+  };
+  for (std::size_t k = 1; k < line.size(); ++k) {
+    // The segment's parameter range [t0, t1] inside every edge's half-plane (Cyrus-Beck).
+    const Vec2 p = line[k - 1];
+    const Vec2 d = line[k] - p;
+    double t0 = 0.0;
+    double t1 = 1.0;
+    for (std::size_t i = 0; i < convex.size() && t0 <= t1; ++i) {
+      const Vec2& a = convex[i];
+      const Vec2 e = convex[(i + 1) % convex.size()] - a;
+      const auto side = [&](const Vec2& q) {
+        return turn * (e.x() * (q - a).y() - e.y() * (q - a).x());
+      };
+      const double s0 = side(p);
+      const double ds = side(p + d) - s0;
+      if (ds == 0.0) {
+        if (s0 < 0.0) {
+          t0 = 2.0;  // parallel and outside
+        }
+        continue;
+      }
+      const double t = -s0 / ds;
+      if (ds > 0.0) {
+        t0 = std::max(t0, t);
+      } else {
+        t1 = std::min(t1, t);
+      }
+    }
+    if (t0 > t1) {
+      flush();
+      continue;
+    }
+    const Vec2 from = p + t0 * d;
+    if (run.empty() || t0 > 0.0) {
+      flush();
+      run.push_back(from);
+    }
+    run.push_back(p + t1 * d);
+    if (t1 < 1.0) {
+      flush();
+    }
+  }
+  flush();
   return out;
 }
 
@@ -398,6 +466,28 @@ PaperOverlay PaperMode::overlay(const view::Camera& camera, const DocumentContro
     const PageFold fold = foldPage({0, 0}, {w, h}, turn_->corner, turn_->pointer);
     if (!fold.lifted.empty()) {
       out.shapes.push_back({fold.lifted, kPageBeneath, true});
+      // The page beneath, where the sheet is lifted: its curves as it will open (the view it was
+      // left in, else this one). A flip or tear off the last page uncovers a new blank page.
+      const document::Document& d = doc.session().document();
+      const tools::sketchbook::Sketchbook book = tools::sketchbook::sketchbookOf(d);
+      const std::optional<int> beneath = turn_->action == PageAction::LeafBack
+                                             ? tools::sketchbook::pageBefore(book)
+                                             : tools::sketchbook::pageAfter(book);
+      if (beneath) {
+        const view::Camera seen =
+            tools::sketchbook::pageCamera(d, *beneath, camera).value_or(camera);
+        for (const document::Curve* c : tools::sketchbook::pageCurves(d, *beneath)) {
+          std::vector<Vec2> px;
+          px.reserve(c->points.size());
+          for (const Vec3& p : c->points) {
+            px.emplace_back(seen.project(p).head<2>());
+          }
+          for (std::vector<Vec2>& part : clipToConvex(px, fold.lifted)) {
+            out.shapes.push_back(
+                {std::move(part), kCurveStyle.curveColor, false, false, kCurveStyle.curveWidth});
+          }
+        }
+      }
       const bool tear = turn_->action == PageAction::Tear;
       out.shapes.push_back({fold.flap, tear ? kTornBack : kPageBack, true, false, 1.5f, true});
       out.shapes.push_back({fold.flap, {0.45f, 0.43f, 0.40f, 0.6f}, false, true, 1.0f, true});

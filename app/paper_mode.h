@@ -57,6 +57,11 @@ struct PageFold {
 };
 PageFold foldPage(const Vec2& lo, const Vec2& hi, const Vec2& corner, const Vec2& pointer);
 
+// The parts of the polyline `line` inside the convex polygon `convex` (either orientation), in
+// order: each a polyline of at least 2 points. Empty when `convex` has fewer than 3 points.
+std::vector<std::vector<Vec2>> clipToConvex(const std::vector<Vec2>& line,
+                                            const std::vector<Vec2>& convex);
+
 // What a page turn does when it completes.
 enum class PageAction { Flip, Tear, LeafBack, LeafForward };
 
@@ -95,7 +100,8 @@ class PaperMode {
   // True while a page turn or a rotation is animating, or a paper drag is under way.
   bool busy() const;
 
-  // The pin, the orientation indicator, the corners to grab, the page turn under way.
+  // The pin, the orientation indicator, the corners to grab, the page turn under way (with the
+  // curves of the page beneath it, as that page will open, where the sheet is lifted).
   PaperOverlay overlay(const view::Camera& camera, const DocumentController& doc) const;
 
  private:

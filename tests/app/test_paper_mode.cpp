@@ -14,8 +14,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <numbers>
 
 namespace skein::app {
@@ -190,6 +192,71 @@ TEST_F(PaperModeTest, APageOpensAsItWasLeft) {
   EXPECT_EQ(input_->viewCamera(), page1);
   input_->openPage(2);
   EXPECT_EQ(session().camera(), page2);
+}
+
+TEST_F(PaperModeTest, ThePageBeneathATurningPageShowsItsCurves) {
+  key('p');
+  key('r');
+  drag({300, 700}, {1300, 650}, 30);  // page 1: a long curve across the page
+  key('f');
+  wait(40);  // page 2, blank
+  // Turning page 2 back to page 1 (leaf back, from the bottom-left corner): where the sheet is
+  // lifted, page 1's curve shows, as page 1 will open.
+  key('b');
+  wait(12);  // mid-turn
+  const PaperOverlay overlay = input_->paperOverlay();
+  const render::RenderStyle style;
+  const document::Document& d = session().document();
+  const std::vector<const document::Curve*> page1 = tools::sketchbook::pageCurves(d, 1);
+  ASSERT_EQ(page1.size(), 1U);
+  const view::Camera seen =
+      tools::sketchbook::pageCamera(d, 1, input_->viewCamera()).value_or(input_->viewCamera());
+  std::vector<Vec2> truth;
+  for (const Vec3& p : page1[0]->points) {
+    truth.emplace_back(seen.project(p).head<2>());
+  }
+  const auto distanceToTruth = [&truth](const Vec2& q) {
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 1; i < truth.size(); ++i) {
+      const Vec2 e = truth[i] - truth[i - 1];
+      const double t = std::clamp((q - truth[i - 1]).dot(e) / e.squaredNorm(), 0.0, 1.0);
+      best = std::min(best, (truth[i - 1] + t * e - q).norm());
+    }
+    return best;
+  };
+  std::size_t points = 0;
+  for (const PaperShape& shape : overlay.shapes) {
+    if (shape.filled || shape.color != style.curveColor) {
+      continue;
+    }
+    for (const Vec2& q : shape.points) {
+      EXPECT_LT(distanceToTruth(q), 1e-6);
+      ++points;
+    }
+  }
+  EXPECT_GE(points, 2U);  // the turned corner uncovers part of the curve
+  wait(40);
+  EXPECT_EQ(tools::sketchbook::sketchbookOf(session().document()).current, 1);
+}
+
+TEST(ClipToConvex, KeepsThePartsInside) {
+  const std::vector<Vec2> square = {{0, 0}, {10, 0}, {10, 10}, {0, 10}};
+  // Across the square and out, back in and out again.
+  const std::vector<std::vector<Vec2>> parts =
+      clipToConvex({{-5, 5}, {5, 5}, {15, 5}, {15, 8}, {5, 8}, {5, 20}}, square);
+  ASSERT_EQ(parts.size(), 2U);
+  ASSERT_EQ(parts[0].size(), 3U);
+  EXPECT_LT((parts[0][0] - Vec2(0, 5)).norm(), 1e-12);
+  EXPECT_LT((parts[0][2] - Vec2(10, 5)).norm(), 1e-12);
+  ASSERT_EQ(parts[1].size(), 3U);
+  EXPECT_LT((parts[1][0] - Vec2(10, 8)).norm(), 1e-12);
+  EXPECT_LT((parts[1][1] - Vec2(5, 8)).norm(), 1e-12);
+  EXPECT_LT((parts[1][2] - Vec2(5, 10)).norm(), 1e-12);
+  // The other orientation, a line outside, and a degenerate polygon.
+  const std::vector<Vec2> clockwise(square.rbegin(), square.rend());
+  EXPECT_EQ(clipToConvex({{-5, 5}, {15, 5}}, clockwise).size(), 1U);
+  EXPECT_TRUE(clipToConvex({{-5, -5}, {15, -5}}, square).empty());
+  EXPECT_TRUE(clipToConvex({{-5, 5}, {15, 5}}, {{0, 0}, {1, 1}}).empty());
 }
 
 TEST(PageFold, FoldsTheCornerAlongTheBisector) {

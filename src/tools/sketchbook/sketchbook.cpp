@@ -55,8 +55,29 @@ nlohmann::json toJson(const Sketchbook& book) {
 
 std::optional<view::Camera> currentPageCamera(const document::Document& doc,
                                               const view::Camera& like) {
+  return pageCamera(doc, sketchbookOf(doc).current, like);
+}
+
+std::optional<int> pageAfter(const Sketchbook& book) {
+  const int at = book.position(book.current);
+  if (at < 0 || at + 1 >= static_cast<int>(book.pages.size())) {
+    return std::nullopt;
+  }
+  return book.pages[static_cast<std::size_t>(at) + 1];
+}
+
+std::optional<int> pageBefore(const Sketchbook& book) {
+  const int at = book.position(book.current);
+  if (at <= 0) {
+    return std::nullopt;
+  }
+  return book.pages[static_cast<std::size_t>(at) - 1];
+}
+
+std::optional<view::Camera> pageCamera(const document::Document& doc, int page,
+                                       const view::Camera& like) {
   const Sketchbook book = sketchbookOf(doc);
-  const auto it = book.views.find(book.current);
+  const auto it = book.views.find(page);
   if (it == book.views.end() || !view::isPaperCamera(like)) {
     return std::nullopt;
   }

@@ -70,6 +70,15 @@ std::vector<const document::Curve*> pageCurves(const document::Document& doc, in
 // camera.
 std::optional<view::Camera> currentPageCamera(const document::Document& doc,
                                               const view::Camera& like);
+// The same for page `page` of the book (any page, open or not).
+std::optional<view::Camera> pageCamera(const document::Document& doc, int page,
+                                       const view::Camera& like);
+
+// The page beneath the current one as it turns: the page after it, which a flip, a tear or a leaf
+// forward opens (nullopt: a flip or tear opens a new blank page), or, leafing back, the page before
+// it (nullopt on the first page).
+std::optional<int> pageAfter(const Sketchbook& book);
+std::optional<int> pageBefore(const Sketchbook& book);
 
 // Whether automatic paper rotation applies to a stroke drawn in `camera`: the book's automatic
 // rotation is on and the camera is the paper's (view::isPaperCamera). The one predicate that both
