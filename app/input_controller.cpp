@@ -1,6 +1,7 @@
 #include "input_controller.h"
 
 #include "skein/error.h"
+#include "skein/tools/ink/ink_service.h"
 #include "skein/view/framing.h"
 #include "skein/view/navigation.h"
 
@@ -166,6 +167,24 @@ void InputController::openPage(int number) {
 void InputController::tick(double clockMs) {
   if (drag_ == Drag::None) {
     paper_.tick(clockMs, camera_, document_);
+    settleInk(clockMs);
+  }
+}
+
+void InputController::settleInk(double clockMs) {
+  const session::Session& s = document_.session();
+  const document::EngineDataPtr state = s.document().toolState.find(tools::ink::kWetCurveKey);
+  const auto* wet = s.document().toolState.get<tools::ink::WetCurve>(tools::ink::kWetCurveKey);
+  if (wet == nullptr || wet->connectable.empty() || state == settleChecked_ || s.canRedo()) {
+    return;
+  }
+  const double at = document_.sessionTime(clockMs);
+  if (!tools::ink::wetCurveDriedBy(s.document(), at)) {
+    return;
+  }
+  settleChecked_ = state;  // checked once: it connects or it does not
+  if (tools::ink::settleWetCurve(s.document())) {
+    document_.submit(session::CommandEvent{"ink_dry", nlohmann::json::object(), at});
   }
 }
 

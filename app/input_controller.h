@@ -65,7 +65,9 @@ class InputController {
   void turnPage(PageAction action);
   // Opens page `number` of the sketchbook (page_leaf), shown as it was left.
   void openPage(int number);
-  // Advances paper mode's animations (page turns, the automatic rotation) to the input clock.
+  // Advances paper mode's animations (page turns, the automatic rotation) to the input clock, and
+  // records the settling of a wet curve that connects once it has dried (an ink_dry command), so
+  // that the connection shows when it happens rather than at the next event.
   void tick(double clockMs);
   // What paper mode draws over the frame (empty outside it).
   PaperOverlay paperOverlay() const { return paper_.overlay(camera_, document_); }
@@ -80,6 +82,9 @@ class InputController {
   double nowMs();
   // The fewest distinct positions the current tool takes in a stroke (1: it reads taps).
   std::size_t minStrokePositions() const;
+  // Submits ink_dry when the wet curve names curves to connect to and has dried by the session
+  // time of `clockMs` (not after an undo: the session then lets it dry unconnected).
+  void settleInk(double clockMs);
 
   DocumentController& document_;
   view::Camera camera_;
@@ -91,6 +96,7 @@ class InputController {
   double lastInputMs_ = 0.0;                   // the input clock at the latest input event
   double strokeStartMs_ = 0.0;                 // the input clock at the stroke's first sample
   double strokeSessionMs_ = 0.0;               // the same moment in session time
+  document::EngineDataPtr settleChecked_;      // the wet state settleInk() last found dried
 };
 
 }  // namespace skein::app

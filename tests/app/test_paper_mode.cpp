@@ -239,6 +239,24 @@ TEST_F(PaperModeTest, ThePageBeneathATurningPageShowsItsCurves) {
   EXPECT_EQ(tools::sketchbook::sketchbookOf(session().document()).current, 1);
 }
 
+TEST_F(PaperModeTest, ACurveThatConnectsSettlesWhenItDries) {
+  key('p');
+  key('r');  // no automatic rotation (its hold would keep the first stroke wet for 4.5 s)
+  drag({300, 500}, {800, 500}, 25);
+  wait(150);  // 2.4 s: c1 has dried (nothing is recorded for it: it connects to nothing)
+  EXPECT_EQ(commandsNamed("ink_dry"), 0U);
+  drag({803, 500}, {1300, 510}, 25);                 // from c1's end, on along it
+  ASSERT_EQ(session().document().curveCount(), 2U);  // wet: refinable, not yet connected
+  wait(40);
+  EXPECT_EQ(commandsNamed("ink_dry"), 0U);
+  wait(110);  // past its 1.5 s lapse: it settles, and the connection is recorded at once
+  EXPECT_EQ(commandsNamed("ink_dry"), 1U);
+  ASSERT_EQ(session().document().curveCount(), 1U);
+  EXPECT_EQ(session().document().layers[0].curves[0].strokes.size(), 2U);
+  wait(100);
+  EXPECT_EQ(commandsNamed("ink_dry"), 1U);  // once
+}
+
 TEST(ClipToConvex, KeepsThePartsInside) {
   const std::vector<Vec2> square = {{0, 0}, {10, 0}, {10, 10}, {0, 10}};
   // Across the square and out, back in and out again.

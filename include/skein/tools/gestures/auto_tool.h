@@ -65,8 +65,9 @@ class AutoTool final : public Tool {
   std::string_view name() const override { return "auto"; }
   // 2: ink strokes oversketch, repair and connect to dry curves. 3: a wet curve is refined from
   // another view of its plane (after the paper turned), and a first stroke in the paper holds
-  // through the automatic rotation's pause.
-  int version() const override { return 3; }
+  // through the automatic rotation's pause. 4: a new curve connects when it settles (dries), at
+  // its start or end or both, no longer at once.
+  int version() const override { return 4; }
   std::string label() const override { return "Auto (gestures + ink)"; }
   std::size_t minStrokePositions() const override { return 1; }  // a click is a tap
   std::vector<std::string> optionNames() const override { return {"point", "method"}; }

@@ -21,8 +21,9 @@ class InkTool final : public Tool {
   std::string_view name() const override { return "ink"; }
   // 2: strokes oversketch, repair and connect to dry curves. 3: a wet curve is refined from
   // another view of its plane (after the paper turned), and a first stroke in the paper holds
-  // through the automatic rotation's pause.
-  int version() const override { return 3; }
+  // through the automatic rotation's pause. 4: a new curve connects when it settles (dries), at
+  // its start or end or both, no longer at once.
+  int version() const override { return 4; }
   std::string label() const override { return "Ink (view plane)"; }
   std::vector<std::string> optionNames() const override { return {"point"}; }
   OptionsPtr parseOptions(const json::JsonReader& options) const override;

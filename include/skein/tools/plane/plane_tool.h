@@ -58,8 +58,9 @@ class PlaneTool final : public Tool {
   std::string_view name() const override { return "plane"; }
   // 2: strokes are inked (fitted, multi-stroke) instead of projected sample by sample. 3: a wet
   // curve is refined from another camera that sees the same plane well, and a first stroke in
-  // the paper camera holds through the automatic rotation's pause.
-  int version() const override { return 3; }
+  // the paper camera holds through the automatic rotation's pause. 4: a new curve connects when
+  // it settles (dries), at its start or end or both, no longer at once.
+  int version() const override { return 4; }
   std::string label() const override { return "Plane"; }
   std::vector<std::string> optionNames() const override { return {"plane"}; }
   OptionsPtr parseOptions(const json::JsonReader& options) const override;
@@ -81,8 +82,9 @@ class ViewPlaneTool final : public Tool {
   std::string_view name() const override { return "view_plane"; }
   // 2: strokes are inked (fitted, multi-stroke) instead of projected sample by sample. 3: a wet
   // curve is refined from another camera that sees the same plane well, and a first stroke in
-  // the paper camera holds through the automatic rotation's pause.
-  int version() const override { return 3; }
+  // the paper camera holds through the automatic rotation's pause. 4: a new curve connects when
+  // it settles (dries), at its start or end or both, no longer at once.
+  int version() const override { return 4; }
   std::string label() const override { return "View plane"; }
   std::vector<std::string> optionNames() const override { return {"point"}; }
   OptionsPtr parseOptions(const json::JsonReader& options) const override;
