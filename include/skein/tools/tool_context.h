@@ -42,7 +42,8 @@ struct StrokeOutcome {
   std::string detail;   // what it saw or did, one line
   SessionAction action = SessionAction::None;
   // Edits the session commits after the stroke's own edit, in order, each its own undo step (the
-  // ink service's automatic connection: the new curve, then the connection). Each is made for the
+  // ink service's connection of an untimed new curve: the new curve, then the connection; a timed
+  // one connects when it settles, see Session). Each is made for the
   // document as the edits before it leave it; ids of items the stroke's edit adds are known
   // (Document::peekId). Only with action None.
   std::vector<document::Edit> followUps;
