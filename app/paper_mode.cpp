@@ -149,7 +149,7 @@ std::vector<std::vector<Vec2>> clipToConvex(const std::vector<Vec2>& line,
       flush();
       run.push_back(from);
     }
-    run.push_back(p + t1 * d);
+    run.emplace_back(p + t1 * d);
     if (t1 < 1.0) {
       flush();
     }

@@ -6,7 +6,9 @@
 #include "skein/session/session.h"
 #include "skein/tools/ink/curve_join.h"
 #include "skein/tools/ink/ink_service.h"
+#include "skein/tools/ink/ink_tool.h"
 #include "skein/tools/ink/wet_curve.h"
+#include "skein/tools/tool_registry.h"
 
 #include "support/polyline_distance.h"
 #include "support/session_builders.h"
@@ -498,6 +500,54 @@ TEST(Connection, OneRollBackGivesTheUnconnectedResultASecondTheStateBeforeTheCur
   }
 }
 
+// Tool "fussy": a stroke dries the wet curve (as a tap does), and fails when nothing is wet.
+class FussyTool final : public Tool {
+ public:
+  std::string_view name() const override { return "fussy"; }
+  std::vector<std::string> optionNames() const override { return {}; }
+  OptionsPtr parseOptions(const json::JsonReader& /*options*/) const override {
+    return std::make_shared<ToolOptions>();
+  }
+  document::Edit apply(const ToolContext& context, const ToolRequest& /*request*/,
+                       StageTimes& /*stages*/) const override {
+    if (context.document.toolState.find(kWetCurveKey) == nullptr) {
+      throw InputError("fussy: expected a wet curve, found none");
+    }
+    return dryWetCurve(context.document);
+  }
+};
+
+TEST(Connection, AnEventThatFailsAfterTheCurveSettledLeavesTheSessionAsItWas) {
+  auto registry = std::make_shared<ToolRegistry>();
+  registry->add(std::make_unique<InkTool>());
+  registry->add(std::make_unique<FussyTool>());
+  session::Session s(session::SceneSpec{}, {}, registry);
+  s.apply(session::CameraEvent{kCamera, 0.0});
+  s.apply(inkStrokeEvent(arc(0.0, 0.5), 0.5, 1, 1000.0));
+  s.apply(command("ink_dry", 3000.0));
+  s.apply(inkStrokeEvent(arc(0.5, 1.0), 0.5, 2, 9000.0));
+  const document::Document before = s.document();
+  const std::size_t events = s.events().size();
+  // The fussy stroke dries c2, which settles (connects) first; made again for the settled
+  // document, the stroke fails: the settling is taken back.
+  session::StrokeEvent fussy = inkStrokeEvent(arc(0.2, 0.3), 0.0, 3, 9500.0);
+  fussy.tool = "fussy";
+  fussy.options = nlohmann::json::object();
+  EXPECT_THROW(s.apply(fussy), InputError);
+  EXPECT_EQ(s.document(), before);
+  EXPECT_EQ(s.events().size(), events);
+  // The undo steps are as they were: c2's step still makes it wet.
+  s.apply(command("undo", 9600.0));
+  EXPECT_EQ(s.document().curveCount(), 1U);
+  s.apply(command("redo", 9700.0));
+  EXPECT_EQ(s.document(), before);
+  ASSERT_NE(s.document().toolState.get<WetCurve>(kWetCurveKey), nullptr);
+  // It still settles when it dries.
+  s.apply(command("ink_dry", 9800.0));
+  EXPECT_EQ(s.document().curveCount(), 1U);
+  s.document().validate();
+}
+
 TEST(Connection, ANewCurveEndingTangentiallyAtACurvesEndConnects) {
   struct Case {
     const char* name;
@@ -643,6 +693,37 @@ TEST(CurveJoin, DecisionsInPixels) {
   EXPECT_DOUBLE_EQ(c->parameter, 700.0);
   // Leaving at 45 degrees: no connection.
   EXPECT_FALSE(findConnection(straight({702, 400}, {900, 600}), {line}));
+  // A curve connects at its start, its end, or both (two curves: a repair of them).
+  std::optional<StrokeJoin> k = findCurveConnection(straight({702, 400}, {900, 410}), {line});
+  ASSERT_TRUE(k);
+  EXPECT_TRUE(k->head && !k->tail && !k->reverseStroke && !k->repair);
+  k = findCurveConnection(straight({0, 405}, {98, 400}), {line});  // into the line's start
+  ASSERT_TRUE(k);
+  EXPECT_TRUE(!k->head && k->tail && !k->reverseStroke);
+  EXPECT_DOUBLE_EQ(k->tail->parameter, 100.0);
+  k = findCurveConnection(straight({900, 410}, {702, 400}), {line});  // into its end, backwards
+  ASSERT_TRUE(k);
+  EXPECT_TRUE(k->head && !k->tail && k->reverseStroke);
+  EXPECT_DOUBLE_EQ(k->head->parameter, 700.0);
+  SeenCurve after;  // a second line from (900, 400) to (1500, 400)
+  for (int x = 900; x <= 1500; x += 2) {
+    after.pixels.emplace_back(x, 400.0);
+    after.parameters.push_back(x);
+  }
+  for (const bool backwards : {false, true}) {
+    k = findCurveConnection(
+        backwards ? straight({898, 400}, {702, 400}) : straight({702, 400}, {898, 400}),
+        {line, after});
+    ASSERT_TRUE(k);
+    EXPECT_TRUE(k->repair);
+    EXPECT_EQ(k->target, 0U);  // the curve it starts with: the head, either way drawn
+    ASSERT_TRUE(k->head && k->tail);
+    EXPECT_EQ(k->head->curve, 0U);
+    EXPECT_EQ(k->tail->curve, 1U);
+    EXPECT_TRUE(k->head->forward && k->tail->forward);
+    EXPECT_EQ(k->reverseStroke, backwards);
+  }
+  EXPECT_FALSE(findCurveConnection(straight({400, 300}, {400, 200}), {line}));
   // Degenerate input: nothing, no crash.
   EXPECT_FALSE(findStrokeJoin({{1, 1}, {1, 1}}, {line}));
   EXPECT_FALSE(findConnection({{1, 1}}, {line}));
