@@ -177,4 +177,24 @@ TEST(AppWindow, AStrokeOverADryCurveOversketchesIt) {
       << replayed->timings().back().outcome.detail;
 }
 
+// Automatic connection in the real app: an arc, a tap that dries it, and a stroke from its end on
+// along the same circle; the new curve is wet (frame 92: two curves), and when it dries the app
+// records its settling (ink_dry) and it is connected: one curve of two strokes. The screenshots
+// of this script are in docs/ink.md.
+TEST(AppWindow, ACurveStartingAtACurvesEndConnectsWhenItDries) {
+  const fs::path dir = skein::testing::freshTestDir();
+  const AppRun run = runAppIn(
+      dir, "--input-script " + (fs::path(SKEIN_TEST_DATA_DIR) / "app_ink_connect.json").string() +
+               " --screenshot " + (dir / "connect.png").string() + " --journal " +
+               (dir / "ink.journal.jsonl").string());
+  ASSERT_EQ(run.exitCode, 0) << run.log;
+  const auto replayed = skein::io::replaySessionFile(dir / "ink.journal.jsonl");
+  ASSERT_EQ(replayed->document().curveCount(), 1U);
+  EXPECT_EQ(replayed->document().layers[0].curves[0].strokes.size(), 2U);
+  const auto* settle = std::get_if<skein::session::CommandEvent>(&replayed->events().back());
+  ASSERT_NE(settle, nullptr);
+  EXPECT_EQ(settle->name, "ink_dry");
+  EXPECT_TRUE(replayed->document().toolState.values().empty());
+}
+
 }  // namespace
