@@ -430,6 +430,9 @@ std::optional<document::Edit> connectionEdit(const document::Document& doc,
     return std::nullopt;
   }
   edit->label = "connect curves";
+  if (join->repair) {  // "c1 and c3": the curve kept, and the other one, joined into it
+    what = document::itemId(edit->replacements.front()) + " and " + edit->removals.front();
+  }
   edit->removals.push_back(curve.id);
   for (document::StateChange& s : document::clearStateReferring(doc, {curve.id})) {
     if (s.key != kWetCurveKey &&  // the curve has dried: nothing is wet
