@@ -2,6 +2,7 @@
 
 #include "skein/error.h"
 #include "skein/session/auto_tumble_events.h"
+#include "skein/tools/ink/ink_service.h"
 #include "skein/view/framing.h"
 #include "skein/view/navigation.h"
 
@@ -253,6 +254,24 @@ void InputController::tick(double clockMs) {
     return;
   }
   paper_.tick(clockMs, camera_, document_);
+  settleInk(clockMs);
+}
+
+void InputController::settleInk(double clockMs) {
+  const session::Session& s = document_.session();
+  const document::EngineDataPtr state = s.document().toolState.find(tools::ink::kWetCurveKey);
+  const auto* wet = s.document().toolState.get<tools::ink::WetCurve>(tools::ink::kWetCurveKey);
+  if (wet == nullptr || wet->connectable.empty() || state == settleChecked_ || s.canRedo()) {
+    return;
+  }
+  const double at = document_.sessionTime(clockMs);
+  if (!tools::ink::wetCurveDriedBy(s.document(), at)) {
+    return;
+  }
+  settleChecked_ = state;  // checked once: it connects or it does not
+  if (tools::ink::settleWetCurve(s.document())) {
+    document_.submit(session::CommandEvent{"ink_dry", nlohmann::json::object(), at});
+  }
 }
 
 void InputController::appendLift(const InputEvent& e) {

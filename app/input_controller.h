@@ -104,7 +104,9 @@ class InputController {
   // Opens page `number` of the sketchbook (page_leaf), shown as it was left.
   void openPage(int number);
   // Advances the auto-tumble (one camera event a call) and paper mode's animations (page turns,
-  // the automatic rotation) to the input clock.
+  // the automatic rotation) to the input clock, and records the settling of a wet curve that
+  // connects once it has dried (an ink_dry command), so that the connection shows when it
+  // happens rather than at the next event.
   void tick(double clockMs);
   // What paper mode draws over the frame (empty outside it).
   PaperOverlay paperOverlay() const { return paper_.overlay(camera_, document_); }
@@ -123,6 +125,9 @@ class InputController {
   void appendLift(const InputEvent& e);
   // The fewest distinct positions the current tool takes in a stroke (1: it reads taps).
   std::size_t minStrokePositions() const;
+  // Submits ink_dry when the wet curve names curves to connect to and has dried by the session
+  // time of `clockMs` (not after an undo: the session then lets it dry unconnected).
+  void settleInk(double clockMs);
 
   DocumentController& document_;
   view::Camera camera_;
@@ -137,6 +142,7 @@ class InputController {
   double strokeSessionMs_ = 0.0;               // the same moment in session time
   bool autoTumble_ = true;                     // auto-tumble on a new sketch surface
   std::deque<view::Camera> tumblePath_;        // the auto-tumble's cameras still to submit
+  document::EngineDataPtr settleChecked_;      // the wet state settleInk() last found dried
 };
 
 }  // namespace skein::app

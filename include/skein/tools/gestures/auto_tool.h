@@ -99,7 +99,8 @@ class AutoTool final : public Tool {
   // through the automatic rotation's pause. 4: the axis widget chooses a 3D method (auto.method)
   // that the design strokes use, with the 0.2 fallback; a lasso over crossing curves tightens
   // them; a scratch-out over the widget erases only the widget. 5: cusps measured across a gap
-  // and flicks without a cut-short last interval (mouse-rate strokes).
+  // and flicks without a cut-short last interval (mouse-rate strokes); a new curve connects when
+  // it settles (dries), at its start or end or both, no longer at once.
   int version() const override { return 5; }
   std::string label() const override { return "Auto (gestures + ink)"; }
   std::size_t minStrokePositions() const override { return 1; }  // a click is a tap

@@ -60,7 +60,8 @@ class PlaneTool final : public Tool {
   // 2: strokes are inked (fitted, multi-stroke) instead of projected sample by sample. 3: a wet
   // curve is refined from another camera that sees the same plane well, and a first stroke in
   // the paper camera holds through the automatic rotation's pause. 4: stroke ends snap to the
-  // crossings of the other curves with the plane (methods3d/crossing_snap.h).
+  // crossings of the other curves with the plane (methods3d/crossing_snap.h); a new curve
+  // connects when it settles (dries), at its start or end or both, no longer at once.
   int version() const override { return 4; }
   std::string label() const override { return "Plane"; }
   std::vector<std::string> optionNames() const override { return {"plane"}; }
@@ -86,8 +87,9 @@ class ViewPlaneTool final : public Tool {
   std::string_view name() const override { return "view_plane"; }
   // 2: strokes are inked (fitted, multi-stroke) instead of projected sample by sample. 3: a wet
   // curve is refined from another camera that sees the same plane well, and a first stroke in
-  // the paper camera holds through the automatic rotation's pause.
-  int version() const override { return 3; }
+  // the paper camera holds through the automatic rotation's pause. 4: a new curve connects when
+  // it settles (dries), at its start or end or both, no longer at once.
+  int version() const override { return 4; }
   std::string label() const override { return "View plane"; }
   std::vector<std::string> optionNames() const override { return {"point"}; }
   OptionsPtr parseOptions(const json::JsonReader& options) const override;
