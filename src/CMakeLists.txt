@@ -76,6 +76,7 @@ skein_area(tools
           tools/gestures/gesture_recognizer.cpp tools/gestures/auto_tool.cpp
           tools/sketchbook/sketchbook.cpp tools/sketchbook/sketchbook_tool.cpp
           tools/methods3d/surface_preview.cpp tools/methods3d/first_stroke.cpp
+          tools/methods3d/two_curve_ink.cpp
           tools/methods3d/extrusion.cpp tools/methods3d/ortho_plane_tool.cpp
           tools/methods3d/ortho_extrude_tool.cpp tools/methods3d/oblique_extrude_tool.cpp
           tools/methods3d/symmetric_tool.cpp tools/methods3d/epipolar_tool.cpp

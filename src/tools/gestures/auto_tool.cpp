@@ -198,23 +198,33 @@ OptionsPtr AutoTool::parseOptions(const json::JsonReader& reader) const {
 
 namespace {
 
-// A stroke of the epipolar method: the first of a pair, or the second, which gives the symmetric
-// pair (no view change since the first) or the two-view curve (after one).
+// The epipolar method of auto: each of the two curves multi-stroke inked (2D curves of
+// "auto.epipolar"); the second gives the symmetric pair about x = 0 (no view change since the
+// first curve) or the two-view curve (after one).
+methods3d::TwoCurveMethod autoEpipolarMethod(std::string_view tool) {
+  const view::EpipolarOptions epipolar = methods3d::withDepthSmoothing(4.0);
+  methods3d::TwoCurveMethod m =
+      methods3d::twoViewMethod("auto.epipolar", kAutoFirstKey, tool, epipolar, 300);
+  m.refuseSecond = [](const view::Camera& /*firstCamera*/, const view::Camera& /*camera*/) {
+    return std::optional<std::string>();
+  };
+  const methods3d::TwoCurveMethod symmetric = methods3d::symmetricMethod(
+      view::defaultSymmetryPlane(), "auto.epipolar", kAutoFirstKey, tool, epipolar, 300);
+  const methods3d::TwoCurveMethod twoView = m;
+  m.build = [symmetric, twoView](const methods3d::FirstStroke& first,
+                                 const methods3d::FirstStroke& second, StrokeOutcome* outcome) {
+    return first.drawn.camera == second.drawn.camera ? symmetric.build(first, second, outcome)
+                                                     : twoView.build(first, second, outcome);
+  };
+  return m;
+}
+
+// A stroke of the epipolar method.
 document::Edit epipolarStroke(const ToolContext& context, const ToolRequest& request,
                               std::string_view tool, StrokeOutcome& outcome) {
-  const auto* first = context.document.toolState.get<methods3d::FirstStroke>(kAutoFirstKey);
-  const geometry::CurveFitOptions fit = methods3d::twoCurveFitOptions();
-  const view::EpipolarOptions epipolar = methods3d::withDepthSmoothing(4.0);
   const ToolRequest r{request.stroke, request.options, request.layer, &outcome};
-  if (first == nullptr) {
-    outcome.detail = "epipolar: first stroke";
-    return methods3d::firstStrokeEdit(context, r, kAutoFirstKey, "auto first stroke", fit);
-  }
-  if (first->drawn.camera == context.camera) {
-    return methods3d::symmetricPairEdit(context, r, *first, view::defaultSymmetryPlane(), tool,
-                                        kAutoFirstKey, epipolar, 300, fit);
-  }
-  return methods3d::twoViewEdit(context, r, *first, tool, kAutoFirstKey, epipolar, 300, fit);
+  return methods3d::twoCurveStroke(context, r, autoEpipolarMethod(tool),
+                                   methods3d::twoCurveInkOptions());
 }
 
 }  // namespace
@@ -234,7 +244,8 @@ document::Edit AutoTool::apply(const ToolContext& context, const ToolRequest& re
   outcome.detail = g.reason;
   switch (g.kind) {
     case GestureKind::Tap:
-      return ink::dryWetCurve(context.document);
+      // Dries the wet curve; a curve of the epipolar method becomes its pending first curve.
+      return methods3d::dryTwoCurveInk(context.document, autoEpipolarMethod(name()));
     case GestureKind::RollCounterClockwise:
       outcome.action = SessionAction::Undo;
       return {};

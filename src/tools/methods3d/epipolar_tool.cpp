@@ -21,36 +21,62 @@ std::string viewUnchanged() {
          "from another view (turn the camera first, or undo the first stroke)";
 }
 
+// The model's curves (not the 2D curves being inked).
 std::vector<Polyline3> documentCurves(const document::Document& doc) {
   std::vector<Polyline3> out;
   for (const document::Layer& layer : doc.layers) {
     for (const document::Curve& c : layer.curves) {
-      out.push_back(c.points);
+      if (!isTwoCurveInk(c)) {
+        out.push_back(c.points);
+      }
     }
   }
   return out;
 }
 
+TwoCurveMethod toolMethod(const EpipolarTool& tool) {
+  return twoViewMethod(std::string(tool.name()), kEpipolarFirstKey, tool.name(), tool.epipolar,
+                       tool.samples);
+}
+
 }  // namespace
 
-document::Edit twoViewEdit(const ToolContext& context, const ToolRequest& request,
-                           const FirstStroke& first, std::string_view tool, const std::string& key,
-                           const view::EpipolarOptions& epipolar, int samples,
-                           const geometry::CurveFitOptions& fit) {
-  const geometry::BSpline2 second = fitStroke(request.stroke, fit);
+document::Curve twoViewCurve(const FirstStroke& first, const FirstStroke& second,
+                             std::string_view tool, const view::EpipolarOptions& epipolar,
+                             int samples, StrokeOutcome* outcome) {
   const view::TwoViewCurve curve = view::reconstructTwoView(
-      first.drawn.camera, first.fitted, context.camera, second, epipolar, samples);
-  if (request.outcome != nullptr) {
-    request.outcome->detail = reconstructionDetail("two-view curve", curve.stats);
+      first.drawn.camera, first.fitted, second.drawn.camera, second.fitted, epipolar, samples);
+  if (outcome != nullptr) {
+    outcome->detail = reconstructionDetail("two-view curve", curve.stats);
   }
-  document::Edit edit;
-  edit.label = "epipolar curve";
-  edit.additions.push_back(
-      {request.layer, 0,
-       reconstructedCurve(curve.curve, {first.drawn, drawnStroke(context, request)}, tool,
-                          "epipolar")});
-  edit.stateChanges.push_back({key, nullptr});
-  return edit;
+  std::vector<document::DrawnStroke> strokes = strokesOf(first);
+  for (document::DrawnStroke& s : strokesOf(second)) {
+    strokes.push_back(std::move(s));
+  }
+  return reconstructedCurve(curve.curve, std::move(strokes), tool, "epipolar");
+}
+
+TwoCurveMethod twoViewMethod(const std::string& inkTool, const std::string& key,
+                             std::string_view tool, const view::EpipolarOptions& epipolar,
+                             int samples) {
+  TwoCurveMethod m;
+  m.inkTool = inkTool;
+  m.key = key;
+  m.what = "epipolar";
+  m.refuseSecond = [](const view::Camera& firstCamera,
+                      const view::Camera& camera) -> std::optional<std::string> {
+    if (firstCamera == camera) {
+      return viewUnchanged();
+    }
+    return std::nullopt;
+  };
+  const std::string curveTool(tool);
+  m.build = [curveTool, epipolar, samples](const FirstStroke& first, const FirstStroke& second,
+                                           StrokeOutcome* outcome) {
+    return std::vector<document::Curve>{
+        twoViewCurve(first, second, curveTool, epipolar, samples, outcome)};
+  };
+  return m;
 }
 
 OptionsPtr EpipolarTool::parseOptions(const json::JsonReader& options) const {
@@ -68,8 +94,8 @@ std::optional<std::string> EpipolarTool::poll(const ToolContext& context) const 
 
 std::vector<Polyline3> EpipolarTool::guides(const ToolContext& context,
                                             const ToolOptions& /*options*/) const {
-  const FirstStroke* first = pending(context.document);
-  if (first == nullptr) {
+  const std::optional<FirstStroke> first = firstCurve(context.document, toolMethod(*this));
+  if (!first) {
     return {};
   }
   std::vector<Polyline3> out;
@@ -91,24 +117,20 @@ std::vector<Polyline3> EpipolarTool::guides(const ToolContext& context,
 document::Edit EpipolarTool::apply(const ToolContext& context, const ToolRequest& request,
                                    StageTimes& stages) const {
   const auto start = std::chrono::steady_clock::now();
-  const FirstStroke* first = pending(context.document);
-  if (first == nullptr) {
-    document::Edit edit =
-        firstStrokeEdit(context, request, kEpipolarFirstKey, "epipolar first stroke", fit);
-    stages.emplace_back(
-        "fit", std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-                   .count());
-    return edit;
-  }
-  if (first->drawn.camera == context.camera) {
-    throw InputError(viewUnchanged());
-  }
-  document::Edit edit =
-      twoViewEdit(context, request, *first, name(), kEpipolarFirstKey, epipolar, samples, fit);
+  document::Edit edit = twoCurveStroke(context, request, toolMethod(*this), ink);
   stages.emplace_back(
-      "reconstruct",
+      "ink",
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
   return edit;
+}
+
+std::vector<CommandSpec> EpipolarTool::commands() const {
+  return {{"epipolar_dry", {}, "dry the wet curve of the pair now (the tap gesture)"}};
+}
+
+document::Edit EpipolarTool::command(const ToolContext& context, const std::string& /*name*/,
+                                     const json::JsonReader& /*args*/) const {
+  return dryTwoCurveInk(context.document, toolMethod(*this));
 }
 
 std::unique_ptr<StrokeOperation> EpipolarTool::begin(const ToolContext& context,
@@ -118,21 +140,24 @@ std::unique_ptr<StrokeOperation> EpipolarTool::begin(const ToolContext& context,
   auto onViewPlane = [camera, depth](const Vec2& px) -> std::optional<Vec3> {
     return pixelInWorld(camera, px, depth);
   };
-  const FirstStroke* first = pending(context.document);
-  if (first == nullptr) {
+  const std::optional<FirstStroke> first = firstCurve(context.document, toolMethod(*this));
+  if (!first) {
     return surfacePreviewOperation(*this, context, std::move(start), onViewPlane, {},
-                                   "epipolar: first stroke; turn the view and draw it again");
+                                   "epipolar: first curve; turn the view and draw it again");
   }
   if (first->drawn.camera == camera) {
     return surfacePreviewOperation(*this, context, std::move(start), onViewPlane, {},
-                                   viewUnchanged());
+                                   pending(context.document) != nullptr
+                                       ? viewUnchanged()
+                                       : "epipolar: first curve; refine it, or turn the "
+                                         "view and draw it again");
   }
   const geometry::Polyline2 firstPx = fittedPolyline(first->fitted);
   std::vector<PreviewCurve> fixed;
   for (Polyline3& line : guides(context, *start.options)) {
     fixed.push_back({std::move(line), PreviewRole::Guide});
   }
-  std::string message = "epipolar: draw the first stroke's curve from this view";
+  std::string message = "epipolar: draw the first curve from this view";
   try {
     for (const geometry::CurveCrossing& c : view::strokeSurfaceCrossings(
              first->drawn.camera, firstPx, documentCurves(context.document))) {

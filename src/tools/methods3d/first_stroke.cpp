@@ -7,7 +7,14 @@ namespace skein::tools::methods3d {
 
 bool FirstStroke::operator==(const FirstStroke& o) const {
   return drawn == o.drawn && layer == o.layer && fitted.degree == o.fitted.degree &&
-         fitted.knots == o.fitted.knots && fitted.controlPoints == o.fitted.controlPoints;
+         fitted.knots == o.fitted.knots && fitted.controlPoints == o.fitted.controlPoints &&
+         later == o.later && built == o.built;
+}
+
+std::vector<document::DrawnStroke> strokesOf(const FirstStroke& curve) {
+  std::vector<document::DrawnStroke> out{curve.drawn};
+  out.insert(out.end(), curve.later.begin(), curve.later.end());
+  return out;
 }
 
 nlohmann::json toJson(const FirstStroke& first) {
@@ -19,6 +26,8 @@ nlohmann::json toJson(const FirstStroke& first) {
   return {{"camera_eye", {c.eye.x(), c.eye.y(), c.eye.z()}},
           {"camera_target", {c.target.x(), c.target.y(), c.target.z()}},
           {"samples", first.drawn.stroke.points.size()},
+          {"strokes", 1 + first.later.size()},
+          {"built", first.built},
           {"layer", first.layer},
           {"fitted_control_points_px", points}};
 }

@@ -17,6 +17,12 @@ const FirstStroke* pending(const document::Document& doc) {
   return doc.toolState.get<FirstStroke>(kSymmetricFirstKey);
 }
 
+// The tool's method about `plane` (the parts that need no plane: any).
+TwoCurveMethod toolMethod(const SymmetricTool& tool, const geometry::Plane& plane) {
+  return symmetricMethod(plane, std::string(tool.name()), kSymmetricFirstKey, tool.name(),
+                         tool.epipolar, tool.samples);
+}
+
 std::string viewChanged() {
   return "symmetric: the view changed since the first stroke; expected its mirror image drawn "
          "in the same view (undo the first stroke to start again in this view)";
@@ -24,26 +30,41 @@ std::string viewChanged() {
 
 }  // namespace
 
-document::Edit symmetricPairEdit(const ToolContext& context, const ToolRequest& request,
-                                 const FirstStroke& first, const geometry::Plane& plane,
-                                 std::string_view tool, const std::string& key,
-                                 const view::EpipolarOptions& epipolar, int samples,
-                                 const geometry::CurveFitOptions& fit) {
-  const geometry::BSpline2 second = fitStroke(request.stroke, fit);
-  const view::SymmetricCurves pair =
-      view::reconstructSymmetric(context.camera, first.fitted, second, plane, epipolar, samples);
-  if (request.outcome != nullptr) {
-    request.outcome->detail = reconstructionDetail("symmetric pair", pair.stats);
+std::vector<document::Curve> symmetricPairCurves(const FirstStroke& first,
+                                                 const FirstStroke& second,
+                                                 const geometry::Plane& plane,
+                                                 std::string_view tool,
+                                                 const view::EpipolarOptions& epipolar, int samples,
+                                                 StrokeOutcome* outcome) {
+  const view::SymmetricCurves pair = view::reconstructSymmetric(
+      first.drawn.camera, first.fitted, second.fitted, plane, epipolar, samples);
+  if (outcome != nullptr) {
+    outcome->detail = reconstructionDetail("symmetric pair", pair.stats);
   }
-  document::Edit edit;
-  edit.label = "symmetric pair";
-  edit.additions.push_back(
-      {request.layer, 0, reconstructedCurve(pair.curve, {first.drawn}, tool, "symmetric")});
-  edit.additions.push_back(
-      {request.layer, 0,
-       reconstructedCurve(pair.mirror, {drawnStroke(context, request)}, tool, "symmetric")});
-  edit.stateChanges.push_back({key, nullptr});
-  return edit;
+  return {reconstructedCurve(pair.curve, strokesOf(first), tool, "symmetric"),
+          reconstructedCurve(pair.mirror, strokesOf(second), tool, "symmetric")};
+}
+
+TwoCurveMethod symmetricMethod(const geometry::Plane& plane, const std::string& inkTool,
+                               const std::string& key, std::string_view tool,
+                               const view::EpipolarOptions& epipolar, int samples) {
+  TwoCurveMethod m;
+  m.inkTool = inkTool;
+  m.key = key;
+  m.what = "symmetric";
+  m.refuseSecond = [](const view::Camera& firstCamera,
+                      const view::Camera& camera) -> std::optional<std::string> {
+    if (!(firstCamera == camera)) {
+      return viewChanged();
+    }
+    return std::nullopt;
+  };
+  const std::string curveTool(tool);
+  m.build = [plane, curveTool, epipolar, samples](
+                const FirstStroke& first, const FirstStroke& second, StrokeOutcome* outcome) {
+    return symmetricPairCurves(first, second, plane, curveTool, epipolar, samples, outcome);
+  };
+  return m;
 }
 
 SymmetricOptions parseSymmetricOptions(const json::JsonReader& options) {
@@ -71,8 +92,10 @@ std::vector<ToolPreset> SymmetricTool::presets(const ToolContext& /*context*/) c
 }
 
 std::optional<std::string> SymmetricTool::poll(const ToolContext& context) const {
-  const FirstStroke* first = pending(context.document);
-  if (first != nullptr && !(first->drawn.camera == context.camera)) {
+  // A stroke in another view would end a first curve being inked and be its mirror: refused too.
+  const std::optional<FirstStroke> first =
+      firstCurve(context.document, toolMethod(*this, geometry::Plane{}));
+  if (first && !(first->drawn.camera == context.camera)) {
     return viewChanged();
   }
   return std::nullopt;
@@ -84,7 +107,8 @@ std::vector<Polyline3> SymmetricTool::guides(const ToolContext& context,
   const geometry::BoundingBox box = context.scene.bounds();
   const double halfSize = box.empty() ? 1.0 : 0.6 * box.diagonal();
   std::vector<Polyline3> out = geometry::gridOnPlane(plane, plane.point, halfSize, 4);
-  if (const FirstStroke* first = pending(context.document)) {
+  if (const std::optional<FirstStroke> first =
+          firstCurve(context.document, toolMethod(*this, plane))) {
     const geometry::Polyline2 px = fittedPolyline(first->fitted);
     out.push_back(
         pixelsInWorld(first->drawn.camera, {px.begin(), px.end()}, first->drawn.camera.target));
@@ -96,27 +120,25 @@ document::Edit SymmetricTool::apply(const ToolContext& context, const ToolReques
                                     StageTimes& stages) const {
   const auto start = std::chrono::steady_clock::now();
   const geometry::Plane& plane = optionsAs<SymmetricOptions>(request.options).plane;
-  const FirstStroke* first = pending(context.document);
-  if (first == nullptr) {
-    // Fails now, not at the second stroke, when the view looks along the plane normal.
+  if (pending(context.document) == nullptr) {
+    // Fails now, not at the mirror, when the view looks along the plane normal.
     const std::vector<Vec2> px = request.stroke.distinctPositions();
     view::recedingLines(context.camera, geometry::Polyline2(px.begin(), px.end()), plane);
-    document::Edit edit =
-        firstStrokeEdit(context, request, kSymmetricFirstKey, "symmetric first stroke", fit);
-    stages.emplace_back(
-        "fit", std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-                   .count());
-    return edit;
   }
-  if (!(first->drawn.camera == context.camera)) {
-    throw InputError(viewChanged());
-  }
-  document::Edit edit = symmetricPairEdit(context, request, *first, plane, name(),
-                                          kSymmetricFirstKey, epipolar, samples, fit);
+  document::Edit edit = twoCurveStroke(context, request, toolMethod(*this, plane), ink);
   stages.emplace_back(
-      "reconstruct",
+      "ink",
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
   return edit;
+}
+
+std::vector<CommandSpec> SymmetricTool::commands() const {
+  return {{"symmetric_dry", {}, "dry the wet curve of the pair now (the tap gesture)"}};
+}
+
+document::Edit SymmetricTool::command(const ToolContext& context, const std::string& /*name*/,
+                                      const json::JsonReader& /*args*/) const {
+  return dryTwoCurveInk(context.document, toolMethod(*this, geometry::Plane{}));
 }
 
 std::unique_ptr<StrokeOperation> SymmetricTool::begin(const ToolContext& context,
@@ -127,10 +149,10 @@ std::unique_ptr<StrokeOperation> SymmetricTool::begin(const ToolContext& context
   auto onViewPlane = [camera, depth](const Vec2& px) -> std::optional<Vec3> {
     return pixelInWorld(camera, px, depth);
   };
-  const FirstStroke* first = pending(context.document);
-  if (first == nullptr) {
+  const std::optional<FirstStroke> first = firstCurve(context.document, toolMethod(*this, plane));
+  if (!first) {
     return surfacePreviewOperation(*this, context, std::move(start), onViewPlane, {},
-                                   "symmetric: first stroke; draw its mirror image next");
+                                   "symmetric: first curve; draw its mirror image next");
   }
   if (!(first->drawn.camera == camera)) {
     return surfacePreviewOperation(*this, context, std::move(start), onViewPlane, {},
@@ -140,7 +162,9 @@ std::unique_ptr<StrokeOperation> SymmetricTool::begin(const ToolContext& context
   std::vector<PreviewCurve> fixed;
   fixed.push_back(
       {pixelsInWorld(camera, {firstPx.begin(), firstPx.end()}, depth), PreviewRole::Construction});
-  std::string message = "symmetric: draw the mirror image of the first stroke";
+  std::string message = pending(context.document) != nullptr
+                            ? "symmetric: draw the mirror image of the first curve"
+                            : "symmetric: refine the first curve, or draw its mirror image";
   try {
     const view::RecedingLines lines = view::recedingLines(camera, firstPx, plane);
     for (const view::ImageLine& line : lines.lines) {

@@ -22,7 +22,7 @@
 namespace skein::tools::gestures {
 
 inline constexpr const char* kSelectionKey = "auto.selection";
-// The pending first stroke of the epipolar method (a methods3d::FirstStroke).
+// The pending first curve of the epipolar method (a methods3d::FirstStroke), once its ink dried.
 inline constexpr const char* kAutoFirstKey = "auto.first";
 inline constexpr const char* kSurfaceChoiceKey = "auto.surface_choice";
 
@@ -66,8 +66,9 @@ class AutoTool final : public Tool {
   // 2: ink strokes oversketch, repair and connect to dry curves. 3: a wet curve is refined from
   // another view of its plane (after the paper turned), and a first stroke in the paper holds
   // through the automatic rotation's pause. 4: cusps measured across a gap and flicks without a
-  // cut-short last interval (mouse-rate strokes).
-  int version() const override { return 4; }
+  // cut-short last interval (mouse-rate strokes). 5: "method": "epipolar" inks each curve of a
+  // pair with several strokes (timed sessions refine and dry; a tap dries).
+  int version() const override { return 5; }
   std::string label() const override { return "Auto (gestures + ink)"; }
   std::size_t minStrokePositions() const override { return 1; }  // a click is a tap
   std::vector<std::string> optionNames() const override { return {"point", "method"}; }

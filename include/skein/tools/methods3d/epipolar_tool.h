@@ -1,10 +1,12 @@
 #pragma once
 // ILoveSketch's two-view epipolar method (Fig. 11): a curve drawn in one view, then the same
 // curve drawn from another view, give the 3D curve where the two stroke surfaces meet
-// (view::reconstructTwoView). The first stroke and its camera are tool state ("epipolar.first")
-// until the second arrives; each stroke is its own undo step.
+// (view::reconstructTwoView). Each curve is multi-stroke inked in its view (two_curve_ink.h); the
+// first curve and its camera are tool state ("epipolar.first") from when its ink dries until the
+// second curve dries; each stroke is its own undo step.
 
 #include "skein/tools/methods3d/first_stroke.h"
+#include "skein/tools/methods3d/two_curve_ink.h"
 #include "skein/tools/tool.h"
 #include "skein/view/epipolar_geometry.h"
 
@@ -16,23 +18,33 @@ inline constexpr const char* kEpipolarFirstKey = "epipolar.first";
 // Options of "epipolar": none.
 struct EpipolarToolOptions final : ToolOptions {};
 
-// The edit of a second stroke drawn with context.camera (another view than the first's) along the
-// curve of `first`: the curve of `tool`, type "epipolar", with both strokes, added to the
-// request's layer, and the state `key` cleared; the outcome's detail counts the sample fates.
-// Throws InputError like view::reconstructTwoView, or when the stroke cannot be fitted.
-document::Edit twoViewEdit(const ToolContext& context, const ToolRequest& request,
-                           const FirstStroke& first, std::string_view tool, const std::string& key,
-                           const view::EpipolarOptions& epipolar, int samples,
-                           const geometry::CurveFitOptions& fit);
+// The two-view curve from the inked first curve and the same curve drawn from another view
+// (second.drawn.camera): the curve of `tool`, type "epipolar", with both curves' strokes; the
+// outcome's detail (when given) counts the sample fates. Throws InputError like
+// view::reconstructTwoView.
+document::Curve twoViewCurve(const FirstStroke& first, const FirstStroke& second,
+                             std::string_view tool, const view::EpipolarOptions& epipolar,
+                             int samples, StrokeOutcome* outcome);
 
-// Tool "epipolar". The first stroke's edit only sets the state; the second, drawn after a camera
-// change, adds the curve (type "epipolar", both strokes) and clears the state. Its preview shows
-// the epipolar lines through the first stroke's end points and the points where existing curves
-// cross the first stroke's surface (one-point Construction curves).
+// The two-view method for two_curve_ink.h: 2D curves of `inkTool`, pending first curve under
+// `key`, the curve of `tool`; a second curve in the first curve's view is refused.
+TwoCurveMethod twoViewMethod(const std::string& inkTool, const std::string& key,
+                             std::string_view tool, const view::EpipolarOptions& epipolar,
+                             int samples);
+
+// Tool "epipolar". The strokes of the first curve ink it (refining it while wet); once it dries
+// it is the pending first curve; the first stroke of the second curve, drawn after a camera
+// change, adds the 3D curve (type "epipolar", both curves' strokes) and each stroke refining the
+// second curve while wet rebuilds it in place; when it dries the state is cleared. Its preview
+// shows the epipolar lines through the first curve's end points and the points where existing
+// curves cross the first curve's surface (one-point Construction curves). Command
+// "epipolar_dry" dries the wet curve now (a tap).
 class EpipolarTool final : public Tool {
  public:
   std::string_view name() const override { return "epipolar"; }
   std::string label() const override { return "Two-view epipolar"; }
+  // 2: each of the two curves is multi-stroke inked (timed sessions refine and dry).
+  int version() const override { return 2; }
   std::vector<std::string> optionNames() const override { return {}; }
   OptionsPtr parseOptions(const json::JsonReader& options) const override;
   // Refuses a second stroke in the first stroke's view (no baseline: no depth).
@@ -43,13 +55,16 @@ class EpipolarTool final : public Tool {
                        StageTimes& stages) const override;
   std::unique_ptr<StrokeOperation> begin(const ToolContext& context,
                                          StrokeStart start) const override;
+  std::vector<CommandSpec> commands() const override;
+  document::Edit command(const ToolContext& context, const std::string& name,
+                         const json::JsonReader& args) const override;
 
   // Matching and conditioning (docs/methods3d.md), with depths smoothed over 4 px of the stroke
   // (a local regression weighted by conditioning): it halves the error that the fit's 0.5 px
   // deviations cause where the strokes run near their epipolar lines.
   view::EpipolarOptions epipolar = withDepthSmoothing(4.0);
-  int samples = 300;  // fitted strokes are sampled at this many parameters
-  geometry::CurveFitOptions fit = twoCurveFitOptions();  // each stroke's fit, pixels
+  int samples = 300;                           // fitted strokes are sampled at this many parameters
+  ink::InkOptions ink = twoCurveInkOptions();  // each curve's inking (fit, averaging), pixels
 };
 
 }  // namespace skein::tools::methods3d

@@ -1,7 +1,8 @@
 #pragma once
-// The first stroke of a two-curve method (symmetric, epipolar), kept in the document's tool state
-// until the second stroke arrives: the stroke as drawn with its camera, its fitted curve in that
-// camera's pixels, and the layer it was drawn for.
+// The first curve of a two-curve method (symmetric, epipolar), kept in the document's tool state
+// from when its ink dries until the pair is done: its strokes as drawn with their camera, the
+// inked 2D curve in that camera's pixels, and the layer it was drawn for. The same struct is the
+// data of a 2D curve being inked (two_curve_ink.h).
 
 #include "skein/document/document.h"
 #include "skein/document/edit.h"
@@ -17,12 +18,19 @@
 namespace skein::tools::methods3d {
 
 struct FirstStroke {
-  document::DrawnStroke drawn;  // the samples and the camera they were drawn in
-  geometry::BSpline2 fitted;    // geometry::fitCurve of the distinct samples, pixels
+  document::DrawnStroke drawn;  // the curve's first stroke and the camera all its strokes share
+  geometry::BSpline2 fitted;    // the inked curve (the strokes' weighted average), pixels
   std::string layer;            // the target layer of the first stroke
+  std::vector<document::DrawnStroke> later;  // the curve's later (refining) strokes, oldest first
+  // While the second curve is wet: the 3D curves built from this one and it, replaced in place
+  // as more strokes refine it (empty otherwise).
+  std::vector<document::Id> built;
 
   bool operator==(const FirstStroke& o) const;
 };
+
+// Every stroke of the curve, oldest first: drawn, then later.
+std::vector<document::DrawnStroke> strokesOf(const FirstStroke& curve);
 
 // The default epipolar options with depthSmoothingPx = px.
 inline view::EpipolarOptions withDepthSmoothing(double px) {
