@@ -3,7 +3,8 @@ skein_add_test(test_tools
 
 # The 3D curve method tools of issue 7 (ortho_plane, extrusions, symmetric, epipolar).
 skein_add_test(test_methods3d_tools
-  SOURCES methods3d/test_sketch_surface_tools.cpp methods3d/test_two_curve_tools.cpp)
+  SOURCES methods3d/test_sketch_surface_tools.cpp methods3d/test_two_curve_tools.cpp
+          methods3d/test_two_curve_ink.cpp)
 
 # The gesture recognizer, against the committed corpus (tests/data/gestures) and unit cases.
 skein_add_test(test_gestures
