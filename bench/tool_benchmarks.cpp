@@ -191,6 +191,24 @@ void registerMethods3d() {
         s.apply(session::CameraEvent{other});
       },
       strokeAlong(other, "epipolar", helix, 500));
+
+  // Timed strokes (4 ms apart: 2 s each, 2.5 s between starts) that refine a wet curve: the
+  // first curve's second stroke, and a stroke refining the mirror, which rebuilds the pair.
+  const auto at = [](session::StrokeEvent e, double ms) {
+    e.atMs = ms;
+    return e;
+  };
+  registerAfter(
+      "Stroke/symmetric/refine_first/500",
+      [first, at](session::Session& s) { s.apply(at(first, 0)); }, at(first, 2500));
+  const session::StrokeEvent mirrored = strokeAlong(kCamera, "symmetric", mirror, 500);
+  registerAfter(
+      "Stroke/symmetric/refine_pair/500",
+      [first, mirrored, at](session::Session& s) {
+        s.apply(at(first, 0));
+        s.apply(at(mirrored, 2500));
+      },
+      at(mirrored, 5000));
 }
 
 }  // namespace

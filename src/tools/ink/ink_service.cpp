@@ -39,10 +39,14 @@ geometry::BSpline3 worldSpline(const Polyline3& points, double relative) {
   return geometry::fitCurve<3>(samples, fit).curve;
 }
 
-// The curve (with its world B-spline) through points already projected by the tool.
+// The curve (with its world B-spline, unless options.worldSpline is off) through points already
+// projected by the tool.
 document::Curve curveThrough(Polyline3 points, const InkOptions& options) {
   document::Curve c;
   c.points = std::move(points);
+  if (!options.worldSpline) {
+    return c;
+  }
   c.data.set(
       kSplineKey,
       document::makeData(kSplineKey, WorldSpline{worldSpline(c.points, options.splineTolerance)}));

@@ -84,26 +84,6 @@ void setState(const document::Document& doc, const std::string& key,
   edit.stateChanges.push_back({key, state ? document::makeData(key, *state) : nullptr});
 }
 
-// Marks the ink service's 2D curves in the edit as the method's: no world spline (so they are
-// never oversketched, repaired or connected to; they are not model curves).
-void stripSplines(document::Edit& edit) {
-  const auto strip = [](document::Curve& c) {
-    if (isTwoCurveInk(c)) {
-      c.data.set(ink::kSplineKey, nullptr);
-    }
-  };
-  for (document::PlacedItem& a : edit.additions) {
-    if (auto* c = std::get_if<document::Curve>(&a.item)) {
-      strip(*c);
-    }
-  }
-  for (document::Item& r : edit.replacements) {
-    if (auto* c = std::get_if<document::Curve>(&r)) {
-      strip(*c);
-    }
-  }
-}
-
 }  // namespace
 
 bool isTwoCurveInk(const document::Curve& c) {
@@ -114,6 +94,7 @@ ink::InkOptions twoCurveInkOptions() {
   ink::InkOptions o;
   o.average.fit = twoCurveFitOptions();
   o.average.refitTolerance = twoCurveFitOptions().tolerance;
+  o.worldSpline = false;
   return o;
 }
 
@@ -125,60 +106,63 @@ document::Edit twoCurveStroke(const ToolContext& context, const ToolRequest& req
   const ink::Projector project = [&camera, &onPlane](const std::vector<Vec2>& pixels) {
     return plane::projectOntoPlane(camera, pixels, onPlane);
   };
-  // No outcome: the 2D curves have no world splines, so nothing is joined or connected.
+  // No world splines: the 2D curves are never oversketched, repaired or connected to (and with no
+  // outcome, nothing connects).
+  ink::InkOptions inkOptions = options;
+  inkOptions.worldSpline = false;
   const ToolRequest inner{request.stroke, request.options, request.layer, nullptr};
-  document::Edit edit = ink::inkStroke(context, inner, method.inkTool, "view plane",
-                                       kTwoCurveInkType, project, options);
-  stripSplines(edit);
-
-  // Which 2D curve the stroke is part of: the wet one it refined, or a new one.
-  const auto* wetBefore = doc.toolState.get<ink::WetCurve>(ink::kWetCurveKey);
-  const ink::WetCurve* wet = wetAfter(edit);
-  std::optional<document::Id> refined;
-  if (wetBefore != nullptr && wet != nullptr && wet->curve == wetBefore->curve &&
-      wetBefore->tool == method.inkTool) {
-    refined = wet->curve;
-  }
-  const document::Id newId = doc.peekId(document::ItemKind::Curve);
-  const bool wetNow = wet != nullptr && wet->curve == (refined ? *refined : newId);
   FirstStroke curve;
-  document::Curve* inked = nullptr;
-  if (refined) {
-    const document::Curve* old = doc.findCurve(*refined);
-    assert(old != nullptr && inkOf(*old) != nullptr);
-    curve = *inkOf(*old);
-    curve.later.push_back(drawnStroke(context, request));
-    curve.fitted = wet->estimate.curve;
-    inked = replacementOf(edit, *refined);
-  } else {
+  std::optional<document::Id> refined;
+  bool wetNow = false;
+  document::Edit edit;
+  if (!context.atMs) {
+    // A stroke without a time comes long after the last: whatever is wet dries, and its curve is
+    // dry at once (what the ink service does, without making the curve only to take it back).
+    edit = ink::dryWetCurve(doc);
     curve.drawn = drawnStroke(context, request);
     curve.layer = request.layer;
-    if (wetNow) {
-      curve.fitted = wet->estimate.curve;
-    } else {
-      // Without a time the curve is dry at once: its estimate is its one stroke's.
-      const std::vector<Vec2> px = request.stroke.distinctPositions();
-      curve.fitted =
-          geometry::startEstimate<2>(geometry::Polyline2(px.begin(), px.end()), options.average)
-              .curve;
+    const std::vector<Vec2> px = request.stroke.distinctPositions();
+    plane::projectOntoPlane(camera, px, onPlane);  // every sample must reach the view plane
+    curve.fitted =
+        geometry::startEstimate<2>(geometry::Polyline2(px.begin(), px.end()), inkOptions.average)
+            .curve;
+  } else {
+    edit = ink::inkStroke(context, inner, method.inkTool, "view plane", kTwoCurveInkType, project,
+                          inkOptions);
+    // Which 2D curve the stroke is part of: the wet one it refined, or a new one.
+    const auto* wetBefore = doc.toolState.get<ink::WetCurve>(ink::kWetCurveKey);
+    const ink::WetCurve* wet = wetAfter(edit);
+    if (wetBefore != nullptr && wet != nullptr && wet->curve == wetBefore->curve &&
+        wetBefore->tool == method.inkTool) {
+      refined = wet->curve;
     }
-    for (document::PlacedItem& a : edit.additions) {
-      auto* c = std::get_if<document::Curve>(&a.item);
-      if (c != nullptr && isTwoCurveInk(*c)) {
-        inked = c;
+    const document::Id newId = doc.peekId(document::ItemKind::Curve);
+    wetNow = wet != nullptr && wet->curve == (refined ? *refined : newId);
+    assert(wetNow);  // a timed stroke leaves its curve wet
+    document::Curve* inked = nullptr;
+    if (refined) {
+      const document::Curve* old = doc.findCurve(*refined);
+      assert(old != nullptr && inkOf(*old) != nullptr);
+      curve = *inkOf(*old);
+      curve.later.push_back(drawnStroke(context, request));
+      curve.fitted = wet->estimate.curve;
+      inked = replacementOf(edit, *refined);
+    } else {
+      curve.drawn = drawnStroke(context, request);
+      curve.layer = request.layer;
+      curve.fitted = wet->estimate.curve;
+      for (document::PlacedItem& a : edit.additions) {
+        auto* c = std::get_if<document::Curve>(&a.item);
+        if (c != nullptr && isTwoCurveInk(*c)) {
+          inked = c;
+        }
       }
     }
+    assert(inked != nullptr);
+    inked->data.set(kTwoCurveInkKey, document::makeData(kTwoCurveInkKey, curve));
   }
-  assert(inked != nullptr);
-  inked->data.set(kTwoCurveInkKey, document::makeData(kTwoCurveInkKey, curve));
 
   std::optional<FirstStroke> state = settle(doc, method, refined, edit);
-  const auto dropInked = [&edit] {
-    std::erase_if(edit.additions, [](const document::PlacedItem& a) {
-      const auto* c = std::get_if<document::Curve>(&a.item);
-      return c != nullptr && isTwoCurveInk(*c);
-    });
-  };
   edit.label = method.what + " stroke";
   if (!state) {
     // A stroke of the first curve.
@@ -188,8 +172,7 @@ document::Edit twoCurveStroke(const ToolContext& context, const ToolRequest& req
                                 (wetNow ? " (wet)" : " (dry)");
     }
     if (!wetNow) {
-      dropInked();
-      state = curve;
+      state = curve;  // dry at once: the pending first curve
     }
     setState(doc, method.key, state, edit);
     return edit;
@@ -205,8 +188,7 @@ document::Edit twoCurveStroke(const ToolContext& context, const ToolRequest& req
   }
   edit.label = method.what + " pair";
   if (!wetNow) {
-    dropInked();
-    state.reset();
+    state.reset();  // dry at once: the pair is done
   }
   const bool inPlace = refined && state && state->built.size() == curves.size() &&
                        std::all_of(state->built.begin(), state->built.end(),
@@ -238,7 +220,6 @@ document::Edit twoCurveStroke(const ToolContext& context, const ToolRequest& req
 
 document::Edit dryTwoCurveInk(const document::Document& doc, const TwoCurveMethod& method) {
   document::Edit edit = ink::dryWetCurve(doc);
-  stripSplines(edit);
   const std::optional<FirstStroke> state = settle(doc, method, std::nullopt, edit);
   setState(doc, method.key, state, edit);
   if (!edit.empty() && edit.label.empty()) {

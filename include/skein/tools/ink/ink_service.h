@@ -54,6 +54,10 @@ struct InkOptions {
   // a pixel's noise or the 25 px "along" distance would mean three times as much across the
   // plane in one view as in the other.
   double maxPlaneViewAngleDeg = 70.0;
+  // Whether the curves get their world B-spline (ink.spline). Without it a curve is never
+  // oversketched, repaired or connected to (the two-curve tools' 2D curves, which are not model
+  // curves, turn it off; it also saves its fit).
+  bool worldSpline = true;
 };
 
 // Maps stroke pixels to world points on the tool's sketch surface; throws InputError naming the
