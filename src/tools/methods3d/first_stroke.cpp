@@ -39,25 +39,8 @@ geometry::CurveFitOptions twoCurveFitOptions() {
   return o;
 }
 
-geometry::BSpline2 fitStroke(const document::Stroke& stroke,
-                             const geometry::CurveFitOptions& options) {
-  const std::vector<Vec2> pixels = stroke.distinctPositions();
-  const geometry::Polyline2 samples(pixels.begin(), pixels.end());
-  return geometry::fitCurve<2>(samples, options).curve;
-}
-
 geometry::Polyline2 fittedPolyline(const geometry::BSpline2& fitted) {
   return fitted.polyline(0.25);
-}
-
-document::Edit firstStrokeEdit(const ToolContext& context, const ToolRequest& request,
-                               const std::string& key, const std::string& label,
-                               const geometry::CurveFitOptions& fit) {
-  FirstStroke first{drawnStroke(context, request), fitStroke(request.stroke, fit), request.layer};
-  document::Edit edit;
-  edit.label = label;
-  edit.stateChanges.push_back({key, document::makeData(key, std::move(first))});
-  return edit;
 }
 
 std::string reconstructionDetail(const std::string& what, const view::ReconstructionStats& stats) {

@@ -47,18 +47,8 @@ nlohmann::json toJson(const FirstStroke& first);
 // epipolar lines amplifies pixel deviations where the strokes run near the lines.
 geometry::CurveFitOptions twoCurveFitOptions();
 
-// Fits a stroke's distinct samples (pixels). Throws InputError when the stroke cannot be fitted.
-geometry::BSpline2 fitStroke(const document::Stroke& stroke,
-                             const geometry::CurveFitOptions& options);
-
 // The fitted curve as a pixel polyline within 0.25 px.
 geometry::Polyline2 fittedPolyline(const geometry::BSpline2& fitted);
-
-// The edit of a first stroke: the state `key` set to the fitted stroke with its camera and layer;
-// labelled `label`. Throws InputError when the stroke cannot be fitted.
-document::Edit firstStrokeEdit(const ToolContext& context, const ToolRequest& request,
-                               const std::string& key, const std::string& label,
-                               const geometry::CurveFitOptions& fit);
 
 // What happened to the samples of a reconstruction, for the model's event detail:
 // "<what>: N matched, N interpolated, N unmatched, N dropped".
