@@ -131,9 +131,9 @@ TEST(TwoCurveInk, SymmetricCurvesOfThreeNoisyStrokesComeBackCloserThanOneStrokeE
       // the first curve dried (2 x 1 s after its last stroke ended).
       session::Session three = sessionWithCamera(c.camera);
       double t = 0.0;
-      for (std::size_t k = 0; k < kThree.size(); ++k) {
-        three.apply(timedStroke(c.camera, c.curve, kThree[k].samples, "symmetric", {},
-                                10 * seed + kThree[k].seed, t));
+      for (const Strokes& k : kThree) {
+        three.apply(
+            timedStroke(c.camera, c.curve, k.samples, "symmetric", {}, 10 * seed + k.seed, t));
         three.document().validate();
         EXPECT_EQ(three.document().curveCount(), 1U);  // one wet 2D curve, refined in place
         t += 1000.0;
@@ -332,6 +332,25 @@ TEST(TwoCurveInk, ACurveDriesByTimeOrByATapNotByAStrokeAlongIt) {
     s.apply(session::CommandEvent{"symmetric_dry"});
     EXPECT_EQ(s.document().curveCount(), 2U);
     EXPECT_EQ(s.document().toolState.get<FirstStroke>(kSymmetricFirstKey), nullptr);
+  }
+  // Another tool's dry (ink_dry dries any wet curve) leaves the 2D curve in the document, dry;
+  // it has no world spline (so nothing oversketches or connects to it), and the tool's next
+  // stroke settles it: it is the first curve, the stroke its mirror.
+  {
+    session::Session s = sessionWithCamera(c.camera);
+    s.apply(timedStroke(c.camera, c.curve, 400, "symmetric", {}, 1, 0.0));
+    s.apply(session::CommandEvent{"ink_dry"});
+    ASSERT_EQ(s.document().curveCount(), 1U);
+    const document::Curve& dry = s.document().layers[0].curves[0];
+    EXPECT_TRUE(isTwoCurveInk(dry));
+    EXPECT_EQ(dry.data.get<ink::WorldSpline>(ink::kSplineKey), nullptr);
+    EXPECT_EQ(s.document().toolState.get<FirstStroke>(kSymmetricFirstKey), nullptr);
+    const document::Id dryId = dry.id;
+    s.apply(timedStroke(c.camera, mirroredX(c.curve), 400, "symmetric", {}, 3, 600.0));
+    s.document().validate();
+    EXPECT_EQ(modelCurves(s.document()).size(), 2U);
+    EXPECT_EQ(inkCurves(s.document()), 1U);
+    EXPECT_EQ(s.document().findCurve(dryId), nullptr);
   }
   // The mirror drawn while the first curve is still wet (elsewhere: not along it) dries it and
   // builds the pair at once.
