@@ -11,7 +11,14 @@ namespace skein::tools::methods3d {
 
 bool FirstStroke::operator==(const FirstStroke& o) const {
   return drawn == o.drawn && layer == o.layer && fitted.degree == o.fitted.degree &&
-         fitted.knots == o.fitted.knots && fitted.controlPoints == o.fitted.controlPoints;
+         fitted.knots == o.fitted.knots && fitted.controlPoints == o.fitted.controlPoints &&
+         later == o.later && built == o.built;
+}
+
+std::vector<document::DrawnStroke> strokesOf(const FirstStroke& curve) {
+  std::vector<document::DrawnStroke> out{curve.drawn};
+  out.insert(out.end(), curve.later.begin(), curve.later.end());
+  return out;
 }
 
 nlohmann::json toJson(const FirstStroke& first) {
@@ -23,6 +30,8 @@ nlohmann::json toJson(const FirstStroke& first) {
   return {{"camera_eye", {c.eye.x(), c.eye.y(), c.eye.z()}},
           {"camera_target", {c.target.x(), c.target.y(), c.target.z()}},
           {"samples", first.drawn.stroke.points.size()},
+          {"strokes", 1 + first.later.size()},
+          {"built", first.built},
           {"layer", first.layer},
           {"fitted_control_points_px", points}};
 }
@@ -34,25 +43,8 @@ geometry::CurveFitOptions twoCurveFitOptions() {
   return o;
 }
 
-geometry::BSpline2 fitStroke(const document::Stroke& stroke,
-                             const geometry::CurveFitOptions& options) {
-  const std::vector<Vec2> pixels = stroke.distinctPositions();
-  const geometry::Polyline2 samples(pixels.begin(), pixels.end());
-  return geometry::fitCurve<2>(samples, options).curve;
-}
-
 geometry::Polyline2 fittedPolyline(const geometry::BSpline2& fitted) {
   return fitted.polyline(0.25);
-}
-
-document::Edit firstStrokeEdit(const ToolContext& context, const ToolRequest& request,
-                               const std::string& key, const std::string& label,
-                               const geometry::CurveFitOptions& fit) {
-  FirstStroke first{drawnStroke(context, request), fitStroke(request.stroke, fit), request.layer};
-  document::Edit edit;
-  edit.label = label;
-  edit.stateChanges.push_back({key, document::makeData(key, std::move(first))});
-  return edit;
 }
 
 std::string reconstructionDetail(const std::string& what, const view::ReconstructionStats& stats) {

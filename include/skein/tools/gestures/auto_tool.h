@@ -29,7 +29,7 @@
 namespace skein::tools::gestures {
 
 inline constexpr const char* kSelectionKey = "auto.selection";
-// The pending first stroke of the epipolar method (a methods3d::FirstStroke).
+// The pending first curve of the epipolar method (a methods3d::FirstStroke), once its ink dried.
 inline constexpr const char* kAutoFirstKey = "auto.first";
 // The 3D method chosen through the axis widget (a Method).
 inline constexpr const char* kMethodKey = "auto.method";
@@ -101,7 +101,9 @@ class AutoTool final : public Tool {
   // them; a scratch-out over the widget erases only the widget. 5: cusps measured across a gap
   // and flicks without a cut-short last interval (mouse-rate strokes); a new curve connects when
   // it settles (dries), at its start or end or both, no longer at once.
-  int version() const override { return 5; }
+  // 6: "method": "epipolar" inks each curve of a pair with several strokes (timed sessions refine
+  // and dry; a tap dries).
+  int version() const override { return 6; }
   std::string label() const override { return "Auto (gestures + ink)"; }
   std::size_t minStrokePositions() const override { return 1; }  // a click is a tap
   std::vector<std::string> optionNames() const override { return {"point", "method"}; }
