@@ -144,6 +144,8 @@ TEST(AppMethods3d, ASymmetricPairWithTheAutoToolsEpipolarMethod) {
   events.push_back({{"type", "wait"}, {"frames", 2}});
   addStroke(events, strokeOf(camera, mirror, 60));
   events.push_back({{"type", "wait"}, {"frames", 2}});
+  addStroke(events, {Vec2(1500, 80), Vec2(1500, 80)});  // a tap dries the mirror's 2D curve
+  events.push_back({{"type", "wait"}, {"frames", 2}});
   events.push_back({{"type", "key"}, {"key", "s"}, {"mods", {"ctrl"}}});
   const fs::path script = writeJson(dir / "script.json", {{"skein_input", 1}, {"events", events}});
 
