@@ -595,11 +595,6 @@ int runApp(const AppOptions& options) {
         if (!surface.fill.vertices.empty()) {
           overlay.fills.push_back({std::move(surface.fill), surface.fillColor});
         }
-        if (autoTool) {  // the sketch surface of the method chosen on the widget
-          for (Polyline3& g : methodGuides(doc.session(), input->viewCamera())) {
-            overlay.guides.push_back(std::move(g));
-          }
-        }
         overlay.hiddenItems = tools::sketchbook::hiddenItems(doc.session().document());
         // The wet curve dries from pale violet-red to the ink colour; its strokes show faintly.
         if (const auto wet =

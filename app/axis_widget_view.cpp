@@ -61,20 +61,6 @@ PaperOverlay axisWidgetOverlay(const document::Document& doc, const view::Camera
   return out;
 }
 
-std::vector<Polyline3> methodGuides(const session::Session& session, const view::Camera& camera) {
-  const auto* m =
-      session.document().toolState.get<tools::gestures::Method>(tools::gestures::kMethodKey);
-  if (m == nullptr) {
-    return {};
-  }
-  try {
-    const tools::Tool& tool = session.tools().get(m->tool);
-    return tool.guides(session.toolContext(camera), *tools::parseToolOptions(tool, m->options));
-  } catch (const InputError&) {
-    return {};
-  }
-}
-
 std::string methodLabel(const document::Document& doc) {
   const auto* m = doc.toolState.get<tools::gestures::Method>(tools::gestures::kMethodKey);
   return m == nullptr ? "method: default" : "method: " + tools::gestures::describe(*m);

@@ -19,10 +19,6 @@ namespace skein::app {
 // axes, with a dot at the selected point. Empty parts for widgets behind the eye.
 PaperOverlay axisWidgetOverlay(const document::Document& doc, const view::Camera& camera);
 
-// The chosen method's sketch-surface guides (the methods3d tool's guides() for its options),
-// empty when the default method is in use or the method cannot be shown.
-std::vector<Polyline3> methodGuides(const session::Session& session, const view::Camera& camera);
-
 // One line for the panel: "method: ortho_plane {...}" or "method: default".
 std::string methodLabel(const document::Document& doc);
 

@@ -2,6 +2,7 @@
 
 #include "skein/error.h"
 #include "skein/session/auto_tumble_events.h"
+#include "skein/tools/gestures/auto_tool.h"
 #include "skein/tools/ink/ink_service.h"
 #include "skein/view/framing.h"
 #include "skein/view/navigation.h"
@@ -120,7 +121,7 @@ SketchSurfaceView InputController::sketchSurface() const {
   const session::Session& s = document_.session();
   try {
     const tools::Tool& tool = s.tools().get(c.tool);
-    const tools::OptionsPtr options = tools::parseToolOptions(tool, c.options);
+    const tools::OptionsPtr options = tools::parseToolOptions(tool, choiceOptions());
     const tools::ToolContext context = s.toolContext(camera_);
     return sketchSurfaceView(tool.guides(context, *options), tool.surfaceFill(context, *options),
                              tool.sketchability(context, *options));
@@ -274,6 +275,19 @@ void InputController::settleInk(double clockMs) {
   }
 }
 
+void InputController::tumbleToNewMethod(const document::EngineDataPtr& before) {
+  const document::EngineDataPtr now =
+      document_.session().document().toolState.find(tools::gestures::kMethodKey);
+  if (now == before || now == nullptr) {
+    return;
+  }
+  const auto* m = document_.session().document().toolState.get<tools::gestures::Method>(
+      tools::gestures::kMethodKey);
+  if (m != nullptr) {
+    startAutoTumble(m->tool, m->options);
+  }
+}
+
 void InputController::appendLift(const InputEvent& e) {
   if (!live_ || live_->event().stroke.points.empty()) {
     return;
@@ -358,7 +372,10 @@ void InputController::handle(const InputEvent& e) {
         if (live_ && live_->event().stroke.distinctPositions().size() >= minStrokePositions() &&
             syncCamera(strokeSessionMs_)) {
           const session::StrokeEvent event = live_->event();
+          const document::EngineDataPtr method =
+              document_.session().document().toolState.find(tools::gestures::kMethodKey);
           document_.submit(event, live_.get());
+          tumbleToNewMethod(method);
         }
         live_.reset();
       } else if (drag_ != Drag::None) {

@@ -119,6 +119,9 @@ class InputController {
   bool syncCamera(double atMs);
   // The session time of the latest input event (for commands from the panel's buttons).
   double nowMs();
+  // Starts the auto-tumble to the method the auto tool's axis widget chose, when the last
+  // stroke changed it (`before`: the auto.method state before that stroke).
+  void tumbleToNewMethod(const document::EngineDataPtr& before);
   // Ends the stroke at the release: a sample at the release position and time when the pointer
   // moved since the last sample or rested there for kLiftWithMotionMs or more (a stroke drawn to
   // a stop then records its stop, as a tablet's pen-up does).

@@ -43,10 +43,17 @@ TEST(AxisWidgetView, GlobalAxesAlwaysAndTheSelectionsWidgetWhenSelected) {
   EXPECT_EQ(methodLabel(doc), "method: ortho_plane (normal x through (0.2, 0.3, 0.1))");
 }
 
+// The auto tool shows the chosen method's sketch surface: its guides, fill and sketchability.
 TEST(AxisWidgetView, TheChosenMethodsSketchSurfaceIsDrawn) {
   session::Session s(session::SceneSpec{});
   s.apply(session::CameraEvent{kCamera});
+  const tools::Tool& autoTool = s.tools().get("auto");
+  const tools::OptionsPtr options = tools::parseToolOptions(autoTool, nlohmann::json::object());
+  const auto methodGuides = [&](const session::Session& session, const view::Camera& camera) {
+    return autoTool.guides(session.toolContext(camera), *options);
+  };
   EXPECT_TRUE(methodGuides(s, kCamera).empty());
+  EXPECT_FALSE(autoTool.sketchability(s.toolContext(kCamera), *options));
   // A span across the global x and y axes (through their middles) picks the plane z = 0.
   const tools::gestures::AxisWidgetImage w =
       tools::gestures::axisWidgetImage(kCamera, Vec3::Zero());
@@ -63,6 +70,11 @@ TEST(AxisWidgetView, TheChosenMethodsSketchSurfaceIsDrawn) {
   ASSERT_EQ(methodLabel(s.document()), "method: ortho_plane (normal z through (0, 0, 0))");
   const std::vector<Polyline3> grid = methodGuides(s, kCamera);
   ASSERT_FALSE(grid.empty());
+  // The plane z = 0 through the origin seen from (3, 2.5, 6): |n . v| = 6 / |(3, 2.5, 6)|.
+  const std::optional<double> seen = autoTool.sketchability(s.toolContext(kCamera), *options);
+  ASSERT_TRUE(seen);
+  EXPECT_NEAR(*seen, 6.0 / std::sqrt(9.0 + 6.25 + 36.0), 1e-12);
+  EXPECT_FALSE(autoTool.surfaceFill(s.toolContext(kCamera), *options).vertices.empty());
   for (const Polyline3& line : grid) {
     for (const Vec3& p : line) {
       EXPECT_NEAR(p.z(), 0.0, 1e-9);

@@ -711,8 +711,48 @@ document::Edit AutoTool::apply(const ToolContext& context, const ToolRequest& re
   return edit;
 }
 
+namespace {
+
+// The tool of the method the axis widget chose and its parsed options, or nullopt (no method, or
+// one whose options no longer parse: its curve is gone).
+std::optional<std::pair<const Tool*, OptionsPtr>> chosenTool(const ToolContext& context) {
+  const auto* method = context.document.toolState.get<Method>(kMethodKey);
+  if (method == nullptr) {
+    return std::nullopt;
+  }
+  try {
+    const Tool& tool = ToolRegistry::builtin()->get(method->tool);
+    return std::make_pair(&tool, parseToolOptions(tool, method->options));
+  } catch (const InputError&) {
+    return std::nullopt;
+  }
+}
+
+}  // namespace
+
+mesh::TriangleMesh AutoTool::surfaceFill(const ToolContext& context,
+                                         const ToolOptions& /*stroke*/) const {
+  const auto chosen = chosenTool(context);
+  return chosen ? chosen->first->surfaceFill(context, *chosen->second) : mesh::TriangleMesh{};
+}
+
+std::vector<Vec3> AutoTool::markers(const ToolContext& context,
+                                    const ToolOptions& /*stroke*/) const {
+  const auto chosen = chosenTool(context);
+  return chosen ? chosen->first->markers(context, *chosen->second) : std::vector<Vec3>{};
+}
+
+std::optional<double> AutoTool::sketchability(const ToolContext& context,
+                                              const ToolOptions& /*stroke*/) const {
+  const auto chosen = chosenTool(context);
+  return chosen ? chosen->first->sketchability(context, *chosen->second) : std::nullopt;
+}
+
 std::vector<Polyline3> AutoTool::guides(const ToolContext& context,
                                         const ToolOptions& stroke) const {
+  if (const auto chosen = chosenTool(context)) {
+    return chosen->first->guides(context, *chosen->second);
+  }
   const auto* first = context.document.toolState.get<methods3d::FirstStroke>(kAutoFirstKey);
   if (!optionsAs<AutoStrokeOptions>(stroke).epipolar || first == nullptr) {
     return {};

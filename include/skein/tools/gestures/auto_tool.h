@@ -108,10 +108,17 @@ class AutoTool final : public Tool {
   std::size_t minStrokePositions() const override { return 1; }  // a click is a tap
   std::vector<std::string> optionNames() const override { return {"point", "method"}; }
   OptionsPtr parseOptions(const json::JsonReader& reader) const override;
-  // With "method": "epipolar" and a first stroke pending: the first stroke, and the receding
-  // lines (same view) or epipolar lines (another view) the second is drawn along.
+  // The method the axis widget chose (auto.method): its tool's guides; else, with "method":
+  // "epipolar" and a first stroke pending: the first stroke, and the receding lines (same view)
+  // or epipolar lines (another view) the second is drawn along.
   std::vector<Polyline3> guides(const ToolContext& context,
                                 const ToolOptions& stroke) const override;
+  // The chosen method's (auto.method) fill, markers and sketchability; none without one.
+  mesh::TriangleMesh surfaceFill(const ToolContext& context,
+                                 const ToolOptions& stroke) const override;
+  std::vector<Vec3> markers(const ToolContext& context, const ToolOptions& stroke) const override;
+  std::optional<double> sketchability(const ToolContext& context,
+                                      const ToolOptions& stroke) const override;
   document::Edit apply(const ToolContext& context, const ToolRequest& request,
                        StageTimes& stages) const override;
   Preview preview(const ToolContext& context, const ToolRequest& request) const override {
