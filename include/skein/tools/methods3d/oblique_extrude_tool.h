@@ -23,8 +23,9 @@ ObliqueExtrudeOptions parseObliqueExtrudeOptions(const json::JsonReader& options
 class ObliqueExtrudeTool final : public Tool {
  public:
   std::string_view name() const override { return "oblique_extrude"; }
-  // 2: stroke ends snap to the crossings of the other curves with the surface.
-  int version() const override { return 2; }
+  // 2: stroke ends snap to the crossings of the other curves with the surface. 3: a new curve
+  // connects when it settles (dries), at its start or end or both, no longer at once.
+  int version() const override { return 3; }
   std::string label() const override { return "Oblique extrusion"; }
   std::vector<std::string> optionNames() const override { return {"curve", "direction"}; }
   OptionsPtr parseOptions(const json::JsonReader& options) const override;

@@ -29,8 +29,9 @@ geometry::Plane orthoPlaneOf(const ToolContext& context, const OrthoPlaneOptions
 class OrthoPlaneTool final : public Tool {
  public:
   std::string_view name() const override { return "ortho_plane"; }
-  // 2: stroke ends snap to the crossings of the other curves with the surface.
-  int version() const override { return 2; }
+  // 2: stroke ends snap to the crossings of the other curves with the surface. 3: a new curve
+  // connects when it settles (dries), at its start or end or both, no longer at once.
+  int version() const override { return 3; }
   std::string label() const override { return "Orthographic plane"; }
   std::vector<std::string> optionNames() const override { return {"point", "axis"}; }
   OptionsPtr parseOptions(const json::JsonReader& options) const override;
