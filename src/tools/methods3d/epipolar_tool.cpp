@@ -122,6 +122,9 @@ std::optional<double> EpipolarTool::sketchability(const ToolContext& context,
 document::Edit EpipolarTool::apply(const ToolContext& context, const ToolRequest& request,
                                    StageTimes& stages) const {
   const auto start = std::chrono::steady_clock::now();
+  if (request.stroke.distinctPositions().size() < 2) {
+    return dryTwoCurveInk(context.document, toolMethod(*this));  // a click: the tap dries it
+  }
   document::Edit edit = twoCurveStroke(context, request, toolMethod(*this), ink);
   stages.emplace_back(
       "ink",

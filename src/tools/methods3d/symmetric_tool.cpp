@@ -134,6 +134,11 @@ std::optional<double> SymmetricTool::sketchability(const ToolContext& context,
 document::Edit SymmetricTool::apply(const ToolContext& context, const ToolRequest& request,
                                     StageTimes& stages) const {
   const auto start = std::chrono::steady_clock::now();
+  if (request.stroke.distinctPositions().size() < 2) {
+    // A click: the tap dries the wet curve.
+    return dryTwoCurveInk(context.document,
+                          toolMethod(*this, optionsAs<SymmetricOptions>(request.options).plane));
+  }
   const geometry::Plane& plane = optionsAs<SymmetricOptions>(request.options).plane;
   if (pending(context.document) == nullptr) {
     // Fails now, not at the mirror, when the view looks along the plane normal.

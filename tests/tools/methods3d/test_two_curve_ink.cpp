@@ -363,6 +363,23 @@ TEST(TwoCurveInk, ACurveDriesByTimeOrByATapNotByAStrokeAlongIt) {
   }
 }
 
+// The tools themselves take a click as the tap: it dries the wet curve, as their dry command.
+TEST(TwoCurveInk, AClickWithTheToolsDriesTheWetCurve) {
+  const SymmetricCase c = symmetricCases()[0];
+  for (const std::string tool : {"symmetric", "epipolar"}) {
+    session::Session s = sessionWithCamera(c.camera);
+    s.apply(timedStroke(c.camera, c.curve, 500, tool, {}, 1, 0.0));
+    ASSERT_EQ(s.document().curveCount(), 1U) << tool;
+    s.apply(skein::testing::strokeThrough({{640, 400}}, tool, nlohmann::json::object()));
+    EXPECT_EQ(s.document().curveCount(), 0U) << tool;
+    const std::string key = tool == "symmetric" ? kSymmetricFirstKey : kEpipolarFirstKey;
+    const auto* first = s.document().toolState.get<FirstStroke>(key);
+    ASSERT_NE(first, nullptr) << tool;
+    EXPECT_TRUE(first->later.empty()) << tool;
+    s.document().validate();
+  }
+}
+
 TEST(TwoCurveInk, AutosEpipolarMethodInksEachCurveAndATapDriesIt) {
   const nlohmann::json options = {{"method", "epipolar"}};
   const SymmetricCase c = symmetricCases()[0];

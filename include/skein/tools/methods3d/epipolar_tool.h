@@ -44,7 +44,8 @@ class EpipolarTool final : public Tool {
   std::string_view name() const override { return "epipolar"; }
   std::string label() const override { return "Two-view epipolar"; }
   // 2: each of the two curves is multi-stroke inked (timed sessions refine and dry).
-  int version() const override { return 2; }
+  // 3: a click (a tap) dries the wet curve of the pair.
+  int version() const override { return 3; }
   std::vector<std::string> optionNames() const override { return {}; }
   OptionsPtr parseOptions(const json::JsonReader& options) const override;
   // Refuses a second stroke in the first stroke's view (no baseline: no depth).
@@ -53,6 +54,9 @@ class EpipolarTool final : public Tool {
                                 const ToolOptions& options) const override;
   std::optional<double> sketchability(const ToolContext& context,
                                       const ToolOptions& options) const override;
+  // A click (one distinct position) is the tap: it dries the wet curve of the pair, as the
+  // tool's dry command does.
+  std::size_t minStrokePositions() const override { return 1; }
   document::Edit apply(const ToolContext& context, const ToolRequest& request,
                        StageTimes& stages) const override;
   std::unique_ptr<StrokeOperation> begin(const ToolContext& context,
