@@ -168,12 +168,20 @@ StrokeEstimate<Dim> refineEstimate(const StrokeEstimate<Dim>& estimate,
                                    const PolylineN<Dim>& stroke,
                                    const StrokeAverageOptions& options) {
   checkOptions(options);
+  return refineEstimateWithCurve(estimate, fitCurve(stroke, options.fit).curve, options);
+}
+
+template <int Dim>
+StrokeEstimate<Dim> refineEstimateWithCurve(const StrokeEstimate<Dim>& estimate,
+                                            const BSpline<Dim>& strokeCurve,
+                                            const StrokeAverageOptions& options) {
+  checkOptions(options);
   estimate.curve.validate();
   if (estimate.weights.size() < 2) {
     throw InputError("stroke average: expected at least 2 estimate weights, found " +
                      std::to_string(estimate.weights.size()));
   }
-  const BSpline<Dim> strokeCurve = fitCurve(stroke, options.fit).curve;
+  strokeCurve.validate();
   const ArcPolyline<Dim> e = dense(estimate.curve, options);
   ArcPolyline<Dim> c = dense(strokeCurve, options);
   const StrokeAlignment al = align(e, c, options);
@@ -296,6 +304,10 @@ template StrokeAlignment alignStroke(const BSpline<3>&, const BSpline<3>&,
                                      const StrokeAverageOptions&);
 template StrokeEstimate<2> startEstimate(const PolylineN<2>&, const StrokeAverageOptions&);
 template StrokeEstimate<3> startEstimate(const PolylineN<3>&, const StrokeAverageOptions&);
+template StrokeEstimate<2> refineEstimateWithCurve(const StrokeEstimate<2>&, const BSpline<2>&,
+                                                   const StrokeAverageOptions&);
+template StrokeEstimate<3> refineEstimateWithCurve(const StrokeEstimate<3>&, const BSpline<3>&,
+                                                   const StrokeAverageOptions&);
 template StrokeEstimate<2> refineEstimate(const StrokeEstimate<2>&, const PolylineN<2>&,
                                           const StrokeAverageOptions&);
 template StrokeEstimate<3> refineEstimate(const StrokeEstimate<3>&, const PolylineN<3>&,

@@ -76,6 +76,15 @@ StrokeEstimate<Dim> refineEstimate(const StrokeEstimate<Dim>& estimate,
                                    const PolylineN<Dim>& stroke,
                                    const StrokeAverageOptions& options = {});
 
+// refineEstimate with the stroke already fitted: `strokeCurve` is fitCurve(stroke, options.fit)
+// of the stroke's samples (a caller that has fitted them passes that fit, not fitting them again;
+// the result is the same bit for bit). Throws InputError as refineEstimate does. Precondition:
+// strokeCurve valid.
+template <int Dim>
+StrokeEstimate<Dim> refineEstimateWithCurve(const StrokeEstimate<Dim>& estimate,
+                                            const BSpline<Dim>& strokeCurve,
+                                            const StrokeAverageOptions& options = {});
+
 // The estimate of strokes given oldest first: startEstimate of the first, then refineEstimate
 // with each of the others. Throws InputError when `strokes` is empty, or as refineEstimate does.
 template <int Dim>

@@ -630,11 +630,10 @@ document::Edit inkStrokeOn(const ToolContext& context, const ToolRequest& reques
   const WetCurve* wet = r.wet;
   // The stroke in the wet curve's pixels: as drawn, or, from another view of its plane, mapped
   // into its camera through the plane (and fitted there again, to be aligned with it).
-  geometry::Polyline2 wetSamples;
   std::optional<geometry::StrokeEstimate<2>> mappedOwn;
   if (wet != nullptr && r.mapped) {
-    wetSamples = pixelsOf(intoWetCamera(context.camera, *wet, pixels, world));
-    mappedOwn = geometry::startEstimate<2>(wetSamples, options.average);
+    mappedOwn = geometry::startEstimate<2>(
+        pixelsOf(intoWetCamera(context.camera, *wet, pixels, world)), options.average);
   }
   if (wet != nullptr) {
     const geometry::StrokeAlignment a = geometry::alignStroke<2>(
@@ -644,10 +643,11 @@ document::Edit inkStrokeOn(const ToolContext& context, const ToolRequest& reques
     }
   }
   if (wet != nullptr) {
-    // Refine the wet curve in place, in its camera's pixels.
+    // Refine the wet curve in place, in its camera's pixels, with the stroke's fit there (already
+    // made: the samples are not fitted again).
     WetCurve next = *wet;
-    next.estimate = geometry::refineEstimate<2>(wet->estimate, mappedOwn ? wetSamples : samples,
-                                                options.average);
+    next.estimate = geometry::refineEstimateWithCurve<2>(
+        wet->estimate, mappedOwn ? mappedOwn->curve : own.curve, options.average);
     next.spans.push_back(span);
     const document::Curve& old = *context.document.findCurve(wet->curve);
     const std::vector<Vec2> estimatePx = polylineOf(next.estimate.curve, options.polylineTolerance);
