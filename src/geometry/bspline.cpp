@@ -33,10 +33,9 @@ void basisDerivatives(int span, double t, int degree, const std::vector<double>&
   constexpr int kSize = kMaxBSplineDegree + 1;
   const int p = degree;
   // Not zeroed (this runs for every sample of every fit): only entries written first are read.
-  std::array<std::array<double, kSize>, kSize>
-      ndu;                          // NOLINT(cppcoreguidelines-pro-type-member-init)
-  std::array<double, kSize> left;   // NOLINT(cppcoreguidelines-pro-type-member-init)
-  std::array<double, kSize> right;  // NOLINT(cppcoreguidelines-pro-type-member-init)
+  std::array<std::array<double, kSize>, kSize> ndu;
+  std::array<double, kSize> left;
+  std::array<double, kSize> right;
   const auto knot = [&knots](int i) { return knots[static_cast<std::size_t>(i)]; };
   ndu[0][0] = 1.0;
   for (int j = 1; j <= p; ++j) {
@@ -55,7 +54,7 @@ void basisDerivatives(int span, double t, int degree, const std::vector<double>&
     ders[0][j] = ndu[j][p];
   }
   const int n = std::min(order, p);
-  std::array<std::array<double, kSize>, 2> a;  // NOLINT(cppcoreguidelines-pro-type-member-init)
+  std::array<std::array<double, kSize>, 2> a;
   for (int r = 0; r <= p; ++r) {
     int s1 = 0;
     int s2 = 1;

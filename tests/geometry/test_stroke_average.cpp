@@ -193,5 +193,27 @@ TEST(StrokeAverage, IsDeterministic) {
   EXPECT_EQ(a.weights, b.weights);
 }
 
+TEST(StrokeAverage, RefiningWithTheStrokesFitIsRefiningWithItsSamples) {
+  // A caller that has fitted the stroke already (the ink service) passes that fit: the same
+  // estimate bit for bit, and the same refusal of a stroke elsewhere.
+  const StrokeEstimate<2> e = startEstimate(drawStroke(40, 0, 0.8, false).samples);
+  for (const bool reversed : {false, true}) {
+    const Polyline2 stroke = drawStroke(41, 0.3, 1, reversed).samples;
+    const StrokeEstimate<2> fromSamples = refineEstimate(e, stroke);
+    const StrokeEstimate<2> fromFit =
+        refineEstimateWithCurve(e, fitCurve(stroke, StrokeAverageOptions{}.fit).curve);
+    EXPECT_TRUE(fromSamples.curve == fromFit.curve);
+    EXPECT_EQ(fromSamples.weights, fromFit.weights);
+    EXPECT_EQ(fromFit.strokeCount, 2);
+    // And it is a refinement: it runs on past the first stroke's end, near the true curve.
+    const Polyline2 truth = sampled(kTrue, 0, 1, 4000);
+    EXPECT_LE(coverageGap(fromFit.curve, truth), 3.0) << reversed;
+    EXPECT_LE(deviation(fromFit.curve, truth).max, 4.0) << reversed;
+  }
+  const Polyline2 far = sampled(arc({300, 300}, 200, 3.5, 4.5), 0, 1, 100);
+  EXPECT_THROW(refineEstimateWithCurve(e, fitCurve(far, StrokeAverageOptions{}.fit).curve),
+               InputError);
+}
+
 }  // namespace
 }  // namespace skein::geometry
