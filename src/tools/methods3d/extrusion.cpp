@@ -37,6 +37,18 @@ const document::Curve& generatorCurve(const ToolContext& context,
   return *c;
 }
 
+std::optional<geometry::ExtrudedSurface> extrusionSurface(const ToolContext& context,
+                                                          const std::optional<document::Id>& curve,
+                                                          const Vec3& direction,
+                                                          std::string_view tool) {
+  try {
+    return geometry::ExtrudedSurface::fromCurve(generatorCurve(context, curve, tool).points,
+                                                direction);
+  } catch (const InputError&) {
+    return std::nullopt;
+  }
+}
+
 std::optional<std::string> extrusionPoll(const ToolContext& context, std::string_view tool) {
   if (context.document.curveCount() == 0) {
     return std::string(tool) +

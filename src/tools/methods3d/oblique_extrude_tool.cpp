@@ -36,23 +36,15 @@ std::optional<std::string> ObliqueExtrudeTool::poll(const ToolContext& context) 
 std::vector<Polyline3> ObliqueExtrudeTool::guides(const ToolContext& context,
                                                   const ToolOptions& options) const {
   const auto& o = optionsAs<ObliqueExtrudeOptions>(options);
-  try {
-    const document::Curve& c = generatorCurve(context, o.curve, name());
-    return extrusionGuides(geometry::ExtrudedSurface::fromCurve(c.points, o.direction));
-  } catch (const InputError&) {
-    return {};
-  }
+  const auto surface = extrusionSurface(context, o.curve, o.direction, name());
+  return surface ? extrusionGuides(*surface) : std::vector<Polyline3>{};
 }
 
 mesh::TriangleMesh ObliqueExtrudeTool::surfaceFill(const ToolContext& context,
                                                    const ToolOptions& options) const {
   const auto& o = optionsAs<ObliqueExtrudeOptions>(options);
-  try {
-    const document::Curve& c = generatorCurve(context, o.curve, name());
-    return extrusionFill(geometry::ExtrudedSurface::fromCurve(c.points, o.direction));
-  } catch (const InputError&) {
-    return {};
-  }
+  const auto surface = extrusionSurface(context, o.curve, o.direction, name());
+  return surface ? extrusionFill(*surface) : mesh::TriangleMesh{};
 }
 
 std::optional<double> ObliqueExtrudeTool::sketchability(const ToolContext& context,

@@ -64,25 +64,15 @@ std::optional<std::string> OrthoExtrudeTool::poll(const ToolContext& context) co
 std::vector<Polyline3> OrthoExtrudeTool::guides(const ToolContext& context,
                                                 const ToolOptions& options) const {
   const auto& o = optionsAs<OrthoExtrudeOptions>(options);
-  try {
-    const document::Curve& c = generatorCurve(context, o.curve, name());
-    return extrusionGuides(
-        geometry::ExtrudedSurface::fromCurve(c.points, geometry::axisVector(o.axis)));
-  } catch (const InputError&) {
-    return {};
-  }
+  const auto surface = extrusionSurface(context, o.curve, geometry::axisVector(o.axis), name());
+  return surface ? extrusionGuides(*surface) : std::vector<Polyline3>{};
 }
 
 mesh::TriangleMesh OrthoExtrudeTool::surfaceFill(const ToolContext& context,
                                                  const ToolOptions& options) const {
   const auto& o = optionsAs<OrthoExtrudeOptions>(options);
-  try {
-    const document::Curve& c = generatorCurve(context, o.curve, name());
-    return extrusionFill(
-        geometry::ExtrudedSurface::fromCurve(c.points, geometry::axisVector(o.axis)));
-  } catch (const InputError&) {
-    return {};
-  }
+  const auto surface = extrusionSurface(context, o.curve, geometry::axisVector(o.axis), name());
+  return surface ? extrusionFill(*surface) : mesh::TriangleMesh{};
 }
 
 std::optional<double> OrthoExtrudeTool::sketchability(const ToolContext& context,

@@ -20,6 +20,13 @@ const document::Curve& generatorCurve(const ToolContext& context,
                                       const std::optional<document::Id>& curve,
                                       std::string_view tool);
 
+// The surface of an extrusion tool: the generator (generatorCurve) extruded along `direction`;
+// nullopt when there is no generator or the surface is degenerate (for drawing, never throws).
+std::optional<geometry::ExtrudedSurface> extrusionSurface(const ToolContext& context,
+                                                          const std::optional<document::Id>& curve,
+                                                          const Vec3& direction,
+                                                          std::string_view tool);
+
 // Why an extrusion tool cannot apply: no curve in the document; nullopt otherwise.
 std::optional<std::string> extrusionPoll(const ToolContext& context, std::string_view tool);
 
