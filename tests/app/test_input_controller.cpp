@@ -5,6 +5,8 @@
 #include "skein/error.h"
 #include "skein/io/model_json.h"
 #include "skein/io/session_replay.h"
+#include "skein/tools/gestures/auto_tool.h"
+#include "skein/tools/gestures/axis_widget.h"
 #include "skein/view/navigation.h"
 
 #include "support/test_output.h"
@@ -233,6 +235,53 @@ TEST_F(AppLogic, ChoosingASketchSurfaceAutoTumblesOneCameraEventAFrame) {
   input_->handle(mouse(InputEvent::Kind::MouseDown, {10, 10}, 6200, MouseButton::Middle));
   EXPECT_FALSE(input_->tumbling());
   input_->handle(mouse(InputEvent::Kind::MouseUp, {10, 10}, 6210, MouseButton::Middle));
+}
+
+// A span of the auto tool across two global axes chooses a plane (auto.method): the app tumbles
+// to it as to a plane picked in the panel, one recorded camera a frame.
+TEST_F(AppLogic, ChoosingAPlaneOnTheAxisWidgetTumblesToIt) {
+  // Seen nearly edge-on: the plane z = 0 through the origin at sketchability 0.1.
+  const Vec3 eye = 6.0 * Vec3(std::sqrt(0.495), std::sqrt(0.495), 0.1);
+  const view::Camera poor = view::Camera::lookAt(eye, Vec3::Zero(), {0, 0, 1}, 40, 1600, 1000);
+  ASSERT_TRUE(doc_->submit(session::CameraEvent{poor, 0.0}));
+  input_ = std::make_unique<InputController>(*doc_);
+  input_->setViewport(1600, 1000);
+  const std::vector<ToolChoice> choices = input_->toolChoices();
+  const auto autoChoice = std::find_if(choices.begin(), choices.end(),
+                                       [](const ToolChoice& c) { return c.tool == "auto"; });
+  ASSERT_NE(autoChoice, choices.end());
+  input_->setChoice(static_cast<std::size_t>(autoChoice - choices.begin()));
+  EXPECT_FALSE(input_->tumbling());  // auto without a method has no sketch surface
+  // A span through the middles of the global x and y axes' images, slowing to a stop.
+  const tools::gestures::AxisWidgetImage w = tools::gestures::axisWidgetImage(poor, Vec3::Zero());
+  const Vec2 a = 0.5 * (w.axes[0].start + w.axes[0].end);
+  const Vec2 b = 0.5 * (w.axes[1].start + w.axes[1].end);
+  const auto at = [&a, &b](double t) {
+    const double f = t * t * t * (10 - 15 * t + 6 * t * t);
+    return Vec2(a + 0.3 * (a - b) + f * 1.6 * (b - a));
+  };
+  input_->handle(mouse(InputEvent::Kind::MouseDown, at(0.0), 1000));
+  for (int i = 1; i < 30; ++i) {
+    input_->handle(mouse(InputEvent::Kind::MouseMove, at(i / 29.0), 1000 + 16.0 * i));
+  }
+  input_->handle(mouse(InputEvent::Kind::MouseUp, at(1.0), 1000 + 16.0 * 29 + 64));
+  const auto* m = doc_->session().document().toolState.get<tools::gestures::Method>(
+      tools::gestures::kMethodKey);
+  ASSERT_NE(m, nullptr) << doc_->session().timings().back().outcome.detail;
+  EXPECT_EQ(m->tool, "ortho_plane");
+  EXPECT_EQ(m->options.value("axis", ""), "z");
+  ASSERT_TRUE(input_->sketchSurface().sketchability);
+  EXPECT_NEAR(*input_->sketchSurface().sketchability, 0.1, 1e-9);
+  ASSERT_TRUE(input_->tumbling());
+  const std::size_t before = doc_->session().events().size();
+  int frames = 0;
+  for (double clock = 2000; input_->tumbling() && frames < 200; clock += 16, ++frames) {
+    input_->tick(clock);
+  }
+  EXPECT_EQ(doc_->session().events().size(), before + static_cast<std::size_t>(frames));
+  EXPECT_GT(*input_->sketchSurface().sketchability, 0.8);
+  const auto replayed = io::replaySessionFile(journal_);
+  EXPECT_EQ(replayed->camera(), doc_->session().camera());
 }
 
 TEST_F(AppLogic, StrokesWithoutNavigationAddNoCameraEvents) {
