@@ -11,7 +11,6 @@
 #include "skein/tools/methods3d/symmetric_tool.h"
 #include "skein/tools/sketchbook/sketchbook.h"
 #include "skein/tools/tool_registry.h"
-#include "skein/view/sketchability.h"
 #include "skein/view/stroke_projection.h"
 #include "skein/view/symmetric_reconstruction.h"
 
@@ -423,33 +422,6 @@ std::string describe(const Method& m) {
   return out + ")";
 }
 
-std::optional<double> methodSketchability(const document::Document& doc, const Method& method,
-                                          const view::Camera& camera) {
-  const auto vec3 = [](const nlohmann::json& j) {
-    return Vec3(j.at(0).get<double>(), j.at(1).get<double>(), j.at(2).get<double>());
-  };
-  if (method.tool == "ortho_plane") {
-    const Vec3 point =
-        method.options.contains("point") ? vec3(method.options["point"]) : Vec3::Zero();
-    const geometry::Axis axis =
-        geometry::axisFromName(method.options.at("axis").get<std::string>());
-    return view::orthoPlaneSketchability(camera, view::orthographicPlane(point, axis));
-  }
-  const document::Curve* curve = method.options.contains("curve")
-                                     ? doc.findCurve(method.options["curve"].get<std::string>())
-                                     : nullptr;
-  if (curve == nullptr) {
-    return std::nullopt;
-  }
-  if (method.tool == "ortho_extrude") {
-    return view::orthoExtrudeSketchability(
-        camera, curve->points,
-        geometry::axisFromName(method.options.at("axis").get<std::string>()));
-  }
-  return view::obliqueExtrudeSketchability(camera, curve->points,
-                                           vec3(method.options.at("direction")));
-}
-
 OptionsPtr AutoTool::parseOptions(const json::JsonReader& reader) const {
   auto out = std::make_shared<AutoStrokeOptions>();
   if (reader.has("point")) {
@@ -497,6 +469,21 @@ document::Edit epipolarStroke(const ToolContext& context, const ToolRequest& req
                                    methods3d::twoCurveInkOptions());
 }
 
+// The tool of the method the axis widget chose and its parsed options, or nullopt (no method, or
+// one whose options no longer parse: its curve is gone).
+std::optional<std::pair<const Tool*, OptionsPtr>> chosenTool(const ToolContext& context) {
+  const auto* method = context.document.toolState.get<Method>(kMethodKey);
+  if (method == nullptr) {
+    return std::nullopt;
+  }
+  try {
+    const Tool& tool = ToolRegistry::builtin()->get(method->tool);
+    return std::make_pair(&tool, parseToolOptions(tool, method->options));
+  } catch (const InputError&) {
+    return std::nullopt;
+  }
+}
+
 // The method a design stroke uses now: the chosen one (nullptr: the default) and what to say.
 struct MethodUse {
   const Method* method = nullptr;
@@ -515,19 +502,19 @@ MethodUse methodFor(const ToolContext& context, double minSketchability) {
   if (method->camera == context.camera) {
     return use;
   }
-  std::optional<double> s;
-  try {
-    s = methodSketchability(context.document, *method, context.camera);
-  } catch (const InputError&) {
-    s = 0.0;  // no surface to measure (a curve with no extent across the extrusion): not sketchable
-  }
+  // The method's own tool measures it (nullopt: its curve is gone, or has no extent across the
+  // extrusion: nothing to measure, so nothing sketchable).
+  const auto chosen = chosenTool(context);
+  const std::optional<double> s =
+      chosen ? chosen->first->sketchability(context, *chosen->second) : std::nullopt;
   if (!s || *s < minSketchability) {
     use.method = nullptr;
     use.fellBack = true;
     use.detail += s ? fmt(": sketchability %.4f < %.4f after a view change, falls back to the "
                           "default method",
                           *s, minSketchability)
-                    : ": its curve is gone, falls back to the default method";
+                    : ": its sketch surface is gone (no curve, or one without extent across "
+                      "the extrusion), falls back to the default method";
     return use;
   }
   use.detail += fmt(" (sketchability %.4f after a view change)", *s);
@@ -710,25 +697,6 @@ document::Edit AutoTool::apply(const ToolContext& context, const ToolRequest& re
   }
   return edit;
 }
-
-namespace {
-
-// The tool of the method the axis widget chose and its parsed options, or nullopt (no method, or
-// one whose options no longer parse: its curve is gone).
-std::optional<std::pair<const Tool*, OptionsPtr>> chosenTool(const ToolContext& context) {
-  const auto* method = context.document.toolState.get<Method>(kMethodKey);
-  if (method == nullptr) {
-    return std::nullopt;
-  }
-  try {
-    const Tool& tool = ToolRegistry::builtin()->get(method->tool);
-    return std::make_pair(&tool, parseToolOptions(tool, method->options));
-  } catch (const InputError&) {
-    return std::nullopt;
-  }
-}
-
-}  // namespace
 
 mesh::TriangleMesh AutoTool::surfaceFill(const ToolContext& context,
                                          const ToolOptions& /*stroke*/) const {

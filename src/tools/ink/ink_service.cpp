@@ -170,12 +170,32 @@ struct Candidate {
   SeenCurve seen;
 };
 
+// The pixel box a stroke (or a wet curve) reaches, and how far beyond it a curve may lie and
+// still be oversketched, repaired or connected to.
+struct PixelWindow {
+  Vec2 lo = Vec2::Constant(std::numeric_limits<double>::infinity());
+  Vec2 hi = Vec2::Constant(-std::numeric_limits<double>::infinity());
+  double margin = 0.0;  // px
+};
+
+PixelWindow pixelWindow(const std::vector<Vec2>& px, const InkOptions& options) {
+  PixelWindow w;
+  for (const Vec2& p : px) {
+    w.lo = w.lo.cwiseMin(p);
+    w.hi = w.hi.cwiseMax(p);
+  }
+  w.margin = std::max(options.join.nearDistance, options.join.connectDistance);
+  return w;
+}
+
 // The pixels of points of `spline` at evenly spaced parameters, about 2 px apart; nullopt when a
-// point is behind the eye, or when the curve's polyline `points` is not within `margin` px of the
-// box [lo, hi] (checked first: far curves cost one projection of their polyline).
+// point is behind the eye, or when the curve's polyline `points` is not within the window's
+// margin of its box (checked first: far curves cost one projection of their polyline).
 std::optional<SeenCurve> seenBy(const view::Camera& camera, const geometry::BSpline3& spline,
-                                const Polyline3& points, const Vec2& lo, const Vec2& hi,
-                                double margin) {
+                                const Polyline3& points, const PixelWindow& window) {
+  const Vec2& lo = window.lo;
+  const Vec2& hi = window.hi;
+  const double margin = window.margin;
   const auto visible = [&camera](const Vec3& p) {
     return camera.projection != view::Projection::Perspective || camera.viewDepth(p) > 0.0;
   };
@@ -244,13 +264,7 @@ std::vector<Candidate> candidates(const ToolContext& context, const std::string&
                                   const InkOptions& options,
                                   std::optional<document::Curve>& dried) {
   std::vector<Candidate> out;
-  Vec2 lo = Vec2::Constant(std::numeric_limits<double>::infinity());
-  Vec2 hi = -lo;
-  for (const Vec2& p : strokePx) {
-    lo = lo.cwiseMin(p);
-    hi = hi.cwiseMax(p);
-  }
-  const double margin = std::max(options.join.nearDistance, options.join.connectDistance);
+  const PixelWindow window = pixelWindow(strokePx, options);
   const auto* wet = context.document.toolState.get<WetCurve>(kWetCurveKey);
   for (const document::Curve& c : context.document.layer(layer).curves) {
     const auto* spline = c.data.get<WorldSpline>(kSplineKey);
@@ -258,8 +272,7 @@ std::vector<Candidate> candidates(const ToolContext& context, const std::string&
         !sketchbook::onCurrentPage(context.document, c)) {
       continue;  // not a curve of this tool, or on another page of the sketchbook
     }
-    std::optional<SeenCurve> seen =
-        seenBy(context.camera, spline->spline, c.points, lo, hi, margin);
+    std::optional<SeenCurve> seen = seenBy(context.camera, spline->spline, c.points, window);
     if (!seen) {
       continue;
     }
@@ -512,13 +525,7 @@ std::optional<Settling> settleWetCurve(const document::Document& doc, const InkO
   // The curve as its estimate is: pixels of the wet curve's camera, and the dry curves it named,
   // seen there (its strokes may have come from other views of its plane; the estimate is there).
   const std::vector<Vec2> px = polylineOf(wet->estimate.curve, options.polylineTolerance);
-  Vec2 lo = Vec2::Constant(std::numeric_limits<double>::infinity());
-  Vec2 hi = -lo;
-  for (const Vec2& p : px) {
-    lo = lo.cwiseMin(p);
-    hi = hi.cwiseMax(p);
-  }
-  const double margin = std::max(options.join.nearDistance, options.join.connectDistance);
+  const PixelWindow window = pixelWindow(px, options);
   const document::Layer* layer = doc.layerOf(curve->id);
   std::vector<Candidate> cs;
   for (const document::Id& id : wet->connectable) {
@@ -528,8 +535,7 @@ std::optional<Settling> settleWetCurve(const document::Document& doc, const InkO
         spline->spline.degree != 3 || !sketchbook::onCurrentPage(doc, *c)) {
       continue;  // gone, moved or changed since the stroke that named it
     }
-    if (std::optional<SeenCurve> seen =
-            seenBy(wet->camera, spline->spline, c->points, lo, hi, margin)) {
+    if (std::optional<SeenCurve> seen = seenBy(wet->camera, spline->spline, c->points, window)) {
       cs.push_back(Candidate{c, spline->spline, std::move(*seen)});
     }
   }

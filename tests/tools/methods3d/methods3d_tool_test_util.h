@@ -12,6 +12,7 @@
 
 #include <span>
 #include <string>
+#include <vector>
 
 namespace skein::tools::methods3d::testing {
 
@@ -21,6 +22,51 @@ inline session::Session sessionWithCamera(const view::Camera& camera) {
   session::Session s(session::SceneSpec{});
   s.apply(session::CameraEvent{camera});
   return s;
+}
+
+// The symmetric cases: a known curve (its mirror about x = 0 the second) seen by one camera.
+struct SymmetricCase {
+  std::string name;
+  Curve3 curve;
+  view::Camera camera;
+};
+
+inline std::vector<SymmetricCase> symmetricCases() {
+  using view::testing::helixPiece;
+  using view::testing::orthographicFrom;
+  using view::testing::perspectiveFrom;
+  using view::testing::sCurve;
+  using view::testing::tiltedArc;
+  return {{"helix/perspective", helixPiece(), perspectiveFrom({3.5, 2.0, 5.0})},
+          {"helix/orthographic", helixPiece(), orthographicFrom({3.5, 2.0, 5.0})},
+          {"arc/perspective", tiltedArc(), perspectiveFrom({-2.5, 1.5, 5.5})},
+          {"arc/orthographic", tiltedArc(), orthographicFrom({2.0, -1.5, 5.0})},
+          {"s/perspective", sCurve(), perspectiveFrom({4.0, 1.0, 4.0})},
+          {"s/orthographic", sCurve(), orthographicFrom({3.5, 1.0, 4.0})}};
+}
+
+// The two-view cases: a known curve seen by two cameras (p perspective, o orthographic).
+struct TwoViewCase {
+  std::string name;
+  Curve3 curve;
+  view::Camera first;
+  view::Camera second;
+};
+
+inline std::vector<TwoViewCase> twoViewCases() {
+  using view::testing::helixPiece;
+  using view::testing::orthographicFrom;
+  using view::testing::perspectiveFrom;
+  using view::testing::sCurve;
+  using view::testing::tiltedArc;
+  return {
+      {"helix/p-p", helixPiece(), perspectiveFrom({3.5, 2.0, 5.0}),
+       perspectiveFrom({-2.0, 3.0, 4.5})},
+      {"helix/o-p", helixPiece(), orthographicFrom({3.0, 1.0, 5.0}),
+       perspectiveFrom({5.0, 2.5, -1.0})},
+      {"arc/p-o", tiltedArc(), perspectiveFrom({4.0, 2.0, 3.0}),
+       orthographicFrom({-1.0, 4.0, 4.0})},
+      {"s/o-o", sCurve(), orthographicFrom({5.0, 0.5, 1.0}), orthographicFrom({1.0, 1.0, 5.0})}};
 }
 
 // The stroke event of curve f seen by camera: n samples over [u0, u1], optionally with seeded

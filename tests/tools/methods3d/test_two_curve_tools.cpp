@@ -26,21 +26,6 @@ using view::testing::sCurve;
 using view::testing::sizeOf;
 using view::testing::tiltedArc;
 
-struct SymmetricCase {
-  std::string name;
-  Curve3 curve;
-  view::Camera camera;
-};
-
-std::vector<SymmetricCase> symmetricCases() {
-  return {{"helix/perspective", helixPiece(), perspectiveFrom({3.5, 2.0, 5.0})},
-          {"helix/orthographic", helixPiece(), orthographicFrom({3.5, 2.0, 5.0})},
-          {"arc/perspective", tiltedArc(), perspectiveFrom({-2.5, 1.5, 5.5})},
-          {"arc/orthographic", tiltedArc(), orthographicFrom({2.0, -1.5, 5.0})},
-          {"s/perspective", sCurve(), perspectiveFrom({4.0, 1.0, 4.0})},
-          {"s/orthographic", sCurve(), orthographicFrom({3.5, 1.0, 4.0})}};
-}
-
 TEST(SymmetricTool, TwoStrokesGiveTheMirroredPairWithinHalfAPercent) {
   for (const SymmetricCase& c : symmetricCases()) {
     SCOPED_TRACE(c.name);
@@ -168,24 +153,6 @@ TEST(SymmetricTool, AViewChangeBeforeTheSecondStrokeIsRefused) {
     along.apply(skein::testing::strokeThrough({{100, 100}, {300, 200}}, "symmetric", {}));
   });
   EXPECT_FALSE(noDepth.empty());
-}
-
-struct TwoViewCase {
-  std::string name;
-  Curve3 curve;
-  view::Camera first;
-  view::Camera second;
-};
-
-std::vector<TwoViewCase> twoViewCases() {
-  return {
-      {"helix/p-p", helixPiece(), perspectiveFrom({3.5, 2.0, 5.0}),
-       perspectiveFrom({-2.0, 3.0, 4.5})},
-      {"helix/o-p", helixPiece(), orthographicFrom({3.0, 1.0, 5.0}),
-       perspectiveFrom({5.0, 2.5, -1.0})},
-      {"arc/p-o", tiltedArc(), perspectiveFrom({4.0, 2.0, 3.0}),
-       orthographicFrom({-1.0, 4.0, 4.0})},
-      {"s/o-o", sCurve(), orthographicFrom({5.0, 0.5, 1.0}), orthographicFrom({1.0, 1.0, 5.0})}};
 }
 
 TEST(EpipolarTool, TheSameCurveFromTwoViewsComesBackWithinHalfAPercent) {

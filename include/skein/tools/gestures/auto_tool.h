@@ -80,11 +80,6 @@ struct AutoToolOptions {
   double tightenMinRadius = 0.1;
 };
 
-// The sketchability of the method in `camera` (view/sketchability.h), or nullopt when the
-// curve it extrudes is not in the document.
-std::optional<double> methodSketchability(const document::Document& doc, const Method& method,
-                                          const view::Camera& camera);
-
 // The options of a stroke of "auto": the ink tool's ("point"), and "method": "ink" (default) or
 // "epipolar" (the two-curve methods for the strokes that are not gestures).
 struct AutoStrokeOptions final : ink::InkToolOptions {
