@@ -38,7 +38,8 @@ print("origin px",o)
 ty=tip(P,1); tz=tip(P,2)
 pa=o+0.6*(ty-o); pb=o+0.6*(tz-o)
 s0=pa+0.3*(pa-pb); s1=pb+0.3*(pb-pa)
-ev=[{"type":"key","key":"6"}]
+# Auto-tumble off (key a): the known curve is projected into the view the span is drawn in.
+ev=[{"type":"key","key":"a"},{"type":"key","key":"6"}]
 def stroke(pts):
     out=[{"type":"mouse_down","x":float(pts[0][0]),"y":float(pts[0][1]),"button":"left"}]
     for p in pts[1:]:
