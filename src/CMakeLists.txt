@@ -65,6 +65,7 @@ skein_area(mesh
   DEPENDS geometry json
   PRIVATE_LIBS assimp::assimp)
 skein_area(scene SOURCES scene/ray_scene.cpp scene/silhouette.cpp scene/distance_field.cpp
+          scene/level_set_ray.cpp
   DEPENDS mesh view
   PRIVATE_LIBS embree TBB::tbb OpenVDB::openvdb)
 skein_area(document SOURCES document/stroke.cpp document/document.cpp document/edit.cpp
@@ -83,6 +84,12 @@ skein_area(tools
           tools/methods3d/ortho_extrude_tool.cpp tools/methods3d/oblique_extrude_tool.cpp
           tools/methods3d/symmetric_tool.cpp tools/methods3d/epipolar_tool.cpp
           tools/methods3d/crossing_snap.cpp
+          # SecondSkin: layered sketching (tools/shell)
+          tools/shell/curve_type.cpp
+          # SecondSkin: loops, patches and volumes (tools/solid)
+
+          # Skippy: curves that weave around geometry (tools/skip)
+
   DEPENDS cache json)
 skein_area(session SOURCES session/mesh_source.cpp session/session.cpp session/auto_rotation.cpp
           session/auto_tumble_events.cpp

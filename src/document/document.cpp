@@ -181,9 +181,25 @@ void Document::validate() const {
     }
     for (const Surface& s : l.surfaces) {
       checkTriangles(s.vertices, s.triangles, s.id);
+      if (s.grid.structured() &&
+          static_cast<std::size_t>(s.grid.rows) * s.grid.columns != s.vertices.size()) {
+        throw std::logic_error("document: surface '" + s.id + "' has a " +
+                               std::to_string(s.grid.rows) + " x " +
+                               std::to_string(s.grid.columns) + " grid but " +
+                               std::to_string(s.vertices.size()) + " vertices");
+      }
     }
     for (const Volume& v : l.volumes) {
       checkTriangles(v.vertices, v.triangles, v.id);
+      for (const auto& cell : v.hex.cells) {
+        for (const std::uint32_t k : cell) {
+          if (k >= v.hex.vertices.size()) {
+            throw std::logic_error("document: volume '" + v.id + "' has a hexahedron vertex " +
+                                   std::to_string(k) + " of " +
+                                   std::to_string(v.hex.vertices.size()));
+          }
+        }
+      }
     }
   }
   auto checkRefs = [this](const std::vector<Id>& refs, const std::string& owner) {
@@ -200,6 +216,9 @@ void Document::validate() const {
       }
     }
     for (const Surface& s : l.surfaces) {
+      for (const auto& [key, value] : s.data.values()) {
+        checkRefs(value->references(), "surface '" + s.id + "' data '" + key + "'");
+      }
       for (const Id& b : s.boundary) {
         if (findCurve(b) == nullptr) {
           throw std::logic_error("document: surface '" + s.id + "' is bounded by unknown curve '" +
@@ -208,6 +227,9 @@ void Document::validate() const {
       }
     }
     for (const Volume& v : l.volumes) {
+      for (const auto& [key, value] : v.data.values()) {
+        checkRefs(value->references(), "volume '" + v.id + "' data '" + key + "'");
+      }
       for (const Id& b : v.surfaces) {
         if (findSurface(b) == nullptr) {
           throw std::logic_error("document: volume '" + v.id + "' is made from unknown surface '" +

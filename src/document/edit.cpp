@@ -185,11 +185,10 @@ void checkReferences(const Document& doc, const Edit& edit, const std::set<Id>& 
       for (const Id& b : x.surfaces) {
         require(b, surfaces);
       }
-    } else {
-      for (const auto& [key, value] : x.data.values()) {
-        for (const Id& ref : value->references()) {
-          require(ref, all);
-        }
+    }
+    for (const auto& [key, value] : x.data.values()) {  // curves, surfaces and volumes alike
+      for (const Id& ref : value->references()) {
+        require(ref, all);
       }
     }
   });
@@ -219,15 +218,20 @@ const Id& itemId(const Item& item) {
 
 std::vector<Id> itemReferences(const Item& item) {
   std::vector<Id> out;
-  if (const auto* s = std::get_if<Surface>(&item)) {
-    out = s->boundary;
-  } else if (const auto* v = std::get_if<Volume>(&item)) {
-    out = v->surfaces;
-  } else if (const auto* c = std::get_if<Curve>(&item)) {
-    for (const auto& [key, value] : c->data.values()) {
+  auto addDataRefs = [&out](const DataMap& data) {
+    for (const auto& [key, value] : data.values()) {
       const std::vector<Id> refs = value->references();
       out.insert(out.end(), refs.begin(), refs.end());
     }
+  };
+  if (const auto* s = std::get_if<Surface>(&item)) {
+    out = s->boundary;
+    addDataRefs(s->data);
+  } else if (const auto* v = std::get_if<Volume>(&item)) {
+    out = v->surfaces;
+    addDataRefs(v->data);
+  } else if (const auto* c = std::get_if<Curve>(&item)) {
+    addDataRefs(c->data);
   }
   return out;
 }

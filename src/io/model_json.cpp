@@ -40,19 +40,35 @@ nlohmann::json modelToJson(const document::Document& doc) {
       curves.push_back(std::move(curve));
     }
     for (const document::Surface& s : layer.surfaces) {
-      surfaces.push_back({{"id", s.id},
-                          {"layer", layer.name},
-                          {"vertices", toJson(s.vertices)},
-                          {"triangles", toJson(s.triangles)},
-                          {"boundary", s.boundary}});
+      nlohmann::json surface = {{"id", s.id},
+                                {"layer", layer.name},
+                                {"type", s.type},
+                                {"vertices", toJson(s.vertices)},
+                                {"triangles", toJson(s.triangles)},
+                                {"boundary", s.boundary}};
+      if (s.grid.structured()) {
+        surface["grid"] = {s.grid.rows, s.grid.columns};
+      }
+      if (!s.data.empty()) {
+        surface["data"] = dataToJson(s.data);
+      }
+      surfaces.push_back(std::move(surface));
     }
     for (const document::Volume& v : layer.volumes) {
-      volumes.push_back({{"id", v.id},
-                         {"layer", layer.name},
-                         {"vertices", toJson(v.vertices)},
-                         {"triangles", toJson(v.triangles)},
-                         {"closed", v.closed},
-                         {"surfaces", v.surfaces}});
+      nlohmann::json volume = {{"id", v.id},
+                               {"layer", layer.name},
+                               {"vertices", toJson(v.vertices)},
+                               {"triangles", toJson(v.triangles)},
+                               {"closed", v.closed},
+                               {"surfaces", v.surfaces}};
+      if (!v.hex.empty()) {
+        volume["hexahedra"] = {{"vertex_count", v.hex.vertices.size()},
+                               {"cell_count", v.hex.cells.size()}};
+      }
+      if (!v.data.empty()) {
+        volume["data"] = dataToJson(v.data);
+      }
+      volumes.push_back(std::move(volume));
     }
     for (const document::SceneMesh& m : layer.meshes) {
       meshes.push_back({{"id", m.id},

@@ -37,23 +37,49 @@ struct Curve {
   bool operator==(const Curve&) const = default;
 };
 
+// The rows x columns of a structured patch whose vertices are a row-major grid (a tessellated
+// Coons patch: vertex (i, j) is vertices[i * columns + j]); 0 x 0 = an unstructured mesh.
+struct PatchGrid {
+  std::uint32_t rows = 0;
+  std::uint32_t columns = 0;
+
+  bool structured() const { return rows > 0 && columns > 0; }
+  bool operator==(const PatchGrid&) const = default;
+};
+
 // A triangulated surface patch, world space, with the ids of the curves that bound it.
 struct Surface {
   Id id;
   std::vector<Vec3> vertices;
   std::vector<Vec3i> triangles;
   std::vector<Id> boundary;
+  PatchGrid grid;    // set when `vertices` is a structured grid (exported as a B-spline surface)
+  std::string type;  // how it was made ("coons", "envelope", ...); "" = unspecified
+  DataMap data;      // the engine's typed data
 
   bool operator==(const Surface&) const = default;
 };
 
+// Hexahedral elements, world space, for simulation: each cell names 8 vertices in VTK's
+// VTK_HEXAHEDRON order (bottom face 0-1-2-3 counter-clockwise seen from the top, then 4-7 above).
+struct HexMesh {
+  std::vector<Vec3> vertices;
+  std::vector<std::array<std::uint32_t, 8>> cells;
+
+  bool empty() const { return cells.empty(); }
+  bool operator==(const HexMesh&) const = default;
+};
+
 // A solid bounded by a triangle mesh, world space, with the ids of the surfaces it was made from.
+// `closed` is true only when the mesh was checked to be closed, manifold and consistently oriented.
 struct Volume {
   Id id;
   std::vector<Vec3> vertices;
   std::vector<Vec3i> triangles;
   bool closed = true;
   std::vector<Id> surfaces;
+  HexMesh hex;   // optional hexahedral elements of the same solid (the Coons grid swept)
+  DataMap data;  // the engine's typed data
 
   bool operator==(const Volume&) const = default;
 };
