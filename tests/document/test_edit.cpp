@@ -240,6 +240,45 @@ TEST(Document, ValidateChecksEveryReference) {
   doc = sample();
   doc.layer("base").curves[0].data.set("x.sel", makeData("x.sel", Selection{"s7"}));
   EXPECT_THROW(doc.validate(), std::logic_error);
+  doc = sample();
+  doc.layer("base").surfaces[0].data.set("x.sel", makeData("x.sel", Selection{"c9"}));
+  EXPECT_THROW(doc.validate(), std::logic_error);
+  doc = sample();
+  doc.layer("top").volumes[0].data.set("x.sel", makeData("x.sel", Selection{"c9"}));
+  EXPECT_THROW(doc.validate(), std::logic_error);
+}
+
+TEST(Document, ValidateChecksPatchGridsAndHexahedra) {
+  Document doc = sample();
+  Surface& s = doc.layer("base").surfaces[0];
+  s.grid = {1, 3};  // 3 vertices: a 1 x 3 grid is consistent
+  doc.validate();
+  s.grid = {2, 2};  // 4 grid vertices, 3 present
+  EXPECT_THROW(doc.validate(), std::logic_error);
+  doc = sample();
+  Volume& v = doc.layer("top").volumes[0];
+  v.hex.vertices.assign(8, Vec3::Zero());
+  v.hex.cells.push_back({0, 1, 2, 3, 4, 5, 6, 7});
+  doc.validate();
+  v.hex.cells.push_back({0, 1, 2, 3, 4, 5, 6, 8});  // vertex 8 of 8
+  EXPECT_THROW(doc.validate(), std::logic_error);
+}
+
+TEST(Edit, AddedSurfaceDataMustReferToLiveItems) {
+  Document doc = sample();
+  Surface s = patch(doc.allocateId(ItemKind::Surface), {"c1"});
+  s.data.set("x.sel", makeData("x.sel", Selection{"c7"}));
+  Edit e;
+  e.additions.push_back({"base", 0, s});
+  const Document before = doc;
+  EXPECT_THROW(applyEdit(doc, e), InputError);
+  EXPECT_EQ(doc, before);
+  e.additions[0] = {"base", 0, patch(s.id, {"c1"})};
+  std::get<Surface>(e.additions[0].item).data.set("x.sel", makeData("x.sel", Selection{"c3"}));
+  applyEdit(doc, e);
+  doc.validate();
+  const std::vector<Id> refs = itemReferences(doc.layer("base").surfaces.back());
+  EXPECT_EQ(refs, (std::vector<Id>{"c1", "c3"}));
 }
 
 }  // namespace
