@@ -11,6 +11,12 @@ list(APPEND CMAKE_MODULE_PATH /usr/lib/x86_64-linux-gnu/cmake/OpenVDB)
 # Its find module sets BUILD_SHARED_LIBS; our libraries say STATIC explicitly anyway.
 find_package(OpenVDB REQUIRED)
 unset(BUILD_SHARED_LIBS)
+# OpenCASCADE 7.6 for STEP and IGES export, linked only into skein_io (src/io/cad_export.cpp).
+find_package(OpenCASCADE REQUIRED)
+add_library(skein_occt INTERFACE)
+target_include_directories(skein_occt SYSTEM INTERFACE ${OpenCASCADE_INCLUDE_DIR})
+target_link_libraries(skein_occt INTERFACE TKSTEP TKIGES TKXSBase TKBRep TKTopAlgo TKGeomAlgo
+                      TKGeomBase TKG3d TKG2d TKMath TKernel)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
 pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)

@@ -97,7 +97,11 @@ skein_area(session SOURCES session/mesh_source.cpp session/session.cpp session/a
 skein_area(io
   SOURCES io/text_file.cpp io/camera_json.cpp io/session_json.cpp io/model_json.cpp
           io/obj_export.cpp io/svg_export.cpp io/session_replay.cpp io/journal.cpp io/atomic_file.cpp
-  DEPENDS session)
+          # Export (issue 9): one entry point, a writer per format; OpenCASCADE in cad_export.cpp
+          io/model_export.cpp io/ply_export.cpp io/glb_export.cpp io/vtu_export.cpp
+          io/cad_export.cpp
+  DEPENDS session
+  PRIVATE_LIBS skein_occt)
 
 add_library(skein_core INTERFACE)
 target_include_directories(skein_core INTERFACE ${PROJECT_SOURCE_DIR}/include)

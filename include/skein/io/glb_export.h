@@ -1,0 +1,16 @@
+#pragma once
+
+#include "skein/document/document.h"
+
+#include <string>
+
+namespace skein::io {
+
+// The document as binary glTF 2.0 (.glb): one scene whose root nodes are the layers (named as
+// the layers), each with a child node per item named by its id, and a mesh per item: triangles
+// (mode 4) for scene meshes, surfaces and volumes, a line strip (mode 3; a closed curve repeats
+// its first vertex) for curves. Positions are float32 with min/max, indices uint32; the JSON
+// chunk is padded with spaces and the binary chunk with zeros to 4 bytes.
+std::string glbBytes(const document::Document& doc);
+
+}  // namespace skein::io
