@@ -19,9 +19,12 @@
 #include <IGESData_GlobalSection.hxx>
 #include <IGESData_IGESModel.hxx>
 #include <Interface_Static.hxx>
+#include <Message.hxx>
+#include <Message_Messenger.hxx>
 #include <STEPControl_Controller.hxx>
 #include <STEPControl_Writer.hxx>
 #include <Standard_Failure.hxx>
+#include <StepBasic_Product.hxx>
 #include <StepData_Protocol.hxx>
 #include <StepData_StepModel.hxx>
 #include <StepData_StepWriter.hxx>
@@ -40,6 +43,7 @@
 #include <gp_Pln.hxx>
 #include <gp_Pnt.hxx>
 
+#include <cctype>
 #include <map>
 #include <mutex>
 #include <sstream>
@@ -309,14 +313,55 @@ std::mutex& cadMutex() {
   return m;
 }
 
+// OpenCASCADE reports its translation statistics on standard output: silenced while it exports
+// (under cadMutex), its printers restored afterwards.
+class QuietMessages {
+ public:
+  QuietMessages() : saved_(Message::DefaultMessenger()->Printers()) {
+    Message::DefaultMessenger()->ChangePrinters().Clear();
+  }
+  ~QuietMessages() { Message::DefaultMessenger()->ChangePrinters() = saved_; }
+  QuietMessages(const QuietMessages&) = delete;
+  QuietMessages& operator=(const QuietMessages&) = delete;
+  QuietMessages(QuietMessages&&) = delete;
+  QuietMessages& operator=(QuietMessages&&) = delete;
+
+ private:
+  Message_SequenceOfPrinters saved_;
+};
+
 // The header's fixed time stamp: exports are functions of the document, not of the clock.
 constexpr const char* kTimeStamp = "2000-01-01T00:00:00";
+
+// The IGES global section's dates (15Hyyyymmdd.hhnnss) set to kIgesDate: OpenCASCADE stamps the
+// "last change" date with the clock when it writes. Lines are 80 columns, 'G' in column 73.
+void fixIgesDates(std::string& text) {
+  constexpr std::string_view kIgesDate = "15H20000101.000000";
+  std::size_t line = 0;
+  while (line < text.size()) {
+    const std::size_t end = std::min(text.find('\n', line), text.size());
+    if (end - line >= 73 && text[line + 72] == 'G') {
+      for (std::size_t at = text.find("15H", line); at != std::string::npos && at + 18 <= end;
+           at = text.find("15H", at + 1)) {
+        bool date = text[at + 11] == '.';
+        for (std::size_t k = 3; k < 18; ++k) {
+          date = date && (k == 11 || std::isdigit(static_cast<unsigned char>(text[at + k])) != 0);
+        }
+        if (date) {
+          text.replace(at, kIgesDate.size(), kIgesDate);
+        }
+      }
+    }
+    line = end + 1;
+  }
+}
 
 }  // namespace
 
 std::string stepBytes(const document::Document& doc, const CadOptions& options,
                       CadContents* contents) {
   const std::lock_guard<std::mutex> lock(cadMutex());
+  const QuietMessages quiet;
   CadContents counted;
   try {
     const TopoDS_Compound shape = cadShape(doc, options, counted);
@@ -324,10 +369,22 @@ std::string stepBytes(const document::Document& doc, const CadOptions& options,
     STEPControl_Writer writer;
     Interface_Static::SetCVal("write.step.schema", "AP214IS");
     Interface_Static::SetCVal("write.step.product.name", "Skein model");
+    Interface_Static::SetIVal("write.step.assembly", 0);  // one product: names stay the same
     if (writer.Transfer(shape, STEPControl_AsIs) != IFSelect_RetDone) {
       throw Error("STEP export: OpenCASCADE could not translate the model");
     }
     const Handle(StepData_StepModel) model = writer.Model();
+    // OpenCASCADE numbers its products per process ("Skein model 2"): named plainly instead.
+    const Handle(TCollection_HAsciiString) productName =
+        new TCollection_HAsciiString("Skein model");
+    for (Standard_Integer i = 1; i <= model->NbEntities(); ++i) {
+      const Handle(StepBasic_Product) product =
+          Handle(StepBasic_Product)::DownCast(model->Value(i));
+      if (!product.IsNull()) {
+        product->SetId(productName);
+        product->SetName(productName);
+      }
+    }
     APIHeaderSection_MakeHeader header(model);
     header.SetTimeStamp(new TCollection_HAsciiString(kTimeStamp));
     header.SetOriginatingSystem(new TCollection_HAsciiString("Skein"));
@@ -355,6 +412,7 @@ std::string stepBytes(const document::Document& doc, const CadOptions& options,
 std::string igesBytes(const document::Document& doc, const CadOptions& options,
                       CadContents* contents) {
   const std::lock_guard<std::mutex> lock(cadMutex());
+  const QuietMessages quiet;
   CadContents counted;
   try {
     const TopoDS_Compound shape = cadShape(doc, options, counted);
@@ -379,7 +437,9 @@ std::string igesBytes(const document::Document& doc, const CadOptions& options,
     if (contents != nullptr) {
       *contents = counted;
     }
-    return text.str();
+    std::string bytes = text.str();
+    fixIgesDates(bytes);
+    return bytes;
   } catch (const Standard_Failure& e) {
     throw Error(std::string("IGES export: OpenCASCADE failed: ") + e.GetMessageString());
   }

@@ -3,6 +3,7 @@
 #include "skein/io/model_export.h"
 
 #include "skein/error.h"
+#include "skein/io/cad_export.h"
 #include "skein/io/glb_export.h"
 #include "skein/io/ply_export.h"
 
@@ -12,6 +13,24 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 #include <gtest/gtest.h>
+#include <BRep_Tool.hxx>
+#include <GeomAPI_ProjectPointOnCurve.hxx>
+#include <GeomAPI_ProjectPointOnSurf.hxx>
+#include <Geom_BSplineCurve.hxx>
+#include <Geom_BSplineSurface.hxx>
+#include <Geom_Plane.hxx>
+#include <Geom_RectangularTrimmedSurface.hxx>
+#include <IGESControl_Reader.hxx>
+#include <IGESData_IGESEntity.hxx>
+#include <IGESData_IGESModel.hxx>
+#include <STEPControl_Reader.hxx>
+#include <StepData_StepModel.hxx>
+#include <StepGeom_BSplineCurve.hxx>
+#include <StepGeom_BSplineSurface.hxx>
+#include <TopExp_Explorer.hxx>
+#include <TopoDS.hxx>
+#include <TopoDS_Edge.hxx>
+#include <TopoDS_Face.hxx>
 #include <assimp/Importer.hpp>
 #include <nlohmann/json.hpp>
 
@@ -19,6 +38,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <sstream>
 
 namespace skein::io {
 namespace {
@@ -225,6 +245,281 @@ TEST(ModelExport, GlbFollowsTheBinaryLayoutOfTheSpec) {
   const std::string empty = glbBytes(document::Document{});
   EXPECT_EQ(le32(empty, 8), empty.size());
   EXPECT_EQ(20 + le32(empty, 12), empty.size());
+}
+
+// The quarter cylinder's B-spline surface read back: every grid node on it, and every point of it
+// on the cylinder (radius 2 about the y axis) within `tolerance`, inside the patch's angle and
+// height.
+void expectOnTheCylinder(const Handle(Geom_Surface) & surface, const document::Surface& patch,
+                         double tolerance) {
+  for (const Vec3& node : patch.vertices) {
+    GeomAPI_ProjectPointOnSurf projection(gp_Pnt(node.x(), node.y(), node.z()), surface);
+    ASSERT_GT(projection.NbPoints(), 0);
+    EXPECT_LT(projection.LowerDistance(), 1e-6) << node.transpose();
+  }
+  double u0 = 0;
+  double u1 = 0;
+  double v0 = 0;
+  double v1 = 0;
+  surface->Bounds(u0, u1, v0, v1);
+  double worst = 0;
+  for (int i = 0; i <= 40; ++i) {
+    for (int j = 0; j <= 40; ++j) {
+      const gp_Pnt p = surface->Value(u0 + (u1 - u0) * i / 40, v0 + (v1 - v0) * j / 40);
+      worst = std::max(worst, std::abs(std::hypot(p.X(), p.Z()) - skein::testing::kCylinderRadius));
+      EXPECT_GE(p.Y(), -1e-6);
+      EXPECT_LE(p.Y(), skein::testing::kCylinderHeight + 1e-6);
+      EXPECT_GE(p.X(), -1e-4);
+      EXPECT_GE(p.Z(), -1e-4);
+    }
+  }
+  EXPECT_LT(worst, tolerance);
+}
+
+// Counts of the shapes OpenCASCADE read: edges that bound no face with their B-spline curves,
+// faces with B-spline and planar surfaces, and solids.
+struct ShapeCounts {
+  std::size_t freeBSplineEdges = 0;
+  std::size_t freeEdges = 0;
+  std::size_t bsplineFaces = 0;
+  std::size_t planarFaces = 0;
+  std::size_t solids = 0;
+  Handle(Geom_Surface) bsplineSurface;
+};
+
+ShapeCounts shapeCounts(const TopoDS_Shape& shape) {
+  ShapeCounts c;
+  for (TopExp_Explorer e(shape, TopAbs_EDGE, TopAbs_FACE); e.More(); e.Next()) {
+    ++c.freeEdges;
+    double first = 0;
+    double last = 0;
+    const Handle(Geom_Curve) curve = BRep_Tool::Curve(TopoDS::Edge(e.Current()), first, last);
+    if (!curve.IsNull() && curve->IsKind(STANDARD_TYPE(Geom_BSplineCurve))) {
+      ++c.freeBSplineEdges;
+    }
+  }
+  for (TopExp_Explorer e(shape, TopAbs_FACE); e.More(); e.Next()) {
+    Handle(Geom_Surface) surface = BRep_Tool::Surface(TopoDS::Face(e.Current()));
+    if (surface->IsKind(STANDARD_TYPE(Geom_RectangularTrimmedSurface))) {
+      surface = Handle(Geom_RectangularTrimmedSurface)::DownCast(surface)->BasisSurface();
+    }
+    if (surface->IsKind(STANDARD_TYPE(Geom_BSplineSurface))) {
+      ++c.bsplineFaces;
+      c.bsplineSurface = surface;
+    } else if (surface->IsKind(STANDARD_TYPE(Geom_Plane))) {
+      ++c.planarFaces;
+    }
+  }
+  for (TopExp_Explorer e(shape, TopAbs_SOLID); e.More(); e.Next()) {
+    ++c.solids;
+  }
+  return c;
+}
+
+// The exact spline curve, found among the free edges: its end points and a middle point.
+void expectTheExactSpline(const TopoDS_Shape& shape) {
+  const geometry::BSpline3 spline = skein::testing::exportTestSpline();
+  std::size_t found = 0;
+  for (TopExp_Explorer e(shape, TopAbs_EDGE, TopAbs_FACE); e.More(); e.Next()) {
+    double first = 0;
+    double last = 0;
+    const Handle(Geom_Curve) curve = BRep_Tool::Curve(TopoDS::Edge(e.Current()), first, last);
+    const gp_Pnt a = curve->Value(first);
+    if (a.Distance(gp_Pnt(0, 0, 3)) > 1e-9) {
+      continue;
+    }
+    ++found;
+    for (int k = 0; k <= 10; ++k) {
+      const Vec3 p = spline.evaluate(spline.startParameter() +
+                                     (spline.endParameter() - spline.startParameter()) * k / 10);
+      GeomAPI_ProjectPointOnCurve projection(gp_Pnt(p.x(), p.y(), p.z()), curve);
+      ASSERT_GT(projection.NbPoints(), 0);
+      EXPECT_LT(projection.LowerDistance(), 1e-9);
+    }
+  }
+  EXPECT_EQ(found, 1U);
+}
+
+TEST(ModelExport, StepReadsBackAsBSplineCurvesAndSurfacesAndAFacetedSolid) {
+  const document::Document doc = exportTestDocument();
+  const fs::path path = exported(doc, "m.step");
+  STEPControl_Reader reader;
+  ASSERT_EQ(reader.ReadFile(path.c_str()), IFSelect_RetDone);
+  // The file's entities: one B-spline surface (the patch), and B-spline curves for the six
+  // curves (and the patch's boundary edges).
+  std::size_t surfaces = 0;
+  std::size_t curves = 0;
+  const Handle(StepData_StepModel) model = reader.StepModel();
+  for (Standard_Integer i = 1; i <= model->NbEntities(); ++i) {
+    const Handle(Standard_Transient) entity = model->Value(i);
+    surfaces += entity->IsKind(STANDARD_TYPE(StepGeom_BSplineSurface)) ? 1 : 0;
+    curves += entity->IsKind(STANDARD_TYPE(StepGeom_BSplineCurve)) ? 1 : 0;
+  }
+  EXPECT_EQ(surfaces, 1U);
+  EXPECT_GE(curves, 6U);
+  ASSERT_GT(reader.TransferRoots(), 0);
+  const ShapeCounts c = shapeCounts(reader.OneShape());
+  EXPECT_EQ(c.freeEdges, 6U);
+  EXPECT_EQ(c.freeBSplineEdges, 6U);
+  EXPECT_EQ(c.bsplineFaces, 1U);
+  EXPECT_EQ(c.planarFaces, 2U + 12U);  // the square's two triangles, the box's twelve
+  EXPECT_EQ(c.solids, 1U);
+  ASSERT_FALSE(c.bsplineSurface.IsNull());
+  expectOnTheCylinder(c.bsplineSurface, doc.layers[1].surfaces[0], 1e-4);
+  expectTheExactSpline(reader.OneShape());
+  // No wall-clock time in the header: the same document gives the same bytes.
+  const std::string text = stepBytes(doc);
+  EXPECT_NE(text.find("'2000-01-01T00:00:00'"), std::string::npos);
+  EXPECT_EQ(text, stepBytes(doc));
+}
+
+TEST(ModelExport, IgesReadsBackAsBSplineCurvesAndSurfaces) {
+  const document::Document doc = exportTestDocument();
+  const fs::path path = exported(doc, "m.igs");
+  IGESControl_Reader reader;
+  ASSERT_EQ(reader.ReadFile(path.c_str()), IFSelect_RetDone);
+  std::map<int, std::size_t> types;  // IGES entity type -> count
+  const Handle(IGESData_IGESModel) model = reader.IGESModel();
+  for (Standard_Integer i = 1; i <= model->NbEntities(); ++i) {
+    ++types[model->Entity(i)->TypeNumber()];
+  }
+  EXPECT_EQ(types[128], 1U);  // rational B-spline surface: the patch
+  EXPECT_GE(types[126], 6U);  // rational B-spline curves: the curves (and face boundaries)
+  EXPECT_EQ(types[144], 1U + 2U + 12U);  // trimmed surfaces: the patch and the planar faces
+  ASSERT_GT(reader.TransferRoots(), 0);
+  const ShapeCounts c = shapeCounts(reader.OneShape());
+  EXPECT_EQ(c.freeBSplineEdges, 6U);
+  EXPECT_EQ(c.bsplineFaces, 1U);
+  ASSERT_FALSE(c.bsplineSurface.IsNull());
+  expectOnTheCylinder(c.bsplineSurface, doc.layers[1].surfaces[0], 1e-4);
+  expectTheExactSpline(reader.OneShape());
+  // No wall-clock time in the global section: both dates are the fixed one.
+  const std::string text = igesBytes(doc);
+  const std::string global = text.substr(0, text.find("D0000001"));
+  EXPECT_NE(global.find("15H20000101.000000,1E-07"), std::string::npos) << global;
+  EXPECT_NE(global.find(",15H20000101.000000,;"), std::string::npos) << global;
+  EXPECT_EQ(text, igesBytes(doc));
+}
+
+TEST(ModelExport, CadExportNeedsSketchedGeometry) {
+  document::Document doc = exportTestDocument();
+  doc.layers[1] = document::Layer{"shell layer"};
+  try {
+    stepBytes(doc);
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(),
+                 "CAD export: expected curves, surfaces or volumes, found none (1 scene "
+                 "mesh(es), which CAD export leaves out)");
+  }
+  EXPECT_THROW(igesBytes(doc), InputError);
+  // Without triangle faces only the curves and the patch are written.
+  CadContents contents;
+  stepBytes(exportTestDocument(), {1e-4, false}, &contents);
+  EXPECT_EQ(contents.bsplineCurves, 6U);
+  EXPECT_EQ(contents.bsplineSurfaces, 1U);
+  EXPECT_EQ(contents.triangleFaces, 0U);
+}
+
+// A small reader for the VTU files Skein writes: a Piece's counts and its DataArrays by name.
+struct Vtu {
+  std::size_t points = 0;
+  std::size_t cells = 0;
+  std::map<std::string, std::vector<double>> arrays;
+  std::map<std::string, std::string> types;
+};
+
+std::string attribute(const std::string& tag, const std::string& name) {
+  const std::size_t at = tag.find(" " + name + "=\"");
+  if (at == std::string::npos) {
+    return "";
+  }
+  const std::size_t from = at + name.size() + 3;
+  return tag.substr(from, tag.find('"', from) - from);
+}
+
+Vtu parseVtu(const std::string& text) {
+  Vtu vtu;
+  EXPECT_NE(text.find("<VTKFile type=\"UnstructuredGrid\""), std::string::npos);
+  const std::size_t piece = text.find("<Piece ");
+  EXPECT_NE(piece, std::string::npos);
+  const std::string pieceTag = text.substr(piece, text.find('>', piece) - piece);
+  vtu.points = std::stoul(attribute(pieceTag, "NumberOfPoints"));
+  vtu.cells = std::stoul(attribute(pieceTag, "NumberOfCells"));
+  for (std::size_t at = text.find("<DataArray "); at != std::string::npos;
+       at = text.find("<DataArray ", at + 1)) {
+    const std::size_t end = text.find('>', at);
+    const std::string tag = text.substr(at, end - at);
+    EXPECT_EQ(attribute(tag, "format"), "ascii");
+    const std::size_t close = text.find("</DataArray>", end);
+    std::istringstream values(text.substr(end + 1, close - end - 1));
+    std::vector<double>& out = vtu.arrays[attribute(tag, "Name")];
+    vtu.types[attribute(tag, "Name")] = attribute(tag, "type");
+    for (double v = 0; values >> v;) {
+      out.push_back(v);
+    }
+  }
+  return vtu;
+}
+
+// The signed volume of a hexahedron in VTK order, split into six tetrahedra along its 0-6 diagonal.
+double hexVolume(const std::vector<Vec3>& p) {
+  const auto tet = [&](int a, int b, int c, int d) {
+    return (p[b] - p[a]).cross(p[c] - p[a]).dot(p[d] - p[a]) / 6;
+  };
+  return tet(0, 1, 2, 6) + tet(0, 2, 3, 6) + tet(0, 3, 7, 6) + tet(0, 7, 4, 6) + tet(0, 4, 5, 6) +
+         tet(0, 5, 1, 6);
+}
+
+TEST(ModelExport, VtuReadsBackAsTheHexahedra) {
+  const document::Document doc = exportTestDocument();
+  const fs::path path = exported(doc, "m.vtu");
+  std::ifstream in(path);
+  const Vtu vtu = parseVtu({std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()});
+  const document::HexMesh& hex = doc.layers[1].volumes[0].hex;
+  ASSERT_EQ(vtu.points, 27U);
+  ASSERT_EQ(vtu.cells, 8U);
+  const std::vector<double>& points = vtu.arrays.at("Points");
+  ASSERT_EQ(points.size(), 3 * 27U);
+  for (std::size_t i = 0; i < 27; ++i) {
+    EXPECT_EQ(Vec3(points[3 * i], points[3 * i + 1], points[3 * i + 2]), hex.vertices[i]);
+  }
+  const std::vector<double>& connectivity = vtu.arrays.at("connectivity");
+  const std::vector<double>& offsets = vtu.arrays.at("offsets");
+  ASSERT_EQ(connectivity.size(), 8 * 8U);
+  ASSERT_EQ(offsets.size(), 8U);
+  EXPECT_EQ(vtu.arrays.at("types"), std::vector<double>(8, 12.0));
+  EXPECT_EQ(vtu.arrays.at("volume"), std::vector<double>(8, 0.0));
+  EXPECT_EQ(vtu.types.at("types"), "UInt8");
+  double total = 0;
+  for (std::size_t c = 0; c < 8; ++c) {
+    EXPECT_EQ(offsets[c], 8.0 * static_cast<double>(c + 1));
+    std::vector<Vec3> corners;
+    for (std::size_t k = 0; k < 8; ++k) {
+      const auto index = static_cast<std::size_t>(connectivity[8 * c + k]);
+      corners.push_back(Vec3(points[3 * index], points[3 * index + 1], points[3 * index + 2]));
+    }
+    // In VTK order a unit cube has volume +1 (an inside-out or twisted cell would not).
+    EXPECT_NEAR(hexVolume(corners), 1.0, 1e-12) << "cell " << c;
+    total += hexVolume(corners);
+  }
+  EXPECT_NEAR(total, 8.0, 1e-12);  // the 2 x 2 x 2 block
+}
+
+TEST(ModelExport, VtuNeedsHexahedra) {
+  document::Document doc = exportTestDocument();
+  doc.layers[1].volumes[0].hex = {};
+  const fs::path dir = skein::testing::freshTestDir();
+  try {
+    exportModel(doc, dir / "m.vtu");
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              (dir / "m.vtu").string() +
+                  ": VTU export: expected a volume with hexahedral elements, found 1 volume(s) "
+                  "with triangles only (no hexahedra)");
+  }
+  EXPECT_TRUE(fs::is_empty(dir));
 }
 
 }  // namespace
