@@ -24,9 +24,9 @@ constexpr const char* kUsage =
     "Skein: sketch 3D curves, shells and solids over 3D geometry.\n\n"
     "Usage:\n"
     "  skein [FILE]                 open the desktop app (FILE: a session .json or a mesh)\n"
-    "  skein replay SESSION --out MODEL.json [--export FILE.obj] [--render FILE.png]\n"
+    "  skein replay SESSION --out MODEL.json [--export FILE] [--render FILE.png]\n"
     "  skein render SESSION --out FILE.png [--width W --height H]\n"
-    "  skein export SESSION --out FILE.obj\n"
+    "  skein export SESSION --out FILE.{obj,ply,glb,step,stp,iges,igs,vtu}\n"
     "  skein export SESSION --out PAGE.svg [--page N]\n"
     "  skein bench [--meshes DIR] [--quick] [--json FILE]\n\n"
     "Each verb takes --help. Exit codes: 0 ok, 1 failure, 2 bad input.\n";
@@ -52,7 +52,9 @@ int replayVerb(const std::vector<std::string>& args) {
   skein::cli::ReplayArgs a;
   app.add_option("SESSION", a.session, "session file (.json)")->required();
   app.add_option("--out", a.out, "model JSON to write")->required();
-  app.add_option("--export", a.exportObj, "also export the model as OBJ");
+  app.add_option("--export", a.exportObj,
+                 "also export the model (.obj .ply .glb .step .stp .iges .igs .vtu: format from "
+                 "the extension)");
   app.add_option("--render", a.renderPng, "also render the final view to PNG");
   if (auto code = parse(app, args)) {
     return *code;
@@ -76,14 +78,16 @@ int renderVerb(const std::vector<std::string>& args) {
 
 int exportVerb(const std::vector<std::string>& args) {
   CLI::App app(
-      "Export a session's meshes, surfaces and curves as OBJ, or a sketchbook page's curves as "
-      "SVG.",
+      "Export a session's model (OBJ, PLY, binary glTF, STEP, IGES, or its hexahedra as VTK "
+      "VTU), or a sketchbook page's curves as SVG. The format comes from the extension of --out.",
       "export");
   skein::cli::ExportArgs a;
   app.add_option("SESSION", a.session, "session file (.json)")->required();
-  app.add_option("--out", a.out, "OBJ or SVG file to write")->required();
-  app.add_option("--format", a.format, "obj or svg (default: from the extension of --out)")
-      ->check(CLI::IsMember({"obj", "svg"}));
+  app.add_option("--out", a.out, "file to write (.obj .ply .glb .step .stp .iges .igs .vtu .svg)")
+      ->required();
+  app.add_option("--format", a.format,
+                 "obj, ply, glb, step, iges, vtu or svg (default: from the extension of --out)")
+      ->check(CLI::IsMember({"obj", "ply", "glb", "step", "stp", "iges", "igs", "vtu", "svg"}));
   app.add_option("--page", a.page, "SVG: the sketchbook page to export (default: the current one)");
   if (auto code = parse(app, args)) {
     return *code;

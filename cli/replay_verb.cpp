@@ -1,7 +1,7 @@
 #include "skein/error.h"
 #include "skein/io/atomic_file.h"
+#include "skein/io/model_export.h"
 #include "skein/io/model_json.h"
-#include "skein/io/obj_export.h"
 #include "skein/io/session_replay.h"
 #include "skein/io/svg_export.h"
 #include "skein/render/image.h"
@@ -91,6 +91,22 @@ void writeAll(const std::vector<std::pair<std::filesystem::path, std::string>>& 
   }
 }
 
+// The export format of an output path: from its extension, OBJ when it has none (as before
+// there were other formats, e.g. /dev/stdout); an unknown extension is an InputError.
+io::ExportFormat formatOf(const std::filesystem::path& path) {
+  return path.extension().empty() ? io::ExportFormat::Obj : io::exportFormatOf(path);
+}
+
+// The bytes of the model in the format of `path`'s extension; an InputError names the path.
+std::string exportedBytes(const session::Session& s, const std::filesystem::path& path,
+                          io::ExportFormat format) {
+  try {
+    return io::exportBytes(s.document(), format);
+  } catch (const InputError& e) {
+    throw withContext(path.string(), e);
+  }
+}
+
 }  // namespace
 
 int runReplay(const ReplayArgs& args) {
@@ -102,12 +118,16 @@ int runReplay(const ReplayArgs& args) {
     names.emplace_back("--render", *args.renderPng);
   }
   checkDistinct(args.session, names);
+  std::optional<io::ExportFormat> exportFormat;
+  if (args.exportObj) {
+    exportFormat = formatOf(*args.exportObj);  // a bad extension: before replaying
+  }
   const auto s = replayAndWarn(args.session);
   // Everything is computed before anything is written: a failure leaves no partial output.
   std::vector<std::pair<std::filesystem::path, std::string>> outputs;
   outputs.emplace_back(args.out, io::modelToJson(s->document(), s->timings()).dump(1) + "\n");
   if (args.exportObj) {
-    outputs.emplace_back(*args.exportObj, io::objText(s->document()));
+    outputs.emplace_back(*args.exportObj, exportedBytes(*s, *args.exportObj, *exportFormat));
   }
   if (args.renderPng) {
     outputs.emplace_back(*args.renderPng,
@@ -131,18 +151,23 @@ int runRender(const RenderArgs& args) {
 
 int runExport(const ExportArgs& args) {
   checkDistinct(args.session, {{"--out", args.out}});
-  std::string format = args.format;
-  if (format.empty()) {
-    std::string ext = args.out.extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(),
-                   [](unsigned char ch) { return static_cast<char>(std::tolower(ch)); });
-    format = ext == ".svg" ? "svg" : "obj";
-  }
-  if (format == "obj" && args.page) {
-    throw InputError("--page: a page is exported as SVG only (--format svg or --out FILE.svg)");
+  std::string ext = args.out.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char ch) { return static_cast<char>(std::tolower(ch)); });
+  const bool svg = args.format == "svg" || (args.format.empty() && ext == ".svg");
+  std::optional<io::ExportFormat> format;
+  if (!svg) {
+    format = args.format.empty() ? formatOf(args.out) : io::parseExportFormat(args.format);
+    if (!format) {
+      throw InputError("--format: expected obj, ply, glb, step, iges, vtu or svg, found \"" +
+                       args.format + "\"");
+    }
+    if (args.page) {
+      throw InputError("--page: a page is exported as SVG only (--format svg or --out FILE.svg)");
+    }
   }
   const auto s = replayAndWarn(args.session);
-  if (format == "svg") {
+  if (svg) {
     const int page = args.page.value_or(tools::sketchbook::sketchbookOf(s->document()).current);
     try {
       io::writePageSvgFile(s->document(), page, args.out);
@@ -152,8 +177,8 @@ int runExport(const ExportArgs& args) {
     std::cout << "exported page " << page << " to " << args.out.string() << '\n';
     return 0;
   }
-  io::writeObjFile(s->document(), args.out);
-  std::cout << "exported " << args.out.string() << '\n';
+  io::writeFileAtomically(args.out, exportedBytes(*s, args.out, *format));
+  std::cout << "exported " << args.out.string() << " (" << io::exportFormatName(*format) << ")\n";
   return 0;
 }
 

@@ -10,8 +10,8 @@ namespace skein::cli {
 
 struct ReplayArgs {
   std::filesystem::path session;
-  std::filesystem::path out;  // model JSON
-  std::optional<std::filesystem::path> exportObj;
+  std::filesystem::path out;                       // model JSON
+  std::optional<std::filesystem::path> exportObj;  // any export format, from its extension
   std::optional<std::filesystem::path> renderPng;
 };
 int runReplay(const ReplayArgs& args);
@@ -27,7 +27,7 @@ int runRender(const RenderArgs& args);
 struct ExportArgs {
   std::filesystem::path session;
   std::filesystem::path out;
-  std::string format;       // "obj" or "svg"; "" = from the extension of `out` (.svg: SVG)
+  std::string format;       // an export format name or "svg"; "" = from the extension of `out`
   std::optional<int> page;  // SVG: the sketchbook page (default: the current page)
 };
 int runExport(const ExportArgs& args);

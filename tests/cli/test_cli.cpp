@@ -59,6 +59,11 @@ class Cli : public ::testing::Test {
   fs::path dir_;
 };
 
+std::string fileText(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
 const char* kStrokeSession = R"({"skein_session": 1, "layers": [{"name": "base"}], "events": [
   {"type": "camera", "eye": [0, 0, 5], "target": [0, 0, 0], "up": [0, 1, 0],
    "fov_y_deg": 40, "viewport": [1280, 800]},
@@ -225,6 +230,71 @@ TEST_F(Cli, ExportWritesCurvesAsPolylines) {
   EXPECT_NE(text.find("o m2\n"), std::string::npos);
 }
 
+TEST_F(Cli, ExportWritesEveryFormatFromItsExtension) {
+  const std::string session = (kSessions / "plane_basic.json").string();
+  // Each format's file starts as its specification says (no extension: OBJ, as before).
+  struct Format {
+    std::string name;
+    std::string start;
+    std::string format;
+  };
+  const std::vector<Format> formats = {{"m.ply", "ply\nformat ascii 1.0\n", "ply"},
+                                       {"m.glb", "glTF", "glb"},
+                                       {"m.step", "ISO-10303-21;", "step"},
+                                       {"m.STP", "ISO-10303-21;", "step"},
+                                       {"m.igs", "", "iges"},
+                                       {"m.iges", "", "iges"},
+                                       {"m.obj", "# Skein model export\n", "obj"},
+                                       {"model", "# Skein model export\n", "obj"}};
+  for (const auto& [name, start, format] : formats) {
+    SCOPED_TRACE(name);
+    const Result r = run("export " + session + " --out " + (dir_ / name).string());
+    ASSERT_EQ(r.code, 0) << r.output;
+    const std::string text = fileText(dir_ / name);
+    EXPECT_EQ(text.substr(0, start.size()), start);
+    // OpenCASCADE's statistics stay off the output: one line, naming the file.
+    EXPECT_EQ(r.output, "exported " + (dir_ / name).string() + " (" + format + ")\n");
+  }
+  // IGES: 80-column records, the start section first.
+  const std::string iges = fileText(dir_ / "m.igs");
+  ASSERT_GT(iges.size(), 80U);
+  EXPECT_EQ(iges[72], 'S');
+  EXPECT_EQ(iges[80], '\n');
+  // The --export of replay takes the same formats.
+  const Result replayed = run("replay " + session + " --out " + (dir_ / "model.json").string() +
+                              " --export " + (dir_ / "r.step").string());
+  ASSERT_EQ(replayed.code, 0) << replayed.output;
+  EXPECT_EQ(fileText(dir_ / "r.step"), fileText(dir_ / "m.step"));  // deterministic bytes
+}
+
+TEST_F(Cli, ExportRefusesUnknownExtensionsAndFormatsWithNothingToWrite) {
+  const std::string session = (kSessions / "plane_basic.json").string();
+  const Result unknown = run("export " + session + " --out " + (dir_ / "m.fbx").string());
+  EXPECT_EQ(unknown.code, 2) << unknown.output;
+  EXPECT_NE(unknown.output.find("m.fbx: expected an export file extension (.obj .ply .glb .step "
+                                ".stp .iges .igs .vtu), found \".fbx\""),
+            std::string::npos)
+      << unknown.output;
+  // A session with no volumes has no hexahedra for a VTK grid.
+  const Result vtu = run("export " + session + " --out " + (dir_ / "m.vtu").string());
+  EXPECT_EQ(vtu.code, 2) << vtu.output;
+  EXPECT_NE(vtu.output.find("m.vtu: VTU export: expected a volume with hexahedral elements, "
+                            "found no volumes"),
+            std::string::npos)
+      << vtu.output;
+  // replay refuses a bad --export before writing anything.
+  const Result replayed = run("replay " + session + " --out " + (dir_ / "model.json").string() +
+                              " --export " + (dir_ / "m.dae").string());
+  EXPECT_EQ(replayed.code, 2) << replayed.output;
+  EXPECT_NE(replayed.output.find("m.dae: expected an export file extension"), std::string::npos)
+      << replayed.output;
+  EXPECT_TRUE(fs::is_empty(dir_));
+  // --format overrides the extension; an unknown one is a usage error.
+  ASSERT_EQ(run("export " + session + " --format ply --out " + (dir_ / "m.txt").string()).code, 0);
+  EXPECT_EQ(fileText(dir_ / "m.txt").substr(0, 4), "ply\n");
+  EXPECT_EQ(run("export " + session + " --format fbx --out " + (dir_ / "x.fbx").string()).code, 2);
+}
+
 TEST_F(Cli, ExportWritesASketchbookPageAsSvg) {
   const std::string session = (kSessions / "sketchbook_pages.json").string();
   const fs::path svg = dir_ / "page1.svg";
@@ -281,11 +351,6 @@ TEST_F(Cli, RenderWritesAPngOfTheRequestedSize) {
                        png.string() + " --width 320 --height 200");
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_EQ(pngSize(png), std::make_pair(320, 200));
-}
-
-std::string fileText(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
 // A disk that is full after 1 KiB, for the run: writes fail with EFBIG ("File too large").
