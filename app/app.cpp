@@ -8,6 +8,7 @@
 #include "input_script.h"
 
 #include "skein/error.h"
+#include "skein/io/model_export.h"
 #include "skein/render/renderer.h"
 #include "skein/tools/ink/ink_service.h"
 #include "skein/tools/sketchbook/sketchbook.h"
@@ -27,6 +28,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 
 namespace skein::app {
 namespace {
@@ -372,8 +374,40 @@ std::vector<Polyline3> markerDiamonds(const view::Camera& camera, const std::vec
 
 // `placedFor`: the mode the panel was last placed for; a change of mode places it again (in paper
 // mode on the right, since the pin and the indicator are in the upper-left corner).
+// The export menu: a button per format writing beside the document, and a chosen path whose
+// extension names the format.
+void drawExportMenu(DocumentController& doc, std::array<char, 512>& exportAs) {
+  if (!ImGui::CollapsingHeader("Export")) {
+    return;
+  }
+  constexpr std::array<std::pair<const char*, io::ExportFormat>, 6> kFormats{
+      {{"OBJ", io::ExportFormat::Obj},
+       {"PLY", io::ExportFormat::Ply},
+       {"GLB", io::ExportFormat::Glb},
+       {"STEP", io::ExportFormat::Step},
+       {"IGES", io::ExportFormat::Iges},
+       {"VTU", io::ExportFormat::Vtu}}};
+  for (std::size_t i = 0; i < kFormats.size(); ++i) {
+    if (i > 0) {
+      ImGui::SameLine();
+    }
+    if (ImGui::Button(kFormats[i].first)) {
+      doc.exportTo(doc.exportPath(kFormats[i].second));
+    }
+    if (ImGui::IsItemHovered()) {
+      ImGui::SetTooltip("%s", doc.exportPath(kFormats[i].second).string().c_str());
+    }
+  }
+  ImGui::InputText("##exportas", exportAs.data(), exportAs.size());
+  ImGui::SameLine();
+  if (ImGui::Button("Export as") && exportAs[0] != '\0') {
+    doc.exportTo(exportAs.data());
+  }
+  ImGui::TextDisabled("buttons: beside the document (hover for the path)");
+}
+
 void drawPanel(DocumentController& doc, InputController& input, std::array<char, 512>& saveAs,
-               double clockMs, std::optional<bool>& placedFor) {
+               std::array<char, 512>& exportAs, double clockMs, std::optional<bool>& placedFor) {
   const session::Session& s = doc.session();
   if (placedFor != input.paperMode()) {
     placedFor = input.paperMode();
@@ -394,6 +428,7 @@ void drawPanel(DocumentController& doc, InputController& input, std::array<char,
   if (ImGui::Button("Save as") && saveAs[0] != '\0') {
     doc.saveAs(saveAs.data());
   }
+  drawExportMenu(doc, exportAs);
 
   ImGui::Separator();
   ImGui::TextUnformatted("Sketch with  [1-9, ] next, [ previous]");
@@ -534,6 +569,7 @@ int runApp(const AppOptions& options) {
       paperStyle.showMeshes = false;  // the sketchbook is 2D: only the page's curves
       paperStyle.showSurfaces = false;
       std::array<char, 512> saveAs{};
+      std::array<char, 512> exportAs{};
       std::optional<bool> panelPlacedFor;
       Prompts prompts;
       std::filesystem::path titled = doc.documentPath();
@@ -573,7 +609,7 @@ int runApp(const AppOptions& options) {
         if (autoTool) {  // the axis widget and the global axes
           drawPaperOverlay(axisWidgetOverlay(doc.session().document(), input->viewCamera()), fw);
         }
-        drawPanel(doc, *input, saveAs, clock, panelPlacedFor);
+        drawPanel(doc, *input, saveAs, exportAs, clock, panelPlacedFor);
         if (drawPrompts(doc, state, prompts)) {
           // A recovered document: look at it through its own camera, with the same tool.
           const std::size_t choice = input->choiceIndex();

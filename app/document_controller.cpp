@@ -357,6 +357,23 @@ bool DocumentController::saveAs(const std::filesystem::path& path, bool overwrit
   return writeTo(path, overwrite);
 }
 
+bool DocumentController::exportTo(const std::filesystem::path& target) {
+  try {
+    const std::filesystem::path path = absolutePath(target);
+    io::exportModel(session_->document(), path);
+    status_ = "exported " + path.string();
+    return true;
+  } catch (const Error& e) {
+    status_ = std::string("not exported: ") + e.what();
+    return false;
+  }
+}
+
+std::filesystem::path DocumentController::exportPath(io::ExportFormat format) const {
+  std::filesystem::path path = documentPath_;
+  return path.replace_extension("." + io::exportFormatName(format));
+}
+
 bool DocumentController::resolveRecovery(RecoveryChoice choice) {
   if (!recovery_) {
     return false;

@@ -4,6 +4,7 @@
 // document is opened or saved under a new name, so a later change of folder cannot break them.
 
 #include "skein/io/journal.h"
+#include "skein/io/model_export.h"
 #include "skein/session/session.h"
 
 #include <filesystem>
@@ -63,6 +64,13 @@ class DocumentController {
   std::optional<std::filesystem::path> takeRefusedOverwrite() {
     return std::exchange(refused_, {});
   }
+
+  // Exports the model to `path` (relative: to the working folder) in the format of its extension
+  // (io::exportModel), replacing an earlier export; status() reports the result, or why nothing
+  // was written (an unknown extension, no hexahedra for .vtu). Exporting is not an event.
+  bool exportTo(const std::filesystem::path& path);
+  // Where the export menu writes a format: beside the document, with its stem ("cup.step").
+  std::filesystem::path exportPath(io::ExportFormat format) const;
 
   // The earlier journal with unsaved work found on opening, until resolveRecovery().
   const std::optional<PendingRecovery>& pendingRecovery() const { return recovery_; }

@@ -3,6 +3,7 @@
 #include "app/document_controller.h"
 
 #include "skein/error.h"
+#include "skein/io/model_export.h"
 #include "skein/io/model_json.h"
 #include "skein/io/session_replay.h"
 #include "skein/io/text_file.h"
@@ -75,6 +76,39 @@ TEST(DocumentController, ARelativePathIsMadeAbsoluteOnOpeningAndSavingWorksFromA
   EXPECT_EQ(doc->documentPath(), dir / "elsewhere" / "again.json");
   EXPECT_EQ(io::replaySessionFile(dir / "elsewhere" / "again.json")->document().curveCount(),
             doc->session().document().curveCount());
+}
+
+TEST(DocumentController, TheExportMenuWritesEachFormatBesideTheDocument) {
+  const fs::path dir = skein::testing::freshTestDir();
+  DocumentController doc(copyOfPlaneBasic(dir / "sketch.json"), findDefaultScene());
+  EXPECT_EQ(doc.exportPath(io::ExportFormat::Step), dir / "sketch.step");
+  EXPECT_EQ(doc.exportPath(io::ExportFormat::Glb), dir / "sketch.glb");
+  for (const io::ExportFormat format :
+       {io::ExportFormat::Obj, io::ExportFormat::Ply, io::ExportFormat::Glb, io::ExportFormat::Step,
+        io::ExportFormat::Iges}) {
+    const fs::path path = doc.exportPath(format);
+    ASSERT_TRUE(doc.exportTo(path)) << doc.status();
+    EXPECT_EQ(doc.status(), "exported " + path.string());
+    EXPECT_EQ(contents(path), io::exportBytes(doc.session().document(), format));
+  }
+  EXPECT_TRUE(contents(dir / "sketch.step").starts_with("ISO-10303-21;"));
+  // Exporting is not an event: the document stays saved.
+  EXPECT_FALSE(doc.dirty());
+  // Nothing to export, or an unknown extension: the status says why and nothing is written.
+  EXPECT_FALSE(doc.exportTo(doc.exportPath(io::ExportFormat::Vtu)));
+  EXPECT_NE(doc.status().find("not exported: " + (dir / "sketch.vtu").string() +
+                              ": VTU export: expected a volume with hexahedral elements"),
+            std::string::npos)
+      << doc.status();
+  EXPECT_FALSE(fs::exists(dir / "sketch.vtu"));
+  {
+    InFolder in(dir);
+    EXPECT_FALSE(doc.exportTo("chosen.fbx"));
+    EXPECT_NE(doc.status().find("expected an export file extension"), std::string::npos);
+    ASSERT_TRUE(doc.exportTo("chosen.PLY")) << doc.status();  // relative to the working folder
+  }
+  EXPECT_TRUE(contents(dir / "chosen.PLY").starts_with("ply\n"));
+  EXPECT_FALSE(fs::exists(dir / "chosen.fbx"));
 }
 
 TEST(DocumentController, AnUntitledDocumentNeverReplacesAnEarlierSketch) {
