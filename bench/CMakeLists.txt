@@ -16,3 +16,8 @@ add_executable(skein_stroke_bench stroke_bench_main.cpp tool_benchmarks.cpp)
 target_compile_options(skein_stroke_bench PRIVATE ${SKEIN_WARNINGS})
 target_include_directories(skein_stroke_bench PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(skein_stroke_bench PRIVATE skein_core benchmark::benchmark Threads::Threads)
+
+# The exporters alone: STEP patch interpolation and curve fitting, GLB and PLY of a large mesh.
+add_executable(skein_export_bench export_bench_main.cpp)
+target_compile_options(skein_export_bench PRIVATE ${SKEIN_WARNINGS})
+target_link_libraries(skein_export_bench PRIVATE skein_core benchmark::benchmark Threads::Threads)

@@ -182,7 +182,10 @@ Handle(Geom_BSplineSurface) gridSurface(const document::Surface& s) {
   TColgp_Array2OfPnt grid(1, rows, 1, columns);
   for (Standard_Integer i = 1; i <= rows; ++i) {
     for (Standard_Integer j = 1; j <= columns; ++j) {
-      grid.SetValue(i, j, toPnt(s.vertices[static_cast<std::size_t>((i - 1) * columns + (j - 1))]));
+      grid.SetValue(
+          i, j,
+          toPnt(s.vertices[static_cast<std::size_t>(i - 1) * static_cast<std::size_t>(columns) +
+                           static_cast<std::size_t>(j - 1)]));
     }
   }
   if (rows >= 4 && columns >= 4) {

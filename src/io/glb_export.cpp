@@ -171,15 +171,16 @@ std::vector<std::uint32_t> triangleIndices(const std::vector<Vec3i>& triangles) 
 std::string glbBytes(const document::Document& doc) {
   GlbBuilder glb;
   for (const document::Layer& layer : doc.layers) {
-    const std::size_t node = glb.addLayer(layer.name);
+    const std::size_t layerNode = glb.addLayer(layer.name);
     for (const document::SceneMesh& m : layer.meshes) {
-      glb.addItem(node, m.id, m.mesh->vertices, triangleIndices(m.mesh->triangles), kTriangles);
+      glb.addItem(layerNode, m.id, m.mesh->vertices, triangleIndices(m.mesh->triangles),
+                  kTriangles);
     }
     for (const document::Surface& s : layer.surfaces) {
-      glb.addItem(node, s.id, s.vertices, triangleIndices(s.triangles), kTriangles);
+      glb.addItem(layerNode, s.id, s.vertices, triangleIndices(s.triangles), kTriangles);
     }
     for (const document::Volume& v : layer.volumes) {
-      glb.addItem(node, v.id, v.vertices, triangleIndices(v.triangles), kTriangles);
+      glb.addItem(layerNode, v.id, v.vertices, triangleIndices(v.triangles), kTriangles);
     }
     for (const document::Curve& c : layer.curves) {
       std::vector<std::uint32_t> strip(c.points.size());
@@ -189,7 +190,7 @@ std::string glbBytes(const document::Document& doc) {
       if (c.closed && !strip.empty()) {
         strip.push_back(0);
       }
-      glb.addItem(node, c.id, c.points, strip, kLineStrip);
+      glb.addItem(layerNode, c.id, c.points, strip, kLineStrip);
     }
   }
   return glb.finish();

@@ -3,6 +3,7 @@
 #include "skein/io/model_export.h"
 
 #include "skein/error.h"
+#include "skein/io/atomic_file.h"
 #include "skein/io/cad_export.h"
 #include "skein/io/glb_export.h"
 #include "skein/io/ply_export.h"
@@ -37,7 +38,9 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
+#include <numbers>
 #include <sstream>
 
 namespace skein::io {
@@ -371,6 +374,89 @@ TEST(ModelExport, StepReadsBackAsBSplineCurvesAndSurfacesAndAFacetedSolid) {
   const std::string text = stepBytes(doc);
   EXPECT_NE(text.find("'2000-01-01T00:00:00'"), std::string::npos);
   EXPECT_EQ(text, stepBytes(doc));
+}
+
+TEST(ModelExport, StepCurvesWithoutASplineAreFittedWithinTheTolerance) {
+  const document::Document doc = exportTestDocument();
+  const fs::path path = exported(doc, "m.step");
+  STEPControl_Reader reader;
+  ASSERT_EQ(reader.ReadFile(path.c_str()), IFSelect_RetDone);
+  ASSERT_GT(reader.TransferRoots(), 0);
+  std::vector<Handle(Geom_Curve)> curves;
+  for (TopExp_Explorer e(reader.OneShape(), TopAbs_EDGE, TopAbs_FACE); e.More(); e.Next()) {
+    double first = 0;
+    double last = 0;
+    curves.push_back(BRep_Tool::Curve(TopoDS::Edge(e.Current()), first, last));
+  }
+  const double tolerance = CadOptions{}.curveTolerance;
+  // Every polyline curve (the patch's sides, the closed 16-gon): each of its points lies within
+  // the tolerance of one exported curve, and the 16-gon's curve is closed.
+  for (const document::Curve& c : doc.layers[1].curves) {
+    if (c.data.find(tools::ink::kSplineKey) != nullptr) {
+      continue;
+    }
+    SCOPED_TRACE(c.id);
+    double best = std::numeric_limits<double>::max();
+    Handle(Geom_Curve) match;
+    for (const Handle(Geom_Curve) & curve : curves) {
+      double worst = 0;
+      for (const Vec3& p : c.points) {
+        GeomAPI_ProjectPointOnCurve projection(gp_Pnt(p.x(), p.y(), p.z()), curve);
+        worst = std::max(worst, projection.NbPoints() > 0 ? projection.LowerDistance() : 1e9);
+      }
+      if (worst < best) {
+        best = worst;
+        match = curve;
+      }
+    }
+    EXPECT_LT(best, tolerance * 1.01);
+    if (c.closed) {
+      EXPECT_LT(match->Value(match->FirstParameter()).Distance(match->Value(match->LastParameter())),
+                1e-9);
+    }
+  }
+}
+
+TEST(ModelExport, ATriangularPatchWithACollapsedSideIsOneBSplineFace) {
+  // A 3-sided Coons-like grid: row 0 collapses to the apex, as a 3-sided patch's grid does. The
+  // surface is the cone z = 1 - r over the unit quarter disc, rows along the radius.
+  document::Document doc;
+  doc.addLayer("base");
+  document::Surface s;
+  s.id = doc.allocateId(document::ItemKind::Surface);
+  const std::uint32_t rows = 9;
+  const std::uint32_t columns = 9;
+  s.grid = {rows, columns};
+  for (std::uint32_t i = 0; i < rows; ++i) {
+    for (std::uint32_t j = 0; j < columns; ++j) {
+      const double r = static_cast<double>(i) / (rows - 1);
+      const double a = std::numbers::pi / 2 * j / (columns - 1);
+      s.vertices.emplace_back(r * std::cos(a), r * std::sin(a), 1 - r);
+    }
+  }
+  for (int i = 0; i + 1 < static_cast<int>(rows); ++i) {
+    for (int j = 0; j + 1 < static_cast<int>(columns); ++j) {
+      const int v = i * static_cast<int>(columns) + j;
+      s.triangles.emplace_back(v, v + 1, v + static_cast<int>(columns) + 1);
+    }
+  }
+  doc.layer("base").surfaces.push_back(s);
+  doc.validate();
+  CadContents contents;
+  const std::string text = stepBytes(doc, {}, &contents);
+  EXPECT_EQ(contents.bsplineSurfaces, 1U);
+  const fs::path path = skein::testing::freshTestDir() / "cone.step";
+  writeFileAtomically(path, text);
+  STEPControl_Reader reader;
+  ASSERT_EQ(reader.ReadFile(path.c_str()), IFSelect_RetDone);
+  ASSERT_GT(reader.TransferRoots(), 0);
+  const ShapeCounts c = shapeCounts(reader.OneShape());
+  ASSERT_EQ(c.bsplineFaces, 1U);
+  for (const Vec3& node : s.vertices) {
+    GeomAPI_ProjectPointOnSurf projection(gp_Pnt(node.x(), node.y(), node.z()), c.bsplineSurface);
+    ASSERT_GT(projection.NbPoints(), 0);
+    EXPECT_LT(projection.LowerDistance(), 1e-6) << node.transpose();
+  }
 }
 
 TEST(ModelExport, IgesReadsBackAsBSplineCurvesAndSurfaces) {
