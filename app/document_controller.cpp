@@ -357,11 +357,11 @@ bool DocumentController::saveAs(const std::filesystem::path& path, bool overwrit
   return writeTo(path, overwrite);
 }
 
-bool DocumentController::exportTo(const std::filesystem::path& target) {
+bool DocumentController::exportTo(const std::filesystem::path& path) {
   try {
-    const std::filesystem::path path = absolutePath(target);
-    io::exportModel(session_->document(), path);
-    status_ = "exported " + path.string();
+    const std::filesystem::path absolute = absolutePath(path);
+    io::exportModel(session_->document(), absolute);
+    status_ = "exported " + absolute.string();
     return true;
   } catch (const Error& e) {
     status_ = std::string("not exported: ") + e.what();
