@@ -310,6 +310,15 @@ TopoDS_Compound cadShape(const document::Document& doc, const CadOptions& option
   return compound;
 }
 
+// An OpenCASCADE exception's message, or its type's name when it has none.
+std::string failureText(const Standard_Failure& e) {
+  const char* message = e.GetMessageString();
+  if (message != nullptr && *message != '\0') {
+    return message;
+  }
+  return e.DynamicType()->Name();
+}
+
 // OpenCASCADE's static parameters are process-wide: one export at a time.
 std::mutex& cadMutex() {
   static std::mutex m;
@@ -408,7 +417,7 @@ std::string stepBytes(const document::Document& doc, const CadOptions& options,
     }
     return text.str();
   } catch (const Standard_Failure& e) {
-    throw Error(std::string("STEP export: OpenCASCADE failed: ") + e.GetMessageString());
+    throw Error("STEP export: OpenCASCADE failed: " + failureText(e));
   }
 }
 
@@ -444,7 +453,7 @@ std::string igesBytes(const document::Document& doc, const CadOptions& options,
     fixIgesDates(bytes);
     return bytes;
   } catch (const Standard_Failure& e) {
-    throw Error(std::string("IGES export: OpenCASCADE failed: ") + e.GetMessageString());
+    throw Error("IGES export: OpenCASCADE failed: " + failureText(e));
   }
 }
 

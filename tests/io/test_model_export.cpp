@@ -583,7 +583,7 @@ TEST(ModelExport, VtuReadsBackAsTheHexahedra) {
     std::vector<Vec3> corners;
     for (std::size_t k = 0; k < 8; ++k) {
       const auto index = static_cast<std::size_t>(connectivity[8 * c + k]);
-      corners.push_back(Vec3(points[3 * index], points[3 * index + 1], points[3 * index + 2]));
+      corners.emplace_back(points[3 * index], points[3 * index + 1], points[3 * index + 2]);
     }
     // In VTK order a unit cube has volume +1 (an inside-out or twisted cell would not).
     EXPECT_NEAR(hexVolume(corners), 1.0, 1e-12) << "cell " << c;
