@@ -9,7 +9,10 @@
 #include <BRepBuilderAPI_MakeFace.hxx>
 #include <BRepBuilderAPI_MakeVertex.hxx>
 #include <BRepBuilderAPI_MakeWire.hxx>
+#include <BRepBuilderAPI_Sewing.hxx>
+#include <BRepLib.hxx>
 #include <BRep_Builder.hxx>
+#include <BRep_Tool.hxx>
 #include <GeomAPI_PointsToBSpline.hxx>
 #include <GeomAPI_PointsToBSplineSurface.hxx>
 #include <Geom_BSplineCurve.hxx>
@@ -33,6 +36,7 @@
 #include <TColgp_Array1OfPnt.hxx>
 #include <TColgp_Array2OfPnt.hxx>
 #include <TCollection_HAsciiString.hxx>
+#include <TopExp_Explorer.hxx>
 #include <TopoDS.hxx>
 #include <TopoDS_Compound.hxx>
 #include <TopoDS_Edge.hxx>
@@ -43,9 +47,12 @@
 #include <gp_Pln.hxx>
 #include <gp_Pnt.hxx>
 
+#include <algorithm>
+#include <array>
 #include <cctype>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <sstream>
 #include <utility>
 
@@ -176,6 +183,23 @@ Handle(Geom_BSplineSurface) bilinearSurface(const TColgp_Array2OfPnt& grid) {
 // The B-spline surface of a structured surface: bicubic interpolation of its grid (u along
 // rows, v along columns, uniform parameters as the grid is uniform in its patch parameters),
 // bilinear when a direction has fewer than 4 nodes or interpolation fails.
+Handle(Geom_BSplineSurface) gridSurface(const TColgp_Array2OfPnt& grid) {
+  const Standard_Integer rows = grid.ColLength();
+  const Standard_Integer columns = grid.RowLength();
+  if (rows >= 4 && columns >= 4) {
+    try {
+      GeomAPI_PointsToBSplineSurface fit;
+      fit.Interpolate(grid, Approx_IsoParametric);
+      if (fit.IsDone()) {
+        return fit.Surface();
+      }
+    } catch (const Standard_Failure&) {  // fall back to the bilinear surface
+    }
+  }
+  return bilinearSurface(grid);
+}
+
+// The grid of a structured surface (rows x columns, row-major vertices).
 Handle(Geom_BSplineSurface) gridSurface(const document::Surface& s) {
   const auto rows = static_cast<Standard_Integer>(s.grid.rows);
   const auto columns = static_cast<Standard_Integer>(s.grid.columns);
@@ -188,17 +212,156 @@ Handle(Geom_BSplineSurface) gridSurface(const document::Surface& s) {
                            static_cast<std::size_t>(j - 1)]));
     }
   }
-  if (rows >= 4 && columns >= 4) {
-    try {
-      GeomAPI_PointsToBSplineSurface fit;
-      fit.Interpolate(grid, Approx_IsoParametric);
-      if (fit.IsDone()) {
-        return fit.Surface();
+  return gridSurface(grid);
+}
+
+// A volume's hexahedra as a structured block: levels copies of its first surface's rows x
+// columns grid, vertex (level, i, j) at level * rows * columns + i * columns + j, one cell per
+// grid cell and level (the layout of tools/solid's swept volumes). Nullopt unless the hexahedra
+// are exactly that block (every cell's corner set checked).
+struct HexBlock {
+  std::uint32_t levels = 0;
+  std::uint32_t rows = 0;
+  std::uint32_t columns = 0;
+};
+
+std::optional<HexBlock> hexBlockOf(const document::Document& doc, const document::Volume& v) {
+  if (v.hex.empty() || v.surfaces.empty()) {
+    return std::nullopt;
+  }
+  const document::Surface* surface = doc.findSurface(v.surfaces.front());
+  if (surface == nullptr || !surface->grid.structured() || surface->grid.rows < 2 ||
+      surface->grid.columns < 2) {
+    return std::nullopt;
+  }
+  HexBlock b{0, surface->grid.rows, surface->grid.columns};
+  const std::size_t layer = static_cast<std::size_t>(b.rows) * b.columns;
+  if (v.hex.vertices.size() % layer != 0 || v.hex.vertices.size() / layer < 2) {
+    return std::nullopt;
+  }
+  b.levels = static_cast<std::uint32_t>(v.hex.vertices.size() / layer);
+  if (v.hex.cells.size() !=
+      static_cast<std::size_t>(b.levels - 1) * (b.rows - 1) * (b.columns - 1)) {
+    return std::nullopt;
+  }
+  std::size_t c = 0;
+  for (std::uint32_t l = 0; l + 1 < b.levels; ++l) {
+    for (std::uint32_t i = 0; i + 1 < b.rows; ++i) {
+      for (std::uint32_t j = 0; j + 1 < b.columns; ++j) {
+        std::array<std::uint32_t, 8> expected{};
+        std::size_t k = 0;
+        for (std::uint32_t dl = 0; dl < 2; ++dl) {
+          for (std::uint32_t di = 0; di < 2; ++di) {
+            for (std::uint32_t dj = 0; dj < 2; ++dj) {
+              expected[k++] =
+                  static_cast<std::uint32_t>((l + dl) * layer + (i + di) * b.columns + j + dj);
+            }
+          }
+        }
+        std::array<std::uint32_t, 8> cell = v.hex.cells[c++];
+        std::sort(cell.begin(), cell.end());
+        std::sort(expected.begin(), expected.end());
+        if (cell != expected) {
+          return std::nullopt;
+        }
       }
-    } catch (const Standard_Failure&) {  // fall back to the bilinear surface
     }
   }
-  return bilinearSurface(grid);
+  return b;
+}
+
+// True when the grid is collapsed to a curve: each of its rows, or each of its columns, is one
+// point (within 1e-9). Such a side of a block has no face.
+bool degenerate(const TColgp_Array2OfPnt& grid) {
+  const auto collapsed = [&](bool alongRows) {
+    const Standard_Integer outer = alongRows ? grid.ColLength() : grid.RowLength();
+    const Standard_Integer inner = alongRows ? grid.RowLength() : grid.ColLength();
+    for (Standard_Integer a = 1; a <= outer; ++a) {
+      const gp_Pnt& first = alongRows ? grid.Value(a, 1) : grid.Value(1, a);
+      for (Standard_Integer b = 2; b <= inner; ++b) {
+        if (first.Distance(alongRows ? grid.Value(a, b) : grid.Value(b, a)) > 1e-9) {
+          return false;
+        }
+      }
+    }
+    return true;
+  };
+  return collapsed(true) || collapsed(false);
+}
+
+// The grid of one boundary side of a block: `outer` x `inner` points, point(a, b) for a in
+// [0, outer), b in [0, inner).
+template <typename PointAt>
+TColgp_Array2OfPnt sideGrid(std::uint32_t outer, std::uint32_t inner, PointAt point) {
+  TColgp_Array2OfPnt g(1, static_cast<Standard_Integer>(outer), 1,
+                       static_cast<Standard_Integer>(inner));
+  for (std::uint32_t a = 0; a < outer; ++a) {
+    for (std::uint32_t b = 0; b < inner; ++b) {
+      g.SetValue(static_cast<Standard_Integer>(a + 1), static_cast<Standard_Integer>(b + 1),
+                 point(a, b));
+    }
+  }
+  return g;
+}
+
+// The structured block's boundary as B-spline faces (its bottom and top levels and its four
+// sides, each interpolating its grid), sewn into a closed, outward-oriented solid; `faces` counts
+// them. Nullopt when the faces do not close (then the volume is written as triangle faces).
+std::optional<TopoDS_Solid> bsplineSolid(const document::Volume& v, const HexBlock& b,
+                                         std::size_t& faces) {
+  const auto at = [&](std::uint32_t l, std::uint32_t i, std::uint32_t j) {
+    return toPnt(v.hex.vertices[(static_cast<std::size_t>(l) * b.rows + i) * b.columns + j]);
+  };
+  std::vector<TColgp_Array2OfPnt> grids;
+  for (const std::uint32_t l : {0U, b.levels - 1}) {  // bottom and top: rows x columns
+    grids.push_back(
+        sideGrid(b.rows, b.columns, [&](std::uint32_t i, std::uint32_t j) { return at(l, i, j); }));
+  }
+  for (const std::uint32_t i : {0U, b.rows - 1}) {  // sides along the columns: levels x columns
+    grids.push_back(sideGrid(b.levels, b.columns,
+                             [&](std::uint32_t l, std::uint32_t j) { return at(l, i, j); }));
+  }
+  for (const std::uint32_t j : {0U, b.columns - 1}) {  // sides along the rows: levels x rows
+    grids.push_back(
+        sideGrid(b.levels, b.rows, [&](std::uint32_t l, std::uint32_t i) { return at(l, i, j); }));
+  }
+  try {
+    BRepBuilderAPI_Sewing sewing(1e-6);
+    std::size_t added = 0;
+    for (const TColgp_Array2OfPnt& g : grids) {
+      if (degenerate(g)) {
+        continue;
+      }
+      BRepBuilderAPI_MakeFace face(gridSurface(g), 1e-7);
+      if (!face.IsDone()) {
+        return std::nullopt;
+      }
+      sewing.Add(face.Face());
+      ++added;
+    }
+    sewing.Perform();
+    const TopoDS_Shape sewn = sewing.SewedShape();
+    TopExp_Explorer shells(sewn, TopAbs_SHELL);
+    if (!shells.More()) {
+      return std::nullopt;
+    }
+    const TopoDS_Shell shell = TopoDS::Shell(shells.Current());
+    shells.Next();
+    if (shells.More() || !BRep_Tool::IsClosed(shell)) {
+      return std::nullopt;
+    }
+    TopoDS_Solid solid;
+    BRep_Builder builder;
+    builder.MakeSolid(solid);
+    builder.Add(solid, shell);
+    if (!BRepLib::OrientClosedSolid(solid)) {
+      return std::nullopt;
+    }
+    faces += added;
+    return solid;
+  } catch (const Standard_Failure&) {
+    return std::nullopt;
+  }
 }
 
 // Planar triangle faces sharing their vertices and edges, in one shell; degenerate triangles
@@ -296,14 +459,23 @@ TopoDS_Compound cadShape(const document::Document& doc, const CadOptions& option
             addTriangleShell(s.vertices, s.triangles, false, builder, compound);
       }
     }
-    if (options.triangleFaces) {
-      for (const document::Volume& v : layer.volumes) {
+    for (const document::Volume& v : layer.volumes) {
+      if (const std::optional<HexBlock> block = v.closed ? hexBlockOf(doc, v) : std::nullopt) {
+        if (auto solid = bsplineSolid(v, *block, contents.bsplineSolidFaces)) {
+          builder.Add(compound, *solid);
+          ++contents.bsplineSolids;
+          continue;
+        }
+      }
+      if (options.triangleFaces) {
         contents.triangleFaces +=
             addTriangleShell(v.vertices, v.triangles, v.closed, builder, compound);
       }
     }
   }
-  if (contents.bsplineCurves + contents.bsplineSurfaces + contents.triangleFaces == 0) {
+  if (contents.bsplineCurves + contents.bsplineSurfaces + contents.triangleFaces +
+          contents.bsplineSolids ==
+      0) {
     throw InputError("CAD export: expected curves, surfaces or volumes, found none (" +
                      std::to_string(sceneMeshes) + " scene mesh(es), which CAD export leaves out)");
   }

@@ -14,7 +14,9 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 #include <gtest/gtest.h>
+#include <BRepGProp.hxx>
 #include <BRep_Tool.hxx>
+#include <GProp_GProps.hxx>
 #include <GeomAPI_ProjectPointOnCurve.hxx>
 #include <GeomAPI_ProjectPointOnSurf.hxx>
 #include <Geom_BSplineCurve.hxx>
@@ -411,8 +413,9 @@ TEST(ModelExport, StepCurvesWithoutASplineAreFittedWithinTheTolerance) {
     }
     EXPECT_LT(best, tolerance * 1.01);
     if (c.closed) {
-      EXPECT_LT(match->Value(match->FirstParameter()).Distance(match->Value(match->LastParameter())),
-                1e-9);
+      EXPECT_LT(
+          match->Value(match->FirstParameter()).Distance(match->Value(match->LastParameter())),
+          1e-9);
     }
   }
 }
@@ -457,6 +460,116 @@ TEST(ModelExport, ATriangularPatchWithACollapsedSideIsOneBSplineFace) {
     ASSERT_GT(projection.NbPoints(), 0);
     EXPECT_LT(projection.LowerDistance(), 1e-6) << node.transpose();
   }
+}
+
+// A document with one closed volume whose hexahedra are a structured block over its patch, laid
+// out as tools/solid's swept volumes are: vertex (level, i, j) at level * rows * columns + i *
+// columns + j, levels 0..4 from `point(0, s, t)` to `point(1, s, t)`.
+template <typename Point>
+document::Document blockDocument(std::uint32_t rows, std::uint32_t columns, Point point) {
+  document::Document doc;
+  doc.addLayer("base");
+  document::Surface top;
+  top.id = doc.allocateId(document::ItemKind::Surface);
+  top.grid = {rows, columns};
+  const std::uint32_t levels = 5;
+  document::Volume v;
+  v.id = doc.allocateId(document::ItemKind::Volume);
+  v.surfaces = {top.id};
+  v.closed = true;
+  for (std::uint32_t l = 0; l < levels; ++l) {
+    for (std::uint32_t i = 0; i < rows; ++i) {
+      for (std::uint32_t j = 0; j < columns; ++j) {
+        const Vec3 p =
+            point(static_cast<double>(l) / (levels - 1), static_cast<double>(i) / (rows - 1),
+                  static_cast<double>(j) / (columns - 1));
+        v.hex.vertices.push_back(p);
+        if (l + 1 == levels) {
+          top.vertices.push_back(p);
+        }
+      }
+    }
+  }
+  const auto index = [&](std::uint32_t l, std::uint32_t i, std::uint32_t j) {
+    return (l * rows + i) * columns + j;
+  };
+  for (std::uint32_t l = 0; l + 1 < levels; ++l) {
+    for (std::uint32_t i = 0; i + 1 < rows; ++i) {
+      for (std::uint32_t j = 0; j + 1 < columns; ++j) {
+        v.hex.cells.push_back({index(l, i, j), index(l, i, j + 1), index(l, i + 1, j + 1),
+                               index(l, i + 1, j), index(l + 1, i, j), index(l + 1, i, j + 1),
+                               index(l + 1, i + 1, j + 1), index(l + 1, i + 1, j)});
+      }
+    }
+  }
+  doc.layer("base").surfaces.push_back(top);
+  doc.layer("base").volumes.push_back(v);
+  doc.validate();
+  return doc;
+}
+
+// The solids of a STEP export, read back.
+std::vector<TopoDS_Shape> stepSolids(const document::Document& doc, const std::string& name) {
+  const fs::path path = skein::testing::freshTestDir(name) / name;
+  writeFileAtomically(path, stepBytes(doc));
+  STEPControl_Reader reader;
+  EXPECT_EQ(reader.ReadFile(path.c_str()), IFSelect_RetDone);
+  EXPECT_GT(reader.TransferRoots(), 0);
+  std::vector<TopoDS_Shape> solids;
+  for (TopExp_Explorer e(reader.OneShape(), TopAbs_SOLID); e.More(); e.Next()) {
+    solids.push_back(e.Current());
+  }
+  return solids;
+}
+
+TEST(ModelExport, AVolumeWithAStructuredHexBlockIsASolidOfBSplineFaces) {
+  // The quarter-cylinder shell between radius 1.5 (level 0) and 2 (the patch), height 1.5.
+  const document::Document doc = blockDocument(7, 13, [](double level, double s, double t) {
+    const double r = 1.5 + 0.5 * level;
+    const double a = t * std::numbers::pi / 2;
+    return Vec3(r * std::cos(a), 1.5 * s, r * std::sin(a));
+  });
+  CadContents contents;
+  stepBytes(doc, {}, &contents);
+  EXPECT_EQ(contents.bsplineSolids, 1U);
+  EXPECT_EQ(contents.bsplineSolidFaces, 6U);
+  EXPECT_EQ(contents.triangleFaces, 0U);
+  const std::vector<TopoDS_Shape> solids = stepSolids(doc, "slab.step");
+  ASSERT_EQ(solids.size(), 1U);
+  const ShapeCounts c = shapeCounts(solids[0]);
+  EXPECT_EQ(c.bsplineFaces, 6U);
+  // Its volume against the analytic quarter annulus times the height (positive: outward faces).
+  GProp_GProps props;
+  BRepGProp::VolumeProperties(solids[0], props);
+  const double analytic = std::numbers::pi / 4 * (2.0 * 2.0 - 1.5 * 1.5) * 1.5;
+  EXPECT_NEAR(props.Mass(), analytic, 1e-4 * analytic);
+}
+
+TEST(ModelExport, ABlockWithASideCollapsedToALineLeavesThatSideOut) {
+  // Over the cone z = 1 - r on the quarter unit disc, row 0 at the apex (as a 3-sided patch's
+  // collapsed side), lifted by 0 .. 0.3: the volume is the quarter disc's area times 0.3.
+  const document::Document doc = blockDocument(9, 9, [](double level, double s, double t) {
+    const double a = std::numbers::pi / 2 * t;
+    return Vec3(s * std::cos(a), s * std::sin(a), 1 - s + 0.3 * level);
+  });
+  CadContents contents;
+  stepBytes(doc, {}, &contents);
+  EXPECT_EQ(contents.bsplineSolids, 1U);
+  EXPECT_EQ(contents.bsplineSolidFaces, 5U);  // the apex side is a line
+  const std::vector<TopoDS_Shape> solids = stepSolids(doc, "cone.step");
+  ASSERT_EQ(solids.size(), 1U);
+  GProp_GProps props;
+  BRepGProp::VolumeProperties(solids[0], props);
+  const double analytic = std::numbers::pi / 4 * 0.3;
+  EXPECT_NEAR(props.Mass(), analytic, 1e-3 * analytic);
+}
+
+TEST(ModelExport, HexahedraThatAreNotTheBlockOfTheSurfaceAreWrittenAsFacets) {
+  // The test document's box volume has a 2 x 2 x 2 block that is not over its patch's grid.
+  CadContents contents;
+  stepBytes(exportTestDocument(), {}, &contents);
+  EXPECT_EQ(contents.bsplineSolids, 0U);
+  EXPECT_EQ(contents.triangleFaces, 2U + 12U);
 }
 
 TEST(ModelExport, IgesReadsBackAsBSplineCurvesAndSurfaces) {
