@@ -253,8 +253,8 @@ std::optional<HexBlock> hexBlockOf(const document::Document& doc, const document
         for (std::uint32_t dl = 0; dl < 2; ++dl) {
           for (std::uint32_t di = 0; di < 2; ++di) {
             for (std::uint32_t dj = 0; dj < 2; ++dj) {
-              expected[k++] =
-                  static_cast<std::uint32_t>((l + dl) * layer + (i + di) * b.columns + j + dj);
+              expected[k++] = static_cast<std::uint32_t>(
+                  (l + dl) * layer + static_cast<std::size_t>(i + di) * b.columns + j + dj);
             }
           }
         }
