@@ -10,7 +10,8 @@ packages=(
   libeigen3-dev libembree-dev libtbb-dev nlohmann-json3-dev libcli11-dev libassimp-dev libstb-dev
   # distance fields (Skippy) and STEP/IGES export, for the engines that come next
   libopenvdb-dev libboost-iostreams-dev
-  libocct-data-exchange-dev libocct-modeling-algorithms-dev libocct-foundation-dev
+  libocct-data-exchange-dev libocct-modeling-algorithms-dev libocct-modeling-data-dev
+  libocct-foundation-dev
   # render and app
   libglfw3-dev libimgui-dev libepoxy-dev libegl-dev libgl-dev libgles-dev libegl-mesa0
   libgl1-mesa-dri mesa-utils
