@@ -357,6 +357,23 @@ bool DocumentController::saveAs(const std::filesystem::path& path, bool overwrit
   return writeTo(path, overwrite);
 }
 
+bool DocumentController::exportTo(const std::filesystem::path& path) {
+  try {
+    const std::filesystem::path absolute = absolutePath(path);
+    io::exportModel(session_->document(), absolute);
+    status_ = "exported " + absolute.string();
+    return true;
+  } catch (const Error& e) {
+    status_ = std::string("not exported: ") + e.what();
+    return false;
+  }
+}
+
+std::filesystem::path DocumentController::exportPath(io::ExportFormat format) const {
+  std::filesystem::path path = documentPath_;
+  return path.replace_extension("." + io::exportFormatName(format));
+}
+
 bool DocumentController::resolveRecovery(RecoveryChoice choice) {
   if (!recovery_) {
     return false;
