@@ -6,6 +6,7 @@ find_package(Threads REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(assimp REQUIRED)
+find_package(meshoptimizer REQUIRED)  # mesh decimation (mesh/decimate)
 # OpenVDB's own find module (Debian's libopenvdb-dev ships it beside the library).
 list(APPEND CMAKE_MODULE_PATH /usr/lib/x86_64-linux-gnu/cmake/OpenVDB)
 # Its find module sets BUILD_SHARED_LIBS; our libraries say STATIC explicitly anyway.

@@ -8,6 +8,7 @@ packages=(
   build-essential cmake ninja-build pkg-config git clang-format clang-tidy
   # core
   libeigen3-dev libembree-dev libtbb-dev nlohmann-json3-dev libcli11-dev libassimp-dev libstb-dev
+  libmeshoptimizer-dev
   # distance fields (Skippy) and STEP/IGES export, for the engines that come next
   libopenvdb-dev libboost-iostreams-dev
   libocct-data-exchange-dev libocct-modeling-algorithms-dev libocct-foundation-dev

@@ -62,8 +62,9 @@ skein_area(view
   DEPENDS geometry)
 skein_area(mesh
   SOURCES mesh/triangle_mesh.cpp mesh/primitives.cpp mesh/mesh_file_check.cpp mesh/mesh_import.cpp
+          mesh/decimate.cpp
   DEPENDS geometry json
-  PRIVATE_LIBS assimp::assimp)
+  PRIVATE_LIBS assimp::assimp meshoptimizer::meshoptimizer)
 skein_area(scene SOURCES scene/ray_scene.cpp scene/silhouette.cpp scene/distance_field.cpp
           scene/level_set_ray.cpp
   DEPENDS mesh view
