@@ -1,6 +1,6 @@
 # The benchmarks behind `skein bench` (Google Benchmark), linked into the skein executable.
 add_library(skein_bench STATIC bench_runner.cpp bare_embree.cpp tool_benchmarks.cpp curve_bench.cpp
-            methods3d_bench.cpp)
+            methods3d_bench.cpp skippy_bench.cpp)
 target_compile_options(skein_bench PRIVATE ${SKEIN_WARNINGS})
 target_include_directories(skein_bench PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(skein_bench PUBLIC skein_core PRIVATE embree benchmark::benchmark Threads::Threads)

@@ -5,12 +5,14 @@
 #include "verbs.h"
 
 #include "bench/bench_runner.h"
+#include "bench/skippy_bench.h"
 #ifdef SKEIN_HAS_APP
 #include "app/app.h"
 #endif
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
 #include <map>
@@ -28,7 +30,7 @@ constexpr const char* kUsage =
     "  skein render SESSION --out FILE.png [--width W --height H]\n"
     "  skein export SESSION --out FILE.obj\n"
     "  skein export SESSION --out PAGE.svg [--page N]\n"
-    "  skein bench [--meshes DIR] [--quick] [--json FILE]\n\n"
+    "  skein bench [rays|skippy|all] [--meshes DIR] [--quick] [--json FILE]\n\n"
     "Each verb takes --help. Exit codes: 0 ok, 1 failure, 2 bad input.\n";
 
 // Parses a verb's arguments; returns an exit code when parsing ended the run (help, error).
@@ -94,6 +96,10 @@ int exportVerb(const std::vector<std::string>& args) {
 int benchVerb(const std::vector<std::string>& args) {
   CLI::App app("Benchmark mesh import, BVH build and ray queries against bare Embree.", "bench");
   skein::bench::BenchOptions o;
+  std::string suite = "all";
+  app.add_option("SUITE", suite,
+                 "rays (import, BVH, ray queries), skippy (Skippy's Table 1) or all (default)")
+      ->check(CLI::IsMember({"rays", "skippy", "all"}));
   app.add_option(
       "--meshes", o.meshDir,
       "folder with the benchmark meshes (fetched there by scripts/fetch_bench_meshes.sh)");
@@ -102,7 +108,23 @@ int benchVerb(const std::vector<std::string>& args) {
   if (auto code = parse(app, args)) {
     return *code;
   }
-  return skein::bench::runBenchmarks(o);
+  int rc = 0;
+  if (suite != "skippy") {
+    rc = skein::bench::runBenchmarks(o);
+  }
+  if (suite != "rays") {
+    skein::bench::SkippyBenchOptions so;
+    so.meshDir = o.meshDir;
+    so.quick = o.quick;
+    // `skein bench` (all) skips Skippy's scenes when they were never fetched.
+    so.skipWhenMissing = suite == "all";
+    if (o.jsonOut) {
+      so.jsonOut = suite == "skippy" ? *o.jsonOut
+                                     : std::filesystem::path(o.jsonOut->string() + ".skippy.json");
+    }
+    rc = std::max(rc, skein::bench::runSkippyBench(so));
+  }
+  return rc;
 }
 
 int appMode(const std::vector<std::string>& args) {
