@@ -1,13 +1,16 @@
 // Passes of Renderer::draw(), in order:
 //  1. opaque scene meshes: depth test and write;
 //  2. surfaces and volumes: translucent, depth-tested against the meshes, no depth write;
-//  3. curves, hidden parts: faint, only where a mesh is in front (depth test GREATER), each
-//     pixel at most once (stencil), so overlapping segment ends do not add up;
+//  3. curves, hidden parts: faint and dashed (by screen arc length), only where a mesh is in
+//     front (depth test GREATER), each pixel at most once (stencil), so overlapping segment ends
+//     do not add up;
 //  4. curves, visible parts: depth-tested against the meshes, no depth write;
 //  5. preview curves, then 2D strokes: no depth test.
 // Lines are thick: a geometry shader turns each segment into a screen-space rectangle that
 // covers its round-capped capsule (width + antialiasing margin), and the fragment shader keeps
 // the capsule with an antialiased rim. Consecutive capsules overlap, so joins are round.
+// Scene meshes are shaded with per-vertex ambient occlusion (scene::meshAmbientOcclusion, computed
+// once per mesh when it is uploaded), Skippy's depth cue; attribute 1 carries it (1 = open).
 // Curves lie on meshes; to keep them visible there, line vertices are pulled towards the eye by
 // depthPullPixels() pixel sizes, in view space so that their screen position does not change.
 // (A slope-scaled polygon offset on the meshes instead lets back faces show through at edges.)
@@ -23,6 +26,7 @@
 #include "skein/error.h"
 #include "skein/geometry/bounding_box.h"
 #include "skein/render/headless_context.h"
+#include "skein/scene/ambient_occlusion.h"
 
 #include <epoxy/gl.h>
 
@@ -30,6 +34,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <string>
 #include <unordered_map>
 #include <unordered_set>
@@ -47,22 +52,28 @@ double depthPullPixels(double halfWidth) {
 
 constexpr const char* kMeshVertexShader = R"(#version 330 core
 layout(location = 0) in vec3 position;
+layout(location = 1) in float occlusion;  // ambient occlusion's open share, 1 = open
 uniform mat4 view;
 uniform mat4 projection;
 out vec3 viewPosition;
+out float openShare;
 void main() {
   vec4 p = view * vec4(position, 1.0);
   viewPosition = p.xyz;
+  openShare = occlusion;
   gl_Position = projection * p;
 }
 )";
 
 // Flat shading: the face normal from screen-space derivatives always faces the eye, so both
-// sides of a face are lit by the headlight. Lighting is done on linear colour.
+// sides of a face are lit by the headlight, darkened by the ambient occlusion. Lighting is done on
+// linear colour.
 constexpr const char* kMeshFragmentShader = R"(#version 330 core
 in vec3 viewPosition;
+in float openShare;
 uniform vec4 color;
 uniform bool orthographic;
+uniform float occlusionStrength;
 out vec4 fragColor;
 void main() {
   vec3 normal = cross(dFdx(viewPosition), dFdy(viewPosition));
@@ -71,13 +82,16 @@ void main() {
   vec3 toEye = orthographic ? vec3(0.0, 0.0, 1.0) : normalize(-viewPosition);
   float facing = abs(dot(normal, toEye));
   vec3 base = pow(color.rgb, vec3(2.2));
-  vec3 lit = base * (0.12 + 0.88 * facing) + vec3(0.12 * pow(facing, 40.0));
+  float ao = mix(1.0, clamp(openShare, 0.0, 1.0), occlusionStrength);
+  vec3 lit = (base * (0.12 + 0.88 * facing) + vec3(0.12 * pow(facing, 40.0))) * ao;
   fragColor = vec4(pow(lit, vec3(1.0 / 2.2)), color.a);
 }
 )";
 
 constexpr const char* kLineVertexShader = R"(#version 330 core
 layout(location = 0) in vec3 position;
+layout(location = 1) in float arc;  // screen arc length from the line's start, pixels
+out float vertexArc;
 uniform mat4 view;
 uniform mat4 projection;
 uniform float depthScale;  // view-space scale about the eye (perspective depth pull)
@@ -86,6 +100,7 @@ void main() {
   vec4 p = view * vec4(position, 1.0);
   p.xyz *= depthScale;
   p.z += depthShift;
+  vertexArc = arc;
   gl_Position = projection * p;
 }
 )";
@@ -95,11 +110,16 @@ layout(lines) in;
 layout(triangle_strip, max_vertices = 4) out;
 uniform vec2 viewportSize;
 uniform float halfWidth;
+in float vertexArc[];
 flat out vec2 segmentStart;  // window coordinates (pixels, y up) of the clipped segment
 flat out vec2 segmentEnd;
+flat out float arcStart;  // screen arc length at the clipped segment's ends
+flat out float arcEnd;
 
 vec2 start;
 vec2 end;
+float arcA;
+float arcB;
 
 vec2 toWindow(vec4 clip) { return (clip.xy / clip.w * 0.5 + 0.5) * viewportSize; }
 
@@ -107,6 +127,8 @@ vec2 toWindow(vec4 clip) { return (clip.xy / clip.w * 0.5 + 0.5) * viewportSize;
 void corner(vec2 window, vec4 clip) {
   segmentStart = start;
   segmentEnd = end;
+  arcStart = arcA;
+  arcEnd = arcB;
   gl_Position = vec4((window / viewportSize * 2.0 - 1.0) * clip.w, clip.z, clip.w);
   EmitVertex();
 }
@@ -118,10 +140,14 @@ void main() {
   float da = a.z + a.w;
   float db = b.z + b.w;
   if (da < 0.0 && db < 0.0) return;
+  arcA = vertexArc[0];
+  arcB = vertexArc[1];
   if (da < 0.0) {
     a = mix(a, b, da / (da - db));
+    arcA = mix(arcA, arcB, da / (da - db));
   } else if (db < 0.0) {
     b = mix(b, a, db / (db - da));
+    arcB = mix(arcB, arcA, db / (db - da));
   }
   start = toWindow(a);
   end = toWindow(b);
@@ -137,16 +163,21 @@ void main() {
 }
 )";
 
+// dashPeriod > 0: dashes of half the period along the line's screen arc length.
 constexpr const char* kLineFragmentShader = R"(#version 330 core
 flat in vec2 segmentStart;
 flat in vec2 segmentEnd;
+flat in float arcStart;
+flat in float arcEnd;
 uniform vec4 color;
 uniform float halfWidth;
+uniform float dashPeriod;
 out vec4 fragColor;
 void main() {
   vec2 ab = segmentEnd - segmentStart;
   vec2 ap = gl_FragCoord.xy - segmentStart;
   float t = clamp(dot(ap, ab) / max(dot(ab, ab), 1e-8), 0.0, 1.0);
+  if (dashPeriod > 0.0 && fract(mix(arcStart, arcEnd, t) / dashPeriod) > 0.5) discard;
   float coverage = clamp(halfWidth + 0.5 - length(ap - t * ab), 0.0, 1.0);
   if (coverage <= 0.0) discard;
   fragColor = vec4(color.rgb, color.a * coverage);
@@ -232,12 +263,15 @@ class Program {
   GLuint id_;
 };
 
-// A vertex array of float3 positions (attribute 0) with an optional uint32 index buffer.
+// A vertex array of float3 positions (attribute 0), an optional float per vertex (attribute 1;
+// without one, the generic value set by glVertexAttrib1f applies) and an optional uint32 index
+// buffer.
 class GeometryBuffer {
  public:
   GeometryBuffer() {
     glGenVertexArrays(1, &vao_);
     glGenBuffers(1, &vbo_);
+    glGenBuffers(1, &attributeVbo_);
     glGenBuffers(1, &ebo_);
     glBindVertexArray(vao_);
     glBindBuffer(GL_ARRAY_BUFFER, vbo_);
@@ -250,15 +284,26 @@ class GeometryBuffer {
   ~GeometryBuffer() {
     glDeleteVertexArrays(1, &vao_);
     glDeleteBuffers(1, &vbo_);
+    glDeleteBuffers(1, &attributeVbo_);
     glDeleteBuffers(1, &ebo_);
   }
   GeometryBuffer(const GeometryBuffer&) = delete;
   GeometryBuffer& operator=(const GeometryBuffer&) = delete;
 
-  // Replaces the contents; `usage` is GL_STATIC_DRAW or GL_STREAM_DRAW. Leaves the array bound.
+  // Replaces the contents; `usage` is GL_STATIC_DRAW or GL_STREAM_DRAW; `attribute` is empty or
+  // has a value per vertex. Leaves the array bound.
   void upload(const std::vector<float>& positions, const std::vector<std::uint32_t>& indices,
-              GLenum usage) {
+              GLenum usage, const std::vector<float>& attribute = {}) {
     glBindVertexArray(vao_);
+    if (attribute.empty()) {
+      glDisableVertexAttribArray(1);
+    } else {
+      glBindBuffer(GL_ARRAY_BUFFER, attributeVbo_);
+      glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(attribute.size() * sizeof(float)),
+                   attribute.data(), usage);
+      glEnableVertexAttribArray(1);
+      glVertexAttribPointer(1, 1, GL_FLOAT, GL_FALSE, sizeof(float), nullptr);
+    }
     glBindBuffer(GL_ARRAY_BUFFER, vbo_);
     glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(positions.size() * sizeof(float)),
                  positions.data(), usage);
@@ -278,6 +323,7 @@ class GeometryBuffer {
  private:
   GLuint vao_ = 0;
   GLuint vbo_ = 0;
+  GLuint attributeVbo_ = 0;
   GLuint ebo_ = 0;
   GLsizei indexCount_ = 0;
 };
@@ -321,6 +367,8 @@ struct FrameGeometry {
   std::vector<float> triangles;  // surfaces and volumes
   std::vector<std::uint32_t> triangleIndices;
   std::vector<float> lines;  // curves, previews and strokes, as runs into this buffer
+  std::vector<float> arcs;   // per line vertex: screen arc length from its run's start, pixels
+  const view::Camera* camera = nullptr;  // projects world lines for their arc lengths
   std::vector<LineRun> guides;
   std::vector<LineRun> curves;
   std::vector<LineRun> previews;
@@ -335,17 +383,36 @@ struct FrameGeometry {
       return;
     }
     const auto first = static_cast<GLint>(lines.size() / 3);
+    double arc = 0.0;
+    std::optional<Vec2> previous;
     for (const Point& p : points) {
+      const std::optional<Vec2> pixel = screenPosition(p);
+      if (pixel && previous) {
+        arc += (*pixel - *previous).norm();
+      }
+      previous = pixel ? pixel : previous;
       addVertex(p);
+      arcs.push_back(static_cast<float>(arc));
     }
     if (points.size() == 1) {
       addVertex(points.front());
+      arcs.push_back(0.0F);
       runs.push_back({first, 2, GL_LINES});
     } else {
       runs.push_back({first, static_cast<GLsizei>(points.size()),
                       closed ? GLenum{GL_LINE_LOOP} : GLenum{GL_LINE_STRIP}});
     }
   }
+
+  // Where a point lands on the screen (pixels); none behind the eye.
+  std::optional<Vec2> screenPosition(const Vec3& p) const {
+    if (camera == nullptr ||
+        (camera->projection == view::Projection::Perspective && camera->viewDepth(p) <= 1e-9)) {
+      return std::nullopt;
+    }
+    return Vec2(camera->project(p).head<2>());
+  }
+  static std::optional<Vec2> screenPosition(const Vec2& p) { return p; }
 
   void addVertex(const Vec3& p) {
     lines.insert(lines.end(),
@@ -392,6 +459,7 @@ struct Renderer::Impl {
     std::weak_ptr<const mesh::TriangleMesh> mesh;
     GeometryBuffer buffer;
     geometry::BoundingBox bounds;
+    bool occlusion = false;  // the buffer holds the mesh's ambient occlusion
   };
 
   Program meshProgram{"mesh", kMeshVertexShader, nullptr, kMeshFragmentShader};
@@ -400,16 +468,26 @@ struct Renderer::Impl {
   GeometryBuffer frameLines;
   std::unordered_map<const mesh::TriangleMesh*, CachedMesh> meshCache;
 
-  // The cached buffers of `mesh`, uploaded on first use (or when the address was reused).
-  const CachedMesh& cached(const std::shared_ptr<const mesh::TriangleMesh>& mesh) {
+  // The cached buffers of `mesh`, uploaded on first use (or when the address was reused), with
+  // its ambient occlusion when `occlusion` (computed once, when first asked for).
+  const CachedMesh& cached(const std::shared_ptr<const mesh::TriangleMesh>& mesh, bool occlusion) {
     auto [it, inserted] = meshCache.try_emplace(mesh.get());
     CachedMesh& entry = it->second;
-    if (inserted || entry.mesh.expired()) {
+    if (inserted || entry.mesh.expired() || (occlusion && !entry.occlusion)) {
       std::vector<float> positions;
       std::vector<std::uint32_t> indices;
       entry.bounds = {};
       appendTriangles(mesh->vertices, mesh->triangles, positions, indices, entry.bounds);
-      entry.buffer.upload(positions, indices, GL_STATIC_DRAW);
+      std::vector<float> open;
+      if (occlusion) {
+        try {
+          open = scene::meshAmbientOcclusion(*mesh);
+        } catch (const InputError&) {
+          open.clear();  // a mesh the ray scene refuses is drawn without it
+        }
+      }
+      entry.buffer.upload(positions, indices, GL_STATIC_DRAW, open);
+      entry.occlusion = occlusion;
       entry.mesh = mesh;
     }
     return entry;
@@ -443,6 +521,7 @@ void Renderer::draw(const document::Document& doc, const view::Camera& camera,
                     const RenderStyle& style, const Overlay& overlay) {
   Impl& impl = *impl_;
   FrameGeometry frame;
+  frame.camera = &camera;
   std::vector<const Impl::CachedMesh*> meshes;
   const std::unordered_set<document::Id> hidden(overlay.hiddenItems.begin(),
                                                 overlay.hiddenItems.end());
@@ -450,7 +529,7 @@ void Renderer::draw(const document::Document& doc, const view::Camera& camera,
     if (style.showMeshes) {
       for (const document::SceneMesh& sceneMesh : layer.meshes) {
         if (sceneMesh.mesh) {
-          meshes.push_back(&impl.cached(sceneMesh.mesh));
+          meshes.push_back(&impl.cached(sceneMesh.mesh, style.ambientOcclusion > 0.0f));
           frame.bounds.extend(meshes.back()->bounds);
         }
       }
@@ -527,6 +606,8 @@ void Renderer::draw(const document::Document& doc, const view::Camera& camera,
   impl.meshProgram.set("view", viewMatrix);
   impl.meshProgram.set("projection", projectionMatrix);
   impl.meshProgram.set("orthographic", orthographic);
+  impl.meshProgram.set("occlusionStrength", style.ambientOcclusion);
+  glVertexAttrib1f(1, 1.0f);  // open, for what has no occlusion of its own
   if (!meshes.empty()) {
     const Color& c = style.meshColor;
     impl.meshProgram.set("color", Color{c[0], c[1], c[2], 1.0f});
@@ -561,7 +642,8 @@ void Renderer::draw(const document::Document& doc, const view::Camera& camera,
     lines.set("depthShift", static_cast<float>(orthographic ? pull : 0.0));
     lines.set("viewportSize", static_cast<float>(camera.width), static_cast<float>(camera.height));
     lines.set("halfWidth", halfWidth);
-    impl.frameLines.upload(frame.lines, {}, GL_STREAM_DRAW);
+    impl.frameLines.upload(frame.lines, {}, GL_STREAM_DRAW, frame.arcs);
+    lines.set("dashPeriod", 0.0f);
 
     if (style.hiddenCurveAlpha > 0.0f && !meshes.empty() && !frame.curves.empty()) {
       const Color& c = style.curveColor;
@@ -570,7 +652,9 @@ void Renderer::draw(const document::Document& doc, const view::Camera& camera,
       glEnable(GL_STENCIL_TEST);
       glStencilFunc(GL_EQUAL, 0, kAllBits);
       glStencilOp(GL_KEEP, GL_KEEP, GL_INCR);
+      lines.set("dashPeriod", style.hiddenCurveDash);
       drawRuns(frame.curves);
+      lines.set("dashPeriod", 0.0f);
       glDisable(GL_STENCIL_TEST);
       glStencilFunc(GL_ALWAYS, 0, kAllBits);
       glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
@@ -617,6 +701,7 @@ void Renderer::draw(const document::Document& doc, const view::Camera& camera,
   glDisable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
   glDepthMask(GL_TRUE);
+  glVertexAttrib1f(1, 0.0f);  // the generic attribute's default
   impl.dropExpiredMeshes();
 }
 
