@@ -9,8 +9,9 @@
 // Lines are thick: a geometry shader turns each segment into a screen-space rectangle that
 // covers its round-capped capsule (width + antialiasing margin), and the fragment shader keeps
 // the capsule with an antialiased rim. Consecutive capsules overlap, so joins are round.
-// Scene meshes are shaded with per-vertex ambient occlusion (scene::meshAmbientOcclusion, computed
-// once per mesh when it is uploaded), Skippy's depth cue; attribute 1 carries it (1 = open).
+// Scene meshes are shaded with per-vertex ambient occlusion (scene::sceneAmbientOcclusion, each
+// mesh occluded by all; computed when the set of scene meshes changes), Skippy's depth cue;
+// vertex attribute 1 carries it (1 = open).
 // Curves lie on meshes; to keep them visible there, line vertices are pulled towards the eye by
 // depthPullPixels() pixel sizes, in view space so that their screen position does not change.
 // (A slope-scaled polygon offset on the meshes instead lets back faces show through at edges.)
@@ -294,16 +295,7 @@ class GeometryBuffer {
   // has a value per vertex. Leaves the array bound.
   void upload(const std::vector<float>& positions, const std::vector<std::uint32_t>& indices,
               GLenum usage, const std::vector<float>& attribute = {}) {
-    glBindVertexArray(vao_);
-    if (attribute.empty()) {
-      glDisableVertexAttribArray(1);
-    } else {
-      glBindBuffer(GL_ARRAY_BUFFER, attributeVbo_);
-      glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(attribute.size() * sizeof(float)),
-                   attribute.data(), usage);
-      glEnableVertexAttribArray(1);
-      glVertexAttribPointer(1, 1, GL_FLOAT, GL_FALSE, sizeof(float), nullptr);
-    }
+    uploadAttribute(attribute, usage);
     glBindBuffer(GL_ARRAY_BUFFER, vbo_);
     glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(positions.size() * sizeof(float)),
                  positions.data(), usage);
@@ -311,6 +303,20 @@ class GeometryBuffer {
                  static_cast<GLsizeiptr>(indices.size() * sizeof(std::uint32_t)), indices.data(),
                  usage);
     indexCount_ = static_cast<GLsizei>(indices.size());
+  }
+  // Replaces the per-vertex attribute alone (empty: none). Leaves the array bound.
+  void uploadAttribute(const std::vector<float>& attribute, GLenum usage) {
+    glBindVertexArray(vao_);
+    if (attribute.empty()) {
+      glDisableVertexAttribArray(1);
+      return;
+    }
+    glBindBuffer(GL_ARRAY_BUFFER, attributeVbo_);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(attribute.size() * sizeof(float)),
+                 attribute.data(), usage);
+    glEnableVertexAttribArray(1);
+    glVertexAttribPointer(1, 1, GL_FLOAT, GL_FALSE, sizeof(float), nullptr);
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
   }
   void bind() const { glBindVertexArray(vao_); }
   // Draws the indexed triangles; requires bind().
@@ -468,29 +474,49 @@ struct Renderer::Impl {
   GeometryBuffer frameLines;
   std::unordered_map<const mesh::TriangleMesh*, CachedMesh> meshCache;
 
-  // The cached buffers of `mesh`, uploaded on first use (or when the address was reused), with
-  // its ambient occlusion when `occlusion` (computed once, when first asked for).
-  const CachedMesh& cached(const std::shared_ptr<const mesh::TriangleMesh>& mesh, bool occlusion) {
+  // The scene meshes whose ambient occlusion the cached buffers hold, in draw order.
+  std::vector<const mesh::TriangleMesh*> occlusionScene;
+
+  // The cached buffers of `mesh`, uploaded on first use (or when the address was reused).
+  CachedMesh& cached(const std::shared_ptr<const mesh::TriangleMesh>& mesh) {
     auto [it, inserted] = meshCache.try_emplace(mesh.get());
     CachedMesh& entry = it->second;
-    if (inserted || entry.mesh.expired() || (occlusion && !entry.occlusion)) {
+    if (inserted || entry.mesh.expired()) {
       std::vector<float> positions;
       std::vector<std::uint32_t> indices;
       entry.bounds = {};
       appendTriangles(mesh->vertices, mesh->triangles, positions, indices, entry.bounds);
-      std::vector<float> open;
-      if (occlusion) {
-        try {
-          open = scene::meshAmbientOcclusion(*mesh);
-        } catch (const InputError&) {
-          open.clear();  // a mesh the ray scene refuses is drawn without it
-        }
-      }
-      entry.buffer.upload(positions, indices, GL_STATIC_DRAW, open);
-      entry.occlusion = occlusion;
+      entry.buffer.upload(positions, indices, GL_STATIC_DRAW);
+      entry.occlusion = false;
       entry.mesh = mesh;
     }
     return entry;
+  }
+
+  // Computes the ambient occlusion of the scene meshes (each occluded by all) when they changed
+  // since the last time, and uploads it into their buffers.
+  void updateOcclusion(const std::vector<std::shared_ptr<const mesh::TriangleMesh>>& sceneMeshes,
+                       const std::vector<CachedMesh*>& entries) {
+    std::vector<const mesh::TriangleMesh*> current;
+    bool complete = true;
+    for (std::size_t i = 0; i < sceneMeshes.size(); ++i) {
+      current.push_back(sceneMeshes[i].get());
+      complete = complete && entries[i]->occlusion;
+    }
+    if (complete && current == occlusionScene) {
+      return;
+    }
+    std::vector<std::vector<float>> open;
+    try {
+      open = scene::sceneAmbientOcclusion(current);
+    } catch (const InputError&) {
+      open.assign(current.size(), {});  // a mesh the ray scene refuses: drawn without it
+    }
+    for (std::size_t i = 0; i < entries.size(); ++i) {
+      entries[i]->buffer.uploadAttribute(open[i], GL_STATIC_DRAW);
+      entries[i]->occlusion = true;
+    }
+    occlusionScene = current;
   }
 
   void dropExpiredMeshes() {
@@ -522,14 +548,16 @@ void Renderer::draw(const document::Document& doc, const view::Camera& camera,
   Impl& impl = *impl_;
   FrameGeometry frame;
   frame.camera = &camera;
-  std::vector<const Impl::CachedMesh*> meshes;
+  std::vector<Impl::CachedMesh*> meshes;
+  std::vector<std::shared_ptr<const mesh::TriangleMesh>> sceneMeshes;
   const std::unordered_set<document::Id> hidden(overlay.hiddenItems.begin(),
                                                 overlay.hiddenItems.end());
   for (const document::Layer& layer : doc.layers) {
     if (style.showMeshes) {
       for (const document::SceneMesh& sceneMesh : layer.meshes) {
         if (sceneMesh.mesh) {
-          meshes.push_back(&impl.cached(sceneMesh.mesh, style.ambientOcclusion > 0.0f));
+          meshes.push_back(&impl.cached(sceneMesh.mesh));
+          sceneMeshes.push_back(sceneMesh.mesh);
           frame.bounds.extend(meshes.back()->bounds);
         }
       }
@@ -583,6 +611,9 @@ void Renderer::draw(const document::Document& doc, const view::Camera& camera,
     frame.addLine(stroke, false, frame.strokes);
   }
 
+  if (style.ambientOcclusion > 0.0f && !meshes.empty()) {
+    impl.updateOcclusion(sceneMeshes, meshes);
+  }
   const view::Camera fitted = fitDepthRange(camera, frame.bounds);
   const Eigen::Matrix4f viewMatrix = fitted.viewMatrix().cast<float>();
   const Eigen::Matrix4f projectionMatrix = fitted.projectionMatrix().cast<float>();

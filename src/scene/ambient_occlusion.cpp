@@ -121,16 +121,34 @@ std::vector<Vec3> vertexNormals(const mesh::TriangleMesh& mesh) {
   return normals;
 }
 
-std::vector<float> meshAmbientOcclusion(const mesh::TriangleMesh& mesh,
-                                        const AmbientOcclusionOptions& options) {
-  mesh.validate();
+std::vector<std::vector<float>> sceneAmbientOcclusion(
+    const std::vector<const mesh::TriangleMesh*>& meshes, const AmbientOcclusionOptions& options) {
   RayScene scene;
-  scene.add(std::make_shared<const mesh::TriangleMesh>(mesh));
+  geometry::BoundingBox box;
+  for (const mesh::TriangleMesh* m : meshes) {
+    if (m == nullptr) {
+      throw InputError("ambient occlusion: expected a mesh, found none");
+    }
+    m->validate();
+    // The ray scene keeps its own reference; the caller's mesh outlives this call.
+    scene.add(std::shared_ptr<const mesh::TriangleMesh>(std::shared_ptr<void>(), m));
+    box.extend(m->bounds());
+  }
   AmbientOcclusionOptions o = options;
   if (o.sceneSize == 0.0) {
-    o.sceneSize = mesh.bounds().diagonal();
+    o.sceneSize = box.diagonal();
   }
-  return ambientOcclusion(mesh.vertices, vertexNormals(mesh), scene, o);
+  std::vector<std::vector<float>> result;
+  result.reserve(meshes.size());
+  for (const mesh::TriangleMesh* m : meshes) {
+    result.push_back(ambientOcclusion(m->vertices, vertexNormals(*m), scene, o));
+  }
+  return result;
+}
+
+std::vector<float> meshAmbientOcclusion(const mesh::TriangleMesh& mesh,
+                                        const AmbientOcclusionOptions& options) {
+  return sceneAmbientOcclusion({&mesh}, options).front();
 }
 
 }  // namespace skein::scene

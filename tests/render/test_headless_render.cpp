@@ -296,6 +296,89 @@ TEST(HeadlessRender, CurveBehindTheSphereIsHiddenWhereItIsCovered) {
   EXPECT_TRUE(isCurveColour(image, x, y, style.curveColor));
 }
 
+// The brightness (sum of RGB) of a pixel.
+int brightness(const Image& image, int x, int y) {
+  const std::size_t at = 4 * (static_cast<std::size_t>(y) * image.width + x);
+  return image.rgba[at] + image.rgba[at + 1] + image.rgba[at + 2];
+}
+
+TEST(HeadlessRender, AmbientOcclusionDarkensTheFloorBesideABallNotFarFromIt) {
+  // A ball resting on a slab: the floor beside the ball sees it over a good part of its
+  // hemisphere (open share ~0.8 at 0.1 from the contact circle's rim), the floor far away sees
+  // nothing. With ambient occlusion, only the first gets darker.
+  document::Document doc;
+  doc.addLayer("base").meshes.push_back(
+      {"ball", "builtin:sphere",
+       std::make_shared<const mesh::TriangleMesh>(mesh::sphere({0.5, Vec3(0, 0.5, 0), 64})), 0});
+  doc.layers.front().meshes.push_back({"slab", "builtin:box",
+                                       std::make_shared<const mesh::TriangleMesh>(
+                                           mesh::box({Vec3(6, 0.2, 6), Vec3(0, -0.1, 0), 60})),
+                                       0});
+  const view::Camera camera =
+      view::Camera::lookAt({0, 3, 4}, {0, 0.2, 0}, {0, 1, 0}, kFovDeg, kWidth, kHeight);
+  RenderStyle flat;
+  flat.ambientOcclusion = 0.0f;
+  const RenderStyle shaded;  // the default strength
+  ASSERT_GT(shaded.ambientOcclusion, 0.0f);
+  const Image without = renderToImage(doc, camera, flat);
+  const Image with = renderToImage(doc, camera, shaded);
+  const std::filesystem::path dir = skein::testing::freshTestDir();
+  writePng(with, dir / "ambient_occlusion.png");
+  writePng(without, dir / "no_ambient_occlusion.png");
+
+  const auto [nx, ny] = pixelAt(camera.project({0.0, 0.0, 0.62}));  // beside the ball, in front
+  const auto [fx, fy] = pixelAt(camera.project({2.2, 0.0, 1.0}));   // far from it
+  EXPECT_TRUE(isMeshShade(with, nx, ny));
+  EXPECT_TRUE(isMeshShade(with, fx, fy));
+  EXPECT_LT(brightness(with, nx, ny), 0.93 * brightness(without, nx, ny));
+  EXPECT_GT(brightness(with, fx, fy), 0.97 * brightness(without, fx, fy));
+}
+
+TEST(HeadlessRender, HiddenCurvePartsAreDashed) {
+  // The hidden part of a curve behind the sphere alternates between tinted dashes and gaps of the
+  // bare mesh; its visible parts are solid.
+  const view::Camera camera = frontCamera();
+  document::Document bare = sphereDocument(Vec3::Zero());
+  document::Document doc = bare;
+  const Vec3 from(-3, 0.1, -3);
+  const Vec3 to(3, 0.1, -3);
+  addCurve(doc, "c1", {from, to});
+  const RenderStyle style;
+  ASSERT_GT(style.hiddenCurveDash, 0.0f);
+  const Image image = renderToImage(doc, camera, style);
+  const Image mesh = renderToImage(bare, camera, style);
+  writePng(image, skein::testing::freshTestDir() / "hidden_dashed.png");
+
+  const double radius = sphereRadiusPixels();
+  const Vec2 centre(0.5 * kWidth, 0.5 * kHeight);
+  int dashes = 0;
+  int gaps = 0;
+  int runs = 0;
+  std::optional<bool> last;
+  for (double t = 0.0; t <= 1.0; t += 0.001) {
+    const Vec3 projected = camera.project((1 - t) * from + t * to);
+    const auto [x, y] = pixelAt(projected);
+    const double r = (projected.head<2>() - centre).norm();
+    if (r < 0.8 * radius) {
+      const bool tinted = distance(image, x, y,
+                                   {mesh.rgba[4 * (y * kWidth + x)] / 255.0f,
+                                    mesh.rgba[4 * (y * kWidth + x) + 1] / 255.0f,
+                                    mesh.rgba[4 * (y * kWidth + x) + 2] / 255.0f, 1.0f}) > 10;
+      (tinted ? dashes : gaps) += 1;
+      runs += last && *last != tinted ? 1 : 0;
+      last = tinted;
+    } else if (r > 1.1 * radius && x >= 0 && x < kWidth) {
+      EXPECT_TRUE(isCurveColour(image, x, y, style.curveColor)) << "visible at t " << t;
+    }
+  }
+  const int samples = dashes + gaps;
+  ASSERT_GT(samples, 100);
+  EXPECT_GT(dashes, samples / 4);
+  EXPECT_GT(gaps, samples / 4);
+  // About 0.8 * 2 radius / period dash boundaries: many, not one.
+  EXPECT_GT(runs, static_cast<int>(1.6 * radius / style.hiddenCurveDash));
+}
+
 TEST(HeadlessRender, CurveThroughTheEyePlaneIsClippedNotMirrored) {
   const view::Camera camera = frontCamera();
   document::Document doc;

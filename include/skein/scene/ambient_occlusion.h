@@ -2,7 +2,7 @@
 // Per-vertex ambient occlusion, Skippy's depth cue (skippy.txt, Sec. 7): the cosine-weighted
 // share of a point's normal hemisphere from which no geometry is seen within a distance. Computed
 // on the CPU with Embree rays in fixed (quasi-random, per-point rotated) directions, so the same
-// mesh always gives the same values; the renderer computes it once per scene mesh.
+// scene always gives the same values; the renderer computes it when the scene meshes change.
 
 #include "skein/mesh/triangle_mesh.h"
 #include "skein/scene/ray_scene.h"
@@ -31,6 +31,12 @@ std::vector<float> ambientOcclusion(const std::vector<Vec3>& points,
 // Area-weighted vertex normals of a mesh (counter-clockwise faces face out), unit length, zero
 // for a vertex in no non-degenerate triangle.
 std::vector<Vec3> vertexNormals(const mesh::TriangleMesh& mesh);
+
+// The ambient occlusion of every vertex of each validated mesh, occluded by all of them (one ray
+// scene); the 0 defaults scale with the bounding box of all the meshes. Result[i] is meshes[i]'s.
+std::vector<std::vector<float>> sceneAmbientOcclusion(
+    const std::vector<const mesh::TriangleMesh*>& meshes,
+    const AmbientOcclusionOptions& options = {});
 
 // The ambient occlusion of every vertex of a validated mesh, occluded by the mesh itself.
 std::vector<float> meshAmbientOcclusion(const mesh::TriangleMesh& mesh,
