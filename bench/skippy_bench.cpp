@@ -308,9 +308,11 @@ int runSkippyBench(const SkippyBenchOptions& options) {
     std::vector<std::string> missing;
     for (const SceneCase& c : kScenes) {
       const char* needed = c.decimateFrom != nullptr ? c.decimateFrom : c.file;
+      const std::string path = (options.meshDir / needed).string();
       if (!std::filesystem::is_regular_file(options.meshDir / needed) &&
-          !std::filesystem::is_regular_file(options.meshDir / c.file)) {
-        missing.push_back((options.meshDir / needed).string());
+          !std::filesystem::is_regular_file(options.meshDir / c.file) &&
+          std::find(missing.begin(), missing.end(), path) == missing.end()) {
+        missing.push_back(path);
       }
     }
     if (!missing.empty()) {
