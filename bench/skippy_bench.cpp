@@ -240,10 +240,17 @@ SceneResult runScene(const SceneCase& c, const SkippyBenchOptions& options, bool
   const document::SceneMesh& sceneMesh = s.document().layers.front().meshes.front();
   r.triangles = sceneMesh.mesh->triangles.size();
 
-  // The one-time per-object distance field, timed on its own (the cache builds the same one).
+  // The one-time per-object distance field, timed on its own: the cache's build, and in a full
+  // run two more of the same field (the median of the three; the machine may be shared).
   start = std::chrono::steady_clock::now();
   const scene::DistanceField& field = s.cache().distanceField(s.document(), sceneMesh.id);
-  r.fieldMs = msSince(start);
+  std::vector<double> fieldMs = {msSince(start)};
+  for (int rep = 0; rep < (options.quick ? 0 : 2); ++rep) {
+    start = std::chrono::steady_clock::now();
+    const scene::DistanceField again(*sceneMesh.mesh);
+    fieldMs.push_back(msSince(start));
+  }
+  r.fieldMs = quantile(fieldMs, 0.5);
   r.fieldBytes = field.memoryBytes();
   r.fieldVoxels = field.activeVoxels();
   r.voxelSize = field.voxelSize();
