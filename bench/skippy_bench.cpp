@@ -32,8 +32,9 @@ namespace {
 constexpr int kWidth = 1280;
 constexpr int kHeight = 800;
 constexpr double kSpacingPx = 10.0;  // the skip tool's default sample spacing (paper: 5-15 px)
-constexpr const char* kStages[] = {"vertex_estimation", "segment_graph", "curve_construction"};
-constexpr std::size_t kStageCount = 3;
+constexpr std::array<const char*, 3> kStages = {"vertex_estimation", "segment_graph",
+                                                "curve_construction"};
+constexpr std::size_t kStageCount = kStages.size();
 
 // One row of the paper's Table 1 and the analogue scene that stands in for it.
 struct SceneCase {

@@ -305,6 +305,7 @@ class GeometryBuffer {
     indexCount_ = static_cast<GLsizei>(indices.size());
   }
   // Replaces the per-vertex attribute alone (empty: none). Leaves the array bound.
+  // NOLINTNEXTLINE(readability-make-member-function-const): it changes the GPU buffer
   void uploadAttribute(const std::vector<float>& attribute, GLenum usage) {
     glBindVertexArray(vao_);
     if (attribute.empty()) {
