@@ -4,6 +4,7 @@
 #include "skein/mesh/decimate.h"
 #include "skein/mesh/mesh_import.h"
 #include "skein/mesh/primitives.h"
+#include "skein/scene/ambient_occlusion.h"
 #include "skein/scene/distance_field.h"
 #include "skein/session/session.h"
 #include "skein/view/framing.h"
@@ -204,6 +205,8 @@ struct SceneResult {
   std::size_t fieldBytes = 0;
   std::size_t fieldVoxels = 0;
   double voxelSize = 0.0;
+  double occlusionMs = 0.0;    // the renderer's one-time ambient occlusion of the mesh
+  double meanOpenShare = 0.0;  // its mean over the vertices
   bool strokesRun = false;
   std::vector<double> strokeMs;                  // per stroke: median over repetitions
   std::vector<std::size_t> strokePoints;         // per stroke
@@ -255,6 +258,12 @@ SceneResult runScene(const SceneCase& c, const SkippyBenchOptions& options, bool
   r.fieldBytes = field.memoryBytes();
   r.fieldVoxels = field.activeVoxels();
   r.voxelSize = field.voxelSize();
+  start = std::chrono::steady_clock::now();
+  const std::vector<float> open = scene::meshAmbientOcclusion(*sceneMesh.mesh);
+  r.occlusionMs = msSince(start);
+  for (const float a : open) {
+    r.meanOpenShare += a / static_cast<double>(open.size());
+  }
 
   if (haveTool) {
     const geometry::BoundingBox box = sceneMesh.mesh->bounds();
@@ -363,9 +372,10 @@ int runSkippyBench(const SkippyBenchOptions& options) {
                            {"skip_tool", haveTool},
                            {"scenes", nlohmann::json::array()}};
   std::cout << std::fixed;
-  std::cout << "\n| scene (paper) | mesh | tris | points / curves | vertex est. | segment graph"
-               " | curve constr. | total (paper) | per stroke median / p95 | field ms / MiB |\n"
-            << "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
+  std::cout
+      << "\n| scene (paper) | mesh | tris | points / curves | vertex est. | segment graph"
+         " | curve constr. | total (paper) | per stroke median / p95 | field ms / MiB | AO ms |\n"
+      << "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
   for (const SceneResult& r : results) {
     const SceneCase& c = *r.c;
     const double median = quantile(r.strokeMs, 0.5);
@@ -383,7 +393,8 @@ int runSkippyBench(const SkippyBenchOptions& options) {
           << ") | ";
     }
     row << r.totalMs << " (" << std::setprecision(0) << c.paperTotalMs << std::setprecision(1)
-        << ") | " << median << " / " << p95 << " | " << r.fieldMs << " / " << fieldMiB << " |";
+        << ") | " << median << " / " << p95 << " | " << r.fieldMs << " / " << fieldMiB << " | "
+        << r.occlusionMs << " |";
 
     std::vector<std::string> misses;
     if (!options.quick && r.strokesRun) {
@@ -411,19 +422,21 @@ int runSkippyBench(const SkippyBenchOptions& options) {
     }
     std::cout << '\n';
 
-    nlohmann::json scene = {{"paper_scene", c.paperScene},
-                            {"mesh", r.mesh},
-                            {"triangles", r.triangles},
-                            {"paper_triangles", c.paperTriangles},
-                            {"load_ms", r.loadMs},
-                            {"distance_field",
-                             {{"ms", r.fieldMs},
-                              {"bytes", r.fieldBytes},
-                              {"active_voxels", r.fieldVoxels},
-                              {"voxel_size", r.voxelSize}}},
-                            {"paper_total_ms", c.paperTotalMs},
-                            {"peak_rss_kib", r.peakRssKiB},
-                            {"missed", misses}};
+    nlohmann::json scene = {
+        {"paper_scene", c.paperScene},
+        {"mesh", r.mesh},
+        {"triangles", r.triangles},
+        {"paper_triangles", c.paperTriangles},
+        {"load_ms", r.loadMs},
+        {"distance_field",
+         {{"ms", r.fieldMs},
+          {"bytes", r.fieldBytes},
+          {"active_voxels", r.fieldVoxels},
+          {"voxel_size", r.voxelSize}}},
+        {"ambient_occlusion", {{"ms", r.occlusionMs}, {"mean_open", r.meanOpenShare}}},
+        {"paper_total_ms", c.paperTotalMs},
+        {"peak_rss_kib", r.peakRssKiB},
+        {"missed", misses}};
     if (r.strokesRun) {
       scene["strokes"] = {{"points", r.strokePoints}, {"ms", r.strokeMs}};
       scene["total_ms"] = r.totalMs;
