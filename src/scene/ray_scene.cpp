@@ -364,18 +364,33 @@ std::optional<ClosestPoint> RayScene::closestPoint(const Vec3& p, double maxDist
       box.empty() ? 0.0 : box.max.cwiseAbs().cwiseMax(box.min.cwiseAbs()).maxCoeff();
   const auto slack = static_cast<float>(8.0 * std::numeric_limits<float>::epsilon() *
                                         (p.cwiseAbs().maxCoeff() + extent));
-  ClosestQuery q{&impl_->objects, p, maxDistance, slack, std::nullopt};
-  RTCPointQuery query;
-  query.x = static_cast<float>(p.x());
-  query.y = static_cast<float>(p.y());
-  query.z = static_cast<float>(p.z());
-  query.time = 0.0F;
-  query.radius = std::isfinite(maxDistance) ? static_cast<float>(maxDistance) + slack
-                                            : std::numeric_limits<float>::infinity();
-  RTCPointQueryContext context;
-  rtcInitPointQueryContext(&context);
-  rtcPointQuery(impl_->top, &query, &context, closestCallback, &q);
-  return q.result;
+  if (box.empty()) {
+    return std::nullopt;
+  }
+  // Embree's point query does not visit the nearest nodes first, so an unbounded radius shrinks
+  // only as it happens to meet closer triangles. Search within growing radii instead, from about
+  // the distance to the scene's box: the first radius that holds a point holds the closest one.
+  // The last radius reaches the farthest corner of the box, where every triangle lies.
+  const double toBox = (p - p.cwiseMax(box.min).cwiseMin(box.max)).norm();
+  const double toFarCorner = (p - box.center()).cwiseAbs().norm() + 0.5 * box.diagonal();
+  const double last = std::min(maxDistance, toFarCorner);
+  double radius = std::min(last, toBox + box.diagonal() / 64.0);
+  for (;;) {
+    ClosestQuery q{&impl_->objects, p, radius, slack, std::nullopt};
+    RTCPointQuery query;
+    query.x = static_cast<float>(p.x());
+    query.y = static_cast<float>(p.y());
+    query.z = static_cast<float>(p.z());
+    query.time = 0.0F;
+    query.radius = static_cast<float>(radius) + slack;
+    RTCPointQueryContext context;
+    rtcInitPointQueryContext(&context);
+    rtcPointQuery(impl_->top, &query, &context, closestCallback, &q);
+    if (q.result || radius >= last) {
+      return q.result;
+    }
+    radius = std::min(last, 4.0 * radius);
+  }
 }
 
 }  // namespace skein::scene

@@ -162,6 +162,43 @@ TEST(RayScene, ClosestPointFarFromTheOrigin) {
   EXPECT_FALSE(scene.closestPoint(p, 0.5e-4).has_value());
 }
 
+// The distance from p to the surface of the axis-aligned box of half sizes h about c.
+double boxSurfaceDistance(const Vec3& p, const Vec3& c, const Vec3& h) {
+  const Vec3 q = (p - c).cwiseAbs() - h;
+  const double outside = q.cwiseMax(0.0).norm();
+  return outside > 0.0 ? outside : -q.maxCoeff();
+}
+
+TEST(RayScene, ClosestPointMatchesTheAnalyticDistanceNearAndFar) {
+  // Two boxes 60 apart; points near either, between them, inside them and far from both (the
+  // search grows its radius from the scene's box, so far points take several rounds).
+  RayScene scene;
+  const Vec3 a(0, 0, 0);
+  const Vec3 b(60, 5, -3);
+  const Vec3 ha(1.0, 0.5, 2.0);
+  const Vec3 hb(3.0, 2.0, 1.0);
+  scene.add(share(mesh::box({2 * ha, a, 3})));
+  scene.add(share(mesh::box({2 * hb, b, 3})));
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int i = 0; i < 400; ++i) {
+    const double scale = i < 100 ? 3.0 : (i < 200 ? 40.0 : (i < 300 ? 400.0 : 5000.0));
+    const Vec3 centre = i % 2 == 0 ? a : b;
+    const Vec3 p = centre + scale * Vec3(u(rng), u(rng), u(rng));
+    const double expected = std::min(boxSurfaceDistance(p, a, ha), boxSurfaceDistance(p, b, hb));
+    const auto c = scene.closestPoint(p);
+    ASSERT_TRUE(c.has_value()) << i;
+    EXPECT_NEAR(c->distance, expected, 1e-9 * std::max(1.0, expected)) << i;
+    EXPECT_NEAR((c->point - p).norm(), c->distance, 1e-9 * std::max(1.0, expected)) << i;
+    // A limit just above the distance still finds it; just below, nothing.
+    EXPECT_TRUE(scene.closestPoint(p, expected * (1 + 1e-9) + 1e-12).has_value()) << i;
+    if (expected > 1e-6) {
+      EXPECT_FALSE(scene.closestPoint(p, expected * (1 - 1e-6)).has_value()) << i;
+    }
+  }
+  EXPECT_FALSE(RayScene().closestPoint(Vec3::Zero()).has_value());
+}
+
 TEST(RayScene, AddingAndRemovingObjectsLeavesOthersIntact) {
   RayScene scene;
   const ObjectId a = scene.add(share(mesh::sphere({1.0, {0, 0, 0}, 32})));
