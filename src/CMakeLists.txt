@@ -62,6 +62,7 @@ skein_area(view
   DEPENDS geometry)
 skein_area(mesh
   SOURCES mesh/triangle_mesh.cpp mesh/primitives.cpp mesh/mesh_file_check.cpp mesh/mesh_import.cpp
+          mesh/tube.cpp
   DEPENDS geometry json
   PRIVATE_LIBS assimp::assimp)
 skein_area(scene SOURCES scene/ray_scene.cpp scene/silhouette.cpp scene/distance_field.cpp

@@ -133,8 +133,24 @@ double smoothCurve(ConstructedCurve& curve, const CurveConstructionInput& input,
   std::vector<Vec3> gradient(m);
   std::vector<Vec3> second(m, Vec3::Zero());  // v[i-1] - 2 v[i] + v[i+1] (zero at open ends)
   double lastMove = 0.0;
+  // The distance and its gradient at each vertex, re-evaluated every iterationsPerFrame
+  // iterations (4 distance queries a vertex) and linearized in between: the height term is small.
+  std::vector<Vec3> base;
+  std::vector<double> baseDistance(m, 0.0);
+  std::vector<Vec3> baseGradient(m, Vec3::Zero());
+  const int relinearize = std::max(1, options.iterationsPerFrame);
   for (int iteration = 0; iteration < iterations; ++iteration) {
     const Polyline3& v = curve.points;
+    if (useHeight && iteration % relinearize == 0) {
+      base = v;
+      for (std::size_t i = 0; i < m; ++i) {
+        const double d = distance(v[i]);
+        baseDistance[i] = d;
+        baseGradient[i] =
+            Vec3((distance(v[i] + Vec3(h, 0, 0)) - d) / h, (distance(v[i] + Vec3(0, h, 0)) - d) / h,
+                 (distance(v[i] + Vec3(0, 0, h)) - d) / h);
+      }
+    }
     const auto prev = [&](std::size_t i) { return i == 0 ? m - 1 : i - 1; };
     const auto next = [&](std::size_t i) { return i + 1 == m ? 0 : i + 1; };
     for (std::size_t i = 0; i < m; ++i) {
@@ -164,13 +180,10 @@ double smoothCurve(ConstructedCurve& curve, const CurveConstructionInput& input,
       const Vec3 rel = v[i] - rays[i].origin;
       const Vec3 perpendicular = rel - rel.dot(rays[i].direction) * rays[i].direction;
       g += options.gamma * perpendicular;
-      // Height: (d(v) - h) times the distance's gradient.
+      // Height: (d(v) - h) times the distance's gradient, d linearized about base[i].
       if (useHeight) {
-        const double d = distance(v[i]);
-        const Vec3 grad((distance(v[i] + Vec3(h, 0, 0)) - d) / h,
-                        (distance(v[i] + Vec3(0, h, 0)) - d) / h,
-                        (distance(v[i] + Vec3(0, 0, h)) - d) / h);
-        g += options.delta * (d - heights[i]) * grad;
+        const double d = baseDistance[i] + baseGradient[i].dot(v[i] - base[i]);
+        g += options.delta * (d - heights[i]) * baseGradient[i];
       }
       gradient[i] = g;
     }
