@@ -91,6 +91,8 @@ skein_area(tools
 
           # Skippy: curves that weave around geometry (tools/skip)
           tools/skip/curve_construction.cpp
+          tools/skip/scaffolds.cpp
+          tools/skip/skip_tool.cpp
 
   DEPENDS cache json)
 skein_area(session SOURCES session/mesh_source.cpp session/session.cpp session/auto_rotation.cpp

@@ -259,19 +259,21 @@ ConstructedCurve constructCurve(const CurveConstructionInput& input, const view:
     curve.sampleParameter.front() = 0.0;
     curve.sampleParameter.back() = static_cast<double>(n - 1);
   }
+  const double settle = options.settleDistance > 0.0 ? options.settleDistance
+                                                     : options.settleTolerance * curve.spacing;
   CurveConstructionInput effective = input;
   effective.closed = closed;
   if (drawing) {
     const double move =
         smoothCurve(curve, effective, camera, distance, options, options.drawingIterations);
-    curve.settled = move <= options.settleTolerance * curve.spacing;
+    curve.settled = move <= settle;
     return curve;
   }
   while (curve.iterations < options.maxIterations) {
     const int round =
         std::min(options.iterationsPerFrame, options.maxIterations - curve.iterations);
     const double move = smoothCurve(curve, effective, camera, distance, options, round);
-    if (move <= options.settleTolerance * curve.spacing) {
+    if (move <= settle) {
       curve.settled = true;
       break;
     }

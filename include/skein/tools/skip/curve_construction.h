@@ -26,6 +26,7 @@ struct SmoothingOptions {
   int maxIterations = 512;      // after the stroke, at most this many iterations
   // Settled when no vertex moved more than this fraction of the 3D spacing in one round.
   double settleTolerance = 1e-3;
+  double settleDistance = 0.0;  // world units; > 0 replaces settleTolerance x spacing
   double step =
       1.0;  // gradient-descent step (stable below 2 / (4 alpha + 16 beta + gamma + delta))
   int samplesPerSpan = 8;  // Catmull-Rom samples per span before the 3D resampling
