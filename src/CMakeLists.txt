@@ -89,6 +89,10 @@ skein_area(tools
           # SecondSkin: loops, patches and volumes (tools/solid)
 
           # Skippy: curves that weave around geometry (tools/skip)
+          tools/skip/skip_options.cpp
+          tools/skip/skip_scene.cpp
+          tools/skip/vertex_estimation.cpp
+          tools/skip/segment_graph.cpp
 
   DEPENDS cache json)
 skein_area(session SOURCES session/mesh_source.cpp session/session.cpp session/auto_rotation.cpp

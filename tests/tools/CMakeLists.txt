@@ -22,3 +22,8 @@ target_link_libraries(generate_gesture_corpus PRIVATE skein_core)
 # The virtual sketchbook (pages of curves) through the session.
 skein_add_test(test_sketchbook
   SOURCES sketchbook/test_sketchbook.cpp gestures/gesture_corpus.cpp)
+
+# Skippy (issue 10): vertex estimation, the segment graph and its best path.
+skein_add_test(test_skip
+  SOURCES skip/test_vertex_estimation.cpp
+          skip/test_segment_graph.cpp)

@@ -22,10 +22,11 @@ inline constexpr const char* kVertexEstimationStage = "vertex_estimation";
 // One resampled stroke point and what its ray meets. Depends only on the point, the camera and
 // the scene, so an incremental caller keeps the rays of the samples it has and casts new ones.
 struct RaySample {
-  Vec2 pixel = Vec2::Zero();   // viewport pixels
-  geometry::Ray ray;           // camera.rayThroughPixel(pixel)
-  std::vector<double> hitT;    // every surface hit along the ray (world units), ascending
-  std::vector<bool> hitFront;  // per hit: the ray enters through the front face
+  Vec2 pixel = Vec2::Zero();    // viewport pixels
+  geometry::Ray ray;            // camera.rayThroughPixel(pixel)
+  std::vector<double> hitT;     // every surface hit along the ray (world units), ascending
+  std::vector<bool> hitFront;   // per hit: the ray enters through the front face
+  std::vector<Vec3> hitNormal;  // per hit: unit geometric normal
   // The distance of the ray from the scene geometry: min over t in [0, tFar] of the distance,
   // found by Lipschitz minimization (a step of d - best never skips a lower value); 0 when hit.
   double rayDistance = 0.0;

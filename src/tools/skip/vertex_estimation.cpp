@@ -1,0 +1,368 @@
+#include "skein/tools/skip/vertex_estimation.h"
+
+#include "skein/error.h"
+#include "skein/geometry/arc_length.h"
+#include "skein/scene/level_set_ray.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <queue>
+#include <string>
+
+namespace skein::tools::skip {
+
+namespace {
+
+constexpr double kMax = std::numeric_limits<double>::max();
+
+// The far end of the rays: beyond every object of the workspace.
+double farT(const SkipScene& scene, const geometry::Ray& ray) {
+  if (scene.workspace.empty()) {
+    return 0.0;
+  }
+  return (scene.workspace.center() - ray.origin).norm() + scene.workspace.diagonal();
+}
+
+// Heights below this use the exact hits instead of the isosurface march (the unsigned field is
+// not accurate within about a voxel of the surface).
+double exactHeightLimit(const SkipScene& scene) {
+  const double voxel = scene.voxelSize();
+  return voxel > 0.0 ? 2.0 * voxel : 1e-3 * scene.unitScale();
+}
+
+}  // namespace
+
+std::vector<Vec2> resampleStroke(const std::vector<Vec2>& pixels, double spacingPx) {
+  if (!std::isfinite(spacingPx) || spacingPx <= 0.0) {
+    throw InputError("skip: expected a sample spacing > 0 px, got " + std::to_string(spacingPx));
+  }
+  std::vector<Vec2> distinct;
+  for (const Vec2& p : pixels) {
+    if (!allFinite(p)) {
+      throw InputError("skip: stroke point " + std::to_string(distinct.size()) + " is not finite");
+    }
+    if (distinct.empty() || (p - distinct.back()).norm() > 1e-9) {
+      distinct.push_back(p);
+    }
+  }
+  if (distinct.size() < 2) {
+    throw InputError("skip: expected a stroke of at least 2 distinct points, got " +
+                     std::to_string(distinct.size()));
+  }
+  const std::vector<double> arc = geometry::cumulativeArcLength<2>(distinct);
+  const double length = arc.back();
+  std::vector<Vec2> out;
+  for (double s = 0.0; s < length; s += spacingPx) {
+    out.push_back(geometry::pointAtArcLength<2>(distinct, arc, s));
+  }
+  const double last = spacingPx * static_cast<double>(out.size() - 1);
+  if (out.size() == 1 || length - last > 0.5 * spacingPx) {
+    out.push_back(distinct.back());
+  } else {
+    out.back() = distinct.back();
+  }
+  return out;
+}
+
+std::pair<double, double> rayDistance(const geometry::Ray& ray, double tMax,
+                                      const std::function<double(const Vec3&)>& distance,
+                                      double tolerance) {
+  // Branch and bound on the 1-Lipschitz f(t) = distance(ray.at(t)): on [a, b] the minimum is at
+  // least (f(a) + f(b) - (b - a)) / 2. Refine the interval of lowest bound until no interval can
+  // beat the best value by more than the tolerance (relative far from the geometry).
+  struct Interval {
+    double a, b, fa, fb;
+    double bound() const { return 0.5 * (fa + fb - (b - a)); }
+    bool operator<(const Interval& o) const { return bound() > o.bound(); }  // min-heap
+  };
+  auto f = [&](double t) { return distance(ray.at(t)); };
+  tMax = std::max(tMax, 0.0);
+  double best = f(0.0);
+  double bestT = 0.0;
+  if (tMax == 0.0) {
+    return {best, bestT};
+  }
+  std::priority_queue<Interval> heap;
+  constexpr int kInitial = 16;
+  double prevT = 0.0;
+  double prevF = best;
+  for (int k = 1; k <= kInitial; ++k) {
+    const double t = tMax * k / kInitial;
+    const double ft = f(t);
+    if (ft < best) {
+      best = ft;
+      bestT = t;
+    }
+    heap.push({prevT, t, prevF, ft});
+    prevT = t;
+    prevF = ft;
+  }
+  for (int iteration = 0; iteration < 4096 && !heap.empty(); ++iteration) {
+    const Interval top = heap.top();
+    const double tol = std::max(tolerance, 5e-3 * best);
+    if (top.bound() >= best - tol) {
+      break;
+    }
+    heap.pop();
+    const double mid = 0.5 * (top.a + top.b);
+    const double fm = f(mid);
+    if (fm < best) {
+      best = fm;
+      bestT = mid;
+    }
+    heap.push({top.a, mid, top.fa, fm});
+    heap.push({mid, top.b, fm, top.fb});
+  }
+  return {best, bestT};
+}
+
+std::vector<RaySample> castRays(const SkipScene& scene, const view::Camera& camera,
+                                const std::vector<Vec2>& pixels, const SkipOptions& options) {
+  std::vector<RaySample> out;
+  out.reserve(pixels.size());
+  const auto distance = scene.distanceFunction();
+  const double tolerance = 1e-3 * scene.unitScale();
+  for (const Vec2& pixel : pixels) {
+    RaySample s;
+    s.pixel = pixel;
+    s.ray = camera.rayThroughPixel(pixel);
+    if (scene.rays != nullptr && !options.noIntersect) {
+      for (const scene::Hit& hit : scene.rays->allHits(s.ray)) {
+        s.hitT.push_back(hit.t);
+        s.hitFront.push_back(hit.frontFacing);
+        s.hitNormal.push_back(hit.normal);
+      }
+    }
+    if (!s.hitT.empty()) {
+      s.rayDistance = 0.0;
+      s.closestT = s.hitT.front();
+    } else if (scene.workspace.empty()) {
+      s.rayDistance = kMax;
+      s.closestT = 0.0;
+    } else {
+      const auto [d, t] = rayDistance(s.ray, farT(scene, s.ray), distance, tolerance);
+      s.rayDistance = d;
+      s.closestT = t;
+    }
+    out.push_back(std::move(s));
+  }
+  return out;
+}
+
+namespace {
+
+// Splits the runs of `on` into sequences, then on sequences at depth discontinuities.
+std::vector<Sequence> buildSequences(const SkipScene& scene, const view::Camera& camera,
+                                     const std::vector<RaySample>& samples,
+                                     const std::vector<bool>& on, const SkipOptions& options,
+                                     double unitScale, double screenScale) {
+  std::vector<Sequence> out;
+  const std::size_t n = samples.size();
+  for (std::size_t i = 0; i < n;) {
+    std::size_t j = i + 1;
+    while (j < n && on[j] == on[i]) {
+      ++j;
+    }
+    if (!on[i]) {
+      out.push_back({false, i, j});
+    } else {
+      std::size_t start = i;
+      for (std::size_t k = i; k + 1 < j; ++k) {
+        const double t0 = samples[k].hitT.front();
+        const double t1 = samples[k + 1].hitT.front();
+        const double depthStep = std::abs(t1 - t0) / unitScale;
+        const double screenStep = (samples[k + 1].pixel - samples[k].pixel).norm() / screenScale;
+        if (depthStep < options.discontinuityRatio * screenStep) {
+          continue;
+        }
+        // A steep pair: the midpoint ray keeps it together when its depth is near the average.
+        bool split = true;
+        if (scene.rays != nullptr) {
+          const Vec2 mid = 0.5 * (samples[k].pixel + samples[k + 1].pixel);
+          const auto hit = scene.rays->firstHit(camera.rayThroughPixel(mid));
+          split = !hit || std::abs(hit->t - 0.5 * (t0 + t1)) >
+                              options.midpointRelativeDepth * std::abs(t1 - t0);
+        }
+        if (split) {
+          Sequence s{true, start, k + 1};
+          s.discontinuityBefore = !out.empty() && out.back().on && out.back().end == start;
+          s.discontinuityAfter = true;
+          out.push_back(s);
+          start = k + 1;
+        }
+      }
+      Sequence s{true, start, j};
+      s.discontinuityBefore = !out.empty() && out.back().on && out.back().end == start;
+      out.push_back(s);
+    }
+    i = j;
+  }
+  return out;
+}
+
+// The candidate vertices of one on sample at height h.
+std::vector<CandidateVertex> candidatesOf(const SkipScene& scene, const RaySample& sample, double h,
+                                          const SkipOptions& options, std::size_t& dropped) {
+  std::vector<CandidateVertex> out;
+  if (h < exactHeightLimit(scene)) {
+    // Near the surface: the exact hits moved by h along the ray.
+    for (std::size_t k = 0; k < sample.hitT.size(); ++k) {
+      CandidateVertex c;
+      c.entering = sample.hitFront[k];
+      c.t = std::max(0.0, c.entering ? sample.hitT[k] - h : sample.hitT[k] + h);
+      c.point = sample.ray.at(c.t);
+      const Vec3 n = sample.hitNormal[k];
+      // Away from the surface, on the side the vertex is.
+      c.gradient = (n.dot(sample.ray.direction) < 0.0) == c.entering ? n : Vec3(-n);
+      out.push_back(c);
+    }
+  } else {
+    scene::LevelSetRayOptions march;
+    march.tolerance = 1e-6 * scene.unitScale();
+    const double tMax = farT(scene, sample.ray);
+    for (const scene::LevelCrossing& x :
+         scene::levelCrossings(sample.ray, tMax, h, scene.distanceFunction(), march)) {
+      // The unsigned distance also has level sets inside the objects: only outside ones count
+      // (an even number of hits before the crossing).
+      const auto before = std::count_if(sample.hitT.begin(), sample.hitT.end(),
+                                        [&](double hitT) { return hitT < x.t; });
+      if (before % 2 == 1) {
+        continue;
+      }
+      CandidateVertex c;
+      c.t = x.t;
+      c.point = x.point;
+      c.entering = x.entering;
+      out.push_back(c);
+    }
+  }
+  std::sort(out.begin(), out.end(),
+            [](const CandidateVertex& a, const CandidateVertex& b) { return a.t < b.t; });
+  for (std::size_t k = 0; k < out.size(); ++k) {
+    out[k].order = k;
+    // Between two volumes: the exit of the first (near its back face) before the entry of the
+    // next is discarded from the graph (Fig. 6, "in-between").
+    out[k].discarded = !out[k].entering && k + 1 < out.size() && out[k + 1].entering;
+  }
+  if (out.size() > options.maxCandidatesPerRay) {
+    dropped += out.size() - options.maxCandidatesPerRay;
+    out.resize(options.maxCandidatesPerRay);
+  }
+  if (h >= exactHeightLimit(scene)) {
+    for (CandidateVertex& c : out) {
+      if (!c.discarded) {
+        c.gradient = scene.gradient(c.point);
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+VertexEstimate estimateVertices(const SkipScene& scene, const view::Camera& camera,
+                                std::vector<RaySample> samples, const SkipOptions& options) {
+  options.validate();
+  if (samples.size() < 2) {
+    throw InputError("skip: expected at least 2 resampled stroke points, got " +
+                     std::to_string(samples.size()));
+  }
+  VertexEstimate est;
+  est.unitScale = scene.unitScale();
+  est.screenScale = static_cast<double>(std::max(camera.width, camera.height));
+  const std::size_t n = samples.size();
+
+  // On and off, with short on runs (tiny geometry) ignored.
+  est.on.assign(n, false);
+  for (std::size_t i = 0; i < n; ++i) {
+    est.on[i] = !options.noIntersect && !samples[i].hitT.empty();
+  }
+  for (std::size_t i = 0; i < n;) {
+    std::size_t j = i + 1;
+    while (j < n && est.on[j] == est.on[i]) {
+      ++j;
+    }
+    if (est.on[i] && j - i <= options.ignoredRays && !(i == 0 && j == n)) {
+      std::fill(est.on.begin() + static_cast<std::ptrdiff_t>(i),
+                est.on.begin() + static_cast<std::ptrdiff_t>(j), false);
+    }
+    i = j;
+  }
+  est.sequences =
+      buildSequences(scene, camera, samples, est.on, options, est.unitScale, est.screenScale);
+
+  // Heights: an off sequence's largest ray distance; on blocks interpolate linearly between the
+  // neighbouring off heights, from / to zero at a stroke end that lies on a surface.
+  est.heights.assign(n, 0.0);
+  for (Sequence& s : est.sequences) {
+    if (!s.on) {
+      s.height = 0.0;
+      for (std::size_t i = s.begin; i < s.end; ++i) {
+        if (!est.on[i] || samples[i].hitT.empty()) {
+          s.height = std::max(s.height, samples[i].rayDistance);
+        }
+      }
+      if (s.height == kMax) {
+        s.height = 0.0;  // nothing in the scene: no height
+      }
+      std::fill(est.heights.begin() + static_cast<std::ptrdiff_t>(s.begin),
+                est.heights.begin() + static_cast<std::ptrdiff_t>(s.end), s.height);
+    }
+  }
+  for (std::size_t k = 0; k < est.sequences.size();) {
+    if (!est.sequences[k].on) {
+      ++k;
+      continue;
+    }
+    std::size_t m = k;
+    while (m + 1 < est.sequences.size() && est.sequences[m + 1].on) {
+      ++m;
+    }
+    const std::size_t b = est.sequences[k].begin;
+    const std::size_t e = est.sequences[m].end;
+    const bool hasLeft = k > 0;
+    const bool hasRight = m + 1 < est.sequences.size();
+    const double hl = hasLeft ? est.sequences[k - 1].height : 0.0;
+    const double hr = hasRight ? est.sequences[m + 1].height : 0.0;
+    const double a = hasLeft ? static_cast<double>(b) - 1.0 : static_cast<double>(b);
+    const double z = hasRight ? static_cast<double>(e) : static_cast<double>(e) - 1.0;
+    for (std::size_t i = b; i < e; ++i) {
+      const double u = z > a ? (static_cast<double>(i) - a) / (z - a) : 0.0;
+      est.heights[i] = hl + (hr - hl) * u;
+    }
+    k = m + 1;
+  }
+
+  // Candidate vertices of the on samples.
+  est.candidates.assign(n, {});
+  for (std::size_t i = 0; i < n; ++i) {
+    if (est.on[i]) {
+      est.candidates[i] =
+          candidatesOf(scene, samples[i], est.heights[i], options, est.droppedCandidates);
+    }
+  }
+  // A stroke that starts on a surface starts in front of it: the first on sequence's vertices
+  // are not occluded (Sec. 4.2.1); the others stay for editing.
+  if (est.on[0] && !est.sequences.empty()) {
+    const Sequence& first = est.sequences.front();
+    for (std::size_t i = first.begin; i < first.end; ++i) {
+      for (CandidateVertex& c : est.candidates[i]) {
+        c.discarded = c.discarded || c.order != 0;
+      }
+    }
+  }
+  est.closed = n >= 4 && (samples.front().pixel - samples.back().pixel).norm() <
+                             options.closeLoopSpacings * options.sampleSpacingPx;
+  est.samples = std::move(samples);
+  return est;
+}
+
+VertexEstimate estimateVertices(const SkipScene& scene, const view::Camera& camera,
+                                const std::vector<Vec2>& strokePixels, const SkipOptions& options) {
+  options.validate();
+  const std::vector<Vec2> pixels = resampleStroke(strokePixels, options.sampleSpacingPx);
+  return estimateVertices(scene, camera, castRays(scene, camera, pixels, options), options);
+}
+
+}  // namespace skein::tools::skip
