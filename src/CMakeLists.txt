@@ -90,6 +90,10 @@ skein_area(tools
           # SecondSkin: loops, patches and volumes (tools/solid)
 
           # Skippy: curves that weave around geometry (tools/skip)
+          tools/skip/skip_options.cpp
+          tools/skip/skip_scene.cpp
+          tools/skip/vertex_estimation.cpp
+          tools/skip/segment_graph.cpp
           tools/skip/curve_construction.cpp
           tools/skip/scaffolds.cpp
           tools/skip/skip_tool.cpp

@@ -23,6 +23,9 @@ target_link_libraries(generate_gesture_corpus PRIVATE skein_core)
 skein_add_test(test_sketchbook
   SOURCES sketchbook/test_sketchbook.cpp gestures/gesture_corpus.cpp)
 
-# Skippy (issue 10): curve construction, the skip tool, editing and transients.
+# Skippy (issue 10): vertex estimation, the segment graph and its best path; curve construction,
+# the skip tool, editing and transients.
 skein_add_test(test_skip
-  SOURCES skip/test_curve_construction.cpp)
+  SOURCES skip/test_vertex_estimation.cpp
+          skip/test_segment_graph.cpp
+          skip/test_curve_construction.cpp)
