@@ -10,6 +10,7 @@
 #include "skein/tools/methods3d/symmetric_tool.h"
 #include "skein/tools/plane/plane_tool.h"
 #include "skein/tools/sketchbook/sketchbook_tool.h"
+#include "skein/tools/skip/skip_tool.h"
 
 #include <algorithm>
 #include <stdexcept>
@@ -39,6 +40,8 @@ std::shared_ptr<const ToolRegistry> ToolRegistry::builtin() {
     r->add(std::make_unique<methods3d::OrthoPlaneTool>());
     r->add(std::make_unique<methods3d::OrthoExtrudeTool>());
     r->add(std::make_unique<methods3d::ObliqueExtrudeTool>());
+    // Skippy (issue 10): curves that weave in front of and behind the scene.
+    r->add(std::make_unique<skip::SkipTool>());
     return r;
   }();
   return registry;

@@ -28,4 +28,5 @@ skein_add_test(test_sketchbook
 skein_add_test(test_skip
   SOURCES skip/test_vertex_estimation.cpp
           skip/test_segment_graph.cpp
-          skip/test_curve_construction.cpp)
+          skip/test_curve_construction.cpp
+          skip/test_skip_tool.cpp)

@@ -153,6 +153,17 @@ double smoothCurve(ConstructedCurve& curve, const CurveConstructionInput& input,
     }
     const auto prev = [&](std::size_t i) { return i == 0 ? m - 1 : i - 1; };
     const auto next = [&](std::size_t i) { return i + 1 == m ? 0 : i + 1; };
+    double mean = 0.0;
+    const std::size_t edges = closed ? m : m - 1;
+    for (std::size_t e = 0; e < edges; ++e) {
+      mean += (v[next(e)] - v[e]).norm() / static_cast<double>(edges);
+    }
+    // The gradient at a of (|a - b| - mean)^2 / 2.
+    const auto spring = [mean](const Vec3& a, const Vec3& b) -> Vec3 {
+      const Vec3 d = a - b;
+      const double len = d.norm();
+      return len > 1e-15 ? Vec3((len - mean) / len * d) : Vec3::Zero();
+    };
     for (std::size_t i = 0; i < m; ++i) {
       const bool interior = closed || (i > 0 && i + 1 < m);
       second[i] = interior ? Vec3(v[prev(i)] - 2.0 * v[i] + v[next(i)]) : Vec3::Zero();
@@ -161,12 +172,13 @@ double smoothCurve(ConstructedCurve& curve, const CurveConstructionInput& input,
       Vec3 g = Vec3::Zero();
       const bool hasPrev = closed || i > 0;
       const bool hasNext = closed || i + 1 < m;
-      // Continuity: sum over edges |v[j+1] - v[j]|^2.
+      // Continuity: sum over edges (|v[j+1] - v[j]| - mean edge)^2, equal spacing (Williams and
+      // Shah's form of the snake's first-order term: it does not shrink the curve).
       if (hasPrev) {
-        g += options.alpha * (v[i] - v[prev(i)]);
+        g += options.alpha * spring(v[i], v[prev(i)]);
       }
       if (hasNext) {
-        g += options.alpha * (v[i] - v[next(i)]);
+        g += options.alpha * spring(v[i], v[next(i)]);
       }
       // Smoothness: sum over interior vertices |second difference|^2.
       g += options.beta * (-2.0 * second[i]);
@@ -176,10 +188,6 @@ double smoothCurve(ConstructedCurve& curve, const CurveConstructionInput& input,
       if (hasNext) {
         g += options.beta * second[next(i)];
       }
-      // Sketch: the offset of the vertex from its sketch ray's line.
-      const Vec3 rel = v[i] - rays[i].origin;
-      const Vec3 perpendicular = rel - rel.dot(rays[i].direction) * rays[i].direction;
-      g += options.gamma * perpendicular;
       // Height: (d(v) - h) times the distance's gradient, d linearized about base[i].
       if (useHeight) {
         const double d = baseDistance[i] + baseGradient[i].dot(v[i] - base[i]);
@@ -192,8 +200,15 @@ double smoothCurve(ConstructedCurve& curve, const CurveConstructionInput& input,
       if ((i == 0 && input.pinFirst && !closed) || (i + 1 == m && input.pinLast && !closed)) {
         continue;
       }
-      const Vec3 move = -options.step * gradient[i];
-      curve.points[i] += move;
+      // The explicit step of the soft terms, then the stiff sketch term's implicit step: the
+      // offset from the sketch ray's line shrinks by 1 / (1 + step gamma).
+      const Vec3 moved = curve.points[i] - options.step * gradient[i];
+      const Vec3 rel = moved - rays[i].origin;
+      const Vec3 along = rel.dot(rays[i].direction) * rays[i].direction;
+      const Vec3 target =
+          rays[i].origin + along + (rel - along) / (1.0 + options.step * options.gamma);
+      const Vec3 move = target - curve.points[i];
+      curve.points[i] = target;
       lastMove = std::max(lastMove, move.norm());
     }
     ++curve.iterations;

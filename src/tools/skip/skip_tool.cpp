@@ -72,37 +72,24 @@ bool hasTwoDistinct(const std::vector<Vec2>& positions) {
   return positions.size() >= 2;
 }
 
-// Applies one depth step on the stroke's first step.point + 1 points: the last on segment of
-// that prefix's best path (with the choices forced so far) moves step alternatives.
-void applyDepthStep(const SkipScene& scene, const view::Camera& camera,
-                    const document::Stroke& stroke, const SkipOptions& options,
-                    const DepthStep& step, RayCache& rays, std::vector<int>& forced) {
-  const std::vector<Vec2> positions = positionsOf(stroke, step.point + 1);
-  if (!hasTwoDistinct(positions)) {
-    return;
-  }
-  const std::vector<Vec2> pixels = resampleStroke(positions, options.sampleSpacingPx);
-  if (pixels.size() < 2) {
-    return;
-  }
-  const VertexEstimate estimate =
-      estimateVertices(scene, camera, rays.cast(scene, camera, pixels, options), options);
-  const SegmentGraph graph = buildSegmentGraph(scene, camera, estimate, options);
-  const SkipPath path = bestPath(graph, forced);
-  for (std::size_t k = path.alternatives.size(); k-- > 0;) {
-    const int count = static_cast<int>(path.alternatives[k]);
-    if (count <= 0) {
-      continue;
+// The resampled sample under each depth step's stroke point (by arc length along the distinct
+// positions up to it), for the steps within the first `count` stroke points.
+std::vector<SampleStep> sampleSteps(const document::Stroke& stroke,
+                                    const std::vector<DepthStep>& steps, double spacingPx,
+                                    std::size_t count) {
+  std::vector<SampleStep> out;
+  for (const DepthStep& step : steps) {
+    if (step.point >= count) {
+      break;
     }
-    if (count > 1) {
-      const int current = path.chosen[k] < 0 ? 0 : path.chosen[k];
-      if (forced.size() <= k) {
-        forced.resize(k + 1, -1);
-      }
-      forced[k] = wrap(current + step.step, count);
+    const std::vector<Vec2> positions = positionsOf(stroke, step.point + 1);
+    double length = 0.0;
+    for (std::size_t i = 1; i < positions.size(); ++i) {
+      length += (positions[i] - positions[i - 1]).norm();
     }
-    return;
+    out.push_back({static_cast<std::size_t>(std::floor(length / spacingPx + 0.5)), step.step});
   }
+  return out;
 }
 
 // The nearest vertex of `points` to `pixel` in the camera's view.
@@ -170,8 +157,9 @@ StrokeInference inferStroke(const ToolContext& context, const SkipScene& scene,
                        std::to_string(stroke.points.size()) + ", found " +
                        std::to_string(step.point));
     }
-    applyDepthStep(scene, context.camera, stroke, opts, step, rays, out.forced);
   }
+  const std::vector<SampleStep> steps =
+      sampleSteps(stroke, options.depthSteps, opts.sampleSpacingPx, stroke.points.size());
   const std::vector<Vec2> positions = stroke.distinctPositions();
   std::optional<Vec3> pinFirst;
   std::optional<Vec3> pinLast;
@@ -185,8 +173,9 @@ StrokeInference inferStroke(const ToolContext& context, const SkipScene& scene,
   const std::vector<Vec2> pixels = resampleStroke(positions, opts.sampleSpacingPx);
   std::vector<RaySample> samples = rays.cast(scene, context.camera, pixels, opts);
   const double castMs = msSince(start);
-  out.inference = inferCurve(scene, context.camera, std::move(samples), opts, out.forced, false,
+  out.inference = inferCurve(scene, context.camera, std::move(samples), opts, {}, steps, false,
                              pinFirst, pinLast, stages);
+  out.forced = out.inference.forced;
   if (stages != nullptr && !stages->empty()) {
     stages->at(stages->size() - 3).second += castMs;  // vertex_estimation includes the rays
   }
@@ -285,12 +274,6 @@ class SkipOperation final : public StrokeOperation {
     try {
       const document::Stroke& s = stroke();
       const SkipOptions opts = effectiveOptions(options_, s);
-      while (nextStep_ < options_.depthSteps.size() &&
-             options_.depthSteps[nextStep_].point < s.points.size()) {
-        applyDepthStep(scene_, context().camera, s, opts, options_.depthSteps[nextStep_], rays_,
-                       forced_);
-        ++nextStep_;
-      }
       const std::vector<Vec2> positions = s.distinctPositions();
       if (!hasTwoDistinct(positions)) {
         return;
@@ -299,9 +282,10 @@ class SkipOperation final : public StrokeOperation {
       if (pixels.size() < 2) {
         return;
       }
-      const SkipInference live =
-          inferCurve(scene_, context().camera, rays_.cast(scene_, context().camera, pixels, opts),
-                     opts, forced_, true, std::nullopt, std::nullopt, nullptr);
+      const SkipInference live = inferCurve(
+          scene_, context().camera, rays_.cast(scene_, context().camera, pixels, opts), opts, {},
+          sampleSteps(s, options_.depthSteps, opts.sampleSpacingPx, s.points.size()), true,
+          std::nullopt, std::nullopt, nullptr);
       preview_.curves = {PreviewCurve{live.curve.points, PreviewRole::Result}};
       preview_.message = std::to_string(live.path.alternatives.size()) + " on segments";
       if (options_.redraw) {
@@ -315,8 +299,6 @@ class SkipOperation final : public StrokeOperation {
   const SkipToolOptions& options_;
   SkipScene scene_;
   RayCache rays_;
-  std::vector<int> forced_;
-  std::size_t nextStep_ = 0;
 };
 
 }  // namespace
@@ -406,9 +388,9 @@ SmoothingOptions smoothingOptions(const SkipOptions& options, double unitScale) 
 
 SkipInference inferCurve(const SkipScene& scene, const view::Camera& camera,
                          std::vector<RaySample> samples, const SkipOptions& options,
-                         const std::vector<int>& forced, bool drawing,
-                         const std::optional<Vec3>& pinFirst, const std::optional<Vec3>& pinLast,
-                         StageTimes* stages) {
+                         std::vector<int> forced, const std::vector<SampleStep>& steps,
+                         bool drawing, const std::optional<Vec3>& pinFirst,
+                         const std::optional<Vec3>& pinLast, StageTimes* stages) {
   SkipInference out;
   auto start = Clock::now();
   out.estimate = estimateVertices(scene, camera, std::move(samples), options);
@@ -417,7 +399,32 @@ SkipInference inferCurve(const SkipScene& scene, const view::Camera& camera,
   }
   start = Clock::now();
   out.graph = buildSegmentGraph(scene, camera, out.estimate, options);
+  for (const SampleStep& step : steps) {
+    const SkipPath path = bestPath(out.graph, forced);
+    if (path.segment.empty()) {
+      break;
+    }
+    // The on segment under the sample, or the last one before it.
+    std::size_t i = std::min(step.sample, path.segment.size() - 1);
+    while (i > 0 && path.segment[i] < 0) {
+      --i;
+    }
+    const int k = path.segment[i];
+    if (k < 0 || static_cast<std::size_t>(k) >= path.alternatives.size()) {
+      continue;
+    }
+    const auto ks = static_cast<std::size_t>(k);
+    const int count = static_cast<int>(path.alternatives[ks]);
+    if (count <= 1) {
+      continue;
+    }
+    if (forced.size() <= ks) {
+      forced.resize(ks + 1, -1);
+    }
+    forced[ks] = wrap((path.chosen[ks] < 0 ? 0 : path.chosen[ks]) + step.step, count);
+  }
   out.path = bestPath(out.graph, forced);
+  out.forced = forced;
   if (stages != nullptr) {
     stages->emplace_back(kSegmentGraphStage, msSince(start));
   }
@@ -518,7 +525,8 @@ document::Edit SkipTool::command(const ToolContext& context, const std::string& 
     args["segment"].fail("an on segment with more than one depth (segment " +
                          std::to_string(segment) + " has " + std::to_string(count) + ")");
   }
-  std::vector<int> forced = record->forced;
+  // Only this segment moves: the others keep the depths they have.
+  std::vector<int> forced = record->chosen;
   if (forced.size() <= k) {
     forced.resize(k + 1, -1);
   }
@@ -546,7 +554,7 @@ document::Edit SkipTool::command(const ToolContext& context, const std::string& 
   }
   SkipInference inference =
       inferCurve(scene, drawn.camera, castRays(scene, drawn.camera, pixels, options), options,
-                 forced, false, pinFirst, pinLast, nullptr);
+                 forced, {}, false, pinFirst, pinLast, nullptr);
   document::Curve c = *curve;
   SkipCurveRecord r = *record;
   r.forced = forced;

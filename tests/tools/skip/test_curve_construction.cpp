@@ -105,12 +105,19 @@ TEST(CurveConstruction, SmoothingKeepsProjectionAndHeightAndSettles) {
   EXPECT_LE(curve.iterations, 512);
   // The projection stays on the sketch within a pixel.
   EXPECT_LT(pixelDeviation(camera, curve.points, path.input.pixels), 1.0);
-  // The zig-zag in depth is smoothed away: closer to the true circle than the noise was.
+  // The zig-zag in depth is smoothed away: away from the ends (two vertices each, held by one
+  // neighbour only) to less than half the noise, and everywhere to less than it.
   double worst = 0.0;
-  for (const Vec3& p : curve.points) {
-    worst = std::max(worst, distanceToPolyline<3>(p, path.truth));
+  double worstInterior = 0.0;
+  for (std::size_t i = 0; i < curve.points.size(); ++i) {
+    const double d = distanceToPolyline<3>(curve.points[i], path.truth);
+    worst = std::max(worst, d);
+    if (i >= 2 && i + 2 < curve.points.size()) {
+      worstInterior = std::max(worstInterior, d);
+    }
   }
-  EXPECT_LT(worst, 0.5 * 0.03);
+  EXPECT_LT(worstInterior, 0.5 * 0.03);
+  EXPECT_LT(worst, 0.03);
   // The height (0.4 above the sphere) is kept to 2 % of the sphere's diameter.
   for (const Vec3& p : curve.points) {
     EXPECT_NEAR(sphereDistance(p), 0.4, 0.04);

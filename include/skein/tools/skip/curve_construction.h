@@ -27,8 +27,9 @@ struct SmoothingOptions {
   // Settled when no vertex moved more than this fraction of the 3D spacing in one round.
   double settleTolerance = 1e-3;
   double settleDistance = 0.0;  // world units; > 0 replaces settleTolerance x spacing
-  double step =
-      1.0;  // gradient-descent step (stable below 2 / (4 alpha + 16 beta + gamma + delta))
+  // Gradient-descent step of the continuity, smoothness and height terms (stable below
+  // 2 / (4 alpha + 16 beta + delta)); the stiff sketch term takes an implicit step of this size.
+  double step = 8.0;
   int samplesPerSpan = 8;  // Catmull-Rom samples per span before the 3D resampling
 };
 

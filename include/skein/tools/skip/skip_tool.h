@@ -25,9 +25,11 @@ inline constexpr const char* kCurveConstructionStage = "curve_construction";
 // The modifier that makes a stroke ignore the geometry (every ray off).
 inline constexpr const char* kNoIntersectModifier = "no_intersect";
 
-// A depth step while drawing (the mouse wheel): when the stroke had `point` + 1 points, the last
-// inferred on segment moved `step` alternatives (its choice on that prefix, plus step, modulo its
-// alternatives). Recorded in the event's options, so replay makes the same curve.
+// A depth step while drawing (the mouse wheel): when the stroke had `point` + 1 points, the on
+// segment under that point, or the last one before it (the last inferred segment), moves `step`
+// alternatives (its choice in the best path, plus step, modulo its alternatives). Steps are
+// applied in order on the whole stroke's graph; recorded in the event's options, so replay
+// makes the same curve. A segment with one alternative is not moved.
 struct DepthStep {
   std::size_t point = 0;
   int step = 0;
@@ -69,20 +71,28 @@ struct SkipInference {
   SegmentGraph graph;
   SkipPath path;
   ConstructedCurve curve;
+  std::vector<int> forced;  // the forced choices the path was found with (after the steps)
+};
+
+// A depth step located on the resampled samples: the sample under the stroke point.
+struct SampleStep {
+  std::size_t sample = 0;
+  int step = 0;
 };
 
 // The smoothing options of SkipOptions (weights, iteration counts; the settle tolerance scaled
 // by the workspace size `unitScale`).
 SmoothingOptions smoothingOptions(const SkipOptions& options, double unitScale);
 
-// Infers the curve of cast rays (see castRays): estimate, graph, best path with `forced`, and
-// curve construction (`drawing`: 32 iterations, else until settled). `pinFirst` / `pinLast` fix
-// the curve's ends (a redraw). Stage times are appended to `stages` when given.
+// Infers the curve of cast rays (see castRays): estimate, graph, best path with `forced` after
+// applying `steps` in order (DepthStep), and curve construction (`drawing`: 32 iterations, else
+// until settled). `pinFirst` / `pinLast` fix the curve's ends (a redraw). Stage times are
+// appended to `stages` when given.
 SkipInference inferCurve(const SkipScene& scene, const view::Camera& camera,
                          std::vector<RaySample> samples, const SkipOptions& options,
-                         const std::vector<int>& forced, bool drawing,
-                         const std::optional<Vec3>& pinFirst, const std::optional<Vec3>& pinLast,
-                         StageTimes* stages);
+                         std::vector<int> forced, const std::vector<SampleStep>& steps,
+                         bool drawing, const std::optional<Vec3>& pinFirst,
+                         const std::optional<Vec3>& pinLast, StageTimes* stages);
 
 class SkipTool final : public Tool {
  public:
