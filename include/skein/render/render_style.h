@@ -18,7 +18,7 @@ struct RenderStyle {
   Color guideColor{0.30f, 0.45f, 0.80f, 0.35f};    // faint blue: the active sketch plane's grid
   float guideWidth = 1.5f;                         // pixels
   Color surfaceColor{0.55f, 0.75f, 0.96f, 0.45f};  // translucent light blue: surfaces, volumes
-  float hiddenCurveAlpha = 0.3f;  // opacity of curve parts hidden behind meshes; 0: not drawn
+  float hiddenCurveAlpha = 0.4f;  // opacity of curve parts hidden behind meshes; 0: not drawn
   float hiddenCurveDash = 12.0f;  // pixels: dash period of hidden curve parts (half drawn); 0 solid
   // How much ambient occlusion darkens scene meshes (Skippy's depth cue): 0 = none (not computed),
   // 1 = fully; computed once per mesh on the CPU (scene::meshAmbientOcclusion).
