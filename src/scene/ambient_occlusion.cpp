@@ -95,7 +95,7 @@ std::vector<float> ambientOcclusion(const std::vector<Vec3>& points,
             const double x = cs * d.x() - sn * d.y();
             const double y = sn * d.x() + cs * d.y();
             geometry::Ray ray{origin, (x * t + y * b + d.z() * normal).normalized()};
-            if (!occluders.firstHit(ray, maxDistance).has_value()) {
+            if (!occluders.anyHit(ray, maxDistance)) {
               ++escaped;
             }
           }

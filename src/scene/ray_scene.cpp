@@ -295,6 +295,16 @@ Hit RayScene::refine(const geometry::Ray& ray, const Hit& hit) const {
   return h;
 }
 
+bool RayScene::anyHit(const geometry::Ray& ray, double tMax) const {
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  RTCRay r{};
+  fillRay(r, ray, tMax);
+  rtcOccluded1(impl_->top, &context, &r);
+  // Embree marks an occluded ray by setting tfar to -infinity.
+  return r.tfar < 0.0F;
+}
+
 std::optional<Hit> RayScene::firstHit(const geometry::Ray& ray, double tMax) const {
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);

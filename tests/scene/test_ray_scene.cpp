@@ -199,6 +199,35 @@ TEST(RayScene, ClosestPointMatchesTheAnalyticDistanceNearAndFar) {
   EXPECT_FALSE(RayScene().closestPoint(Vec3::Zero()).has_value());
 }
 
+TEST(RayScene, AnyHitAgreesWithTheAnalyticSphere) {
+  RayScene scene;
+  scene.add(share(mesh::sphere({1.0, Vec3::Zero(), kSphereResolution})));
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int hits = 0;
+  int checked = 0;
+  for (int i = 0; i < 2000; ++i) {
+    const Vec3 origin(3.0 * u(rng), 3.0 * u(rng), 3.0 + u(rng));
+    const Vec3 direction = (Vec3(0.8 * u(rng), 0.8 * u(rng), 0.0) - origin).normalized();
+    const Ray ray{origin, direction};
+    const double tMax = 2.0 + 3.0 * (u(rng) + 1.0);
+    const auto analytic = sphereHits(ray, Vec3::Zero(), 1.0);
+    // Rays that graze the sphere or end near the surface are left out (the mesh is a polyhedron).
+    if (analytic &&
+        (analytic->second - analytic->first < 0.05 || std::abs(analytic->first - tMax) < 0.05)) {
+      continue;
+    }
+    const bool expected = analytic && analytic->first >= 0.0 && analytic->first <= tMax;
+    EXPECT_EQ(scene.anyHit(ray, tMax), expected) << i;
+    EXPECT_EQ(scene.anyHit(ray, tMax), scene.firstHit(ray, tMax).has_value()) << i;
+    hits += expected ? 1 : 0;
+    ++checked;
+  }
+  EXPECT_GT(hits, 200);
+  EXPECT_LT(hits, checked - 200);
+  EXPECT_FALSE(RayScene().anyHit(Ray{}));
+}
+
 TEST(RayScene, AddingAndRemovingObjectsLeavesOthersIntact) {
   RayScene scene;
   const ObjectId a = scene.add(share(mesh::sphere({1.0, {0, 0, 0}, 32})));

@@ -62,6 +62,10 @@ class RayScene {
   // The nearest hit with t in [0, tMax], or nullopt.
   std::optional<Hit> firstHit(const geometry::Ray& ray,
                               double tMax = std::numeric_limits<double>::infinity()) const;
+  // True when the ray meets a surface with t in [0, tMax] (tMax rounded to float): an occlusion
+  // test, cheaper than firstHit() since it stops at any hit and builds no record.
+  bool anyHit(const geometry::Ray& ray,
+              double tMax = std::numeric_limits<double>::infinity()) const;
   // Every hit with t in [0, tMax], sorted by t (entries and exits alike); a ray through a shared
   // edge or vertex yields one hit there, not one per triangle.
   std::vector<Hit> allHits(const geometry::Ray& ray,
