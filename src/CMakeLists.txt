@@ -62,10 +62,11 @@ skein_area(view
   DEPENDS geometry)
 skein_area(mesh
   SOURCES mesh/triangle_mesh.cpp mesh/primitives.cpp mesh/mesh_file_check.cpp mesh/mesh_import.cpp
+          mesh/decimate.cpp mesh/tube.cpp
   DEPENDS geometry json
-  PRIVATE_LIBS assimp::assimp)
+  PRIVATE_LIBS assimp::assimp meshoptimizer::meshoptimizer)
 skein_area(scene SOURCES scene/ray_scene.cpp scene/silhouette.cpp scene/distance_field.cpp
-          scene/level_set_ray.cpp
+          scene/level_set_ray.cpp scene/ambient_occlusion.cpp
   DEPENDS mesh view
   PRIVATE_LIBS embree TBB::tbb OpenVDB::openvdb)
 skein_area(document SOURCES document/stroke.cpp document/document.cpp document/edit.cpp
@@ -89,6 +90,13 @@ skein_area(tools
           # SecondSkin: loops, patches and volumes (tools/solid)
 
           # Skippy: curves that weave around geometry (tools/skip)
+          tools/skip/skip_options.cpp
+          tools/skip/skip_scene.cpp
+          tools/skip/vertex_estimation.cpp
+          tools/skip/segment_graph.cpp
+          tools/skip/curve_construction.cpp
+          tools/skip/scaffolds.cpp
+          tools/skip/skip_tool.cpp
 
   DEPENDS cache json)
 skein_area(session SOURCES session/mesh_source.cpp session/session.cpp session/auto_rotation.cpp
