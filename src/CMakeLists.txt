@@ -53,6 +53,8 @@ skein_area(geometry
           geometry/surface_crossings.cpp geometry/ray_triangulation.cpp geometry/curve_splice.cpp
           geometry/arc_length.cpp geometry/polyline_closest_points.cpp
           geometry/local_displacement.cpp geometry/curve_end_pull.cpp
+          geometry/coons_patch.cpp
+          geometry/loop_corners.cpp
   DEPENDS base)
 skein_area(view
   SOURCES view/camera.cpp view/framing.cpp view/navigation.cpp view/epipolar_geometry.cpp
@@ -62,6 +64,7 @@ skein_area(view
   DEPENDS geometry)
 skein_area(mesh
   SOURCES mesh/triangle_mesh.cpp mesh/primitives.cpp mesh/mesh_file_check.cpp mesh/mesh_import.cpp
+          mesh/mesh_topology.cpp
   DEPENDS geometry json
   PRIVATE_LIBS assimp::assimp)
 skein_area(scene SOURCES scene/ray_scene.cpp scene/silhouette.cpp scene/distance_field.cpp
@@ -87,7 +90,9 @@ skein_area(tools
           # SecondSkin: layered sketching (tools/shell)
           tools/shell/curve_type.cpp
           # SecondSkin: loops, patches and volumes (tools/solid)
-
+          tools/solid/curve_graph.cpp
+          tools/solid/swept_volume.cpp
+          tools/solid/solid_tool.cpp
           # Skippy: curves that weave around geometry (tools/skip)
 
   DEPENDS cache json)

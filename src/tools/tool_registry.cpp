@@ -10,6 +10,7 @@
 #include "skein/tools/methods3d/symmetric_tool.h"
 #include "skein/tools/plane/plane_tool.h"
 #include "skein/tools/sketchbook/sketchbook_tool.h"
+#include "skein/tools/solid/solid_tool.h"
 
 #include <algorithm>
 #include <stdexcept>
@@ -39,6 +40,8 @@ std::shared_ptr<const ToolRegistry> ToolRegistry::builtin() {
     r->add(std::make_unique<methods3d::OrthoPlaneTool>());
     r->add(std::make_unique<methods3d::OrthoExtrudeTool>());
     r->add(std::make_unique<methods3d::ObliqueExtrudeTool>());
+    // SecondSkin's patches and volumes (issue 9): commands only, no presets.
+    r->add(std::make_unique<solid::SolidTool>());
     return r;
   }();
   return registry;

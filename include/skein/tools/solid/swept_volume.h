@@ -1,0 +1,41 @@
+#pragma once
+// The volume a surface sandwiches with the geometry below it (SecondSkin section 4.1.2): the
+// surface on top, its footprint on the base geometry at the bottom, and side surfaces joining
+// the surface's boundary to the footprint's. Also, for a structured (Coons) grid, the same solid
+// as hexahedra: the grid swept through the thickness.
+
+#include "skein/document/document.h"
+#include "skein/mesh/mesh_topology.h"
+#include "skein/mesh/triangle_mesh.h"
+#include "skein/types.h"
+
+#include <functional>
+
+namespace skein::tools::solid {
+
+// Where a world point lands on the base geometry (a closest point), world space.
+using Footprint = std::function<Vec3(const Vec3&)>;
+
+struct SweptVolumeOptions {
+  int layers = 4;  // segments through the thickness, on the sides and in the hexahedra (>= 1)
+};
+
+// A swept volume: its boundary triangles (oriented outward when topology says solidOutward), the
+// hexahedra (only for a structured surface grid), and the checked topology of the boundary.
+struct SweptVolume {
+  mesh::TriangleMesh boundary;
+  document::HexMesh hex;
+  mesh::MeshTopology topology;
+};
+
+// The volume between `top` (its vertices welded where they coincide exactly, as at the collapsed
+// side of a 3-sided Coons patch) and its footprint: every vertex is joined to footprint(vertex)
+// by a straight column of options.layers segments; the bottom is the top's triangles on the
+// footprints, the sides the columns under the top's boundary edges. All triangles are flipped
+// when the signed volume comes out negative. Hexahedra are made when top.grid is structured, in
+// VTK_HEXAHEDRON order with the bottom face towards the footprint. Throws InputError for a
+// surface without triangles, layers < 1, or a non-finite footprint.
+SweptVolume sweptVolume(const document::Surface& top, const Footprint& footprint,
+                        const SweptVolumeOptions& options);
+
+}  // namespace skein::tools::solid
