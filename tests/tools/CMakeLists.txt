@@ -22,3 +22,6 @@ target_link_libraries(generate_gesture_corpus PRIVATE skein_core)
 # The virtual sketchbook (pages of curves) through the session.
 skein_add_test(test_sketchbook
   SOURCES sketchbook/test_sketchbook.cpp gestures/gesture_corpus.cpp)
+
+# SecondSkin's loops, patches and volumes (issue 9): curve graph, make_patch, make_volume.
+skein_add_test(test_solid SOURCES solid/test_curve_graph.cpp solid/test_solid_tool.cpp)

@@ -129,19 +129,23 @@ CurveLoop loopOf(const document::Document& doc, const std::vector<document::Id>&
       const CurveGraph::Edge& e = g.edges[here[0]];
       const bool atEnd = e.end == n;
       const Vec3& p = atEnd ? curves[here[0]]->points.back() : curves[here[0]]->points.front();
-      // The nearest end of another curve of the set, to name the gap.
+      // The nearest other end that meets no curve either, to name the gap (any other end when
+      // there is none).
       double best = std::numeric_limits<double>::infinity();
       std::string nearest;
-      for (std::size_t k = 0; k < curves.size(); ++k) {
-        for (int side = 0; side < 2; ++side) {
-          if (k == here[0] && (side == 1) == atEnd) {
-            continue;
-          }
-          const Vec3& q = side == 0 ? curves[k]->points.front() : curves[k]->points.back();
-          if ((q - p).norm() < best) {
-            best = (q - p).norm();
-            nearest =
-                "the " + std::string(side == 0 ? "start" : "end") + " of '" + curves[k]->id + "'";
+      for (int pass = 0; pass < 2 && nearest.empty(); ++pass) {
+        for (std::size_t k = 0; k < curves.size(); ++k) {
+          for (int side = 0; side < 2; ++side) {
+            const std::size_t node = side == 0 ? g.edges[k].start : g.edges[k].end;
+            if (node == n || (pass == 0 && g.edgesAt(node).size() != 1)) {
+              continue;
+            }
+            const Vec3& q = side == 0 ? curves[k]->points.front() : curves[k]->points.back();
+            if ((q - p).norm() < best) {
+              best = (q - p).norm();
+              nearest =
+                  "the " + std::string(side == 0 ? "start" : "end") + " of '" + curves[k]->id + "'";
+            }
           }
         }
       }
