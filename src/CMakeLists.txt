@@ -92,6 +92,7 @@ skein_area(tools
           # SecondSkin: loops, patches and volumes (tools/solid)
           tools/solid/curve_graph.cpp
           tools/solid/swept_volume.cpp
+          tools/solid/envelope.cpp
           tools/solid/solid_tool.cpp
           # Skippy: curves that weave around geometry (tools/skip)
 

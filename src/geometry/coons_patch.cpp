@@ -26,8 +26,8 @@ std::vector<Vec3> resampleSide(const Polyline3& side, const Vec3& start, const V
     } else if (k == count - 1) {
       out.push_back(end);
     } else {
-      out.push_back(pointAtArcLength<3>(side, arc, t * length) + (1.0 - t) * startShift +
-                    t * endShift);
+      out.emplace_back(pointAtArcLength<3>(side, arc, t * length) + (1.0 - t) * startShift +
+                       t * endShift);
     }
   }
   return out;
@@ -49,6 +49,32 @@ void checkSide(const Polyline3& side, std::size_t k) {
 }
 
 }  // namespace
+
+std::vector<Vec3i> gridTriangles(const std::vector<Vec3>& vertices, int rows, int columns) {
+  const auto index = [columns](int i, int j) { return i * columns + j; };
+  const auto distinct = [&vertices](int a, int b, int c) {
+    const Vec3& pa = vertices[static_cast<std::size_t>(a)];
+    const Vec3& pb = vertices[static_cast<std::size_t>(b)];
+    const Vec3& pc = vertices[static_cast<std::size_t>(c)];
+    return pa != pb && pb != pc && pc != pa;
+  };
+  std::vector<Vec3i> out;
+  for (int i = 0; i + 1 < rows; ++i) {
+    for (int j = 0; j + 1 < columns; ++j) {
+      const int a = index(i, j);
+      const int b = index(i, j + 1);
+      const int c = index(i + 1, j + 1);
+      const int d = index(i + 1, j);
+      if (distinct(a, b, c)) {
+        out.emplace_back(a, b, c);
+      }
+      if (distinct(a, c, d)) {
+        out.emplace_back(a, c, d);
+      }
+    }
+  }
+  return out;
+}
 
 PatchMesh coonsPatch(const std::vector<Polyline3>& sides, const PatchResolution& resolution) {
   const std::size_t n = sides.size();
@@ -114,32 +140,11 @@ PatchMesh coonsPatch(const std::vector<Polyline3>& sides, const PatchResolution&
             (1.0 - v) * bottom[uj] + v * top[uj] + (1.0 - u) * left[ui] + u * right[ui];
         const Vec3 bilinear =
             (1.0 - u) * (1.0 - v) * p00 + u * (1.0 - v) * p10 + (1.0 - u) * v * p01 + u * v * p11;
-        out.vertices.push_back(ruled - bilinear);
+        out.vertices.emplace_back(ruled - bilinear);
       }
     }
   }
-  const auto index = [cols](int i, int j) { return i * cols + j; };
-  const auto distinct = [&out](int a, int b, int c) {
-    const auto& vs = out.vertices;
-    const auto& pa = vs[static_cast<std::size_t>(a)];
-    const auto& pb = vs[static_cast<std::size_t>(b)];
-    const auto& pc = vs[static_cast<std::size_t>(c)];
-    return pa != pb && pb != pc && pc != pa;
-  };
-  for (int i = 0; i + 1 < rows; ++i) {
-    for (int j = 0; j + 1 < cols; ++j) {
-      const int a = index(i, j);
-      const int b = index(i, j + 1);
-      const int c = index(i + 1, j + 1);
-      const int d = index(i + 1, j);
-      if (distinct(a, b, c)) {
-        out.triangles.emplace_back(a, b, c);
-      }
-      if (distinct(a, c, d)) {
-        out.triangles.emplace_back(a, c, d);
-      }
-    }
-  }
+  out.triangles = gridTriangles(out.vertices, rows, cols);
   return out;
 }
 

@@ -30,6 +30,11 @@ struct PatchMesh {
   }
 };
 
+// The triangles of a row-major grid of rows x columns vertices, two per cell, counter-clockwise
+// about du x dv (u along columns, v along rows); a triangle with two corners at the same position
+// is left out.
+std::vector<Vec3i> gridTriangles(const std::vector<Vec3>& vertices, int rows, int columns);
+
 // The Coons patch of a closed loop of 3 or 4 sides, each a world polyline of >= 2 points, given
 // head to tail (side k ends where side k+1 starts, the last where the first starts; ends further
 // apart are met halfway: each side is bent linearly along its arc length onto the mean corner).

@@ -94,7 +94,7 @@ SweptVolume sweptVolume(const document::Surface& top, const Footprint& footprint
     if (added) {
       const double t = static_cast<double>(level) / static_cast<double>(k);
       const auto uv = static_cast<std::size_t>(v);
-      verts.push_back((1.0 - t) * base[uv] + t * unique[uv]);
+      verts.emplace_back((1.0 - t) * base[uv] + t * unique[uv]);
     }
     return it->second;
   };
@@ -130,7 +130,7 @@ SweptVolume sweptVolume(const document::Surface& top, const Footprint& footprint
       const double t = static_cast<double>(level) / static_cast<double>(k);
       for (std::size_t v = 0; v < top.vertices.size(); ++v) {
         const auto w = static_cast<std::size_t>(weldOf[v]);
-        out.hex.vertices.push_back((1.0 - t) * base[w] + t * unique[w]);
+        out.hex.vertices.emplace_back((1.0 - t) * base[w] + t * unique[w]);
       }
     }
     const auto index = [&](std::uint32_t i, std::uint32_t j, int level) {

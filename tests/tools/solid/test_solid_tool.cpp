@@ -12,7 +12,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 #include <numbers>
+#include <tuple>
 
 namespace skein::tools::solid {
 namespace {
@@ -34,19 +36,23 @@ session::SceneSpec sphereScene(int resolution = 128) {
 }
 
 // Runs a solid command on `doc` (with the session's scene) and applies its edit, giving the new
-// items ids as the session would.
+// items ids as the session would (in the order of the additions, per kind); returns the id of
+// the last item added.
 document::Id run(const session::Session& s, document::Document& doc, const std::string& name,
                  const nlohmann::json& args) {
   cache::DerivedCache cache;
   const ToolContext context{doc, s.rayScene(), s.camera(), cache};
   document::Edit edit = SolidTool().command(context, name, json::JsonReader(args, "args"));
-  EXPECT_EQ(edit.additions.size(), 1u);
-  document::Item& item = edit.additions.front().item;
+  EXPECT_FALSE(edit.additions.empty());
   document::Id id;
-  if (auto* surface = std::get_if<document::Surface>(&item)) {
-    id = surface->id = doc.allocateId(document::ItemKind::Surface);
-  } else {
-    id = std::get<document::Volume>(item).id = doc.allocateId(document::ItemKind::Volume);
+  for (document::PlacedItem& placed : edit.additions) {
+    if (auto* curve = std::get_if<document::Curve>(&placed.item)) {
+      id = curve->id = doc.allocateId(document::ItemKind::Curve);
+    } else if (auto* surface = std::get_if<document::Surface>(&placed.item)) {
+      id = surface->id = doc.allocateId(document::ItemKind::Surface);
+    } else {
+      id = std::get<document::Volume>(placed.item).id = doc.allocateId(document::ItemKind::Volume);
+    }
   }
   document::applyEdit(doc, edit);
   doc.validate();
@@ -212,6 +218,105 @@ TEST(SolidTool, BadCommandsSayWhatIsWrong) {
               run(empty, flat, "make_volume", {{"surface", patch}});
             }).find("no base geometry"),
             std::string::npos);
+}
+
+// An armband around a cylinder (Fig. 8): two shell contours along the cylinder's silhouettes
+// seen from +z, offset by h, joined by two front half circles; the back half circles come from
+// envelopment.
+TEST(SolidTool, EnvelopmentMakesAClosedBandAroundACylinder) {
+  const double radius = 0.5;
+  const double h = 0.2;
+  const double shell = radius + h;
+  session::SceneSpec scene;
+  scene.layers.push_back(
+      {"base",
+       {{"builtin:cylinder",
+         {{"radius", radius}, {"height", 4.0}, {"axis", {1.0, 0.0, 0.0}}, {"resolution", 128}},
+         Mat4::Identity()}}});
+  scene.layers.push_back({"shell", {}});
+  session::Session s(scene);
+  document::Document doc = s.document();
+  const auto halfCircle = [shell](double x, double sign) {
+    Polyline3 out;
+    for (int k = 0; k <= 48; ++k) {
+      const double a = kPi * k / 48;
+      out.emplace_back(x, sign * shell * std::cos(a), shell * std::sin(a));  // z >= 0: front
+    }
+    return out;
+  };
+  const auto contour = [&doc](Polyline3 points) {
+    const document::Id id = addCurve(doc, "shell", std::move(points));
+    document::Curve c = *doc.findCurve(id);
+    c.type = "shell_contour";
+    document::Edit e;
+    e.replacements.emplace_back(c);
+    document::applyEdit(doc, e);
+  };
+  contour(line({-0.8, shell, 0}, {0.8, shell, 0}));    // c1
+  addCurve(doc, "shell", halfCircle(0.8, 1.0));        // c2, from the top down the front
+  contour(line({0.8, -shell, 0}, {-0.8, -shell, 0}));  // c3
+  addCurve(doc, "shell", halfCircle(-0.8, -1.0));      // c4, from the bottom up the front
+  const document::Id id =
+      run(s, doc, "make_patch", {{"curves", {"c1", "c2", "c3", "c4"}}, {"resolution", {17, 33}}});
+  const document::Surface& band = *doc.findSurface(id);
+  EXPECT_EQ(band.type, "envelope");
+  EXPECT_EQ(band.boundary, (std::vector<document::Id>{"c1", "c2", "c3", "c4", "c5", "c6"}));
+  ASSERT_EQ(band.grid.rows, 33u);
+  ASSERT_EQ(band.grid.columns, 33u);
+  // The back curves are the front ones mirrored to z <= 0, at the same distance from the axis.
+  for (const std::string back : {"c5", "c6"}) {
+    const document::Curve& c = *doc.findCurve(back);
+    EXPECT_EQ(c.type, "envelope_back");
+    for (const Vec3& p : c.points) {
+      EXPECT_LT(p.z(), 1e-9);
+      EXPECT_NEAR(std::hypot(p.y(), p.z()), shell, 2e-3) << back << ": " << p.transpose();
+    }
+  }
+  EXPECT_EQ(doc.findCurve("c5")->points.front(), doc.findCurve("c2")->points.front());
+  EXPECT_EQ(doc.findCurve("c5")->points.back(), doc.findCurve("c2")->points.back());
+  // Every band vertex is on the shell cylinder (within the half circles' chord sag), and the
+  // middle column winds once around the axis.
+  for (const Vec3& p : band.vertices) {
+    EXPECT_NEAR(std::hypot(p.y(), p.z()), shell, 2e-3) << p.transpose();
+  }
+  double winding = 0.0;
+  for (std::uint32_t i = 0; i + 1 < band.grid.rows; ++i) {
+    const Vec3& a = band.vertices[i * 33 + 16];
+    const Vec3& b = band.vertices[(i + 1) * 33 + 16];
+    winding += std::remainder(std::atan2(b.z(), b.y()) - std::atan2(a.z(), a.y()), 2.0 * kPi);
+  }
+  EXPECT_NEAR(std::abs(winding), 2.0 * kPi, 1e-9);
+  // Welded, the band is an oriented manifold tube: its only boundary is the two end rings.
+  std::map<std::tuple<double, double, double>, int> weld;
+  mesh::TriangleMesh welded;
+  std::vector<int> to;
+  for (const Vec3& p : band.vertices) {
+    auto [it, added] = weld.try_emplace({p.x(), p.y(), p.z()}, static_cast<int>(weld.size()));
+    if (added) {
+      welded.vertices.push_back(p);
+    }
+    to.push_back(it->second);
+  }
+  for (const Vec3i& t : band.triangles) {
+    welded.triangles.emplace_back(to[t[0]], to[t[1]], to[t[2]]);
+  }
+  const mesh::MeshTopology t = mesh::meshTopology(welded);
+  EXPECT_EQ(t.boundaryEdges, 2u * 32u);
+  EXPECT_EQ(t.nonManifoldEdges, 0u);
+  EXPECT_EQ(t.misorientedEdges, 0u);
+  EXPECT_EQ(t.nonManifoldVertices, 0u);
+  // The volume it makes with the cylinder: a ring of thickness h, closed and outward.
+  const document::Id ring = run(s, doc, "make_volume", {{"surface", id}});
+  const document::Volume& v = *doc.findVolume(ring);
+  EXPECT_TRUE(v.closed);
+  const double analytic = kPi * (shell * shell - radius * radius) * 1.6;
+  const double volume = mesh::meshTopology({v.vertices, v.triangles}).signedVolume;
+  EXPECT_NEAR(volume / analytic, 1.0, 0.02) << volume << " vs " << analytic;
+  std::cout << "armband: volume " << volume << ", analytic " << analytic << "\n";
+  // Without envelopment, the same loop is one front patch.
+  const document::Id plain =
+      run(s, doc, "make_patch", {{"curves", {"c1", "c2", "c3", "c4"}}, {"envelope", false}});
+  EXPECT_EQ(doc.findSurface(plain)->type, "coons");
 }
 
 // Through the session: a circle drawn on a plane above the sphere, its patch and volume.
