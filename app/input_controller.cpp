@@ -4,6 +4,7 @@
 #include "skein/session/auto_tumble_events.h"
 #include "skein/tools/gestures/auto_tool.h"
 #include "skein/tools/ink/ink_service.h"
+#include "skein/tools/solid/surface_pick.h"
 #include "skein/view/framing.h"
 #include "skein/view/navigation.h"
 
@@ -48,6 +49,19 @@ bool InputController::syncCamera(double atMs) {
     return true;
   }
   return document_.submit(session::CameraEvent{camera_, atMs});
+}
+
+bool InputController::makeVolumeAt(const Vec2& pixel, double inputMs) {
+  const std::optional<document::Id> surface =
+      tools::solid::surfaceAt(document_.session().document(), camera_, pixel);
+  if (!surface) {
+    return false;
+  }
+  const double at = document_.sessionTime(inputMs);
+  if (syncCamera(at)) {
+    document_.submit(session::CommandEvent{"make_volume", {{"surface", *surface}}, at});
+  }
+  return true;
 }
 
 std::vector<ToolChoice> InputController::toolChoices() const {
@@ -324,6 +338,10 @@ void InputController::handle(const InputEvent& e) {
         return;
       }
       last_ = e.position;
+      ctrlClickAt_.reset();
+      if (e.button == MouseButton::Left && e.modifiers.ctrl && !e.modifiers.alt) {
+        ctrlClickAt_ = e.position;
+      }
       if (e.button == MouseButton::Left && !e.modifiers.alt) {
         drag_ = Drag::Stroke;
         strokeStartMs_ = e.timeMs;
@@ -363,6 +381,16 @@ void InputController::handle(const InputEvent& e) {
       break;
     }
     case Kind::MouseUp:
+      // A Ctrl-click (no motion) on a surface makes its volume instead of a stroke.
+      if (ctrlClickAt_ && (drag_ == Drag::Stroke || drag_ == Drag::None) &&
+          (e.position - *ctrlClickAt_).norm() < 1.0 &&
+          (!live_ || live_->event().stroke.distinctPositions().size() <= 1) &&
+          makeVolumeAt(*ctrlClickAt_, e.timeMs)) {
+        drag_ = Drag::None;
+        live_.reset();
+        ctrlClickAt_.reset();
+        break;
+      }
       if (drag_ == Drag::Stroke) {
         drag_ = Drag::None;
         appendLift(e);

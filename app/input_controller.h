@@ -3,13 +3,13 @@
 // right drag (or Alt + left) tumbles the view with a virtual trackball, Ctrl + right drag (or
 // Ctrl + Alt + left) dolly-zooms (vertical motion: up widens the perspective, the target's plane
 // keeps its size), middle drag (or Shift + right) pans, the wheel dollies; Ctrl+Z / Ctrl+Shift+Z /
-// Ctrl+Y undo and redo, Ctrl+S saves, 1-9 pick a tool choice and ] / [ the next / previous one,
-// A turns auto-tumble on or off, E switches the auto tool's strokes between ink and the epipolar
-// pair ("method": "epipolar"), P toggles paper mode (2D sketching on the sketchbook's page; see
-// paper_mode.h for its input). The tools and their presets come from the session's tool
-// registry; the controller builds no options.
-// The view camera follows navigation live; a camera event is submitted when a navigation
-// gesture ends and before any stroke drawn in a camera the session has not seen.
+// Ctrl+Y undo and redo, Ctrl+S saves, Ctrl-click on a surface makes its volume (make_volume), 1-9
+// pick a tool choice and ] / [ the next / previous one, A turns auto-tumble on or off, E switches
+// the auto tool's strokes between ink and the epipolar pair ("method": "epipolar"), P toggles paper
+// mode (2D sketching on the sketchbook's page; see paper_mode.h for its input). The tools and their
+// presets come from the session's tool registry; the controller builds no options. The view camera
+// follows navigation live; a camera event is submitted when a navigation gesture ends and before
+// any stroke drawn in a camera the session has not seen.
 //
 // Auto-tumble (ILoveSketch): when a choice with a sketch surface is picked, the camera follows
 // session::autoTumbleEvents' path towards sketchability 0.8, one camera event a frame (tick()),
@@ -117,6 +117,9 @@ class InputController {
   session::StrokeEvent strokeHeader(const std::vector<std::string>& modifiers) const;
   // Submits the view camera if the session has not seen it; false when it was rejected.
   bool syncCamera(double atMs);
+  // Ctrl-click: when a sketched surface is under `pixel`, submits make_volume for it (after the
+  // camera) and returns true.
+  bool makeVolumeAt(const Vec2& pixel, double inputMs);
   // The session time of the latest input event (for commands from the panel's buttons).
   double nowMs();
   // Starts the auto-tumble to the method the auto tool's axis widget chose, when the last
@@ -143,6 +146,7 @@ class InputController {
   double lastInputMs_ = 0.0;                   // the input clock at the latest input event
   double strokeStartMs_ = 0.0;                 // the input clock at the stroke's first sample
   double strokeSessionMs_ = 0.0;               // the same moment in session time
+  std::optional<Vec2> ctrlClickAt_;            // where a Ctrl + left press began
   bool autoTumble_ = true;                     // auto-tumble on a new sketch surface
   std::deque<view::Camera> tumblePath_;        // the auto-tumble's cameras still to submit
   document::EngineDataPtr settleChecked_;      // the wet state settleInk() last found dried

@@ -93,6 +93,7 @@ skein_area(tools
           tools/solid/curve_graph.cpp
           tools/solid/swept_volume.cpp
           tools/solid/envelope.cpp
+          tools/solid/surface_pick.cpp
           tools/solid/solid_tool.cpp
           # Skippy: curves that weave around geometry (tools/skip)
 

@@ -146,6 +146,41 @@ TEST_F(AppLogic, AClickIsNotAStrokeAndTumblingEmitsOneCameraEvent) {
   EXPECT_EQ(after, expected);
 }
 
+TEST_F(AppLogic, CtrlClickOnASurfaceMakesItsVolume) {
+  // A closed circle on the view plane, and its patch.
+  input_->handle(mouse(InputEvent::Kind::MouseDown, {900, 500}, 1000));
+  for (int i = 1; i <= 48; ++i) {
+    const double a = 2.0 * M_PI * i / 48;
+    input_->handle(mouse(InputEvent::Kind::MouseMove,
+                         {800 + 100 * std::cos(a), 500 + 100 * std::sin(a)}, 1000 + 8 * i));
+  }
+  input_->handle(mouse(InputEvent::Kind::MouseUp, {900, 500}, 1400));
+  const session::Session& s = doc_->session();
+  ASSERT_EQ(s.document().curveCount(), 1U);
+  const document::Id curve = s.document().layers[0].curves[0].id;
+  ASSERT_TRUE(doc_->submit(session::CommandEvent{"make_patch", {{"curves", {curve}}}, 1500.0}));
+  ASSERT_EQ(s.document().layers[0].surfaces.size(), 1U);
+  const document::Id surface = s.document().layers[0].surfaces[0].id;
+  const std::size_t events = s.events().size();
+  // A Ctrl-click beside it does nothing; on it, a make_volume command.
+  InputEvent miss = mouse(InputEvent::Kind::MouseDown, {200, 200}, 2000);
+  miss.modifiers.ctrl = true;
+  input_->handle(miss);
+  input_->handle(mouse(InputEvent::Kind::MouseUp, {200, 200}, 2050));
+  EXPECT_EQ(s.events().size(), events);
+  InputEvent down = mouse(InputEvent::Kind::MouseDown, {810, 490}, 3000);
+  down.modifiers.ctrl = true;
+  input_->handle(down);
+  input_->handle(mouse(InputEvent::Kind::MouseUp, {810, 490}, 3050));
+  ASSERT_EQ(s.events().size(), events + 1);
+  const auto* command = std::get_if<session::CommandEvent>(&s.events().back());
+  ASSERT_NE(command, nullptr);
+  EXPECT_EQ(command->name, "make_volume");
+  EXPECT_EQ(command->args.at("surface"), surface);
+  ASSERT_EQ(s.document().layers[0].volumes.size(), 1U);
+  EXPECT_EQ(s.document().layers[0].volumes[0].surfaces, std::vector<document::Id>{surface});
+}
+
 TEST_F(AppLogic, CtrlRightDragDollyZoomsKeepingTheTargetPlanesSize) {
   const view::Camera before = input_->viewCamera();
   InputEvent down = mouse(InputEvent::Kind::MouseDown, {800, 600}, 0, MouseButton::Right);

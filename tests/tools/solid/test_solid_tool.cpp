@@ -6,6 +6,7 @@
 #include "skein/mesh/mesh_topology.h"
 #include "skein/session/session.h"
 #include "skein/tools/solid/solid_tool.h"
+#include "skein/tools/solid/surface_pick.h"
 #include "solid_test_util.h"
 #include "support/session_builders.h"
 
@@ -152,6 +153,20 @@ TEST(SolidTool, VolumeOfACapOverASphereMatchesTheAnalyticVolume) {
   EXPECT_NEAR(hexTotal / analytic, 1.0, 0.02) << hexTotal << " vs " << analytic;
   std::cout << "cap over a sphere: mesh volume " << t.signedVolume << ", hexahedra " << hexTotal
             << ", analytic " << analytic << "\n";
+}
+
+TEST(SolidTool, SurfaceAtAPixelIsTheNearestOneHit) {
+  session::Session s(sphereScene(16));
+  document::Document doc = s.document();
+  addCurve(doc, "shell", circleArc(0.6, 1.2, 0.0, 2.0 * kPi, 32));
+  addCurve(doc, "shell", circleArc(0.6, 1.8, 0.0, 2.0 * kPi, 32));
+  const document::Id low = run(s, doc, "make_patch", {{"curves", {"c1"}}});
+  const document::Id high = run(s, doc, "make_patch", {{"curves", {"c2"}}});
+  const view::Camera above = view::Camera::lookAt({0, 5, 0.5}, {0, 0, 0}, {0, 1, 0}, 40, 640, 480);
+  const view::Camera below = view::Camera::lookAt({0, -5, 0.5}, {0, 0, 0}, {0, 1, 0}, 40, 640, 480);
+  EXPECT_EQ(surfaceAt(doc, above, above.project({0.1, 1.8, 0.1}).head<2>()), high);
+  EXPECT_EQ(surfaceAt(doc, below, below.project({0.1, 1.2, 0.1}).head<2>()), low);
+  EXPECT_EQ(surfaceAt(doc, above, above.project({0.9, 1.8, 0.0}).head<2>()), std::nullopt);
 }
 
 TEST(SolidTool, ThreeSidedAndFiveSidedLoopsMakeClosedOutwardVolumes) {
