@@ -1,8 +1,10 @@
 #include "skein/tools/solid/swept_volume.h"
 
 #include "skein/error.h"
+#include "skein/geometry/arc_length.h"
 
 #include <array>
+#include <cmath>
 #include <map>
 #include <set>
 #include <string>
@@ -15,50 +17,13 @@ namespace {
 
 using Key = std::tuple<double, double, double>;
 
-}  // namespace
-
-SweptVolume sweptVolume(const document::Surface& top, const Footprint& footprint,
-                        const SweptVolumeOptions& options) {
-  if (top.triangles.empty() || top.vertices.empty()) {
-    throw InputError("surface '" + top.id +
-                     "': expected triangles to make a volume from, found "
-                     "none");
-  }
-  if (options.layers < 1) {
-    throw InputError("layers: expected at least 1, found " + std::to_string(options.layers));
-  }
-  const int k = options.layers;
-  // Weld exactly coincident vertices.
-  std::map<Key, int> welded;
-  std::vector<int> weldOf(top.vertices.size());
-  std::vector<Vec3> unique;
-  for (std::size_t v = 0; v < top.vertices.size(); ++v) {
-    const Vec3& p = top.vertices[v];
-    const auto [it, added] =
-        welded.try_emplace(Key{p.x(), p.y(), p.z()}, static_cast<int>(unique.size()));
-    if (added) {
-      unique.push_back(p);
-    }
-    weldOf[v] = it->second;
-  }
-  std::vector<Vec3i> tris;
-  for (const Vec3i& t : top.triangles) {
-    const Vec3i w(weldOf[static_cast<std::size_t>(t[0])], weldOf[static_cast<std::size_t>(t[1])],
-                  weldOf[static_cast<std::size_t>(t[2])]);
-    if (w[0] != w[1] && w[1] != w[2] && w[2] != w[0]) {
-      tris.push_back(w);
-    }
-  }
-  std::vector<Vec3> base;
-  base.reserve(unique.size());
-  for (const Vec3& p : unique) {
-    const Vec3 f = footprint(p);
-    if (!allFinite(f)) {
-      throw InputError("surface '" + top.id + "': a vertex has no footprint on the base geometry");
-    }
-    base.push_back(f);
-  }
-  // Directed boundary edges of the top: those whose reverse no triangle uses.
+// The volume swept by the welded surface (`unique` vertices, `tris` triangles) along columns:
+// columns[v][l] is vertex v at level l (0 .. k); `weldOf` maps the surface's grid vertices to
+// the welded ones.
+SweptVolume sweepColumns(const document::Surface& top, const std::vector<int>& weldOf,
+                         const std::vector<Vec3i>& tris, const std::vector<Polyline3>& columns,
+                         int k) {
+  // Directed boundary edges of the surface: those whose reverse no triangle uses.
   std::set<std::pair<int, int>> directed;
   for (const Vec3i& t : tris) {
     for (int e = 0; e < 3; ++e) {
@@ -75,13 +40,18 @@ SweptVolume sweptVolume(const document::Surface& top, const Footprint& footprint
       }
     }
   }
-  // Vertices: the top (level k) and the footprint (level 0) of every vertex, and the levels in
-  // between for the vertices on the boundary.
+  // Vertices: level k and level 0 of every vertex, and the levels in between for the vertices
+  // on the boundary.
   SweptVolume out;
   auto& verts = out.boundary.vertices;
-  const int n = static_cast<int>(unique.size());
-  verts = unique;
-  verts.insert(verts.end(), base.begin(), base.end());
+  const int n = static_cast<int>(columns.size());
+  const auto uk = static_cast<std::size_t>(k);
+  for (const Polyline3& c : columns) {
+    verts.push_back(c[uk]);
+  }
+  for (const Polyline3& c : columns) {
+    verts.push_back(c[0]);
+  }
   std::map<std::pair<int, int>, int> middle;  // (vertex, level) -> index
   const auto at = [&](int v, int level) -> int {
     if (level == k) {
@@ -92,9 +62,7 @@ SweptVolume sweptVolume(const document::Surface& top, const Footprint& footprint
     }
     const auto [it, added] = middle.try_emplace({v, level}, static_cast<int>(verts.size()));
     if (added) {
-      const double t = static_cast<double>(level) / static_cast<double>(k);
-      const auto uv = static_cast<std::size_t>(v);
-      verts.emplace_back((1.0 - t) * base[uv] + t * unique[uv]);
+      verts.push_back(columns[static_cast<std::size_t>(v)][static_cast<std::size_t>(level)]);
     }
     return it->second;
   };
@@ -127,10 +95,9 @@ SweptVolume sweptVolume(const document::Surface& top, const Footprint& footprint
     const std::uint32_t cols = top.grid.columns;
     const auto layerSize = rows * cols;
     for (int level = 0; level <= k; ++level) {
-      const double t = static_cast<double>(level) / static_cast<double>(k);
       for (std::size_t v = 0; v < top.vertices.size(); ++v) {
-        const auto w = static_cast<std::size_t>(weldOf[v]);
-        out.hex.vertices.emplace_back((1.0 - t) * base[w] + t * unique[w]);
+        out.hex.vertices.push_back(
+            columns[static_cast<std::size_t>(weldOf[v])][static_cast<std::size_t>(level)]);
       }
     }
     const auto index = [&](std::uint32_t i, std::uint32_t j, int level) {
@@ -139,8 +106,8 @@ SweptVolume sweptVolume(const document::Surface& top, const Footprint& footprint
     for (int level = 0; level < k; ++level) {
       for (std::uint32_t i = 0; i + 1 < rows; ++i) {
         for (std::uint32_t j = 0; j + 1 < cols; ++j) {
-          // Counter-clockwise seen from the top: along u then v when du x dv points away from
-          // the footprint (the unflipped case), else along v then u.
+          // Counter-clockwise seen from level k: along u then v when du x dv points away from
+          // level 0 (the unflipped case), else along v then u.
           std::array<std::pair<std::uint32_t, std::uint32_t>, 4> quad = {
               std::pair{i, j}, std::pair{i, j + 1}, std::pair{i + 1, j + 1}, std::pair{i + 1, j}};
           if (flip) {
@@ -157,6 +124,103 @@ SweptVolume sweptVolume(const document::Surface& top, const Footprint& footprint
     }
   }
   return out;
+}
+
+// The surface's vertices welded where they coincide exactly, and its triangles on them without
+// the ones that collapse.
+struct Welded {
+  std::vector<Vec3> unique;
+  std::vector<int> weldOf;
+  std::vector<Vec3i> tris;
+};
+
+Welded weld(const document::Surface& top) {
+  Welded w;
+  std::map<Key, int> index;
+  w.weldOf.resize(top.vertices.size());
+  for (std::size_t v = 0; v < top.vertices.size(); ++v) {
+    const Vec3& p = top.vertices[v];
+    const auto [it, added] =
+        index.try_emplace(Key{p.x(), p.y(), p.z()}, static_cast<int>(w.unique.size()));
+    if (added) {
+      w.unique.push_back(p);
+    }
+    w.weldOf[v] = it->second;
+  }
+  for (const Vec3i& t : top.triangles) {
+    const Vec3i m(w.weldOf[static_cast<std::size_t>(t[0])],
+                  w.weldOf[static_cast<std::size_t>(t[1])],
+                  w.weldOf[static_cast<std::size_t>(t[2])]);
+    if (m[0] != m[1] && m[1] != m[2] && m[2] != m[0]) {
+      w.tris.push_back(m);
+    }
+  }
+  return w;
+}
+
+void checkSweep(const document::Surface& top, int layers) {
+  if (top.triangles.empty() || top.vertices.empty()) {
+    throw InputError("surface '" + top.id +
+                     "': expected triangles to make a volume from, found none");
+  }
+  if (layers < 1) {
+    throw InputError("layers: expected at least 1, found " + std::to_string(layers));
+  }
+}
+
+}  // namespace
+
+SweptVolume sweptVolume(const document::Surface& top, const Footprint& footprint,
+                        const SweptVolumeOptions& options) {
+  checkSweep(top, options.layers);
+  const int k = options.layers;
+  const Welded w = weld(top);
+  std::vector<Polyline3> columns;
+  columns.reserve(w.unique.size());
+  for (const Vec3& p : w.unique) {
+    const Vec3 f = footprint(p);
+    if (!allFinite(f)) {
+      throw InputError("surface '" + top.id + "': a vertex has no footprint on the base geometry");
+    }
+    Polyline3 column;
+    for (int level = 0; level <= k; ++level) {
+      const double t = static_cast<double>(level) / static_cast<double>(k);
+      column.emplace_back(level == k ? p : Vec3((1.0 - t) * f + t * p));
+    }
+    columns.push_back(std::move(column));
+  }
+  return sweepColumns(top, w.weldOf, w.tris, columns, k);
+}
+
+SweptVolume extrudedVolume(const document::Surface& surface, const Polyline3& path,
+                           const SweptVolumeOptions& options) {
+  checkSweep(surface, options.layers);
+  if (path.size() < 2) {
+    throw InputError("extrusion path: expected at least 2 points, found " +
+                     std::to_string(path.size()));
+  }
+  const std::vector<double> arc = geometry::cumulativeArcLength<3>(path);
+  if (!(arc.back() > 0.0) || !std::isfinite(arc.back())) {
+    throw InputError("extrusion path: expected a finite positive length");
+  }
+  const int k = options.layers;
+  std::vector<Vec3> shift;
+  for (int level = 0; level <= k; ++level) {
+    const double s = arc.back() * static_cast<double>(level) / static_cast<double>(k);
+    shift.push_back(geometry::pointAtArcLength<3>(path, arc, s) - path.front());
+  }
+  shift.front() = Vec3::Zero();
+  const Welded w = weld(surface);
+  std::vector<Polyline3> columns;
+  columns.reserve(w.unique.size());
+  for (const Vec3& p : w.unique) {
+    Polyline3 column;
+    for (const Vec3& d : shift) {
+      column.emplace_back(p + d);
+    }
+    columns.push_back(std::move(column));
+  }
+  return sweepColumns(surface, w.weldOf, w.tris, columns, k);
 }
 
 }  // namespace skein::tools::solid

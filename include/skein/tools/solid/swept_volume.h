@@ -38,4 +38,13 @@ struct SweptVolume {
 SweptVolume sweptVolume(const document::Surface& top, const Footprint& footprint,
                         const SweptVolumeOptions& options);
 
+// The volume `surface` sweeps when it is translated along `path` (SecondSkin's extrusion along a
+// normal curve): level l (0 .. options.layers) is the surface moved by path(s_l) - path(0), s_l
+// at equal arc length; the boundary is the surface (level 0), its last copy, and the walls its
+// boundary edges sweep; flipped and checked as sweptVolume, with hexahedra for a structured grid
+// (the bottom face at the surface). Throws InputError for a surface without triangles, layers <
+// 1, or a path of fewer than 2 points or of zero length.
+SweptVolume extrudedVolume(const document::Surface& surface, const Polyline3& path,
+                           const SweptVolumeOptions& options);
+
 }  // namespace skein::tools::solid
