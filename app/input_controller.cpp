@@ -349,6 +349,12 @@ void InputController::handle(const InputEvent& e) {
         // The tool previews the stroke as it is drawn, seen by the camera the user looks through.
         session::StrokeEvent header = strokeHeader(modifierNames(e.modifiers));
         header.atMs = strokeSessionMs_;
+        // Ctrl + a drag from a surface extrudes it along the stroke (a click makes its volume).
+        if (ctrlClickAt_ &&
+            tools::solid::surfaceAt(document_.session().document(), camera_, e.position)) {
+          header.tool = "extrude";
+          header.options = nlohmann::json::object();
+        }
         if (!document_.beginStroke(header, camera_, live_)) {
           drag_ = Drag::None;  // the tool cannot start here; the status line says why
           break;

@@ -3,13 +3,14 @@
 // right drag (or Alt + left) tumbles the view with a virtual trackball, Ctrl + right drag (or
 // Ctrl + Alt + left) dolly-zooms (vertical motion: up widens the perspective, the target's plane
 // keeps its size), middle drag (or Shift + right) pans, the wheel dollies; Ctrl+Z / Ctrl+Shift+Z /
-// Ctrl+Y undo and redo, Ctrl+S saves, Ctrl-click on a surface makes its volume (make_volume), 1-9
-// pick a tool choice and ] / [ the next / previous one, A turns auto-tumble on or off, E switches
-// the auto tool's strokes between ink and the epipolar pair ("method": "epipolar"), P toggles paper
-// mode (2D sketching on the sketchbook's page; see paper_mode.h for its input). The tools and their
-// presets come from the session's tool registry; the controller builds no options. The view camera
-// follows navigation live; a camera event is submitted when a navigation gesture ends and before
-// any stroke drawn in a camera the session has not seen.
+// Ctrl+Y undo and redo, Ctrl+S saves, Ctrl-click on a surface makes its volume (make_volume) and
+// Ctrl + left drag from one extrudes it along the stroke (tool extrude), 1-9 pick a tool choice and
+// ] / [ the next / previous one, A turns auto-tumble on or off, E switches the auto tool's strokes
+// between ink and the epipolar pair ("method": "epipolar"), P toggles paper mode (2D sketching on
+// the sketchbook's page; see paper_mode.h for its input). The tools and their presets come from the
+// session's tool registry; the controller builds no options. The view camera follows navigation
+// live; a camera event is submitted when a navigation gesture ends and before any stroke drawn in a
+// camera the session has not seen.
 //
 // Auto-tumble (ILoveSketch): when a choice with a sketch surface is picked, the camera follows
 // session::autoTumbleEvents' path towards sketchability 0.8, one camera event a frame (tick()),

@@ -95,6 +95,7 @@ skein_area(tools
           tools/solid/envelope.cpp
           tools/solid/surface_pick.cpp
           tools/solid/solid_tool.cpp
+          tools/solid/extrude_tool.cpp
           # Skippy: curves that weave around geometry (tools/skip)
 
   DEPENDS cache json)

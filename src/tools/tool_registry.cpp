@@ -10,6 +10,7 @@
 #include "skein/tools/methods3d/symmetric_tool.h"
 #include "skein/tools/plane/plane_tool.h"
 #include "skein/tools/sketchbook/sketchbook_tool.h"
+#include "skein/tools/solid/extrude_tool.h"
 #include "skein/tools/solid/solid_tool.h"
 
 #include <algorithm>
@@ -42,6 +43,7 @@ std::shared_ptr<const ToolRegistry> ToolRegistry::builtin() {
     r->add(std::make_unique<methods3d::ObliqueExtrudeTool>());
     // SecondSkin's patches and volumes (issue 9): commands only, no presets.
     r->add(std::make_unique<solid::SolidTool>());
+    r->add(std::make_unique<solid::ExtrudeTool>());
     return r;
   }();
   return registry;

@@ -179,6 +179,19 @@ TEST_F(AppLogic, CtrlClickOnASurfaceMakesItsVolume) {
   EXPECT_EQ(command->args.at("surface"), surface);
   ASSERT_EQ(s.document().layers[0].volumes.size(), 1U);
   EXPECT_EQ(s.document().layers[0].volumes[0].surfaces, std::vector<document::Id>{surface});
+  // Ctrl + a drag from the surface extrudes it along the stroke.
+  InputEvent from = mouse(InputEvent::Kind::MouseDown, {790, 510}, 4000);
+  from.modifiers.ctrl = true;
+  input_->handle(from);
+  for (int i = 1; i <= 10; ++i) {
+    input_->handle(mouse(InputEvent::Kind::MouseMove, {790.0, 510.0 - 15 * i}, 4000 + 8 * i));
+  }
+  input_->handle(mouse(InputEvent::Kind::MouseUp, {790, 360}, 4100));
+  const auto* stroke = std::get_if<session::StrokeEvent>(&s.events().back());
+  ASSERT_NE(stroke, nullptr);
+  EXPECT_EQ(stroke->tool, "extrude");
+  ASSERT_EQ(s.document().layers[0].volumes.size(), 2U);
+  EXPECT_EQ(s.document().layers[0].volumes[1].surfaces, std::vector<document::Id>{surface});
 }
 
 TEST_F(AppLogic, CtrlRightDragDollyZoomsKeepingTheTargetPlanesSize) {

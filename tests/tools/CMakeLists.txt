@@ -24,4 +24,5 @@ skein_add_test(test_sketchbook
   SOURCES sketchbook/test_sketchbook.cpp gestures/gesture_corpus.cpp)
 
 # SecondSkin's loops, patches and volumes (issue 9): curve graph, make_patch, make_volume.
-skein_add_test(test_solid SOURCES solid/test_curve_graph.cpp solid/test_solid_tool.cpp)
+skein_add_test(test_solid SOURCES solid/test_curve_graph.cpp solid/test_solid_tool.cpp
+          solid/test_extrude_tool.cpp)

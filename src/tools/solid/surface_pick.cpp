@@ -31,25 +31,30 @@ double crossing(const geometry::Ray& ray, const Vec3& a, const Vec3& b, const Ve
 
 }  // namespace
 
-std::optional<document::Id> surfaceAt(const document::Document& doc, const view::Camera& camera,
-                                      const Vec2& pixel) {
+std::optional<SurfaceHit> surfaceHit(const document::Document& doc, const view::Camera& camera,
+                                     const Vec2& pixel) {
   const geometry::Ray ray = camera.rayThroughPixel(pixel);
-  double best = std::numeric_limits<double>::infinity();
-  std::optional<document::Id> hit;
+  std::optional<SurfaceHit> hit;
   for (const document::Layer& layer : doc.layers) {
     for (const document::Surface& s : layer.surfaces) {
       for (const Vec3i& t : s.triangles) {
-        const double at = crossing(ray, s.vertices[static_cast<std::size_t>(t[0])],
-                                   s.vertices[static_cast<std::size_t>(t[1])],
-                                   s.vertices[static_cast<std::size_t>(t[2])]);
-        if (at >= 0.0 && at < best) {
-          best = at;
-          hit = s.id;
+        const Vec3& a = s.vertices[static_cast<std::size_t>(t[0])];
+        const Vec3& b = s.vertices[static_cast<std::size_t>(t[1])];
+        const Vec3& c = s.vertices[static_cast<std::size_t>(t[2])];
+        const double at = crossing(ray, a, b, c);
+        if (at >= 0.0 && (!hit || at < hit->t)) {
+          hit = SurfaceHit{s.id, ray.at(at), (b - a).cross(c - a).normalized(), at};
         }
       }
     }
   }
   return hit;
+}
+
+std::optional<document::Id> surfaceAt(const document::Document& doc, const view::Camera& camera,
+                                      const Vec2& pixel) {
+  const std::optional<SurfaceHit> hit = surfaceHit(doc, camera, pixel);
+  return hit ? std::optional<document::Id>(hit->id) : std::nullopt;
 }
 
 }  // namespace skein::tools::solid
