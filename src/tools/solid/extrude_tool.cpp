@@ -43,6 +43,10 @@ OptionsPtr ExtrudeTool::parseOptions(const json::JsonReader& /*options*/) const 
   return std::make_shared<ToolOptions>();
 }
 
+std::vector<ToolPreset> ExtrudeTool::presets(const ToolContext& /*context*/) const {
+  return {};
+}
+
 std::optional<std::string> ExtrudeTool::poll(const ToolContext& context) const {
   for (const document::Layer& layer : context.document.layers) {
     if (!layer.surfaces.empty()) {

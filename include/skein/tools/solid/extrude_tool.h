@@ -32,6 +32,8 @@ class ExtrudeTool final : public Tool {
   std::string label() const override { return "Extrude a surface"; }
   std::vector<std::string> optionNames() const override { return {}; }
   OptionsPtr parseOptions(const json::JsonReader& options) const override;
+  // None: the app reaches the tool by Ctrl + a drag from a surface (SecondSkin's interface).
+  std::vector<ToolPreset> presets(const ToolContext& context) const override;
   // Nothing to extrude until the document has a surface.
   std::optional<std::string> poll(const ToolContext& context) const override;
   // The path as a result curve, once the stroke has left its start point on a surface.
