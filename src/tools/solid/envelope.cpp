@@ -48,7 +48,8 @@ Polyline3 backSide(const Polyline3& side, const geometry::Plane& plane,
   const Vec3 startShift = side.front() - out.front();
   const Vec3 endShift = side.back() - out.back();
   for (std::size_t i = 0; i < out.size(); ++i) {
-    const double t = length > 0.0 ? arc[i] / length : static_cast<double>(i) / (out.size() - 1);
+    const double t = length > 0.0 ? arc[i] / length
+                                  : static_cast<double>(i) / static_cast<double>(out.size() - 1);
     out[i] += (1.0 - t) * startShift + t * endShift;
   }
   out.front() = side.front();

@@ -207,7 +207,7 @@ SweptVolume extrudedVolume(const document::Surface& surface, const Polyline3& pa
   std::vector<Vec3> shift;
   for (int level = 0; level <= k; ++level) {
     const double s = arc.back() * static_cast<double>(level) / static_cast<double>(k);
-    shift.push_back(geometry::pointAtArcLength<3>(path, arc, s) - path.front());
+    shift.emplace_back(geometry::pointAtArcLength<3>(path, arc, s) - path.front());
   }
   shift.front() = Vec3::Zero();
   const Welded w = weld(surface);
