@@ -45,7 +45,7 @@ TEST(LoopCorners, BestFitNormalOfATiltedPlane) {
   const Vec3 t2 = n.cross(t1);
   std::vector<Vec3> pts;
   for (int k = 0; k < 12; ++k) {
-    pts.push_back(Vec3(5, 1, 2) + std::cos(k) * 3.0 * t1 + std::sin(2 * k) * t2);
+    pts.emplace_back(Vec3(5, 1, 2) + std::cos(k) * 3.0 * t1 + std::sin(2 * k) * t2);
   }
   EXPECT_LT((bestFitNormal(pts) - n).norm(), 1e-9);
 }

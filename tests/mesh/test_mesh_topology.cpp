@@ -49,7 +49,7 @@ TEST(MeshTopology, TwoTetrahedraSharingAVertexAreNotManifold) {
   TriangleMesh m = tetrahedron();
   const TriangleMesh other = tetrahedron();
   for (const Vec3& v : other.vertices) {
-    m.vertices.push_back(-v);
+    m.vertices.emplace_back(-v);
   }
   for (const Vec3i& f : other.triangles) {
     // Mirrored, so the winding flips back to outward; vertex 0 (the origin) is shared.
