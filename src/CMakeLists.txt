@@ -53,6 +53,8 @@ skein_area(geometry
           geometry/surface_crossings.cpp geometry/ray_triangulation.cpp geometry/curve_splice.cpp
           geometry/arc_length.cpp geometry/polyline_closest_points.cpp
           geometry/local_displacement.cpp geometry/curve_end_pull.cpp
+          geometry/coons_patch.cpp
+          geometry/loop_corners.cpp
   DEPENDS base)
 skein_area(view
   SOURCES view/camera.cpp view/framing.cpp view/navigation.cpp view/epipolar_geometry.cpp
@@ -63,6 +65,7 @@ skein_area(view
 skein_area(mesh
   SOURCES mesh/triangle_mesh.cpp mesh/primitives.cpp mesh/mesh_file_check.cpp mesh/mesh_import.cpp
           mesh/decimate.cpp mesh/tube.cpp
+          mesh/mesh_topology.cpp
   DEPENDS geometry json
   PRIVATE_LIBS assimp::assimp meshoptimizer::meshoptimizer)
 skein_area(scene SOURCES scene/ray_scene.cpp scene/silhouette.cpp scene/distance_field.cpp
@@ -88,7 +91,12 @@ skein_area(tools
           # SecondSkin: layered sketching (tools/shell)
           tools/shell/curve_type.cpp
           # SecondSkin: loops, patches and volumes (tools/solid)
-
+          tools/solid/curve_graph.cpp
+          tools/solid/swept_volume.cpp
+          tools/solid/envelope.cpp
+          tools/solid/surface_pick.cpp
+          tools/solid/solid_tool.cpp
+          tools/solid/extrude_tool.cpp
           # Skippy: curves that weave around geometry (tools/skip)
           tools/skip/skip_options.cpp
           tools/skip/skip_scene.cpp

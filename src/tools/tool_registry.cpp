@@ -11,6 +11,8 @@
 #include "skein/tools/plane/plane_tool.h"
 #include "skein/tools/sketchbook/sketchbook_tool.h"
 #include "skein/tools/skip/skip_tool.h"
+#include "skein/tools/solid/extrude_tool.h"
+#include "skein/tools/solid/solid_tool.h"
 
 #include <algorithm>
 #include <stdexcept>
@@ -42,6 +44,9 @@ std::shared_ptr<const ToolRegistry> ToolRegistry::builtin() {
     r->add(std::make_unique<methods3d::ObliqueExtrudeTool>());
     // Skippy (issue 10): curves that weave in front of and behind the scene.
     r->add(std::make_unique<skip::SkipTool>());
+    // SecondSkin's patches and volumes (issue 9): commands only, no presets.
+    r->add(std::make_unique<solid::SolidTool>());
+    r->add(std::make_unique<solid::ExtrudeTool>());
     return r;
   }();
   return registry;

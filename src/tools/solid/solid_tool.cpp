@@ -1,0 +1,264 @@
+#include "skein/tools/solid/solid_tool.h"
+
+#include "skein/error.h"
+#include "skein/geometry/coons_patch.h"
+#include "skein/geometry/loop_corners.h"
+#include "skein/tools/shell/curve_type.h"
+#include "skein/tools/solid/curve_graph.h"
+#include "skein/tools/solid/envelope.h"
+#include "skein/tools/solid/swept_volume.h"
+
+#include <array>
+#include <limits>
+#include <optional>
+#include <string>
+
+namespace skein::tools::solid {
+namespace {
+
+constexpr int kMaxResolution = 1024;  // samples per side
+constexpr int kMaxLayers = 256;
+
+int resolutionValue(const json::JsonReader& r) {
+  const int v = r.integer();
+  if (v < 2 || v > kMaxResolution) {
+    throw InputError(r.path() + ": expected a resolution from 2 to " +
+                     std::to_string(kMaxResolution) + ", found " + std::to_string(v));
+  }
+  return v;
+}
+
+geometry::PatchResolution parseResolution(const json::JsonReader& args) {
+  geometry::PatchResolution res;
+  if (!args.has("resolution")) {
+    return res;
+  }
+  const json::JsonReader r = args["resolution"];
+  if (r.value().is_array()) {
+    if (r.size() != 2) {
+      throw InputError(r.path() + ": expected [rows, columns], found " + std::to_string(r.size()) +
+                       " numbers");
+    }
+    res.rows = resolutionValue(r.at(0));
+    res.columns = resolutionValue(r.at(1));
+  } else {
+    res.rows = res.columns = resolutionValue(r);
+  }
+  return res;
+}
+
+// The base geometry under `layer`: the layers below it with what was sketched on them, or, for
+// the bottom layer, its own meshes.
+const scene::RayScene& baseScene(const ToolContext& context, const std::string& layer) {
+  const document::Document& doc = context.document;
+  const std::size_t index = doc.layerIndex(layer);
+  const cache::LayerSceneSpec spec = index > 0
+                                         ? cache::LayerSceneSpec{doc.layers[index - 1].name, true}
+                                         : cache::LayerSceneSpec{layer, false};
+  return context.cache.layerScene(doc, spec);
+}
+
+Footprint closestPointOn(const scene::RayScene& base) {
+  return [&base](const Vec3& p) {
+    const auto hit = base.closestPoint(p);
+    return hit ? hit->point : Vec3::Constant(std::numeric_limits<double>::quiet_NaN());
+  };
+}
+
+// Where the loop's two shell contour curves are, when there are exactly two and they are not
+// neighbours (an enveloping loop), else nullopt.
+std::optional<std::array<std::size_t, 2>> envelopeContours(const document::Document& doc,
+                                                           const CurveLoop& loop) {
+  std::vector<std::size_t> at;
+  for (std::size_t k = 0; k < loop.curves.size(); ++k) {
+    if (doc.findCurve(loop.curves[k].id)->type ==
+        shell::curveTypeName(shell::CurveType::ShellContour)) {
+      at.push_back(k);
+    }
+  }
+  const std::size_t n = loop.curves.size();
+  if (at.size() != 2 || at[1] - at[0] == 1 || at[1] - at[0] == n - 1) {
+    return std::nullopt;
+  }
+  return std::array<std::size_t, 2>{at[0], at[1]};
+}
+
+// The curves from loop position `from` up to, not including, `to` (> from; taken modulo the
+// loop size), joined.
+Polyline3 chain(const std::vector<Polyline3>& polylines, std::size_t from, std::size_t to) {
+  Polyline3 out;
+  const std::size_t n = polylines.size();
+  for (std::size_t k = from; k < to; ++k) {
+    const Polyline3& p = polylines[k % n];
+    out.insert(out.end(), out.empty() ? p.begin() : p.begin() + 1, p.end());
+  }
+  return out;
+}
+
+// The edit of an enveloping loop: its two back curves, and the band around the base geometry.
+document::Edit makeEnvelope(const ToolContext& context, const CurveLoop& loop,
+                            const std::array<std::size_t, 2>& contours,
+                            const geometry::PatchResolution& res) {
+  const document::Document& doc = context.document;
+  const std::vector<Polyline3> polylines = loopPolylines(doc, loop);
+  const std::size_t n = polylines.size();
+  const std::array<Polyline3, 4> front = {
+      polylines[contours[0]], chain(polylines, contours[0] + 1, contours[1]),
+      polylines[contours[1]], chain(polylines, contours[1] + 1, contours[0] + n)};
+  const std::string& layer = doc.layerOf(loop.curves.front().id)->name;
+  const scene::RayScene& base = baseScene(context, layer);
+  const std::optional<Footprint> closest =
+      base.objectCount() > 0 ? std::optional<Footprint>(closestPointOn(base)) : std::nullopt;
+  const BackLoop back = backLoop(front, closest);
+  const geometry::PatchMesh band = envelopeBand(front, back, res);
+  document::Edit edit;
+  edit.label = "make patch (envelope)";
+  document::Surface s;
+  for (const Polyline3* p : {&back.backA, &back.backB}) {
+    document::Curve c;
+    c.points = *p;
+    c.tool = "solid";
+    c.type = "envelope_back";
+    edit.additions.push_back({layer, 0, std::move(c)});
+  }
+  for (const LoopCurve& c : loop.curves) {
+    s.boundary.push_back(c.id);
+  }
+  s.boundary.push_back(doc.peekId(document::ItemKind::Curve, 0));
+  s.boundary.push_back(doc.peekId(document::ItemKind::Curve, 1));
+  s.vertices = band.vertices;
+  s.triangles = band.triangles;
+  s.grid = {static_cast<std::uint32_t>(band.rows), static_cast<std::uint32_t>(band.columns)};
+  s.type = "envelope";
+  edit.additions.push_back({layer, 0, std::move(s)});
+  return edit;
+}
+
+document::Edit makePatch(const ToolContext& context, const json::JsonReader& args) {
+  const document::Document& doc = context.document;
+  if (!args.has("curves")) {
+    throw InputError(args.path() + ".curves: expected the ids of a closed loop of curves");
+  }
+  const json::JsonReader list = args["curves"];
+  list.requireArray();
+  std::vector<document::Id> ids;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    ids.push_back(list.at(i).string());
+  }
+  std::optional<double> tolerance;
+  if (args.has("tolerance")) {
+    tolerance = args["tolerance"].number();
+    if (*tolerance < 0.0) {
+      throw InputError(args.path() + ".tolerance: expected a distance >= 0, found " +
+                       std::to_string(*tolerance));
+    }
+  }
+  const geometry::PatchResolution res = parseResolution(args);
+  CurveLoop loop;
+  try {
+    loop = loopOf(doc, ids, tolerance);
+  } catch (const InputError& e) {
+    throw withContext(args.path(), e);
+  }
+  if (args.has("envelope") && !args["envelope"].value().is_boolean()) {
+    throw InputError(args.path() + ".envelope: expected true or false");
+  }
+  const bool envelope = !args.has("envelope") || args["envelope"].value().get<bool>();
+  if (const auto contours = envelopeContours(doc, loop); envelope && contours) {
+    return makeEnvelope(context, loop, *contours, res);
+  }
+  const std::vector<Polyline3> sides = geometry::loopSides(loopPolylines(doc, loop));
+  const geometry::PatchMesh patch = geometry::coonsPatch(sides, res);
+  document::Surface s;
+  s.vertices = patch.vertices;
+  s.triangles = patch.triangles;
+  for (const LoopCurve& c : loop.curves) {
+    s.boundary.push_back(c.id);
+  }
+  s.grid = {static_cast<std::uint32_t>(patch.rows), static_cast<std::uint32_t>(patch.columns)};
+  s.type = "coons";
+  document::Edit edit;
+  edit.label = "make patch";
+  edit.additions.push_back({doc.layerOf(ids[0])->name, 0, std::move(s)});
+  return edit;
+}
+
+document::Edit makeVolume(const ToolContext& context, const json::JsonReader& args) {
+  const document::Document& doc = context.document;
+  if (!args.has("surface")) {
+    throw InputError(args.path() + ".surface: expected the id of a surface");
+  }
+  const std::string id = args["surface"].string();
+  const document::Surface* surface = doc.findSurface(id);
+  if (surface == nullptr) {
+    throw InputError(args.path() + ".surface: no surface '" + id + "' in the document");
+  }
+  SweptVolumeOptions options;
+  options.layers = args.integer("layers", options.layers);
+  if (options.layers < 1 || options.layers > kMaxLayers) {
+    throw InputError(args.path() + ".layers: expected 1 to " + std::to_string(kMaxLayers) +
+                     ", found " + std::to_string(options.layers));
+  }
+  const std::string& layer = doc.layerOf(id)->name;
+  const std::size_t index = doc.layerIndex(layer);
+  // The base: the layers below with what was sketched on them, or the bottom layer's meshes.
+  const cache::LayerSceneSpec spec = index > 0
+                                         ? cache::LayerSceneSpec{doc.layers[index - 1].name, true}
+                                         : cache::LayerSceneSpec{layer, false};
+  const scene::RayScene& base = context.cache.layerScene(doc, spec);
+  if (base.objectCount() == 0) {
+    throw InputError(args.path() + ".surface: surface '" + id + "' on layer '" + layer +
+                     "' has no base geometry below it to make a volume with");
+  }
+  const SweptVolume swept = sweptVolume(*surface, closestPointOn(base), options);
+  document::Volume v;
+  v.vertices = swept.boundary.vertices;
+  v.triangles = swept.boundary.triangles;
+  v.closed = swept.topology.solidOutward();
+  v.surfaces = {id};
+  v.hex = swept.hex;
+  document::Edit edit;
+  edit.label = "make volume";
+  edit.additions.push_back({layer, 0, std::move(v)});
+  return edit;
+}
+
+}  // namespace
+
+OptionsPtr SolidTool::parseOptions(const json::JsonReader& /*options*/) const {
+  return std::make_shared<ToolOptions>();
+}
+
+std::vector<ToolPreset> SolidTool::presets(const ToolContext& /*context*/) const {
+  return {};
+}
+
+document::Edit SolidTool::apply(const ToolContext& /*context*/, const ToolRequest& /*request*/,
+                                StageTimes& /*stages*/) const {
+  throw InputError("tool: 'solid' takes no strokes; its commands are make_patch and make_volume");
+}
+
+std::vector<CommandSpec> SolidTool::commands() const {
+  return {
+      {"make_patch",
+       {"curves", "resolution", "tolerance", "envelope"},
+       R"(the Coons patch of a closed loop of curves ({"curves": [ids], "resolution": N}))"},
+      {"make_volume",
+       {"surface", "layers"},
+       R"(the volume a surface sandwiches with the base geometry ({"surface": id, "layers": k}))"},
+  };
+}
+
+document::Edit SolidTool::command(const ToolContext& context, const std::string& name,
+                                  const json::JsonReader& args) const {
+  if (name == "make_patch") {
+    return makePatch(context, args);
+  }
+  if (name == "make_volume") {
+    return makeVolume(context, args);
+  }
+  throw InputError("command: tool 'solid' has no command '" + name +
+                   "'; its commands are make_patch and make_volume");
+}
+
+}  // namespace skein::tools::solid

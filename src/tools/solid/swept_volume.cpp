@@ -1,0 +1,226 @@
+#include "skein/tools/solid/swept_volume.h"
+
+#include "skein/error.h"
+#include "skein/geometry/arc_length.h"
+
+#include <array>
+#include <cmath>
+#include <map>
+#include <set>
+#include <string>
+#include <tuple>
+#include <utility>
+#include <vector>
+
+namespace skein::tools::solid {
+namespace {
+
+using Key = std::tuple<double, double, double>;
+
+// The volume swept by the welded surface (`unique` vertices, `tris` triangles) along columns:
+// columns[v][l] is vertex v at level l (0 .. k); `weldOf` maps the surface's grid vertices to
+// the welded ones.
+SweptVolume sweepColumns(const document::Surface& top, const std::vector<int>& weldOf,
+                         const std::vector<Vec3i>& tris, const std::vector<Polyline3>& columns,
+                         int k) {
+  // Directed boundary edges of the surface: those whose reverse no triangle uses.
+  std::set<std::pair<int, int>> directed;
+  for (const Vec3i& t : tris) {
+    for (int e = 0; e < 3; ++e) {
+      directed.insert({t[e], t[(e + 1) % 3]});
+    }
+  }
+  std::vector<std::pair<int, int>> boundaryEdges;
+  for (const Vec3i& t : tris) {
+    for (int e = 0; e < 3; ++e) {
+      const int a = t[e];
+      const int b = t[(e + 1) % 3];
+      if (!directed.contains({b, a})) {
+        boundaryEdges.emplace_back(a, b);
+      }
+    }
+  }
+  // Vertices: level k and level 0 of every vertex, and the levels in between for the vertices
+  // on the boundary.
+  SweptVolume out;
+  auto& verts = out.boundary.vertices;
+  const int n = static_cast<int>(columns.size());
+  const auto uk = static_cast<std::size_t>(k);
+  for (const Polyline3& c : columns) {
+    verts.push_back(c[uk]);
+  }
+  for (const Polyline3& c : columns) {
+    verts.push_back(c[0]);
+  }
+  std::map<std::pair<int, int>, int> middle;  // (vertex, level) -> index
+  const auto at = [&](int v, int level) -> int {
+    if (level == k) {
+      return v;
+    }
+    if (level == 0) {
+      return n + v;
+    }
+    const auto [it, added] = middle.try_emplace({v, level}, static_cast<int>(verts.size()));
+    if (added) {
+      verts.push_back(columns[static_cast<std::size_t>(v)][static_cast<std::size_t>(level)]);
+    }
+    return it->second;
+  };
+  auto& faces = out.boundary.triangles;
+  for (const Vec3i& t : tris) {
+    faces.push_back(t);
+    faces.emplace_back(n + t[0], n + t[2], n + t[1]);
+  }
+  for (const auto& [a, b] : boundaryEdges) {
+    for (int level = k; level > 0; --level) {
+      const int a1 = at(a, level);
+      const int b1 = at(b, level);
+      const int a0 = at(a, level - 1);
+      const int b0 = at(b, level - 1);
+      faces.emplace_back(b1, a1, a0);
+      faces.emplace_back(b1, a0, b0);
+    }
+  }
+  out.topology = mesh::meshTopology(out.boundary);
+  const bool flip = out.topology.signedVolume < 0.0;
+  if (flip) {
+    for (Vec3i& f : faces) {
+      std::swap(f[1], f[2]);
+    }
+    out.topology = mesh::meshTopology(out.boundary);
+  }
+  if (top.grid.structured() &&
+      static_cast<std::size_t>(top.grid.rows) * top.grid.columns == top.vertices.size()) {
+    const std::uint32_t rows = top.grid.rows;
+    const std::uint32_t cols = top.grid.columns;
+    const auto layerSize = rows * cols;
+    for (int level = 0; level <= k; ++level) {
+      for (std::size_t v = 0; v < top.vertices.size(); ++v) {
+        out.hex.vertices.push_back(
+            columns[static_cast<std::size_t>(weldOf[v])][static_cast<std::size_t>(level)]);
+      }
+    }
+    const auto index = [&](std::uint32_t i, std::uint32_t j, int level) {
+      return static_cast<std::uint32_t>(level) * layerSize + i * cols + j;
+    };
+    for (int level = 0; level < k; ++level) {
+      for (std::uint32_t i = 0; i + 1 < rows; ++i) {
+        for (std::uint32_t j = 0; j + 1 < cols; ++j) {
+          // Counter-clockwise seen from level k: along u then v when du x dv points away from
+          // level 0 (the unflipped case), else along v then u.
+          std::array<std::pair<std::uint32_t, std::uint32_t>, 4> quad = {
+              std::pair{i, j}, std::pair{i, j + 1}, std::pair{i + 1, j + 1}, std::pair{i + 1, j}};
+          if (flip) {
+            std::swap(quad[1], quad[3]);
+          }
+          std::array<std::uint32_t, 8> cell{};
+          for (std::size_t c = 0; c < 4; ++c) {
+            cell[c] = index(quad[c].first, quad[c].second, level);
+            cell[c + 4] = index(quad[c].first, quad[c].second, level + 1);
+          }
+          out.hex.cells.push_back(cell);
+        }
+      }
+    }
+  }
+  return out;
+}
+
+// The surface's vertices welded where they coincide exactly, and its triangles on them without
+// the ones that collapse.
+struct Welded {
+  std::vector<Vec3> unique;
+  std::vector<int> weldOf;
+  std::vector<Vec3i> tris;
+};
+
+Welded weld(const document::Surface& top) {
+  Welded w;
+  std::map<Key, int> index;
+  w.weldOf.resize(top.vertices.size());
+  for (std::size_t v = 0; v < top.vertices.size(); ++v) {
+    const Vec3& p = top.vertices[v];
+    const auto [it, added] =
+        index.try_emplace(Key{p.x(), p.y(), p.z()}, static_cast<int>(w.unique.size()));
+    if (added) {
+      w.unique.push_back(p);
+    }
+    w.weldOf[v] = it->second;
+  }
+  for (const Vec3i& t : top.triangles) {
+    const Vec3i m(w.weldOf[static_cast<std::size_t>(t[0])],
+                  w.weldOf[static_cast<std::size_t>(t[1])],
+                  w.weldOf[static_cast<std::size_t>(t[2])]);
+    if (m[0] != m[1] && m[1] != m[2] && m[2] != m[0]) {
+      w.tris.push_back(m);
+    }
+  }
+  return w;
+}
+
+void checkSweep(const document::Surface& top, int layers) {
+  if (top.triangles.empty() || top.vertices.empty()) {
+    throw InputError("surface '" + top.id +
+                     "': expected triangles to make a volume from, found none");
+  }
+  if (layers < 1) {
+    throw InputError("layers: expected at least 1, found " + std::to_string(layers));
+  }
+}
+
+}  // namespace
+
+SweptVolume sweptVolume(const document::Surface& top, const Footprint& footprint,
+                        const SweptVolumeOptions& options) {
+  checkSweep(top, options.layers);
+  const int k = options.layers;
+  const Welded w = weld(top);
+  std::vector<Polyline3> columns;
+  columns.reserve(w.unique.size());
+  for (const Vec3& p : w.unique) {
+    const Vec3 f = footprint(p);
+    if (!allFinite(f)) {
+      throw InputError("surface '" + top.id + "': a vertex has no footprint on the base geometry");
+    }
+    Polyline3 column;
+    for (int level = 0; level <= k; ++level) {
+      const double t = static_cast<double>(level) / static_cast<double>(k);
+      column.emplace_back(level == k ? p : Vec3((1.0 - t) * f + t * p));
+    }
+    columns.push_back(std::move(column));
+  }
+  return sweepColumns(top, w.weldOf, w.tris, columns, k);
+}
+
+SweptVolume extrudedVolume(const document::Surface& surface, const Polyline3& path,
+                           const SweptVolumeOptions& options) {
+  checkSweep(surface, options.layers);
+  if (path.size() < 2) {
+    throw InputError("extrusion path: expected at least 2 points, found " +
+                     std::to_string(path.size()));
+  }
+  const std::vector<double> arc = geometry::cumulativeArcLength<3>(path);
+  if (!(arc.back() > 0.0) || !std::isfinite(arc.back())) {
+    throw InputError("extrusion path: expected a finite positive length");
+  }
+  const int k = options.layers;
+  std::vector<Vec3> shift;
+  for (int level = 0; level <= k; ++level) {
+    const double s = arc.back() * static_cast<double>(level) / static_cast<double>(k);
+    shift.emplace_back(geometry::pointAtArcLength<3>(path, arc, s) - path.front());
+  }
+  shift.front() = Vec3::Zero();
+  const Welded w = weld(surface);
+  std::vector<Polyline3> columns;
+  columns.reserve(w.unique.size());
+  for (const Vec3& p : w.unique) {
+    Polyline3 column;
+    for (const Vec3& d : shift) {
+      column.emplace_back(p + d);
+    }
+    columns.push_back(std::move(column));
+  }
+  return sweepColumns(surface, w.weldOf, w.tris, columns, k);
+}
+
+}  // namespace skein::tools::solid
