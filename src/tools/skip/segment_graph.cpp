@@ -296,6 +296,31 @@ struct Builder {
     return out;
   }
 
+  // The off vertices round the seam of a closed stroke, from the last vertex of `from` (on the
+  // last on segment) to the first of `to` (on the first): linear depth in 2D arc length.
+  Polyline3 wrapPoints(const SegmentNode& from, const SegmentNode& to) const {
+    const std::size_t n = est.samples.size();
+    std::vector<std::size_t> order;
+    for (std::size_t q = from.end - 1; q < n; ++q) {
+      order.push_back(q);
+    }
+    for (std::size_t q = 0; q <= to.begin; ++q) {
+      order.push_back(q);
+    }
+    std::vector<double> arc(order.size(), 0.0);
+    for (std::size_t k = 1; k < order.size(); ++k) {
+      arc[k] = arc[k - 1] + (est.samples[order[k]].pixel - est.samples[order[k - 1]].pixel).norm();
+    }
+    const double di = depthAt(from.end - 1, from.points.back());
+    const double dj = depthAt(to.begin, to.points.front());
+    Polyline3 out;
+    for (std::size_t k = 1; k + 1 < order.size(); ++k) {
+      const double u = arc.back() > 0.0 ? arc[k] / arc.back() : 0.5;
+      out.push_back(atDepth(order[k], di * (1.0 - u) + dj * u));
+    }
+    return out;
+  }
+
   // The edge's polyline with up to 3 vertices of each adjacent node, for its weight.
   static Polyline3 withNeighbours(const SegmentNode& from, const Polyline3& points,
                                   const SegmentNode& to) {
@@ -475,6 +500,19 @@ struct Builder {
     if (endsOff) {
       connect(nodesOf.back(), {endNode}, false, 0);
     }
+    if (graph.closed && startsOff && endsOff) {
+      for (std::size_t from : nodesOf.back()) {
+        for (std::size_t to : nodesOf.front()) {
+          SegmentEdge e;
+          e.from = from;
+          e.to = to;
+          e.points = wrapPoints(graph.nodes[from], graph.nodes[to]);
+          e.weight =
+              curvatureVariation(withNeighbours(graph.nodes[from], e.points, graph.nodes[to]));
+          graph.wrapEdges.push_back(std::move(e));
+        }
+      }
+    }
     std::stable_sort(graph.edges.begin(), graph.edges.end(),
                      [](const SegmentEdge& a, const SegmentEdge& b) {
                        return a.from != b.from ? a.from < b.from : a.to < b.to;
@@ -499,7 +537,11 @@ SegmentGraph buildSegmentGraph(const SkipScene& scene, const view::Camera& camer
 namespace {
 
 // The lightest path with the given forced alternatives, or an empty path (cost = infinity).
-SkipPath relax(const SegmentGraph& graph, const std::vector<int>& forced) {
+// With `wrapStart`, the path starts at that node (a closed stroke's first on segment) and ends
+// through a wrap edge into it.
+SkipPath relax(const SegmentGraph& graph, const std::vector<int>& forced,
+               std::size_t wrapStart = std::numeric_limits<std::size_t>::max()) {
+  const bool wrap = wrapStart != std::numeric_limits<std::size_t>::max();
   const std::size_t count = graph.nodes.size();
   std::vector<std::size_t> alternatives(graph.segmentCount, 0);
   for (const SegmentNode& node : graph.nodes) {
@@ -520,7 +562,8 @@ SkipPath relax(const SegmentGraph& graph, const std::vector<int>& forced) {
   std::vector<double> dist(count, kInfinity);
   std::vector<std::size_t> viaEdge(count, std::numeric_limits<std::size_t>::max());
   for (std::size_t v = 0; v < count; ++v) {
-    if (graph.nodes[v].begin == 0 && allowed(graph.nodes[v])) {
+    const bool start = wrap ? v == wrapStart : graph.nodes[v].begin == 0;
+    if (start && allowed(graph.nodes[v])) {
       dist[v] = graph.nodes[v].weight;
     }
   }
@@ -537,10 +580,22 @@ SkipPath relax(const SegmentGraph& graph, const std::vector<int>& forced) {
     }
   }
   std::size_t best = count;
-  for (std::size_t v = 0; v < count; ++v) {
-    if (graph.nodes[v].end == graph.sampleCount && dist[v] < kInfinity &&
-        (best == count || dist[v] < dist[best])) {
-      best = v;
+  double bestCost = kInfinity;
+  const SegmentEdge* closing = nullptr;
+  if (wrap) {
+    for (const SegmentEdge& e : graph.wrapEdges) {
+      if (e.to == wrapStart && dist[e.from] + e.weight < bestCost) {
+        best = e.from;
+        bestCost = dist[e.from] + e.weight;
+        closing = &e;
+      }
+    }
+  } else {
+    for (std::size_t v = 0; v < count; ++v) {
+      if (graph.nodes[v].end == graph.sampleCount && dist[v] < bestCost) {
+        best = v;
+        bestCost = dist[v];
+      }
     }
   }
   SkipPath path;
@@ -548,13 +603,19 @@ SkipPath relax(const SegmentGraph& graph, const std::vector<int>& forced) {
   if (best == count) {
     return path;
   }
-  path.cost = dist[best];
+  path.cost = bestCost;
   path.closed = graph.closed;
   path.alternatives = alternatives;
   path.chosen.assign(graph.segmentCount, -1);
   path.points.assign(graph.sampleCount, Vec3::Zero());
   path.segment.assign(graph.sampleCount, -1);
   path.heights = graph.heights;
+  if (closing != nullptr) {
+    const std::size_t n = graph.sampleCount;
+    for (std::size_t k = 0; k < closing->points.size(); ++k) {
+      path.points[(graph.nodes[closing->from].end + k) % n] = closing->points[k];
+    }
+  }
   for (std::size_t v = best;;) {
     const SegmentNode& node = graph.nodes[v];
     for (std::size_t q = node.begin; q < node.end; ++q) {
@@ -599,6 +660,18 @@ SkipPath relaxClosed(const SegmentGraph& graph, const std::vector<int>& forced) 
   }
   SkipPath best;
   best.cost = kInfinity;
+  if (!graph.wrapEdges.empty()) {
+    // Starts and ends off: one off segment round the seam; start at each first-segment node.
+    for (std::size_t v = 0; v < graph.nodes.size(); ++v) {
+      if (graph.nodes[v].segment == 0) {
+        SkipPath p = relax(graph, forced, v);
+        if (p.cost < best.cost) {
+          best = std::move(p);
+        }
+      }
+    }
+    return best;
+  }
   for (std::size_t a = 0; a < firstCount; ++a) {
     if (!forced.empty() && forced[0] >= 0 &&
         static_cast<std::size_t>(forced[0]) % firstCount != a) {

@@ -8,6 +8,7 @@
 #include "skein/tools/skip/skip_scene.h"
 #include "skein/view/camera.h"
 
+#include <algorithm>
 #include <memory>
 #include <vector>
 
@@ -29,7 +30,11 @@ struct TestScene {
       auto m = std::make_shared<mesh::TriangleMesh>(mesh::sphere({b.radius, b.center, 96}));
       rays.add(m);
       if (!exactOnly) {
-        fields.push_back(std::make_unique<scene::DistanceField>(*m));
+        // Coarser than the default (diagonal / 128) to keep the tests fast; trilinear error on a
+        // sphere of radius >= 0.3 stays below 1e-3.
+        const double voxel = std::min(0.05, b.radius / 8.0);
+        fields.push_back(std::make_unique<scene::DistanceField>(
+            *m, scene::DistanceFieldOptions{voxel, 9.0 * voxel}));
       }
     }
   }

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <string>
 
 namespace skein::tools::skip {
 namespace {
@@ -78,10 +79,11 @@ struct TiltedCircle {
   VertexEstimate estimate;
   SegmentGraph graph;
 
-  // Drawn from theta = -81 to 261 degrees: it starts and ends off the sphere (below it on the
-  // screen) and does not close.
-  TiltedCircle() {
-    const Polyline3 drawn = circle(e1, e2, 1.3, 400, -0.45 * kPi, 1.45 * kPi);
+  // Drawn once round from theta = 0 (off the sphere, right of it on the screen, where the ray
+  // passes 0.3 from it): a closed stroke. `open` draws from -20 to 380 degrees instead.
+  explicit TiltedCircle(bool open = false) {
+    const Polyline3 drawn = open ? circle(e1, e2, 1.3, 400, -kPi / 9.0, 2.0 * kPi + kPi / 9.0)
+                                 : circle(e1, e2, 1.3, 360);
     estimate = estimateVertices(scene.view(), camera, test::projectAll(camera, drawn), {});
     graph = buildSegmentGraph(scene.view(), camera, estimate, {});
   }
@@ -99,6 +101,14 @@ TEST(SkipSegmentGraph, TiltedCircleWrapsBehindTheSphere) {
   double zFirst = 0.0;
   double zSecond = 0.0;
   double worst = 0.0;
+  double worstOn = 0.0;
+  // Segment 0 passes in front in the truth (theta = 90 degrees: z > 0); the mirror circle (z
+  // negated) projects to the same ellipse and is as good an answer.
+  double zSegment0 = 0.0;
+  for (std::size_t i = 0; i < path.points.size(); ++i) {
+    zSegment0 += path.segment[i] == 0 ? path.points[i].z() : 0.0;
+  }
+  const bool mirrored = zSegment0 < 0.0;
   for (std::size_t i = 0; i < path.points.size(); ++i) {
     if (path.segment[i] == 0) {
       zFirst += path.points[i].z();
@@ -106,15 +116,40 @@ TEST(SkipSegmentGraph, TiltedCircleWrapsBehindTheSphere) {
     if (path.segment[i] == 1) {
       zSecond += path.points[i].z();
     }
-    worst = std::max(worst, distanceTo(c.truth, path.points[i]));
+    const Vec3& p = path.points[i];
+    const Vec3 q = mirrored ? Vec3(p.x(), p.y(), -p.z()) : p;
+    worst = std::max(worst, distanceTo(c.truth, q));
+    if (path.segment[i] >= 0) {
+      worstOn = std::max(worstOn, distanceTo(c.truth, q));
+    }
   }
   EXPECT_TRUE((zFirst > 0.0) != (zSecond > 0.0)) << zFirst << " " << zSecond;
-  // Within 2 % of the sphere's size (diameter 2).
-  EXPECT_LT(worst, 0.04) << worst;
+  // The on segments lie on the circle within 2 % of the sphere's size (diameter 2); the off
+  // segments, linear in depth (Sec. 5.2) before any smoothing, within 4 %.
+  EXPECT_LT(worstOn, 0.04) << worstOn;
+  RecordProperty("worst_on", std::to_string(worstOn));
+  RecordProperty("worst", std::to_string(worst));
+  EXPECT_LT(worst, 0.08) << worst;
+  EXPECT_TRUE(c.estimate.closed);
+  EXPECT_FALSE(c.graph.wrapEdges.empty());
+}
+
+TEST(SkipSegmentGraph, OpenTiltedCircleWrapsToo) {
+  const TiltedCircle c(true);
+  EXPECT_FALSE(c.estimate.closed);
+  const SkipPath path = bestPath(c.graph);
+  ASSERT_EQ(path.chosen.size(), 2U);
+  double zFirst = 0.0;
+  double zSecond = 0.0;
+  for (std::size_t i = 0; i < path.points.size(); ++i) {
+    (path.segment[i] == 0 ? zFirst : zSecond) += path.segment[i] >= 0 ? path.points[i].z() : 0.0;
+  }
+  // One pass in front, one behind (the circle or its mirror, which project alike).
+  EXPECT_TRUE((zFirst > 0.0) != (zSecond > 0.0)) << zFirst << " " << zSecond;
 }
 
 TEST(SkipSegmentGraph, ForcedChoiceMovesASegmentToTheOtherSide) {
-  const TiltedCircle c;
+  const TiltedCircle c(true);
   const SkipPath automatic = bestPath(c.graph);
   ASSERT_EQ(automatic.chosen.size(), 2U);
   for (int k = 0; k < 2; ++k) {

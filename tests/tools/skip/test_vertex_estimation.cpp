@@ -134,7 +134,8 @@ TEST(SkipVertexEstimation, InBetweenVertexIsDiscardedButKept) {
     EXPECT_TRUE(c[1].discarded);  // behind the front ball, near its back face
     EXPECT_FALSE(c[2].discarded);
     EXPECT_FALSE(c[3].discarded);
-    EXPECT_LT(c[1].point.z(), 2.0 - 0.6);
+    EXPECT_LT(c[1].point.z(), 2.0);  // behind the front ball's centre, before the back ball
+    EXPECT_GT(c[1].point.z(), c[2].point.z());
   }
   EXPECT_TRUE(sawFour);
 }

@@ -55,6 +55,10 @@ struct SegmentGraph {
   std::size_t segmentCount = 0;  // on segments (on sequences)
   std::vector<double> heights;   // per sample, from the estimate
   bool closed = false;           // first and last segments are weighted as one
+  // A closed stroke that starts and ends off: the off segments from each node of the last on
+  // segment round the seam to each node of the first (points: samples from.end .. last, then
+  // 0 .. to.begin - 1), used instead of the extrapolated end edges.
+  std::vector<SegmentEdge> wrapEdges;
   SegmentGraphStats stats;
 };
 
