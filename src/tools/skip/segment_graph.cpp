@@ -116,20 +116,28 @@ struct Builder {
   std::vector<std::vector<std::size_t>> nodesOf;  // per on segment: its node indices
   std::vector<bool> reachable;                    // per node: some start reaches it
 
-  // Consecutive candidates u (sample i) and v (sample i + 1) may connect (Sec. 5.1).
-  bool connects(std::size_t i, const CandidateVertex& u, const CandidateVertex& v) const {
+  // Consecutive candidates u (sample i) and v (sample i + 1) may connect (Sec. 5.1) when the
+  // piece between them does not cross geometry and they lie at similar camera distance (a depth
+  // step within connectDepthRatio of the screen step) with a similar distance gradient, or are
+  // each the other's nearest in depth (near an offset surface's silhouette the depth is steep,
+  // and where two objects' offsets meet the gradient turns at once).
+  bool connects(std::size_t i, const CandidateVertex& u, const CandidateVertex& v,
+                bool mutualNearest) const {
     const double depthStep = std::abs(u.t - v.t) / est.unitScale;
     const double screenStep =
         (est.samples[i + 1].pixel - est.samples[i].pixel).norm() / est.screenScale;
-    if (depthStep > options.connectDepthRatio * screenStep) {
+    const bool similarDepth = depthStep <= options.connectDepthRatio * screenStep;
+    const bool similarGradient =
+        u.gradient.isZero() || v.gradient.isZero() ||
+        u.gradient.dot(v.gradient) >=
+            std::cos(options.maxGradientAngleDeg * std::numbers::pi / 180.0);
+    if (!mutualNearest && !(similarDepth && similarGradient)) {
       return false;
     }
-    if (!u.gradient.isZero() && !v.gradient.isZero() &&
-        u.gradient.dot(v.gradient) <
-            std::cos(options.maxGradientAngleDeg * std::numbers::pi / 180.0)) {
-      return false;
-    }
-    return !crosses(scene, u.point, v.point);
+    // Vertices at (almost) zero height lie on the surface: test the piece lifted off it a little
+    // (a chord of a curved surface dips below it).
+    const double lift = 1e-3 * est.unitScale;
+    return !crosses(scene, u.point + lift * u.gradient, v.point + lift * v.gradient);
   }
 
   // The on segments of one on sequence: full-length paths through connected candidates, nearest
@@ -151,9 +159,19 @@ struct Builder {
     for (std::size_t r = len - 1; r-- > 0;) {
       next[r].resize(kept[r].size());
       reachesEnd[r].assign(kept[r].size(), false);
+      const auto nearest = [](const std::vector<const CandidateVertex*>& among, double t) {
+        std::size_t best = 0;
+        for (std::size_t k = 1; k < among.size(); ++k) {
+          best = std::abs(among[k]->t - t) < std::abs(among[best]->t - t) ? k : best;
+        }
+        return best;
+      };
       for (std::size_t a = 0; a < kept[r].size(); ++a) {
         for (std::size_t b = 0; b < kept[r + 1].size(); ++b) {
-          if (reachesEnd[r + 1][b] && connects(seq.begin + r, *kept[r][a], *kept[r + 1][b])) {
+          const bool mutual =
+              nearest(kept[r + 1], kept[r][a]->t) == b && nearest(kept[r], kept[r + 1][b]->t) == a;
+          if (reachesEnd[r + 1][b] &&
+              connects(seq.begin + r, *kept[r][a], *kept[r + 1][b], mutual)) {
             next[r][a].push_back(b);
             reachesEnd[r][a] = true;
           }
@@ -187,25 +205,42 @@ struct Builder {
         visit(visit, 0, a);
       }
     }
-    if (out.empty()) {
-      // No candidate chain spans the sequence: the nearest-depth chain from the front vertex
-      // (or the surface itself where a ray kept no candidate).
-      Polyline3 points;
-      double prevT = -1.0;
-      for (std::size_t r = 0; r < len; ++r) {
-        const RaySample& s = est.samples[seq.begin + r];
-        double t = s.hitT.empty() ? s.closestT : s.hitT.front();
-        if (!kept[r].empty()) {
-          const CandidateVertex* best = kept[r].front();
-          if (prevT >= 0.0) {
-            for (const CandidateVertex* c : kept[r]) {
-              best = std::abs(c->t - prevT) < std::abs(best->t - prevT) ? c : best;
-            }
-          }
-          t = best->t;
+    // A start vertex from which no chain spans the sequence (the depth jumps where another
+    // object's offset takes over, say) still starts an alternative: each step goes on to the
+    // nearest vertex in depth of the next sample. With no start vertex at all, the surface.
+    std::vector<std::vector<std::size_t>> chains;
+    for (std::size_t a = 0; a < kept[0].size() && out.size() + chains.size() < budget; ++a) {
+      if (reachesEnd[0][a]) {
+        continue;
+      }
+      std::vector<std::size_t> chain = {a};
+      for (std::size_t r = 1; r < len && !kept[r].empty(); ++r) {
+        const double t = kept[r - 1][chain.back()]->t;
+        std::size_t best = 0;
+        for (std::size_t b = 1; b < kept[r].size(); ++b) {
+          best = std::abs(kept[r][b]->t - t) < std::abs(kept[r][best]->t - t) ? b : best;
         }
-        points.push_back(s.ray.at(t));
-        prevT = t;
+        chain.push_back(best);
+      }
+      if (chain.size() == len && std::find(chains.begin(), chains.end(), chain) == chains.end()) {
+        chains.push_back(std::move(chain));
+      }
+    }
+    for (const std::vector<std::size_t>& chain : chains) {
+      Polyline3 points;
+      for (std::size_t q = 0; q < len; ++q) {
+        points.push_back(kept[q][chain[q]]->point);
+      }
+      out.push_back(std::move(points));
+    }
+    if (out.empty()) {
+      Polyline3 points;
+      for (std::size_t r = 0; r < len; ++r) {
+        const RaySample& sample = est.samples[seq.begin + r];
+        const double t = !kept[r].empty()      ? kept[r].front()->t
+                         : sample.hitT.empty() ? sample.closestT
+                                               : sample.hitT.front();
+        points.push_back(sample.ray.at(t));
       }
       out.push_back(std::move(points));
     }

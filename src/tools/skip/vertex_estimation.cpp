@@ -219,17 +219,36 @@ std::vector<CandidateVertex> candidatesOf(const SkipScene& scene, const RaySampl
     }
   } else {
     scene::LevelSetRayOptions march;
-    march.tolerance = 1e-6 * scene.unitScale();
+    march.tolerance = 1e-5 * scene.unitScale();
     const double tMax = farT(scene, sample.ray);
-    for (const scene::LevelCrossing& x :
-         scene::levelCrossings(sample.ray, tMax, h, scene.distanceFunction(), march)) {
-      // The unsigned distance also has level sets inside the objects: only outside ones count
-      // (an even number of hits before the crossing).
-      const auto before = std::count_if(sample.hitT.begin(), sample.hitT.end(),
-                                        [&](double hitT) { return hitT < x.t; });
-      if (before % 2 == 1) {
+    const auto distance = scene.distanceFunction();
+    // March only the stretches outside the objects (before the first hit, between an exit and
+    // the next entry, after the last exit): the unsigned distance also has level sets inside.
+    std::vector<std::pair<double, double>> outside;
+    double from = 0.0;
+    std::size_t depthInside = 0;
+    for (std::size_t k = 0; k < sample.hitT.size(); ++k) {
+      if (depthInside == 0) {
+        outside.emplace_back(from, sample.hitT[k]);
+      }
+      depthInside = k % 2 == 0 ? 1 : 0;
+      from = sample.hitT[k];
+    }
+    if (depthInside == 0 && from < tMax) {
+      outside.emplace_back(from, tMax);
+    }
+    std::vector<scene::LevelCrossing> crossings;
+    for (const auto& [a, b] : outside) {
+      if (b <= a) {
         continue;
       }
+      const geometry::Ray piece{sample.ray.at(a), sample.ray.direction};
+      for (scene::LevelCrossing x : scene::levelCrossings(piece, b - a, h, distance, march)) {
+        x.t += a;
+        crossings.push_back(x);
+      }
+    }
+    for (const scene::LevelCrossing& x : crossings) {
       CandidateVertex c;
       c.t = x.t;
       c.point = x.point;
