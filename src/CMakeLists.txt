@@ -94,7 +94,8 @@ skein_area(tools
           tools/skip/vertex_estimation.cpp
           tools/skip/segment_graph.cpp
 
-  DEPENDS cache json)
+  DEPENDS cache json
+  PRIVATE_LIBS TBB::tbb)
 skein_area(session SOURCES session/mesh_source.cpp session/session.cpp session/auto_rotation.cpp
           session/auto_tumble_events.cpp
   DEPENDS tools)

@@ -4,6 +4,9 @@
 #include "skein/geometry/arc_length.h"
 #include "skein/scene/level_set_ray.h"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -117,36 +120,51 @@ std::pair<double, double> rayDistance(const geometry::Ray& ray, double tMax,
   return {best, bestT};
 }
 
+namespace {
+
+// One sample's ray and what it meets.
+RaySample castRay(const SkipScene& scene, const view::Camera& camera, const Vec2& pixel,
+                  const SkipOptions& options, const std::function<double(const Vec3&)>& distance,
+                  double tolerance) {
+  RaySample s;
+  s.pixel = pixel;
+  s.ray = camera.rayThroughPixel(pixel);
+  if (scene.rays != nullptr && !options.noIntersect) {
+    for (const scene::Hit& hit : scene.rays->allHits(s.ray)) {
+      s.hitT.push_back(hit.t);
+      s.hitFront.push_back(hit.frontFacing);
+      s.hitNormal.push_back(hit.normal);
+    }
+  }
+  if (!s.hitT.empty()) {
+    s.rayDistance = 0.0;
+    s.closestT = s.hitT.front();
+  } else if (scene.workspace.empty()) {
+    s.rayDistance = kMax;
+    s.closestT = 0.0;
+  } else {
+    const auto [d, t] = rayDistance(s.ray, farT(scene, s.ray), distance, tolerance);
+    s.rayDistance = d;
+    s.closestT = t;
+  }
+  return s;
+}
+
+}  // namespace
+
 std::vector<RaySample> castRays(const SkipScene& scene, const view::Camera& camera,
                                 const std::vector<Vec2>& pixels, const SkipOptions& options) {
-  std::vector<RaySample> out;
-  out.reserve(pixels.size());
+  std::vector<RaySample> out(pixels.size());
   const auto distance = scene.distanceFunction();
   const double tolerance = 1e-3 * scene.unitScale();
-  for (const Vec2& pixel : pixels) {
-    RaySample s;
-    s.pixel = pixel;
-    s.ray = camera.rayThroughPixel(pixel);
-    if (scene.rays != nullptr && !options.noIntersect) {
-      for (const scene::Hit& hit : scene.rays->allHits(s.ray)) {
-        s.hitT.push_back(hit.t);
-        s.hitFront.push_back(hit.frontFacing);
-        s.hitNormal.push_back(hit.normal);
-      }
-    }
-    if (!s.hitT.empty()) {
-      s.rayDistance = 0.0;
-      s.closestT = s.hitT.front();
-    } else if (scene.workspace.empty()) {
-      s.rayDistance = kMax;
-      s.closestT = 0.0;
-    } else {
-      const auto [d, t] = rayDistance(s.ray, farT(scene, s.ray), distance, tolerance);
-      s.rayDistance = d;
-      s.closestT = t;
-    }
-    out.push_back(std::move(s));
-  }
+  // Each sample's ray on its own (Embree and the fields are safe to query from several threads;
+  // every result goes to its own slot, so the output does not depend on the scheduling).
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, pixels.size(), 8),
+                    [&](const tbb::blocked_range<std::size_t>& range) {
+                      for (std::size_t i = range.begin(); i != range.end(); ++i) {
+                        out[i] = castRay(scene, camera, pixels[i], options, distance, tolerance);
+                      }
+                    });
   return out;
 }
 
@@ -355,11 +373,18 @@ VertexEstimate estimateVertices(const SkipScene& scene, const view::Camera& came
 
   // Candidate vertices of the on samples.
   est.candidates.assign(n, {});
-  for (std::size_t i = 0; i < n; ++i) {
-    if (est.on[i]) {
-      est.candidates[i] =
-          candidatesOf(scene, samples[i], est.heights[i], options, est.droppedCandidates);
-    }
+  std::vector<std::size_t> dropped(n, 0);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 8),
+                    [&](const tbb::blocked_range<std::size_t>& range) {
+                      for (std::size_t i = range.begin(); i != range.end(); ++i) {
+                        if (est.on[i]) {
+                          est.candidates[i] =
+                              candidatesOf(scene, samples[i], est.heights[i], options, dropped[i]);
+                        }
+                      }
+                    });
+  for (std::size_t d : dropped) {
+    est.droppedCandidates += d;
   }
   // A stroke that starts on a surface starts in front of it: the first on sequence's vertices
   // are not occluded (Sec. 4.2.1); the others stay for editing.

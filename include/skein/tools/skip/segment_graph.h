@@ -62,10 +62,12 @@ struct SegmentGraph {
   SegmentGraphStats stats;
 };
 
-// Builds the graph of an estimate. Every node and edge satisfies the paper's tests (no segment
-// crosses geometry; consecutive on vertices at similar camera distance and gradient); when no
-// on segment spans an on sequence, its nearest candidates form one, so a path always exists.
-// Throws InputError when the estimate has fewer than 2 samples.
+// Builds the graph of an estimate. On-segment links never cross geometry and join vertices at
+// similar camera distance and gradient, or mutual nearest in depth; a start vertex from which no
+// linked chain spans its on sequence starts one that steps to the nearest depth, so every on
+// sequence has a node and a path always exists. Off edges and bridges with a vertex inside an
+// object or a piece through geometry are dropped (off edges only when others remain). See
+// docs/skippy.md. Throws InputError when the estimate has fewer than 2 samples.
 SegmentGraph buildSegmentGraph(const SkipScene& scene, const view::Camera& camera,
                                const VertexEstimate& estimate, const SkipOptions& options);
 
