@@ -106,7 +106,8 @@ skein_area(tools
           tools/skip/scaffolds.cpp
           tools/skip/skip_tool.cpp
 
-  DEPENDS cache json)
+  DEPENDS cache json
+  PRIVATE_LIBS TBB::tbb)
 skein_area(session SOURCES session/mesh_source.cpp session/session.cpp session/auto_rotation.cpp
           session/auto_tumble_events.cpp
   DEPENDS tools)

@@ -4,6 +4,9 @@
 #include "skein/geometry/arc_length.h"
 #include "skein/scene/level_set_ray.h"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -117,36 +120,51 @@ std::pair<double, double> rayDistance(const geometry::Ray& ray, double tMax,
   return {best, bestT};
 }
 
+namespace {
+
+// One sample's ray and what it meets.
+RaySample castRay(const SkipScene& scene, const view::Camera& camera, const Vec2& pixel,
+                  const SkipOptions& options, const std::function<double(const Vec3&)>& distance,
+                  double tolerance) {
+  RaySample s;
+  s.pixel = pixel;
+  s.ray = camera.rayThroughPixel(pixel);
+  if (scene.rays != nullptr && !options.noIntersect) {
+    for (const scene::Hit& hit : scene.rays->allHits(s.ray)) {
+      s.hitT.push_back(hit.t);
+      s.hitFront.push_back(hit.frontFacing);
+      s.hitNormal.push_back(hit.normal);
+    }
+  }
+  if (!s.hitT.empty()) {
+    s.rayDistance = 0.0;
+    s.closestT = s.hitT.front();
+  } else if (scene.workspace.empty()) {
+    s.rayDistance = kMax;
+    s.closestT = 0.0;
+  } else {
+    const auto [d, t] = rayDistance(s.ray, farT(scene, s.ray), distance, tolerance);
+    s.rayDistance = d;
+    s.closestT = t;
+  }
+  return s;
+}
+
+}  // namespace
+
 std::vector<RaySample> castRays(const SkipScene& scene, const view::Camera& camera,
                                 const std::vector<Vec2>& pixels, const SkipOptions& options) {
-  std::vector<RaySample> out;
-  out.reserve(pixels.size());
+  std::vector<RaySample> out(pixels.size());
   const auto distance = scene.distanceFunction();
   const double tolerance = 1e-3 * scene.unitScale();
-  for (const Vec2& pixel : pixels) {
-    RaySample s;
-    s.pixel = pixel;
-    s.ray = camera.rayThroughPixel(pixel);
-    if (scene.rays != nullptr && !options.noIntersect) {
-      for (const scene::Hit& hit : scene.rays->allHits(s.ray)) {
-        s.hitT.push_back(hit.t);
-        s.hitFront.push_back(hit.frontFacing);
-        s.hitNormal.push_back(hit.normal);
-      }
-    }
-    if (!s.hitT.empty()) {
-      s.rayDistance = 0.0;
-      s.closestT = s.hitT.front();
-    } else if (scene.workspace.empty()) {
-      s.rayDistance = kMax;
-      s.closestT = 0.0;
-    } else {
-      const auto [d, t] = rayDistance(s.ray, farT(scene, s.ray), distance, tolerance);
-      s.rayDistance = d;
-      s.closestT = t;
-    }
-    out.push_back(std::move(s));
-  }
+  // Each sample's ray on its own (Embree and the fields are safe to query from several threads;
+  // every result goes to its own slot, so the output does not depend on the scheduling).
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, pixels.size(), 8),
+                    [&](const tbb::blocked_range<std::size_t>& range) {
+                      for (std::size_t i = range.begin(); i != range.end(); ++i) {
+                        out[i] = castRay(scene, camera, pixels[i], options, distance, tolerance);
+                      }
+                    });
   return out;
 }
 
@@ -219,17 +237,36 @@ std::vector<CandidateVertex> candidatesOf(const SkipScene& scene, const RaySampl
     }
   } else {
     scene::LevelSetRayOptions march;
-    march.tolerance = 1e-6 * scene.unitScale();
+    march.tolerance = 1e-5 * scene.unitScale();
     const double tMax = farT(scene, sample.ray);
-    for (const scene::LevelCrossing& x :
-         scene::levelCrossings(sample.ray, tMax, h, scene.distanceFunction(), march)) {
-      // The unsigned distance also has level sets inside the objects: only outside ones count
-      // (an even number of hits before the crossing).
-      const auto before = std::count_if(sample.hitT.begin(), sample.hitT.end(),
-                                        [&](double hitT) { return hitT < x.t; });
-      if (before % 2 == 1) {
+    const auto distance = scene.distanceFunction();
+    // March only the stretches outside the objects (before the first hit, between an exit and
+    // the next entry, after the last exit): the unsigned distance also has level sets inside.
+    std::vector<std::pair<double, double>> outside;
+    double from = 0.0;
+    std::size_t depthInside = 0;
+    for (std::size_t k = 0; k < sample.hitT.size(); ++k) {
+      if (depthInside == 0) {
+        outside.emplace_back(from, sample.hitT[k]);
+      }
+      depthInside = k % 2 == 0 ? 1 : 0;
+      from = sample.hitT[k];
+    }
+    if (depthInside == 0 && from < tMax) {
+      outside.emplace_back(from, tMax);
+    }
+    std::vector<scene::LevelCrossing> crossings;
+    for (const auto& [a, b] : outside) {
+      if (b <= a) {
         continue;
       }
+      const geometry::Ray piece{sample.ray.at(a), sample.ray.direction};
+      for (scene::LevelCrossing x : scene::levelCrossings(piece, b - a, h, distance, march)) {
+        x.t += a;
+        crossings.push_back(x);
+      }
+    }
+    for (const scene::LevelCrossing& x : crossings) {
       CandidateVertex c;
       c.t = x.t;
       c.point = x.point;
@@ -336,11 +373,18 @@ VertexEstimate estimateVertices(const SkipScene& scene, const view::Camera& came
 
   // Candidate vertices of the on samples.
   est.candidates.assign(n, {});
-  for (std::size_t i = 0; i < n; ++i) {
-    if (est.on[i]) {
-      est.candidates[i] =
-          candidatesOf(scene, samples[i], est.heights[i], options, est.droppedCandidates);
-    }
+  std::vector<std::size_t> dropped(n, 0);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 8),
+                    [&](const tbb::blocked_range<std::size_t>& range) {
+                      for (std::size_t i = range.begin(); i != range.end(); ++i) {
+                        if (est.on[i]) {
+                          est.candidates[i] =
+                              candidatesOf(scene, samples[i], est.heights[i], options, dropped[i]);
+                        }
+                      }
+                    });
+  for (std::size_t d : dropped) {
+    est.droppedCandidates += d;
   }
   // A stroke that starts on a surface starts in front of it: the first on sequence's vertices
   // are not occluded (Sec. 4.2.1); the others stay for editing.
