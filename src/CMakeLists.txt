@@ -52,7 +52,7 @@ skein_area(geometry
           geometry/stroke_average.cpp geometry/principal_axis.cpp geometry/extruded_surface.cpp
           geometry/surface_crossings.cpp geometry/ray_triangulation.cpp geometry/curve_splice.cpp
           geometry/arc_length.cpp geometry/polyline_closest_points.cpp
-          geometry/local_displacement.cpp geometry/curve_end_pull.cpp
+          geometry/local_displacement.cpp geometry/curve_end_pull.cpp geometry/min_skew_plane.cpp
   DEPENDS base)
 skein_area(view
   SOURCES view/camera.cpp view/framing.cpp view/navigation.cpp view/epipolar_geometry.cpp
