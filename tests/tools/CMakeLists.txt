@@ -22,3 +22,7 @@ target_link_libraries(generate_gesture_corpus PRIVATE skein_core)
 # The virtual sketchbook (pages of curves) through the session.
 skein_add_test(test_sketchbook
   SOURCES sketchbook/test_sketchbook.cpp gestures/gesture_corpus.cpp)
+
+# SecondSkin (tools/shell): inference and fitness against analytic ground truth.
+skein_add_test(test_shell
+  SOURCES shell/test_shell_inference.cpp)

@@ -3,14 +3,16 @@
 // fitness test that replaces a poor result by the fittest planar curve (Sec. 3.3). Pure functions
 // of the pixels, the type, the contour match, the shell scene and the end constraints.
 //
-// Terms (Fig. 5): R_i is the camera ray through pixel s_i; B_i its first hit on the base layer;
-// I_i its first hit on the geometric layers (the base and those between it and the drawing
-// layer; I_i = B_i when there are none); S_i the point of R_i closest to the base layer, at
-// distance d_i; h_i the distance from I_i to the base layer. Heights are distances to the base
-// layer (Embree closest point), in world units.
+// Terms (Fig. 5): R_i is the camera ray through pixel s_i; B_i its first hit on the base
+// geometry (ShellScene::base: the layers up to the base layer); S_i the point of R_i closest to
+// the base geometry, at distance d_i. ShellScene has no geometric layers above the base, so
+// I_i = B_i and the heights h_i of the paper are 0 here. Heights are distances to the base
+// geometry (Embree closest point), in world units.
 
 #include "skein/geometry/bspline.h"
 #include "skein/tools/shell/curve_type.h"
+#include "skein/tools/shell/shell_scene.h"
+#include "skein/tools/shell/stroke_classifier.h"
 #include "skein/types.h"
 #include "skein/view/camera.h"
 
@@ -19,9 +21,6 @@
 #include <vector>
 
 namespace skein::tools::shell {
-
-struct ShellScene;    // shell_scene.h: the camera and the layers' ray scenes
-struct ContourMatch;  // stroke_classifier.h: a matched contour and its 3D `segment`
 
 // What is known about one end of a piece before inference (snapping to a curve end or edge, BFS
 // anchors through the curve graph). A known point fixes the end in 3D (world); a known height

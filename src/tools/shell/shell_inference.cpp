@@ -1,0 +1,857 @@
+#include "skein/tools/shell/shell_inference.h"
+
+#include "skein/error.h"
+#include "skein/geometry/min_skew_plane.h"
+#include "skein/geometry/plane.h"
+#include "skein/scene/level_set_ray.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <string>
+#include <utility>
+
+namespace skein::tools::shell {
+
+namespace {
+
+using geometry::Plane;
+using geometry::Polyline2;
+using geometry::Ray;
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+// The direction from the eye to p (forward for an orthographic camera): the R of the paper's
+// D x (R x D).
+Vec3 viewDirection(const view::Camera& camera, const Vec3& p) {
+  if (camera.projection == view::Projection::Orthographic) {
+    return camera.forward();
+  }
+  const Vec3 r = p - camera.eye;
+  return r.norm() > 1e-12 ? Vec3(r.normalized()) : camera.forward();
+}
+
+// The ray parameters [enter, exit] where a ray is inside `box` grown by `margin`; nullopt when it
+// misses. enter >= 0.
+std::optional<std::pair<double, double>> boxInterval(const Ray& ray,
+                                                     const geometry::BoundingBox& box,
+                                                     double margin) {
+  double enter = 0.0;
+  double exit = kInfinity;
+  for (int axis = 0; axis < 3; ++axis) {
+    const double lo = box.min[axis] - margin;
+    const double hi = box.max[axis] + margin;
+    const double o = ray.origin[axis];
+    const double d = ray.direction[axis];
+    if (std::abs(d) < 1e-300) {
+      if (o < lo || o > hi) {
+        return std::nullopt;
+      }
+      continue;
+    }
+    double t0 = (lo - o) / d;
+    double t1 = (hi - o) / d;
+    if (t0 > t1) {
+      std::swap(t0, t1);
+    }
+    enter = std::max(enter, t0);
+    exit = std::min(exit, t1);
+  }
+  if (!(enter <= exit)) {
+    return std::nullopt;
+  }
+  return std::make_pair(enter, exit);
+}
+
+// The outward normal of a hit, turned to face the eye along the ray.
+Vec3 facingNormal(const scene::Hit& hit, const Ray& ray) {
+  return hit.normal.dot(ray.direction) > 0.0 ? Vec3(-hit.normal) : hit.normal;
+}
+
+// A point of a ray nearest the base geometry, and its distance (S_i and d_i).
+struct RayClosest {
+  Vec3 point = Vec3::Zero();
+  double distance = 0.0;
+};
+
+// Everything inference reads from the scene, for one piece.
+class Context {
+ public:
+  Context(const Polyline2& pixels, const ShellScene& scene, const InferenceOptions& options)
+      : pixels_(pixels),
+        scene_(scene),
+        options_(options),
+        base_(*scene.base),
+        bounds_(scene.base->bounds()),
+        diagonal_(bounds_.diagonal()),
+        distance_(scene::sceneDistance(*scene.base)) {
+    rays_.reserve(pixels.size());
+    for (const Vec2& pixel : pixels) {
+      rays_.push_back(scene.camera.rayThroughPixel(pixel));
+    }
+    hits_.resize(pixels.size());
+    hitsDone_.assign(pixels.size(), false);
+    // 2D arc-length fractions of the samples.
+    fractions_.assign(pixels.size(), 0.0);
+    double length = 0.0;
+    for (std::size_t i = 1; i < pixels.size(); ++i) {
+      length += (pixels[i] - pixels[i - 1]).norm();
+      fractions_[i] = length;
+    }
+    for (double& f : fractions_) {
+      f = length > 0.0 ? f / length : 0.0;
+    }
+  }
+
+  std::size_t size() const { return pixels_.size(); }
+  const view::Camera& camera() const { return scene_.camera; }
+  const Ray& ray(std::size_t i) const { return rays_[i]; }
+  double fraction(std::size_t i) const { return fractions_[i]; }
+  double diagonal() const { return diagonal_; }
+  const InferenceOptions& options() const { return options_; }
+
+  // B_i, the first hit of ray i on the base geometry (refined), or nullopt.
+  const std::optional<scene::Hit>& hit(std::size_t i) {
+    if (!hitsDone_[i]) {
+      const auto h = base_.firstHit(rays_[i]);
+      hits_[i] = h ? std::optional<scene::Hit>(base_.refine(rays_[i], *h)) : std::nullopt;
+      hitsDone_[i] = true;
+    }
+    return hits_[i];
+  }
+
+  // The distance of p to the base geometry.
+  double distanceTo(const Vec3& p) const { return distance_(p); }
+
+  // S_i and d_i: the point of ray i nearest the base geometry (B_i with d_i = 0 when it hits).
+  RayClosest closestOnRay(std::size_t i) {
+    if (const auto& h = hit(i)) {
+      return {h->point, 0.0};
+    }
+    const Ray& r = rays_[i];
+    // The nearest ray point lies between the projections of the bounds' corners on the ray.
+    double lo = kInfinity;
+    double hi = -kInfinity;
+    for (int corner = 0; corner < 8; ++corner) {
+      const Vec3 c((corner & 1) != 0 ? bounds_.max.x() : bounds_.min.x(),
+                   (corner & 2) != 0 ? bounds_.max.y() : bounds_.min.y(),
+                   (corner & 4) != 0 ? bounds_.max.z() : bounds_.min.z());
+      const double t = (c - r.origin).dot(r.direction);
+      lo = std::min(lo, t);
+      hi = std::max(hi, t);
+    }
+    lo = std::max(lo, 0.0);
+    hi = std::max(hi, lo);
+    const int samples = std::max(3, options_.closestRaySamples);
+    auto at = [&](double t) { return distance_(r.at(t)); };
+    int best = 0;
+    double bestDistance = kInfinity;
+    const double step = (hi - lo) / (samples - 1);
+    for (int k = 0; k < samples; ++k) {
+      const double d = at(lo + k * step);
+      if (d < bestDistance) {
+        bestDistance = d;
+        best = k;
+      }
+    }
+    // Golden-section search around the best sample.
+    double a = lo + std::max(0, best - 1) * step;
+    double b = lo + std::min(samples - 1, best + 1) * step;
+    constexpr double kGolden = 0.6180339887498949;
+    double x1 = b - kGolden * (b - a);
+    double x2 = a + kGolden * (b - a);
+    double f1 = at(x1);
+    double f2 = at(x2);
+    const double tolerance = std::max(options_.crossingTolerance * diagonal_, 1e-12);
+    for (int iteration = 0; iteration < 200 && b - a > tolerance; ++iteration) {
+      if (f1 < f2) {
+        b = x2;
+        x2 = x1;
+        f2 = f1;
+        x1 = b - kGolden * (b - a);
+        f1 = at(x1);
+      } else {
+        a = x1;
+        x1 = x2;
+        f1 = f2;
+        x2 = a + kGolden * (b - a);
+        f2 = at(x2);
+      }
+    }
+    const double t = 0.5 * (a + b);
+    const double d = at(t);
+    if (d <= bestDistance) {
+      return {r.at(t), d};
+    }
+    return {r.at(lo + best * step), bestDistance};
+  }
+
+  // The first point from the eye where ray i enters the offset surface at `height` (the base
+  // surface itself at height 0), or nullopt.
+  std::optional<Vec3> offsetCrossing(std::size_t i, double height) {
+    const double flat = 1e-9 * diagonal_;
+    const auto& h = hit(i);
+    if (height <= flat) {
+      return h ? std::optional<Vec3>(h->point) : std::nullopt;
+    }
+    const Ray& r = rays_[i];
+    const auto interval = boxInterval(r, bounds_, height);
+    if (!interval) {
+      return std::nullopt;
+    }
+    const double start = interval->first;
+    const double stop = h ? std::min(h->t, interval->second) : interval->second;
+    if (stop <= start) {
+      return std::nullopt;
+    }
+    const Ray shifted{r.at(start), r.direction};
+    scene::LevelSetRayOptions levelOptions;
+    levelOptions.tolerance = std::max(options_.crossingTolerance * diagonal_, 1e-12);
+    const auto crossings =
+        scene::levelCrossings(shifted, stop - start, height, distance_, levelOptions);
+    for (const scene::LevelCrossing& crossing : crossings) {
+      if (crossing.entering) {
+        return crossing.point;
+      }
+    }
+    // A ray that hits the base must cross every offset above it: the last march step reached
+    // the hit inside the shell. Take the hit's side of the bracket then.
+    return std::nullopt;
+  }
+
+  // The point where ray i meets `plane` in front of the camera, or nullopt.
+  std::optional<Vec3> onPlane(std::size_t i, const Plane& plane) const {
+    const auto t = geometry::intersect(rays_[i], plane);
+    if (!t) {
+      return std::nullopt;
+    }
+    const Vec3 p = rays_[i].at(*t);
+    if (scene_.camera.viewDepth(p) <= 0.0) {
+      return std::nullopt;
+    }
+    return p;
+  }
+
+  // Every sample on `plane`, or nullopt when a ray misses it.
+  std::optional<Polyline3> projectAll(const Plane& plane) const {
+    Polyline3 out;
+    out.reserve(rays_.size());
+    for (std::size_t i = 0; i < rays_.size(); ++i) {
+      auto p = onPlane(i, plane);
+      if (!p) {
+        return std::nullopt;
+      }
+      out.push_back(*p);
+    }
+    return out;
+  }
+
+ private:
+  const Polyline2& pixels_;
+  const ShellScene& scene_;
+  const InferenceOptions& options_;
+  const scene::RayScene& base_;
+  geometry::BoundingBox bounds_;
+  double diagonal_ = 0.0;
+  scene::DistanceFunction distance_;
+  std::vector<Ray> rays_;
+  std::vector<std::optional<scene::Hit>> hits_;
+  std::vector<bool> hitsDone_;
+  std::vector<double> fractions_;
+};
+
+void requirePixels(const Polyline2& pixels) {
+  if (pixels.size() < 2) {
+    throw InputError("shell inference: expected a piece of at least 2 pixel samples, found " +
+                     std::to_string(pixels.size()));
+  }
+  for (std::size_t i = 0; i < pixels.size(); ++i) {
+    if (!pixels[i].allFinite()) {
+      throw InputError("shell inference: pixel sample " + std::to_string(i) +
+                       " is not finite (NaN or infinity)");
+    }
+  }
+  const bool distinct = std::any_of(pixels.begin(), pixels.end(),
+                                    [&](const Vec2& p) { return (p - pixels.front()).norm() > 0; });
+  if (!distinct) {
+    throw InputError(
+        "shell inference: expected at least 2 distinct pixel samples, found one "
+        "point repeated");
+  }
+}
+
+void requireScene(const ShellScene& scene) {
+  scene.camera.validate();
+  if (scene.base == nullptr || scene.base->objectCount() == 0) {
+    throw InputError(
+        "shell inference: expected base geometry (a layer with meshes or sketched "
+        "surfaces up to the base layer), found none");
+  }
+}
+
+void requireConstraint(const EndConstraint& constraint, const char* which) {
+  if (constraint.point && !constraint.point->allFinite()) {
+    throw InputError(std::string("shell inference: the ") + which +
+                     " end's known point is not finite");
+  }
+  if (constraint.height && (!std::isfinite(*constraint.height) || *constraint.height < 0.0)) {
+    throw InputError(std::string("shell inference: expected the ") + which +
+                     " end's known height to be finite and >= 0, found " +
+                     std::to_string(*constraint.height));
+  }
+}
+
+// The known height of an end: given, else the distance of its known point, else nullopt.
+std::optional<double> knownHeight(const EndConstraint& constraint, const Context& context) {
+  if (constraint.height) {
+    return constraint.height;
+  }
+  if (constraint.point) {
+    return context.distanceTo(*constraint.point);
+  }
+  return std::nullopt;
+}
+
+// Shell heights per sample (Sec. 3.2, shell projection): interpolated along the stroke between
+// the ends' known heights; an unknown end takes the constant max(d1, dn, h1..hn) (h_i = 0 here).
+struct ShellHeights {
+  std::vector<double> heights;
+  std::string detail;
+};
+
+ShellHeights shellHeights(Context& context, const EndConstraint& start, const EndConstraint& end) {
+  const std::size_t n = context.size();
+  const auto known1 = knownHeight(start, context);
+  const auto knownN = knownHeight(end, context);
+  double fallback = 0.0;
+  std::string detail;
+  if (!known1 || !knownN) {
+    const double d1 = context.closestOnRay(0).distance;
+    const double dn = context.closestOnRay(n - 1).distance;
+    fallback = std::max(d1, dn);
+    detail = "height max(d1, dn) = " + std::to_string(fallback);
+  }
+  const double h1 = known1.value_or(fallback);
+  const double hn = knownN.value_or(fallback);
+  if (known1 && knownN) {
+    detail = "heights interpolated between the known ends";
+  } else if (known1 || knownN) {
+    detail = "heights interpolated from the known end to max(d1, dn) = " + std::to_string(fallback);
+  }
+  ShellHeights out;
+  out.heights.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double u = context.fraction(i);
+    out.heights[i] = (1.0 - u) * h1 + u * hn;
+  }
+  out.detail = std::move(detail);
+  return out;
+}
+
+// The anchor of an end for bridging and planes: the known point, else S_1 / S_n.
+Vec3 endAnchor(Context& context, const EndConstraint& constraint, std::size_t index) {
+  if (constraint.point) {
+    return *constraint.point;
+  }
+  return context.closestOnRay(index).point;
+}
+
+// The sample on the minimum-skew view plane through a and b, or the ray point nearest the chord
+// when its ray misses that plane.
+Vec3 onBridge(Context& context, std::size_t i, const Vec3& a, const Vec3& b) {
+  const Plane plane = geometry::minimumSkewPlaneThrough(a, b, viewDirection(context.camera(), a));
+  if (auto p = context.onPlane(i, plane)) {
+    return *p;
+  }
+  const Ray& r = context.ray(i);
+  const Vec3 mid = 0.5 * (a + b);
+  return r.at(std::max(0.0, (mid - r.origin).dot(r.direction)));
+}
+
+// ---- The types (Sec. 3.2) ----
+
+Polyline3 matchedContour(Context& context, const ContourMatch& match) {
+  const Polyline3& segment = match.segment;
+  if (segment.size() < 2) {
+    throw InputError(
+        "shell inference: expected a contour match segment of at least 2 points, "
+        "found " +
+        std::to_string(segment.size()));
+  }
+  // Resample the segment at the stroke samples' arc-length fractions, measured in the view (its
+  // projection), or in 3D when it projects to a point.
+  std::vector<double> along(segment.size(), 0.0);
+  for (std::size_t k = 1; k < segment.size(); ++k) {
+    const Vec3 a = context.camera().project(segment[k - 1]);
+    const Vec3 b = context.camera().project(segment[k]);
+    along[k] = along[k - 1] + (b.head<2>() - a.head<2>()).norm();
+  }
+  if (!(along.back() > 1e-9)) {
+    for (std::size_t k = 1; k < segment.size(); ++k) {
+      along[k] = along[k - 1] + (segment[k] - segment[k - 1]).norm();
+    }
+  }
+  const double total = along.back();
+  Polyline3 out;
+  out.reserve(context.size());
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < context.size(); ++i) {
+    const double s = context.fraction(i) * total;
+    while (k + 2 < segment.size() && along[k + 1] < s) {
+      ++k;
+    }
+    const double span = along[k + 1] - along[k];
+    const double u = span > 0.0 ? std::clamp((s - along[k]) / span, 0.0, 1.0) : 0.0;
+    const Vec3 q = (1.0 - u) * segment[k] + u * segment[k + 1];
+    const Ray& r = context.ray(i);
+    out.push_back(r.at(std::max(0.0, (q - r.origin).dot(r.direction))));
+  }
+  return out;
+}
+
+std::optional<Polyline3> unmatchedContour(Context& context, const EndConstraint& start,
+                                          const EndConstraint& end) {
+  const Vec3 s1 = endAnchor(context, start, 0);
+  const Vec3 sn = endAnchor(context, end, context.size() - 1);
+  const Plane plane =
+      geometry::minimumSkewPlaneThrough(s1, sn, viewDirection(context.camera(), s1));
+  return context.projectAll(plane);
+}
+
+Polyline3 shellProjection(Context& context, const EndConstraint& start, const EndConstraint& end,
+                          const std::vector<double>& heights, std::string& detail) {
+  const std::size_t n = context.size();
+  std::vector<std::optional<Vec3>> projected(n);
+  std::size_t failures = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    projected[i] = context.offsetCrossing(i, heights[i]);
+    if (!projected[i]) {
+      ++failures;
+    }
+  }
+  // Bridge each run of failures on the minimum-skew view plane between its neighbours that
+  // project (the piece's end anchors at its ends).
+  Polyline3 out(n);
+  std::size_t i = 0;
+  while (i < n) {
+    if (projected[i]) {
+      out[i] = *projected[i];
+      ++i;
+      continue;
+    }
+    std::size_t j = i;
+    while (j < n && !projected[j]) {
+      ++j;
+    }
+    const Vec3 a = i > 0 ? *projected[i - 1] : endAnchor(context, start, 0);
+    const Vec3 b = j < n ? *projected[j] : endAnchor(context, end, n - 1);
+    for (std::size_t k = i; k < j; ++k) {
+      if (k == 0) {
+        out[k] = a;  // S_1 (on the first ray) or the known start
+      } else if (k == n - 1 && j == n) {
+        out[k] = b;  // S_n or the known end
+      } else {
+        out[k] = onBridge(context, k, a, b);
+      }
+    }
+    i = j;
+  }
+  if (failures > 0) {
+    detail += "; " + std::to_string(failures) + " samples bridged on minimum-skew view planes";
+  }
+  return out;
+}
+
+// The mean of the facing normals of the samples on the base geometry; nullopt when none is on.
+std::optional<Vec3> averageNormal(Context& context) {
+  Vec3 sum = Vec3::Zero();
+  bool any = false;
+  for (std::size_t i = 0; i < context.size(); ++i) {
+    if (const auto& h = context.hit(i)) {
+      sum += facingNormal(*h, context.ray(i));
+      any = true;
+    }
+  }
+  if (!any || sum.norm() < 1e-12) {
+    return std::nullopt;
+  }
+  return sum.normalized();
+}
+
+std::optional<Polyline3> tangentPlane(Context& context, const EndConstraint& start,
+                                      const EndConstraint& end, const std::vector<double>& heights,
+                                      double& height, std::string& detail) {
+  if (start.point && end.point) {
+    detail = "tangent plane through two known ends: minimum-skew view plane";
+    return context.projectAll(geometry::minimumSkewPlaneThrough(
+        *start.point, *end.point, viewDirection(context.camera(), *start.point)));
+  }
+  if (start.point || end.point) {
+    const Vec3 p = start.point ? *start.point : *end.point;
+    detail = "tangent plane through one known end: least-foreshortened XYZ plane";
+    return context.projectAll(
+        geometry::leastForeshortenedAxisPlane(p, viewDirection(context.camera(), p)));
+  }
+  double sum = 0.0;
+  for (double h : heights) {
+    sum += h;
+  }
+  height = sum / static_cast<double>(heights.size());
+  auto normal = averageNormal(context);
+  // The plane of the average normal, tangent to the offset surface at `height` over the samples
+  // on the base: the supporting plane max_i (n . B_i) + height.
+  double offset = -kInfinity;
+  if (normal) {
+    for (std::size_t i = 0; i < context.size(); ++i) {
+      if (const auto& h = context.hit(i)) {
+        offset = std::max(offset, normal->dot(h->point));
+      }
+    }
+  } else {
+    // No sample on the base (a forced type): the direction from the base to the middle
+    // sample's nearest ray point.
+    const RayClosest s = context.closestOnRay(context.size() / 2);
+    const Ray& r = context.ray(context.size() / 2);
+    normal = -r.direction;
+    offset = normal->dot(s.point) - s.distance;
+  }
+  detail += "; tangent plane at height " + std::to_string(height);
+  return context.projectAll(Plane{*normal * (offset + height), *normal});
+}
+
+std::optional<Polyline3> normalPlane(Context& context, std::string& detail) {
+  const std::size_t n = context.size();
+  const auto& h1 = context.hit(0);
+  const auto& hn = context.hit(n - 1);
+  if (!h1 && !hn) {
+    throw InputError(
+        "shell inference: a normal plane curve needs an end on the base geometry; "
+        "found both ends off it");
+  }
+  Plane plane;
+  if (h1 && hn) {
+    const Vec3 n1 = facingNormal(*h1, context.ray(0));
+    const Vec3 nn = facingNormal(*hn, context.ray(n - 1));
+    const Vec3 average = n1 + nn;
+    const Vec3 point = 0.5 * (h1->point + hn->point);
+    const Vec3 across = hn->point - h1->point;
+    const Vec3 normal = average.cross(across);
+    if (average.norm() > 1e-9 && normal.norm() > 1e-9 * std::max(across.norm(), 1e-300)) {
+      // The plane of the two attachments and their average normal (Sec. 3.1).
+      plane = Plane{point, normal.normalized()};
+      detail = "normal plane through both attachments and their average normal";
+    } else {
+      plane = geometry::minimumSkewPlane(point, average, viewDirection(context.camera(), point));
+      detail = "normal plane: minimum-skew view plane of the averaged attachments";
+    }
+  } else {
+    const std::size_t i = h1 ? 0 : n - 1;
+    const scene::Hit& hit = h1 ? *h1 : *hn;
+    plane = geometry::minimumSkewPlane(hit.point, facingNormal(hit, context.ray(i)),
+                                       viewDirection(context.camera(), hit.point));
+    detail = std::string("normal plane: minimum-skew view plane through I") + (h1 ? "1" : "n") +
+             " along its normal";
+  }
+  return context.projectAll(plane);
+}
+
+// Neighbour averaging of the interior points' view depths along their rays.
+void smoothDepths(Polyline3& points, const Polyline2& pixels, const view::Camera& camera,
+                  int iterations) {
+  const std::size_t n = points.size();
+  if (n < 3 || iterations <= 0) {
+    return;
+  }
+  std::vector<double> z(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    z[i] = camera.viewDepth(points[i]);
+  }
+  std::vector<double> next = z;
+  for (int pass = 0; pass < iterations; ++pass) {
+    for (std::size_t i = 1; i + 1 < n; ++i) {
+      next[i] = 0.25 * (z[i - 1] + 2.0 * z[i] + z[i + 1]);
+    }
+    std::swap(z, next);
+  }
+  for (std::size_t i = 1; i + 1 < n; ++i) {
+    points[i] = camera.unproject(pixels[i], z[i]);
+  }
+}
+
+struct DepthStats {
+  double variation = kInfinity;  // max |z_{i+1} - z_i| / z_max
+  double ratio = 0.0;            // z_min / z_max
+  bool valid = false;            // every point in front of the camera
+};
+
+DepthStats depthStats(const Polyline3& points, const view::Camera& camera) {
+  DepthStats stats;
+  if (points.size() < 2) {
+    return stats;
+  }
+  double zMin = kInfinity;
+  double zMax = -kInfinity;
+  double step = 0.0;
+  double previous = 0.0;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const double z = camera.viewDepth(points[i]);
+    if (!(z > 0.0) || !std::isfinite(z)) {
+      return stats;
+    }
+    zMin = std::min(zMin, z);
+    zMax = std::max(zMax, z);
+    if (i > 0) {
+      step = std::max(step, std::abs(z - previous));
+    }
+    previous = z;
+  }
+  stats.variation = step / zMax;
+  stats.ratio = zMin / zMax;
+  stats.valid = true;
+  return stats;
+}
+
+bool fitStats(const DepthStats& stats, const InferenceOptions& options) {
+  return stats.valid && stats.variation <= options.depthVariation &&
+         stats.ratio >= options.depthRatio;
+}
+
+// Fills heights (each point's distance to the base) and, when unset, the mean height.
+void finish(InferredCurve& curve, Context& context, std::optional<double> shellHeight) {
+  curve.heights.resize(curve.points.size());
+  double sum = 0.0;
+  for (std::size_t i = 0; i < curve.points.size(); ++i) {
+    curve.heights[i] = context.distanceTo(curve.points[i]);
+    sum += curve.heights[i];
+  }
+  curve.height = shellHeight
+                     ? *shellHeight
+                     : sum / static_cast<double>(std::max<std::size_t>(1, curve.points.size()));
+}
+
+InferredCurve planarCurve(Context& context, const Vec3& first, const std::optional<Vec3>& last) {
+  struct Candidate {
+    Plane plane;
+    bool throughBoth = false;
+    std::string name;
+  };
+  std::vector<Candidate> candidates;
+  const bool two = last && (*last - first).norm() > 1e-9 * std::max(1.0, context.diagonal());
+  if (two) {
+    candidates.push_back(
+        {geometry::minimumSkewPlaneThrough(first, *last, viewDirection(context.camera(), first)),
+         true, "minimum-skew view plane through both ends"});
+  }
+  const char* axes = "xyz";
+  for (const Plane& plane : geometry::axisPlanes(first)) {
+    const int axis = plane.normal.x() != 0.0 ? 0 : (plane.normal.y() != 0.0 ? 1 : 2);
+    const bool both = two && std::abs(plane.signedDistance(*last)) <= 1e-9 * context.diagonal();
+    candidates.push_back(
+        {plane, both, std::string(1, axes[axis]) + " plane through the first end"});
+  }
+  if (last) {
+    for (const Plane& plane : geometry::axisPlanes(*last)) {
+      const int axis = plane.normal.x() != 0.0 ? 0 : (plane.normal.y() != 0.0 ? 1 : 2);
+      const bool both = two && std::abs(plane.signedDistance(first)) <= 1e-9 * context.diagonal();
+      candidates.push_back(
+          {plane, both, std::string(1, axes[axis]) + " plane through the last end"});
+    }
+  }
+  // Fit before unfit; then through both ends; then least foreshortened (largest z_min / z_max).
+  std::optional<Polyline3> best;
+  std::string bestName;
+  bool bestFit = false;
+  bool bestBoth = false;
+  double bestRatio = -1.0;
+  for (const Candidate& candidate : candidates) {
+    auto points = context.projectAll(candidate.plane);
+    if (!points) {
+      continue;
+    }
+    const DepthStats stats = depthStats(*points, context.camera());
+    if (!stats.valid) {
+      continue;
+    }
+    const bool fit = fitStats(stats, context.options());
+    const bool better = !best || (fit != bestFit                      ? fit
+                                  : candidate.throughBoth != bestBoth ? candidate.throughBoth
+                                                                      : stats.ratio > bestRatio);
+    if (better) {
+      best = std::move(points);
+      bestName = candidate.name;
+      bestFit = fit;
+      bestBoth = candidate.throughBoth;
+      bestRatio = stats.ratio;
+    }
+  }
+  if (!best) {
+    throw InputError(
+        "shell inference: no planar reading of the stroke: no minimum-skew view "
+        "plane or XYZ plane through its ends meets every sample's ray in front of "
+        "the camera");
+  }
+  InferredCurve curve;
+  curve.points = std::move(*best);
+  curve.type = CurveType::PlanarFallback;
+  curve.fellBack = true;
+  curve.detail = "planar: " + bestName + (bestFit ? "" : " (no candidate is fit)");
+  finish(curve, context, std::nullopt);
+  return curve;
+}
+
+}  // namespace
+
+bool isFit(const InferredCurve& curve, const view::Camera& camera,
+           const InferenceOptions& options) {
+  return fitStats(depthStats(curve.points, camera), options);
+}
+
+InferredCurve fittestPlanarCurve(const Polyline2& pixels, const Vec3& first,
+                                 const std::optional<Vec3>& last, const ShellScene& scene,
+                                 const InferenceOptions& options) {
+  requirePixels(pixels);
+  requireScene(scene);
+  if (!first.allFinite() || (last && !last->allFinite())) {
+    throw InputError("fittestPlanarCurve: expected finite end points, found a NaN or infinity");
+  }
+  Context context(pixels, scene, options);
+  return planarCurve(context, first, last);
+}
+
+InferredCurve inferCurve(const Polyline2& pixels, CurveType type,
+                         const std::optional<ContourMatch>& match, const ShellScene& scene,
+                         const EndConstraint& start, const EndConstraint& end, bool forcePlanar,
+                         const InferenceOptions& options) {
+  requirePixels(pixels);
+  requireScene(scene);
+  requireConstraint(start, "start");
+  requireConstraint(end, "end");
+  if (type == CurveType::PlanarFallback) {
+    throw InputError(
+        "shell inference: expected a curve type to infer, found planar_fallback "
+        "(which only the fitness test assigns)");
+  }
+  Context context(pixels, scene, options);
+  const std::size_t n = pixels.size();
+
+  // The space modifier with known ends: the planar reading through them directly.
+  if (forcePlanar && (start.point || end.point)) {
+    InferredCurve curve;
+    std::optional<Polyline3> points;
+    if (start.point && end.point) {
+      points = context.projectAll(geometry::minimumSkewPlaneThrough(
+          *start.point, *end.point, viewDirection(scene.camera, *start.point)));
+      curve.detail = "forced planar: minimum-skew view plane through the two known ends";
+    } else {
+      const Vec3 p = start.point ? *start.point : *end.point;
+      points = context.projectAll(
+          geometry::leastForeshortenedAxisPlane(p, viewDirection(scene.camera, p)));
+      curve.detail = "forced planar: least-foreshortened XYZ plane through the known end";
+    }
+    if (!points) {
+      return planarCurve(context, start.point ? *start.point : *end.point,
+                         start.point && end.point ? end.point : std::nullopt);
+    }
+    curve.points = std::move(*points);
+    if (start.point) {
+      curve.points.front() = *start.point;
+    }
+    if (end.point) {
+      curve.points.back() = *end.point;
+    }
+    curve.type = CurveType::PlanarFallback;
+    curve.fellBack = true;
+    finish(curve, context, std::nullopt);
+    return curve;
+  }
+
+  InferredCurve curve;
+  curve.type = type;
+  std::optional<Polyline3> points;
+  std::optional<double> shellHeight;
+  switch (type) {
+    case CurveType::ShellContour:
+      if (match) {
+        points = matchedContour(context, *match);
+        curve.detail = "shell contour through the rays' closest points to the matched segment";
+      } else {
+        points = unmatchedContour(context, start, end);
+        curve.detail = "shell contour on the minimum-skew view plane through S1 and Sn";
+      }
+      break;
+    case CurveType::ShellProjection: {
+      ShellHeights heights = shellHeights(context, start, end);
+      curve.detail = "shell projection, " + heights.detail;
+      points = shellProjection(context, start, end, heights.heights, curve.detail);
+      double sum = 0.0;
+      for (double h : heights.heights) {
+        sum += h;
+      }
+      shellHeight = sum / static_cast<double>(n);
+      break;
+    }
+    case CurveType::TangentPlane: {
+      double height = 0.0;
+      std::vector<double> heights;
+      if (!start.point || !end.point) {
+        ShellHeights shell = shellHeights(context, start, end);
+        heights = std::move(shell.heights);
+        curve.detail = shell.detail;
+      }
+      points = tangentPlane(context, start, end, heights, height, curve.detail);
+      if (!start.point && !end.point) {
+        shellHeight = height;
+      }
+      break;
+    }
+    case CurveType::NormalPlane:
+      points = normalPlane(context, curve.detail);
+      break;
+    case CurveType::PlanarFallback:
+      break;
+  }
+
+  if (points) {
+    if (start.point) {
+      points->front() = *start.point;
+    }
+    if (end.point) {
+      points->back() = *end.point;
+    }
+    smoothDepths(*points, pixels, scene.camera, options.depthSmoothingIterations);
+    curve.points = std::move(*points);
+    finish(curve, context, shellHeight);
+  }
+
+  const bool fit = points && isFit(curve, scene.camera, options);
+  if (fit && !forcePlanar) {
+    return curve;
+  }
+  // Unfit (or a plane the rays miss), or the space modifier without known ends: the fittest
+  // planar reading through the curve's ends (the known ones, else the inferred ones).
+  Vec3 first = start.point ? *start.point : Vec3::Zero();
+  std::optional<Vec3> last = end.point;
+  if (!start.point) {
+    first = points ? curve.points.front() : endAnchor(context, start, 0);
+  }
+  if (!last) {
+    last = points ? curve.points.back() : endAnchor(context, end, n - 1);
+  }
+  const std::string why = forcePlanar ? "forced planar" : (points ? "unfit" : "no projection");
+  InferredCurve planar = planarCurve(context, first, last);
+  if (start.point || end.point) {
+    if (start.point) {
+      planar.points.front() = *start.point;
+    }
+    if (end.point) {
+      planar.points.back() = *end.point;
+    }
+    finish(planar, context, std::nullopt);
+  }
+  planar.detail =
+      std::string(curveTypeName(type)) + " " + why + " (" + curve.detail + "); " + planar.detail;
+  return planar;
+}
+
+}  // namespace skein::tools::shell

@@ -1,0 +1,615 @@
+// Ground truth for SecondSkin's inference (secondskin.txt, Sec. 3.2) and fitness (Sec. 3.3):
+// known 3D curves over a sphere and a cylinder, built analytically here (offset silhouettes,
+// curves on offset surfaces, normal curves, tangent lines), projected into perspective and
+// orthographic cameras, replayed through inferCurve and compared point by point (each inferred
+// point lies on its sample's ray, as does the known one) within 1 % of the base model's
+// bounding-box diagonal, RMS and worst point.
+
+#include "skein/error.h"
+#include "skein/mesh/primitives.h"
+#include "skein/scene/ray_scene.h"
+#include "skein/tools/shell/shell_inference.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <memory>
+#include <numbers>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace skein::tools::shell {
+namespace {
+
+using geometry::Polyline2;
+
+constexpr double kPi = std::numbers::pi;
+
+view::Camera perspectiveCamera() {
+  return view::Camera::lookAt({1.5, 1.2, 4.5}, Vec3::Zero(), Vec3::UnitY(), 40.0, 1280, 800);
+}
+
+view::Camera orthographicCamera() {
+  view::Camera camera = perspectiveCamera();
+  camera.projection = view::Projection::Orthographic;
+  camera.orthoHeight = 3.0;
+  return camera;
+}
+
+// A base model: its mesh in a ray scene, and the shell scene of a camera over it.
+struct Base {
+  std::unique_ptr<scene::RayScene> rays = std::make_unique<scene::RayScene>();
+  double diagonal = 0.0;
+
+  explicit Base(const mesh::TriangleMesh& mesh) {
+    rays->add(std::make_shared<mesh::TriangleMesh>(mesh));
+    diagonal = rays->bounds().diagonal();
+  }
+  ShellScene scene(const view::Camera& camera) const {
+    ShellScene s;
+    s.camera = camera;
+    s.base = rays.get();
+    return s;
+  }
+};
+
+Base sphereBase() {
+  return Base(mesh::sphere({1.0, Vec3::Zero(), 160}));
+}
+
+Base cylinderBase() {
+  mesh::CylinderOptions options;
+  options.radius = 0.5;
+  options.height = 3.0;
+  options.resolution = 160;
+  return Base(mesh::cylinder(options));
+}
+
+Polyline2 project(const view::Camera& camera, const Polyline3& curve) {
+  Polyline2 out;
+  for (const Vec3& p : curve) {
+    out.push_back(camera.project(p).head<2>());
+  }
+  return out;
+}
+
+struct PointError {
+  double rms = 0.0;
+  double worst = 0.0;
+};
+
+PointError compare(const Polyline3& inferred, const Polyline3& truth) {
+  EXPECT_EQ(inferred.size(), truth.size());
+  PointError e;
+  if (inferred.size() != truth.size() || truth.empty()) {
+    e.rms = e.worst = std::numeric_limits<double>::infinity();
+    return e;
+  }
+  double sum = 0.0;
+  for (std::size_t i = 0; i < truth.size(); ++i) {
+    const double d = (inferred[i] - truth[i]).norm();
+    sum += d * d;
+    e.worst = std::max(e.worst, d);
+  }
+  e.rms = std::sqrt(sum / static_cast<double>(truth.size()));
+  return e;
+}
+
+// Expects the inferred curve within 1 % of the diagonal, RMS and worst point.
+void expectWithinOnePercent(const InferredCurve& curve, const Polyline3& truth, double diagonal,
+                            const std::string& what) {
+  const PointError e = compare(curve.points, truth);
+  EXPECT_LE(e.rms, 0.01 * diagonal) << what << ": rms " << e.rms << " (" << curve.detail << ")";
+  EXPECT_LE(e.worst, 0.01 * diagonal)
+      << what << ": worst " << e.worst << " (" << curve.detail << ")";
+  ::testing::Test::RecordProperty(what + "_rms_percent", std::to_string(100.0 * e.rms / diagonal));
+  ::testing::Test::RecordProperty(what + "_worst_percent",
+                                  std::to_string(100.0 * e.worst / diagonal));
+  std::printf("%-40s rms %.4f%%  worst %.4f%% of the diagonal  [%s]\n", what.c_str(),
+              100.0 * e.rms / diagonal, 100.0 * e.worst / diagonal, curve.detail.c_str());
+}
+
+// An orthonormal basis (u, v) of the plane orthogonal to the unit vector a, u near the camera's
+// right axis.
+std::pair<Vec3, Vec3> basisAcross(const Vec3& a, const view::Camera& camera) {
+  Vec3 u = camera.right() - camera.right().dot(a) * a;
+  u.normalize();
+  return {u, a.cross(u)};
+}
+
+// The silhouette circle of the sphere (centre c, radius rho) seen by the camera, at angle phi
+// about its axis (analytic: the tangent points of the rays from the eye, or the great circle
+// orthogonal to the view direction for an orthographic camera).
+Vec3 sphereSilhouette(const view::Camera& camera, const Vec3& c, double rho, double phi) {
+  Vec3 centre = c;
+  double radius = rho;
+  Vec3 a = camera.forward();
+  if (camera.projection == view::Projection::Perspective) {
+    const Vec3 v = c - camera.eye;
+    const double distance = v.norm();
+    a = v / distance;
+    centre = camera.eye + a * (distance - rho * rho / distance);
+    radius = rho * std::sqrt(distance * distance - rho * rho) / distance;
+  }
+  const auto [u, w] = basisAcross(a, camera);
+  return centre + radius * (std::cos(phi) * u + std::sin(phi) * w);
+}
+
+// The first intersection of a ray with the sphere |p - c| = rho, or nullopt.
+std::optional<Vec3> raySphere(const geometry::Ray& ray, const Vec3& c, double rho) {
+  const Vec3 oc = ray.origin - c;
+  const double b = oc.dot(ray.direction);
+  const double disc = b * b - (oc.squaredNorm() - rho * rho);
+  if (disc < 0.0) {
+    return std::nullopt;
+  }
+  const double t = -b - std::sqrt(disc);
+  if (t < 0.0) {
+    return std::nullopt;
+  }
+  return ray.at(t);
+}
+
+std::vector<view::Camera> bothCameras() {
+  return {perspectiveCamera(), orthographicCamera()};
+}
+
+std::string cameraName(const view::Camera& camera) {
+  return camera.projection == view::Projection::Perspective ? "perspective" : "orthographic";
+}
+
+// ---- Shell contours ----
+
+TEST(ShellInference, MatchedShellContourIsTheOffsetSilhouette) {
+  const Base base = sphereBase();
+  const double h = 0.1;
+  for (const view::Camera& camera : bothCameras()) {
+    Polyline3 truth;
+    ContourMatch match;
+    for (int i = 0; i <= 80; ++i) {
+      const double phi = 0.3 + 1.9 * i / 80.0;
+      truth.push_back(sphereSilhouette(camera, Vec3::Zero(), 1.0 + h, phi));
+    }
+    for (int i = 0; i <= 200; ++i) {
+      const double phi = 0.3 + 1.9 * i / 200.0;
+      match.segment.push_back(sphereSilhouette(camera, Vec3::Zero(), 1.0, phi));
+    }
+    const InferredCurve curve = inferCurve(project(camera, truth), CurveType::ShellContour, match,
+                                           base.scene(camera), {}, {}, false);
+    EXPECT_EQ(curve.type, CurveType::ShellContour);
+    EXPECT_FALSE(curve.fellBack);
+    expectWithinOnePercent(curve, truth, base.diagonal, "matched_contour_" + cameraName(camera));
+    EXPECT_NEAR(curve.height, h, 0.01 * base.diagonal);
+  }
+}
+
+TEST(ShellInference, UnmatchedShellContourLiesOnTheMinimumSkewPlaneThroughS1AndSn) {
+  const Base base = sphereBase();
+  const double h = 0.1;
+  for (const view::Camera& camera : bothCameras()) {
+    // A quarter of the offset silhouette, off the sphere all along.
+    Polyline3 truth;
+    for (int i = 0; i <= 80; ++i) {
+      truth.push_back(sphereSilhouette(camera, Vec3::Zero(), 1.0 + h, 0.4 + 1.2 * i / 80.0));
+    }
+    const InferredCurve curve = inferCurve(project(camera, truth), CurveType::ShellContour,
+                                           std::nullopt, base.scene(camera), {}, {}, false);
+    EXPECT_EQ(curve.type, CurveType::ShellContour);
+    // S1 and Sn are the rays' tangent points on the offset sphere: the curve's ends (where the
+    // distance along a tangent ray is flat, so they are the least well-defined points).
+    EXPECT_LE((curve.points.front() - truth.front()).norm(), 0.01 * base.diagonal);
+    EXPECT_LE((curve.points.back() - truth.back()).norm(), 0.01 * base.diagonal);
+    expectWithinOnePercent(curve, truth, base.diagonal, "unmatched_contour_" + cameraName(camera));
+  }
+}
+
+// ---- Shell projections ----
+
+// A curve on the offset sphere from one side of its silhouette to the other across the front:
+// the circle of the offset sphere through two silhouette points and a front point. No end is
+// known, so the height is max(d1, dn) = h (the end rays touch the offset sphere).
+TEST(ShellInference, ShellProjectionAcrossTheSphereAtTheEndsHeight) {
+  const Base base = sphereBase();
+  const double h = 0.15;
+  const double rho = 1.0 + h;
+  for (const view::Camera& camera : bothCameras()) {
+    const Vec3 t1 = sphereSilhouette(camera, Vec3::Zero(), rho, kPi + 0.3);
+    const Vec3 t2 = sphereSilhouette(camera, Vec3::Zero(), rho, -0.2);
+    const Vec3 toEye = -camera.forward();
+    const Vec3 front = rho * (toEye + 0.35 * camera.trueUp()).normalized();
+    const Vec3 normal = (t2 - t1).cross(front - t1).normalized();
+    const Vec3 centre = normal * normal.dot(t1);
+    const double radius = std::sqrt(rho * rho - centre.squaredNorm());
+    const Vec3 e1 = (t1 - centre).normalized();
+    const Vec3 e2 = normal.cross(e1);
+    auto angle = [&](const Vec3& p) {
+      double a = std::atan2((p - centre).dot(e2), (p - centre).dot(e1));
+      return a < 0.0 ? a + 2.0 * kPi : a;
+    };
+    double end = angle(t2);
+    if (angle(front) > end) {
+      end -= 2.0 * kPi;
+    }
+    Polyline3 truth;
+    for (int i = 0; i <= 100; ++i) {
+      const double a = end * i / 100.0;
+      truth.push_back(centre + radius * (std::cos(a) * e1 + std::sin(a) * e2));
+    }
+    const InferredCurve curve = inferCurve(project(camera, truth), CurveType::ShellProjection,
+                                           std::nullopt, base.scene(camera), {}, {}, false);
+    EXPECT_EQ(curve.type, CurveType::ShellProjection);
+    EXPECT_NEAR(curve.height, h, 1e-3);
+    expectWithinOnePercent(curve, truth, base.diagonal,
+                           "shell_projection_sphere_" + cameraName(camera));
+  }
+}
+
+// Known end heights: the heights are interpolated along the stroke, each sample on the offset
+// sphere of its height (analytic ray-sphere intersections).
+TEST(ShellInference, ShellProjectionInterpolatesKnownEndHeights) {
+  const Base base = sphereBase();
+  for (const view::Camera& camera : bothCameras()) {
+    const Vec2 a = camera.project(Vec3(-0.6, -0.3, 0.5)).head<2>();
+    const Vec2 b = camera.project(Vec3(0.5, 0.5, 0.6)).head<2>();
+    Polyline2 pixels;
+    for (int i = 0; i <= 60; ++i) {
+      const double u = i / 60.0;
+      const Vec2 bow = 40.0 * std::sin(kPi * u) * Vec2(0.3, 1.0);
+      pixels.push_back((1.0 - u) * a + u * b + bow);
+    }
+    std::vector<double> length(pixels.size(), 0.0);
+    for (std::size_t i = 1; i < pixels.size(); ++i) {
+      length[i] = length[i - 1] + (pixels[i] - pixels[i - 1]).norm();
+    }
+    const double h1 = 0.05;
+    const double hn = 0.25;
+    Polyline3 truth;
+    for (std::size_t i = 0; i < pixels.size(); ++i) {
+      const double u = length[i] / length.back();
+      const auto p =
+          raySphere(camera.rayThroughPixel(pixels[i]), Vec3::Zero(), 1.0 + (1.0 - u) * h1 + u * hn);
+      ASSERT_TRUE(p.has_value());
+      truth.push_back(*p);
+    }
+    EndConstraint start;
+    start.height = h1;
+    EndConstraint end;
+    end.height = hn;
+    const InferredCurve curve = inferCurve(pixels, CurveType::ShellProjection, std::nullopt,
+                                           base.scene(camera), start, end, false);
+    EXPECT_EQ(curve.type, CurveType::ShellProjection);
+    expectWithinOnePercent(curve, truth, base.diagonal,
+                           "shell_projection_heights_" + cameraName(camera));
+    EXPECT_NEAR(curve.heights.front(), h1, 2e-3);
+    EXPECT_NEAR(curve.heights.back(), hn, 2e-3);
+  }
+}
+
+// A horizontal arc around a cylinder limb at radius 0.5 + h from one silhouette generator to the
+// other (the tangent points of the rays, analytic).
+TEST(ShellInference, ShellProjectionAroundACylinder) {
+  const Base base = cylinderBase();
+  const double h = 0.12;
+  const double radius = 0.5 + h;
+  for (const view::Camera& camera : bothCameras()) {
+    double centreAngle = 0.0;
+    double half = kPi / 2.0;
+    if (camera.projection == view::Projection::Perspective) {
+      centreAngle = std::atan2(camera.eye.z(), camera.eye.x());
+      half = std::acos(radius / std::hypot(camera.eye.x(), camera.eye.z()));
+    } else {
+      centreAngle = std::atan2(-camera.forward().z(), -camera.forward().x());
+    }
+    Polyline3 truth;
+    for (int i = 0; i <= 80; ++i) {
+      const double a = centreAngle - half + 2.0 * half * i / 80.0;
+      truth.push_back(Vec3(radius * std::cos(a), 0.2, radius * std::sin(a)));
+    }
+    const InferredCurve curve = inferCurve(project(camera, truth), CurveType::ShellProjection,
+                                           std::nullopt, base.scene(camera), {}, {}, false);
+    EXPECT_EQ(curve.type, CurveType::ShellProjection);
+    EXPECT_NEAR(curve.height, h, 2e-3);
+    expectWithinOnePercent(curve, truth, base.diagonal,
+                           "shell_projection_cylinder_" + cameraName(camera));
+  }
+}
+
+// ---- Tangent planes ----
+
+// A straight line in the plane tangent to the offset sphere, the end heights known (anchors).
+TEST(ShellInference, TangentLineOverTheSphere) {
+  const Base base = sphereBase();
+  const double h = 0.15;
+  for (const view::Camera& camera : bothCameras()) {
+    for (const double tilt : {0.0, 0.15}) {
+      const Vec3 toEye = camera.projection == view::Projection::Perspective
+                             ? Vec3(camera.eye.normalized())
+                             : Vec3(-camera.forward());
+      const Vec3 n0 = (toEye + tilt * camera.right()).normalized();
+      const Vec3 along = n0.cross(camera.trueUp() + 0.4 * camera.right()).normalized();
+      const Vec3 p = (1.0 + h) * n0;
+      Polyline3 truth;
+      for (int i = 0; i <= 60; ++i) {
+        truth.push_back(p + (-0.55 + 1.1 * i / 60.0) * along);
+      }
+      EndConstraint start;
+      start.height = h;
+      EndConstraint end;
+      end.height = h;
+      const InferredCurve curve = inferCurve(project(camera, truth), CurveType::TangentPlane,
+                                             std::nullopt, base.scene(camera), start, end, false);
+      EXPECT_EQ(curve.type, CurveType::TangentPlane);
+      EXPECT_NEAR(curve.height, h, 1e-9);
+      expectWithinOnePercent(
+          curve, truth, base.diagonal,
+          "tangent_sphere_tilt" + std::to_string(tilt).substr(0, 4) + "_" + cameraName(camera));
+    }
+  }
+}
+
+TEST(ShellInference, TangentLineAlongACylinder) {
+  const Base base = cylinderBase();
+  const double h = 0.1;
+  for (const view::Camera& camera : bothCameras()) {
+    const Vec3 toEye(-camera.forward().x(), 0.0, -camera.forward().z());
+    const Vec3 p = (0.5 + h) * toEye.normalized();
+    Polyline3 truth;
+    for (int i = 0; i <= 60; ++i) {
+      truth.push_back(p + Vec3(0.0, -0.7 + 1.4 * i / 60.0, 0.0));
+    }
+    EndConstraint start;
+    start.height = h;
+    EndConstraint end;
+    end.height = h;
+    const InferredCurve curve = inferCurve(project(camera, truth), CurveType::TangentPlane,
+                                           std::nullopt, base.scene(camera), start, end, false);
+    EXPECT_EQ(curve.type, CurveType::TangentPlane);
+    expectWithinOnePercent(curve, truth, base.diagonal, "tangent_cylinder_" + cameraName(camera));
+  }
+}
+
+// Known end points: the minimum-skew view plane through both (the normal R - (R.D)D, computed
+// here from its definition), or the least-foreshortened XYZ plane through one.
+TEST(ShellInference, TangentPlaneWithKnownEndsFallsBackToTheirPlanes) {
+  const Base base = sphereBase();
+  for (const view::Camera& camera : bothCameras()) {
+    const Vec3 a(-0.9, 0.6, 0.9);
+    const Vec3 b(0.8, 0.9, 0.7);
+    const Vec3 d = (b - a).normalized();
+    const Vec3 r = camera.projection == view::Projection::Perspective
+                       ? Vec3((a - camera.eye).normalized())
+                       : camera.forward();
+    const Vec3 normal = (r - r.dot(d) * d).normalized();
+    const Vec3 bulge = normal.cross(d);
+    Polyline3 truth;
+    for (int i = 0; i <= 50; ++i) {
+      const double u = i / 50.0;
+      truth.push_back((1.0 - u) * a + u * b + 0.3 * std::sin(kPi * u) * bulge);
+    }
+    EndConstraint start;
+    start.point = a;
+    EndConstraint end;
+    end.point = b;
+    const InferredCurve two = inferCurve(project(camera, truth), CurveType::TangentPlane,
+                                         std::nullopt, base.scene(camera), start, end, false);
+    EXPECT_EQ(two.type, CurveType::TangentPlane);
+    expectWithinOnePercent(two, truth, base.diagonal, "tangent_two_known_" + cameraName(camera));
+
+    // One known end: the camera looks mostly along -z, so the z plane through it.
+    Polyline3 flat;
+    for (int i = 0; i <= 50; ++i) {
+      const double u = i / 50.0;
+      flat.push_back(a + Vec3(1.2 * u, 0.4 * std::sin(kPi * u), 0.0));
+    }
+    const InferredCurve one = inferCurve(project(camera, flat), CurveType::TangentPlane,
+                                         std::nullopt, base.scene(camera), start, {}, false);
+    expectWithinOnePercent(one, flat, base.diagonal, "tangent_one_known_" + cameraName(camera));
+  }
+}
+
+// ---- Normal planes ----
+
+TEST(ShellInference, NormalCurveLeavingTheSphere) {
+  const Base base = sphereBase();
+  for (const view::Camera& camera : bothCameras()) {
+    const Vec3 toEye = -camera.forward();
+    const Vec3 n1 = (toEye + 0.7 * camera.right() - 0.3 * camera.trueUp()).normalized();
+    const Vec3 p1 = n1;  // on the unit sphere
+    const Vec3 r = camera.projection == view::Projection::Perspective
+                       ? Vec3((p1 - camera.eye).normalized())
+                       : camera.forward();
+    const Vec3 skewNormal = (r - r.dot(n1) * n1).normalized();
+    const Vec3 side = skewNormal.cross(n1);
+    Polyline3 straight;
+    Polyline3 bent;
+    for (int i = 0; i <= 50; ++i) {
+      const double s = 0.8 * i / 50.0;
+      straight.push_back(p1 + s * n1);
+      bent.push_back(p1 + s * n1 + 0.5 * s * s * side);
+    }
+    for (const auto& [truth, name] :
+         {std::pair{straight, std::string("straight")}, std::pair{bent, std::string("bent")}}) {
+      const InferredCurve curve = inferCurve(project(camera, truth), CurveType::NormalPlane,
+                                             std::nullopt, base.scene(camera), {}, {}, false);
+      EXPECT_EQ(curve.type, CurveType::NormalPlane) << curve.detail;
+      expectWithinOnePercent(curve, truth, base.diagonal,
+                             "normal_" + name + "_" + cameraName(camera));
+    }
+  }
+}
+
+// Both ends on the sphere: a handle in the plane of the two attachments and their average
+// normal (for a sphere, the great circle plane through them).
+TEST(ShellInference, NormalHandleWithBothEndsOnTheSphere) {
+  const Base base = sphereBase();
+  for (const view::Camera& camera : bothCameras()) {
+    const Vec3 a = -camera.forward();
+    const Vec3 b = camera.right();
+    const Vec3 w = camera.trueUp();
+    const Vec3 p1 = (a + 0.5 * b + 0.8 * w).normalized();
+    const Vec3 p2 = (a - 0.5 * b + 0.8 * w).normalized();
+    const Vec3 e1 = p1;
+    const Vec3 e2 = (p2 - p2.dot(e1) * e1).normalized();
+    const double end = std::acos(p1.dot(p2));
+    Polyline3 truth;
+    for (int i = 0; i <= 60; ++i) {
+      const double u = i / 60.0;
+      const double radius = 1.0 + 0.35 * std::sin(kPi * u);
+      truth.push_back(radius * (std::cos(u * end) * e1 + std::sin(u * end) * e2));
+    }
+    const InferredCurve curve = inferCurve(project(camera, truth), CurveType::NormalPlane,
+                                           std::nullopt, base.scene(camera), {}, {}, false);
+    EXPECT_EQ(curve.type, CurveType::NormalPlane) << curve.detail;
+    expectWithinOnePercent(curve, truth, base.diagonal, "normal_handle_" + cameraName(camera));
+  }
+}
+
+// ---- Fitness ----
+
+// Points on the view axis at given view depths.
+InferredCurve atDepths(const view::Camera& camera, const std::vector<double>& depths) {
+  InferredCurve curve;
+  const Vec2 centre(camera.width / 2.0, camera.height / 2.0);
+  for (std::size_t i = 0; i < depths.size(); ++i) {
+    curve.points.push_back(
+        camera.unproject(centre + Vec2(10.0 * static_cast<double>(i), 0.0), depths[i]));
+  }
+  return curve;
+}
+
+TEST(ShellFitness, DepthVariationAtItsThreshold) {
+  const view::Camera camera = perspectiveCamera();
+  // z_max = 10: a step of 3.9 is within ν = 0.4, of 4.1 is not.
+  EXPECT_TRUE(isFit(atDepths(camera, {10.0, 9.5, 9.0, 5.1, 5.2}), camera));
+  EXPECT_FALSE(isFit(atDepths(camera, {10.0, 9.5, 9.0, 4.9, 6.0}), camera));
+  InferenceOptions loose;
+  loose.depthVariation = 0.5;
+  loose.depthRatio = 0.4;
+  EXPECT_TRUE(isFit(atDepths(camera, {10.0, 9.5, 9.0, 4.9, 6.0}), camera, loose));
+}
+
+TEST(ShellFitness, DepthRatioAtItsThreshold) {
+  const view::Camera camera = orthographicCamera();
+  // Steps of at most 1 (0.1 of z_max): smooth; z_min / z_max = 0.51 passes μ = 0.5, 0.49 not.
+  EXPECT_TRUE(isFit(atDepths(camera, {10, 9, 8, 7, 6, 5.1}), camera));
+  EXPECT_FALSE(isFit(atDepths(camera, {10, 9, 8, 7, 6, 5, 4.9}), camera));
+  // Behind the camera, or too few points: unfit.
+  EXPECT_FALSE(isFit(atDepths(camera, {1.0, -0.5}), camera));
+  EXPECT_FALSE(isFit(atDepths(camera, {3.0}), camera));
+}
+
+// A normal curve whose normal nearly points at the eye is overly foreshortened: replaced by the
+// fittest planar curve, which is fit.
+TEST(ShellFitness, ForeshortenedNormalCurveFallsBackToAFitPlanarCurve) {
+  const Base base = sphereBase();
+  const view::Camera camera = perspectiveCamera();
+  // Near the sphere point facing the eye: its normal is a few degrees off the view ray.
+  const Vec3 p1 = (camera.eye.normalized() + 0.05 * camera.right()).normalized();
+  const Vec2 s1 = camera.project(p1).head<2>();
+  Polyline2 pixels;
+  for (int i = 0; i <= 40; ++i) {
+    pixels.push_back(s1 + Vec2(12.0 * i, -3.0 * i));  // ends off the sphere
+  }
+  const InferredCurve curve =
+      inferCurve(pixels, CurveType::NormalPlane, std::nullopt, base.scene(camera), {}, {}, false);
+  EXPECT_EQ(curve.type, CurveType::PlanarFallback) << curve.detail;
+  EXPECT_TRUE(curve.fellBack);
+  EXPECT_TRUE(isFit(curve, camera));
+  ASSERT_EQ(curve.points.size(), pixels.size());
+  for (std::size_t i = 0; i < pixels.size(); ++i) {
+    EXPECT_LE((camera.project(curve.points[i]).head<2>() - pixels[i]).norm(), 1e-6);
+  }
+  EXPECT_EQ(curve.heights.size(), pixels.size());
+}
+
+// The space modifier with two known ends: the minimum-skew view plane through them.
+TEST(ShellInference, ForcedPlanarThroughTwoKnownEnds) {
+  const Base base = sphereBase();
+  const view::Camera camera = perspectiveCamera();
+  const Vec3 a(-1.2, 0.2, 0.8);
+  const Vec3 b(1.1, -0.3, 0.6);
+  const Vec3 d = (b - a).normalized();
+  const Vec3 r = (a - camera.eye).normalized();
+  const Vec3 bulge = (r - r.dot(d) * d).normalized().cross(d);
+  Polyline3 truth;
+  for (int i = 0; i <= 40; ++i) {
+    const double u = i / 40.0;
+    truth.push_back((1.0 - u) * a + u * b + 0.4 * std::sin(kPi * u) * bulge);
+  }
+  EndConstraint start;
+  start.point = a;
+  EndConstraint end;
+  end.point = b;
+  const InferredCurve curve = inferCurve(project(camera, truth), CurveType::ShellProjection,
+                                         std::nullopt, base.scene(camera), start, end, true);
+  EXPECT_EQ(curve.type, CurveType::PlanarFallback);
+  EXPECT_TRUE(curve.fellBack);
+  expectWithinOnePercent(curve, truth, base.diagonal, "forced_planar_two_known");
+  // Without known ends the space modifier still gives a planar reading.
+  const InferredCurve free = inferCurve(project(camera, truth), CurveType::ShellProjection,
+                                        std::nullopt, base.scene(camera), {}, {}, true);
+  EXPECT_EQ(free.type, CurveType::PlanarFallback);
+}
+
+// ---- Bad input ----
+
+TEST(ShellInference, BadInputIsAClearError) {
+  const Base base = sphereBase();
+  const view::Camera camera = perspectiveCamera();
+  const ShellScene scene = base.scene(camera);
+  const Polyline2 good{{600, 400}, {700, 420}, {800, 400}};
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(
+      inferCurve({{600, 400}}, CurveType::ShellProjection, std::nullopt, scene, {}, {}, false),
+      InputError);
+  EXPECT_THROW(inferCurve({{600, 400}, {600, 400}}, CurveType::ShellProjection, std::nullopt, scene,
+                          {}, {}, false),
+               InputError);
+  EXPECT_THROW(inferCurve({{600, 400}, {nan, 400}}, CurveType::ShellProjection, std::nullopt, scene,
+                          {}, {}, false),
+               InputError);
+  EXPECT_THROW(inferCurve(good, CurveType::PlanarFallback, std::nullopt, scene, {}, {}, false),
+               InputError);
+  ShellScene empty = scene;
+  empty.base = nullptr;
+  EXPECT_THROW(inferCurve(good, CurveType::ShellProjection, std::nullopt, empty, {}, {}, false),
+               InputError);
+  const scene::RayScene nothing;
+  empty.base = &nothing;
+  EXPECT_THROW(inferCurve(good, CurveType::ShellProjection, std::nullopt, empty, {}, {}, false),
+               InputError);
+  EndConstraint badPoint;
+  badPoint.point = Vec3(nan, 0, 0);
+  EXPECT_THROW(
+      inferCurve(good, CurveType::ShellProjection, std::nullopt, scene, badPoint, {}, false),
+      InputError);
+  EndConstraint badHeight;
+  badHeight.height = -1.0;
+  EXPECT_THROW(
+      inferCurve(good, CurveType::ShellProjection, std::nullopt, scene, {}, badHeight, false),
+      InputError);
+  // A normal plane curve with both ends off the sphere.
+  const Polyline2 off{{20, 20}, {60, 40}, {100, 20}};
+  EXPECT_THROW(inferCurve(off, CurveType::NormalPlane, std::nullopt, scene, {}, {}, false),
+               InputError);
+  ShellScene badCamera = scene;
+  badCamera.camera.eye = badCamera.camera.target;
+  EXPECT_THROW(inferCurve(good, CurveType::ShellProjection, std::nullopt, badCamera, {}, {}, false),
+               InputError);
+  EXPECT_THROW(fittestPlanarCurve(good, Vec3(nan, 0, 0), std::nullopt, scene), InputError);
+  // Every other type copes with a stroke off the sphere.
+  for (const CurveType type :
+       {CurveType::ShellContour, CurveType::ShellProjection, CurveType::TangentPlane}) {
+    const InferredCurve curve = inferCurve(off, type, std::nullopt, scene, {}, {}, false);
+    EXPECT_EQ(curve.points.size(), off.size());
+    for (const Vec3& p : curve.points) {
+      EXPECT_TRUE(p.allFinite());
+    }
+  }
+}
+
+}  // namespace
+}  // namespace skein::tools::shell
