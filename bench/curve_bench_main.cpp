@@ -3,12 +3,14 @@
 
 #include "curve_bench.h"
 #include "methods3d_bench.h"
+#include "shell_inference_bench.h"
 
 #include <benchmark/benchmark.h>
 
 int main(int argc, char** argv) {
   skein::bench::registerCurveBenchmarks();
   skein::bench::registerMethods3dBenchmarks();
+  skein::bench::registerShellInferenceBenchmarks();
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();

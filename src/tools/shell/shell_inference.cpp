@@ -75,6 +75,45 @@ struct RayClosest {
   double distance = 0.0;
 };
 
+// The exact distance to a ray scene for a sequence of nearby query points (a march along a
+// ray, a curve's points): each query searches only as far as the previous closest point (an
+// upper bound of the distance, so the answer stays exact) and never beyond `cap`, where it
+// answers `cap` (never more than the true distance, so marches stay safe).
+class TrackedDistance {
+ public:
+  TrackedDistance(const scene::RayScene& scene, double cap, double margin)
+      : scene_(scene), cap_(cap), margin_(margin) {}
+
+  double operator()(const Vec3& p) {
+    double radius = cap_;
+    if (hasLast_) {
+      radius = std::min(radius, (p - last_).norm() + margin_);
+    }
+    auto closest = scene_.closestPoint(p, radius);
+    if (!closest && radius < cap_) {
+      closest = scene_.closestPoint(p, cap_);
+    }
+    if (!closest) {
+      return cap_;
+    }
+    last_ = closest->point;
+    hasLast_ = true;
+    return std::min(closest->distance, cap_);
+  }
+
+ private:
+  const scene::RayScene& scene_;
+  double cap_ = kInfinity;
+  double margin_ = 0.0;
+  Vec3 last_ = Vec3::Zero();  // the previous closest point, when hasLast_
+  bool hasLast_ = false;
+};
+
+// The distance from p to a box (0 inside): a lower bound of the distance to what it bounds.
+double boxDistance(const geometry::BoundingBox& box, const Vec3& p) {
+  return (p - p.cwiseMax(box.min).cwiseMin(box.max)).norm();
+}
+
 // Everything inference reads from the scene, for one piece.
 class Context {
  public:
@@ -123,6 +162,10 @@ class Context {
 
   // The distance of p to the base geometry.
   double distanceTo(const Vec3& p) const { return distance_(p); }
+  // The exact distance for a sequence of nearby points (see TrackedDistance).
+  TrackedDistance trackedDistance() const {
+    return TrackedDistance(base_, kInfinity, 1e-6 * diagonal_);
+  }
 
   // S_i and d_i: the point of ray i nearest the base geometry (B_i with d_i = 0 when it hits).
   RayClosest closestOnRay(std::size_t i) {
@@ -144,7 +187,8 @@ class Context {
     lo = std::max(lo, 0.0);
     hi = std::max(hi, lo);
     const int samples = std::max(3, options_.closestRaySamples);
-    auto at = [&](double t) { return distance_(r.at(t)); };
+    TrackedDistance tracked(base_, kInfinity, 1e-6 * diagonal_);
+    auto at = [&](double t) { return tracked(r.at(t)); };
     int best = 0;
     double bestDistance = kInfinity;
     const double step = (hi - lo) / (samples - 1);
@@ -201,22 +245,37 @@ class Context {
       return std::nullopt;
     }
     const double start = interval->first;
-    const double stop = h ? std::min(h->t, interval->second) : interval->second;
+    // The crossing is at least `height` before the hit (the distance falls by at most 1 per
+    // unit along the ray), so the march stops there.
+    const double stop = h ? std::min(h->t - height, interval->second) : interval->second;
     if (stop <= start) {
       return std::nullopt;
     }
-    const Ray shifted{r.at(start), r.direction};
+    // The distance clamped to height + reach (still 1-Lipschitz, and each query searches only
+    // that far, or as far as the previous closest point), and never below the distance to the
+    // bounds.
+    TrackedDistance tracked(base_, height + options_.crossingReach * diagonal_, 1e-6 * diagonal_);
+    const scene::DistanceFunction clamped = [this, &tracked](const Vec3& p) {
+      if (options_.offsetDistance) {
+        return std::max(boxDistance(bounds_, p), options_.offsetDistance(p));
+      }
+      return std::max(boxDistance(bounds_, p), tracked(p));
+    };
     scene::LevelSetRayOptions levelOptions;
     levelOptions.tolerance = std::max(options_.crossingTolerance * diagonal_, 1e-12);
-    const auto crossings =
-        scene::levelCrossings(shifted, stop - start, height, distance_, levelOptions);
-    for (const scene::LevelCrossing& crossing : crossings) {
-      if (crossing.entering) {
-        return crossing.point;
+    levelOptions.minStep = std::max(options_.crossingMinStep * diagonal_, 1e-12);
+    // March in chunks, so that the first entering crossing ends the search.
+    const double chunk = std::max(options_.crossingChunk * diagonal_, 1e-9);
+    for (double t0 = start; t0 < stop; t0 += chunk) {
+      const double t1 = std::min(stop, t0 + chunk);
+      const Ray shifted{r.at(t0), r.direction};
+      for (const scene::LevelCrossing& crossing :
+           scene::levelCrossings(shifted, t1 - t0, height, clamped, levelOptions)) {
+        if (crossing.entering) {
+          return crossing.point;
+        }
       }
     }
-    // A ray that hits the base must cross every offset above it: the last march step reached
-    // the hit inside the shell. Take the hit's side of the bracket then.
     return std::nullopt;
   }
 
@@ -620,9 +679,10 @@ bool fitStats(const DepthStats& stats, const InferenceOptions& options) {
 // Fills heights (each point's distance to the base) and, when unset, the mean height.
 void finish(InferredCurve& curve, Context& context, std::optional<double> shellHeight) {
   curve.heights.resize(curve.points.size());
+  TrackedDistance tracked = context.trackedDistance();
   double sum = 0.0;
   for (std::size_t i = 0; i < curve.points.size(); ++i) {
-    curve.heights[i] = context.distanceTo(curve.points[i]);
+    curve.heights[i] = tracked(curve.points[i]);
     sum += curve.heights[i];
   }
   curve.height = shellHeight

@@ -7,6 +7,8 @@
 
 #include "skein/error.h"
 #include "skein/mesh/primitives.h"
+#include "skein/scene/distance_field.h"
+#include "skein/scene/level_set_ray.h"
 #include "skein/scene/ray_scene.h"
 #include "skein/tools/shell/shell_inference.h"
 
@@ -285,6 +287,36 @@ TEST(ShellInference, ShellProjectionInterpolatesKnownEndHeights) {
                            "shell_projection_heights_" + cameraName(camera));
     EXPECT_NEAR(curve.heights.front(), h1, 2e-3);
     EXPECT_NEAR(curve.heights.back(), hn, 2e-3);
+  }
+}
+
+// The same over the sphere's distance field (InferenceOptions::offsetDistance) instead of the
+// exact distance: within 1 % too.
+TEST(ShellInference, ShellProjectionOnADistanceField) {
+  const Base base = sphereBase();
+  const mesh::TriangleMesh sphere = mesh::sphere({1.0, Vec3::Zero(), 160});
+  const scene::DistanceField field(sphere);  // voxel: diagonal / 128
+  InferenceOptions options;
+  options.offsetDistance = scene::fieldDistance({&field});
+  for (const view::Camera& camera : bothCameras()) {
+    const Vec2 a = camera.project(Vec3(-0.7, -0.2, 0.5)).head<2>();
+    const Vec2 b = camera.project(Vec3(0.6, 0.4, 0.6)).head<2>();
+    Polyline2 pixels;
+    Polyline3 truth;
+    const double h = 0.12;
+    for (int i = 0; i <= 60; ++i) {
+      const double u = i / 60.0;
+      pixels.push_back((1.0 - u) * a + u * b + 30.0 * std::sin(kPi * u) * Vec2(0.2, 1.0));
+      const auto p = raySphere(camera.rayThroughPixel(pixels.back()), Vec3::Zero(), 1.0 + h);
+      ASSERT_TRUE(p.has_value());
+      truth.push_back(*p);
+    }
+    EndConstraint known;
+    known.height = h;
+    const InferredCurve curve = inferCurve(pixels, CurveType::ShellProjection, std::nullopt,
+                                           base.scene(camera), known, known, false, options);
+    expectWithinOnePercent(curve, truth, base.diagonal,
+                           "shell_projection_field_" + cameraName(camera));
   }
 }
 

@@ -10,6 +10,7 @@
 // geometry (Embree closest point), in world units.
 
 #include "skein/geometry/bspline.h"
+#include "skein/scene/level_set_ray.h"
 #include "skein/tools/shell/curve_type.h"
 #include "skein/tools/shell/shell_scene.h"
 #include "skein/tools/shell/stroke_classifier.h"
@@ -38,9 +39,20 @@ struct InferenceOptions {
   // Depth smoothing along the rays (Sec. 3.2, last paragraph): passes of neighbour averaging
   // z_i <- (z_{i-1} + 2 z_i + z_{i+1}) / 4 of the interior points' view depths.
   int depthSmoothingIterations = 2;
-  // Offset-surface crossings: |t| accuracy, as a fraction of the base layer's bounding-box
-  // diagonal.
-  double crossingTolerance = 1e-6;
+  // Offset-surface crossings (scene::levelCrossings on the exact distance), as fractions of the
+  // base geometry's bounding-box diagonal: the |t| accuracy of a crossing, the smallest march
+  // step (a crossing that grazes the offset surface by less is missed and bridged), the reach of
+  // each closest-point query (the distance is clamped there), and the march chunk after whose
+  // first entering crossing the march stops.
+  double crossingTolerance = 1e-4;
+  double crossingMinStep = 1e-3;
+  double crossingReach = 0.1;
+  double crossingChunk = 0.25;
+  // The distance to the base geometry that offset-surface crossings march on; empty: the exact
+  // distance (Embree closest point on ShellScene::base). A distance field of the base meshes
+  // (scene::fieldDistance over the cache's fields) is several times faster, accurate to about a
+  // voxel. It must be 1-Lipschitz and never exceed the true distance by more than that accuracy.
+  scene::DistanceFunction offsetDistance;
   // Closest point S_i of a ray to the base layer: ray samples across the base's bounds, then a
   // golden-section search around the best (to crossingTolerance).
   int closestRaySamples = 64;
