@@ -53,6 +53,7 @@ skein_area(geometry
           geometry/surface_crossings.cpp geometry/ray_triangulation.cpp geometry/curve_splice.cpp
           geometry/arc_length.cpp geometry/polyline_closest_points.cpp
           geometry/local_displacement.cpp geometry/curve_end_pull.cpp
+          geometry/menger_curvature.cpp geometry/similarity_fit.cpp
   DEPENDS base)
 skein_area(view
   SOURCES view/camera.cpp view/framing.cpp view/navigation.cpp view/epipolar_geometry.cpp
@@ -86,6 +87,8 @@ skein_area(tools
           tools/methods3d/crossing_snap.cpp
           # SecondSkin: layered sketching (tools/shell)
           tools/shell/curve_type.cpp
+          tools/shell/shell_scene.cpp
+          tools/shell/stroke_classifier.cpp
           # SecondSkin: loops, patches and volumes (tools/solid)
 
           # Skippy: curves that weave around geometry (tools/skip)

@@ -1,4 +1,4 @@
 skein_add_test(test_geometry SOURCES test_plane.cpp test_bspline.cpp test_curve_fit.cpp test_stroke_average.cpp
   test_extruded_surface.cpp
   test_curve_splice.cpp test_arc_length.cpp test_polyline_closest_points.cpp
-  test_curve_end_pull.cpp)
+  test_curve_end_pull.cpp test_menger_curvature.cpp test_similarity_fit.cpp)

@@ -33,3 +33,21 @@ TEST(ArcLength, PointsAtLengthsInterpolateAndClamp) {
 
 }  // namespace
 }  // namespace skein::geometry
+
+namespace skein::geometry {
+namespace {
+
+TEST(EquispacedSamples, SpacesPointsEvenlyByArcLength) {
+  // An L of legs 3 and 1 (length 4): 5 samples every 1 unit: (0,0) (1,0) (2,0) (3,0) (3,1).
+  const Polyline2 l = {Vec2(0, 0), Vec2(3, 0), Vec2(3, 1)};
+  const Polyline2 s = equispacedSamples(l, 5);
+  ASSERT_EQ(s.size(), 5U);
+  EXPECT_NEAR((s[1] - Vec2(1, 0)).norm(), 0.0, 1e-12);
+  EXPECT_NEAR((s[3] - Vec2(3, 0)).norm(), 0.0, 1e-12);
+  EXPECT_EQ(s[4], Vec2(3, 1));
+  const Polyline2 still = equispacedSamples(Polyline2{Vec2(2, 2), Vec2(2, 2)}, 3);
+  EXPECT_EQ(still[1], Vec2(2, 2));
+}
+
+}  // namespace
+}  // namespace skein::geometry

@@ -4,6 +4,7 @@
 
 #include "skein/geometry/bspline.h"
 
+#include <cstddef>
 #include <vector>
 
 namespace skein::geometry {
@@ -18,5 +19,11 @@ std::vector<double> cumulativeArcLength(const PolylineN<Dim>& points);
 // passed over. Precondition: points is not empty and arc.size() == points.size().
 template <int Dim>
 VecN<Dim> pointAtArcLength(const PolylineN<Dim>& points, const std::vector<double>& arc, double s);
+
+// `count` points equispaced in arc length from the first point to the last (both included).
+// Precondition: points is not empty and count >= 2; a polyline of length 0 gives count copies of
+// its first point.
+template <int Dim>
+PolylineN<Dim> equispacedSamples(const PolylineN<Dim>& points, std::size_t count);
 
 }  // namespace skein::geometry

@@ -33,10 +33,15 @@ struct ClassifierOptions {
   // resampled every `curvatureSpacing` px (so that pen jitter does not count). 0.025 / px = a
   // mean radius of curvature of 40 px.
   double straightness = 0.025;
-  double curvatureSpacing = 8.0;     // px between the samples the curvature is measured on
+  double curvatureSpacing = 8.0;      // px between the samples the curvature is measured on
   double matchSamplesPerPixel = 0.5;  // S/2 equispaced samples, S = stroke arc length in px
   std::size_t minMatchSamples = 8;    // never fewer samples than this when matching
   std::size_t maxMatchSamples = 512;  // nor more
+  // "A small tolerance for shape deviation with little or no global rotation": the alignment may
+  // rotate the stroke by at most this many degrees and scale it by at most this factor either
+  // way (else a stroke across a contour would match a tiny segment of it).
+  double maxMatchRotationDegrees = 30.0;
+  double maxMatchScale = 1.5;
   // cos of the largest angle between the stroke tangent at an on end (pointing into the stroke)
   // and the view-projected outward surface normal there for "t ≈ n" (cos 25°).
   double normalAlignment = 0.906;
@@ -68,7 +73,7 @@ struct ContourMatch {
 
 // What the classifier saw at one input sample.
 struct StrokeSample {
-  bool on = false;               // the sample's ray hits the base geometry
+  bool on = false;                // the sample's ray hits the base geometry
   std::optional<scene::Hit> hit;  // the first hit (refined), when on
 };
 

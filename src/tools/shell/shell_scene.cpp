@@ -1,0 +1,121 @@
+#include "skein/tools/shell/shell_scene.h"
+
+#include "skein/cache/derived_cache.h"
+
+#include <array>
+#include <cstdio>
+#include <functional>
+#include <string>
+
+namespace skein::tools::shell {
+namespace {
+
+// A key naming the camera exactly (hex floats), so that contour runs of one view never stand
+// in for another's.
+std::string cameraKey(const view::Camera& c) {
+  std::string key;
+  const auto add = [&key](double v) {
+    std::array<char, 32> buf{};
+    std::snprintf(buf.data(), buf.size(), "%a,", v);
+    key += buf.data();
+  };
+  for (int i = 0; i < 3; ++i) {
+    add(c.eye[i]);
+    add(c.target[i]);
+    add(c.up[i]);
+  }
+  add(c.projection == view::Projection::Perspective ? c.fovYDeg : -c.orthoHeight);
+  add(c.width);
+  add(c.height);
+  return key;
+}
+
+// The mean distance of the points to the base geometry (0 when it is empty).
+double meanDistance(const Polyline3& points, const scene::RayScene& base) {
+  if (points.empty() || base.objectCount() == 0) {
+    return 0.0;
+  }
+  double sum = 0.0;
+  for (const Vec3& p : points) {
+    if (const auto closest = base.closestPoint(p)) {
+      sum += closest->distance;
+    }
+  }
+  return sum / static_cast<double>(points.size());
+}
+
+}  // namespace
+
+std::vector<Polyline3> visibleContourRuns(const std::vector<Polyline3>& contours,
+                                          const view::Camera& camera, const scene::RayScene& base,
+                                          double tolerance) {
+  if (!(tolerance > 0.0)) {
+    tolerance = 1e-3 * base.bounds().diagonal();
+  }
+  std::vector<Polyline3> runs;
+  for (const Polyline3& contour : contours) {
+    Polyline3 run;
+    const auto flush = [&runs, &run] {
+      if (run.size() >= 2) {
+        runs.push_back(run);
+      }
+      run.clear();
+    };
+    for (const Vec3& p : contour) {
+      bool visible = camera.viewDepth(p) > 0.0;
+      if (visible) {
+        const Vec3 pixel = camera.project(p);
+        const geometry::Ray ray = camera.rayThroughPixel(pixel.head<2>());
+        const double t = (p - ray.origin).dot(ray.direction);
+        const auto hit = base.firstHit(ray, t - tolerance);
+        visible = !hit.has_value();
+      }
+      if (visible) {
+        run.push_back(p);
+      } else {
+        flush();
+      }
+    }
+    flush();
+  }
+  return runs;
+}
+
+ShellScene shellScene(const ToolContext& context, const std::string& baseLayer) {
+  const document::Document& doc = context.document;
+  const std::vector<std::string> layers = cache::layersUpTo(doc, baseLayer);
+  ShellScene out;
+  out.camera = context.camera;
+  const scene::RayScene& base = context.cache.layerScene(doc, cache::LayerSceneSpec{baseLayer});
+  out.base = &base;
+
+  const std::vector<Polyline3>& contours =
+      context.cache.occludingContours(doc, baseLayer, context.camera);
+  const std::function<std::vector<Polyline3>()> visible = [&contours, &context, &base] {
+    return visibleContourRuns(contours, context.camera, base);
+  };
+  out.contours = context.cache.require<std::vector<Polyline3>>(
+      "shell.visible_contours:" + baseLayer + ":" + cameraKey(context.camera),
+      cache::Dependencies{layers, true, false, {}}, visible);
+
+  const std::function<std::vector<FeatureCurve>()> features = [&doc, &layers, &base] {
+    std::vector<FeatureCurve> list;
+    for (const std::string& name : layers) {
+      for (const document::Curve& curve : doc.layer(name).curves) {
+        FeatureCurve f{curve.id, curve.points, 0.0};
+        if (const auto* height = curve.data.get<double>("shell.height")) {
+          f.height = *height;
+        } else {
+          f.height = meanDistance(curve.points, base);
+        }
+        list.push_back(std::move(f));
+      }
+    }
+    return list;
+  };
+  out.features = context.cache.require<std::vector<FeatureCurve>>(
+      "shell.features:" + baseLayer, cache::Dependencies{layers, false, true, {}}, features);
+  return out;
+}
+
+}  // namespace skein::tools::shell
