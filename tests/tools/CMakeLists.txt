@@ -22,3 +22,7 @@ target_link_libraries(generate_gesture_corpus PRIVATE skein_core)
 # The virtual sketchbook (pages of curves) through the session.
 skein_add_test(test_sketchbook
   SOURCES sketchbook/test_sketchbook.cpp gestures/gesture_corpus.cpp)
+
+# SecondSkin (issue 8): stroke classification against a labelled suite, and 3D inference.
+skein_add_test(test_shell
+  SOURCES shell/test_stroke_classifier.cpp)

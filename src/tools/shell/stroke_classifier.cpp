@@ -193,8 +193,8 @@ class Classifier {
     double meanCurvature = 0.0;
   };
 
-  Part classifyPart(std::size_t first, std::size_t last) const;
-  std::optional<ContourMatch> matchPart(const Polyline2& stroke) const;
+  Part classifyPart(std::size_t first, std::size_t last, bool whole) const;
+  std::optional<ContourMatch> matchPart(const Polyline2& stroke, bool whole) const;
   std::optional<ContourMatch> matchCurve(const ViewCurve& curve, const Polyline2& stroke,
                                          const Polyline2& strokeSamples, double strokeLength,
                                          double delta) const;
@@ -266,10 +266,12 @@ std::optional<ContourMatch> Classifier::matchCurve(const ViewCurve& curve, const
   return best;
 }
 
-std::optional<ContourMatch> Classifier::matchPart(const Polyline2& stroke) const {
+std::optional<ContourMatch> Classifier::matchPart(const Polyline2& stroke, bool whole) const {
   const std::vector<double> arc = geometry::cumulativeArcLength(stroke);
   const double length = arc.back();
-  if (!(length > 0.0)) {
+  const double minLength =
+      (whole ? options_.minMatchFraction : options_.minPartMatchFraction) * scene_.camera.width;
+  if (!(length > 0.0) || length < minLength) {
     return std::nullopt;
   }
   const auto wanted = static_cast<std::size_t>(std::lround(length * options_.matchSamplesPerPixel));
@@ -319,7 +321,7 @@ bool Classifier::normalAligned(std::size_t end, const Polyline2& part, bool atSt
   return t.normalized().dot(n2.normalized()) >= options_.normalAlignment;
 }
 
-Classifier::Part Classifier::classifyPart(std::size_t first, std::size_t last) const {
+Classifier::Part Classifier::classifyPart(std::size_t first, std::size_t last, bool whole) const {
   Part part;
   part.first = first;
   part.last = last;
@@ -337,7 +339,7 @@ Classifier::Part Classifier::classifyPart(std::size_t first, std::size_t last) c
                                                       : CurveType::ShellProjection;
   };
   // 1. Shape matching.
-  if (auto m = matchPart(stroke)) {
+  if (auto m = matchPart(stroke, whole)) {
     part.type = CurveType::ShellContour;
     part.match = std::move(m);
     return part;
@@ -470,21 +472,27 @@ Classification Classifier::run() {
   curves_ = viewCurves(scene_);
 
   std::vector<Part> parts;
-  const Part whole = classifyPart(0, pixels_.size() - 1);
+  const Part whole = classifyPart(0, pixels_.size() - 1, true);
   if (whole.match) {
     parts.push_back(whole);  // shape matching comes first, for the stroke as a whole
   } else {
     std::size_t start = 0;
     for (const std::size_t cut : cuts()) {
-      parts.push_back(classifyPart(start, cut));
+      parts.push_back(classifyPart(start, cut, false));
       start = cut;
     }
-    parts.push_back(classifyPart(start, pixels_.size() - 1));
+    parts.push_back(classifyPart(start, pixels_.size() - 1, false));
   }
   // Join parts that are too short or of the same reading as a neighbour; every join
   // re-classifies the union, and the number of parts falls each time, so this ends.
   const double minLength = options_.minPieceFraction * arc_.back();
-  const auto sameReading = [](const Part& a, const Part& b) {
+  const auto surfaceLike = [](CurveType t) {
+    return t == CurveType::ShellProjection || t == CurveType::TangentPlane;
+  };
+  const auto sameReading = [&surfaceLike](const Part& a, const Part& b) {
+    if (surfaceLike(a.type) && surfaceLike(b.type)) {
+      return true;
+    }
     if (a.type != b.type || a.match.has_value() != b.match.has_value()) {
       return false;
     }
@@ -520,7 +528,8 @@ Classification Classifier::run() {
       }
     }
     if (join < parts.size()) {
-      const Part merged = classifyPart(parts[join].first, parts[join + 1].last);
+      const bool all = join == 0 && parts.size() == 2;
+      const Part merged = classifyPart(parts[join].first, parts[join + 1].last, all);
       parts[join] = merged;
       parts.erase(parts.begin() + static_cast<std::ptrdiff_t>(join) + 1);
       changed = true;

@@ -8,9 +8,12 @@
 //     the stroke tangent at every on end aligns with the view-projected surface normal there,
 //     else shell projection / tangent plane;
 //  3. straightness: mean Menger curvature < ρ → tangent plane, else shell projection.
-// A stroke is cut at inflections and points of high curvature into parts that are classified on
-// their own; adjacent parts of the same type (and match) are joined again, so a piece boundary
-// is always a change of type.
+// Shape matching is tried on the whole stroke first (a match makes it one matched shell contour).
+// Otherwise the stroke is cut at inflections and points of high curvature into parts that are
+// classified on their own; adjacent parts of the same reading are joined again (the same type
+// and match, or shell projection next to tangent plane: the paper's interchangeable pair, decided
+// by the straightness of their union), as are parts shorter than minPieceFraction, so a piece
+// boundary is always a change of type.
 
 #include "skein/document/document.h"
 #include "skein/geometry/bspline.h"
@@ -33,7 +36,7 @@ struct ClassifierOptions {
   // resampled every `curvatureSpacing` px (so that pen jitter does not count). 0.025 / px = a
   // mean radius of curvature of 40 px.
   double straightness = 0.025;
-  double curvatureSpacing = 8.0;      // px between the samples the curvature is measured on
+  double curvatureSpacing = 12.0;     // px between the samples the curvature is measured on
   double matchSamplesPerPixel = 0.5;  // S/2 equispaced samples, S = stroke arc length in px
   std::size_t minMatchSamples = 8;    // never fewer samples than this when matching
   std::size_t maxMatchSamples = 512;  // nor more
@@ -42,6 +45,12 @@ struct ClassifierOptions {
   // way (else a stroke across a contour would match a tiny segment of it).
   double maxMatchRotationDegrees = 30.0;
   double maxMatchScale = 1.5;
+  // Shape is not judged on strokes (pieces) shorter than this fraction of w (= δmid by default):
+  // a short piece resembles any contour near it.
+  double minMatchFraction = 1.0 / 25;
+  // The same for a part of a stroke cut at inflections or corners (w/10 by default): the parts of
+  // a wavy stroke are short arcs that resemble any nearby contour.
+  double minPartMatchFraction = 1.0 / 10;
   // cos of the largest angle between the stroke tangent at an on end (pointing into the stroke)
   // and the view-projected outward surface normal there for "t ≈ n" (cos 25°).
   double normalAlignment = 0.906;
@@ -52,7 +61,7 @@ struct ClassifierOptions {
   // Cutting into parts: a point of high curvature turns by at least this many degrees within
   // `cornerWindow` px of arc length; an inflection separates arcs that each turn by at least
   // `inflectionDegrees`.
-  double cornerDegrees = 55.0;
+  double cornerDegrees = 70.0;
   double cornerWindow = 24.0;  // px
   double inflectionDegrees = 20.0;
   // Parts shorter than this fraction of the stroke's arc length join a neighbour.
