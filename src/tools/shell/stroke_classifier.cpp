@@ -200,6 +200,7 @@ class Classifier {
                                          double delta) const;
   bool normalAligned(std::size_t end, const Polyline2& part, bool atStart) const;
   std::vector<std::size_t> cuts() const;
+  double refineCorner(double s, double step) const;
   std::size_t indexAt(double s) const;
 
   const Polyline2& pixels_;
@@ -368,6 +369,30 @@ Classifier::Part Classifier::classifyPart(std::size_t first, std::size_t last, b
   return part;
 }
 
+// The arc length, within `step` of s, of the input sample where the stroke turns most (the
+// angle between the chords to the points `step` before and after it).
+double Classifier::refineCorner(double s, double step) const {
+  double best = s;
+  double bestTurn = -1.0;
+  for (std::size_t i = 0; i < pixels_.size(); ++i) {
+    if (std::abs(arc_[i] - s) > step) {
+      continue;
+    }
+    const Vec2 before = pixels_[i] - geometry::pointAtArcLength(pixels_, arc_, arc_[i] - step);
+    const Vec2 after = geometry::pointAtArcLength(pixels_, arc_, arc_[i] + step) - pixels_[i];
+    if (!(before.norm() > 0.0) || !(after.norm() > 0.0)) {
+      continue;
+    }
+    const double turn =
+        std::abs(std::atan2(before.x() * after.y() - before.y() * after.x(), before.dot(after)));
+    if (turn > bestTurn) {
+      bestTurn = turn;
+      best = arc_[i];
+    }
+  }
+  return best;
+}
+
 std::vector<std::size_t> Classifier::cuts() const {
   const double length = arc_.back();
   const double spacing = std::max(options_.curvatureSpacing, 1e-6);
@@ -409,7 +434,7 @@ std::vector<std::size_t> Classifier::cuts() const {
       isMax = windowed[j] < windowed[k] || (windowed[j] == windowed[k] && j >= k);
     }
     if (isMax) {
-      cutArc.push_back(static_cast<double>(k) * step);
+      cutArc.push_back(refineCorner(static_cast<double>(k) * step, step));
     }
   }
   // Inflections: between consecutive arcs of opposite turning that each turn by at least

@@ -22,7 +22,6 @@
 #include <cmath>
 #include <cstdint>
 #include <functional>
-#include <iostream>
 #include <limits>
 #include <memory>
 #include <numbers>
@@ -92,16 +91,6 @@ inline std::unique_ptr<BaseModel> makeModel(const std::string& name,
   model->shell.camera = camera;
   model->shell.base = &model->rays;
   model->shell.contours = visibleContourRuns(contours, camera, model->rays);
-  std::size_t all = 0;
-  std::size_t seen = 0;
-  for (const Polyline3& c : contours) {
-    all += c.size();
-  }
-  for (const Polyline3& c : model->shell.contours) {
-    seen += c.size();
-  }
-  std::cout << name << ": " << contours.size() << " contours, " << all << " points; "
-            << model->shell.contours.size() << " visible runs, " << seen << " points\n";
   return model;
 }
 

@@ -12,6 +12,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <iomanip>
@@ -407,5 +408,349 @@ TEST(StrokeClassifier, LabelledSuiteAgreesWithTheViewer) {
   EXPECT_GE(rate, 0.95);
 }
 
+// How far p is from the silhouette circle of the unit sphere at the origin seen from `eye`:
+// |p| = 1 and p . e = 1 / |eye| with e = eye / |eye| (the tangent cone's circle of contact). A
+// mesh contour follows edges, so it zigzags about the circle by up to a ring's spacing (the
+// sphere of resolution 96 has 48 rings: pi / 48 ~ 0.065).
+constexpr double kRing = 0.07;
+double silhouetteError(const Vec3& p, const Vec3& eye) {
+  const double d = eye.norm();
+  return std::max(std::abs(p.norm() - 1.0), std::abs(p.dot(eye / d) - 1.0 / d));
+}
+
+Polyline2 straightPixels(const Vec2& a, const Vec2& b, double spacing = 2.5) {
+  const auto n = static_cast<std::size_t>(std::ceil((b - a).norm() / spacing)) + 1;
+  Polyline2 out;
+  for (std::size_t i = 0; i < n; ++i) {
+    out.push_back(a + (b - a) * (static_cast<double>(i) / static_cast<double>(n - 1)));
+  }
+  return out;
+}
+
+Polyline2 rotatedAboutMiddle(const Polyline2& s, double degrees) {
+  const Vec2 mid = s[s.size() / 2];
+  const double a = degrees * kPi / 180.0;
+  Polyline2 out;
+  for (const Vec2& p : s) {
+    const Vec2 d = p - mid;
+    out.push_back(mid + Vec2(std::cos(a) * d.x() - std::sin(a) * d.y(),
+                             std::sin(a) * d.x() + std::cos(a) * d.y()));
+  }
+  return out;
+}
+
+TEST(StrokeClassifier, OffsetSilhouetteMatchesTheSegmentBetweenTheNearestContourPoints) {
+  const auto m = sphereModel();
+  Jitter rng(1);
+  const Polyline2 stroke =
+      penStroke(m->camera, offsetContour(*m, pixelOf(m->camera, Vec3(1, 0, 0)), 120, 0.05), rng);
+  const Classification c = classifyStroke(stroke, m->shell);
+  ASSERT_EQ(c.pieces.size(), 1U);
+  const StrokePiece& p = c.pieces.front();
+  EXPECT_EQ(p.type, CurveType::ShellContour);
+  ASSERT_TRUE(p.match.has_value());
+  EXPECT_FALSE(p.match->feature);
+  EXPECT_EQ(p.first, 0U);
+  EXPECT_EQ(p.last, stroke.size() - 1);
+  ASSERT_GE(p.match->segment.size(), 2U);
+  // The segment lies on the sphere's (mesh) silhouette and runs
+  // from beside the stroke's start to beside its end (the offset is 0.05 units ~ 11 px).
+  for (const Vec3& q : p.match->segment) {
+    EXPECT_LT(silhouetteError(q, m->camera.eye), kRing);
+  }
+  EXPECT_LT((pixelOf(m->camera, p.match->segment.front()) - stroke.front()).norm(), 16.0);
+  EXPECT_LT((pixelOf(m->camera, p.match->segment.back()) - stroke.back()).norm(), 16.0);
+  EXPECT_LT(p.match->midpointDistance, 1280.0 / 25);
+  EXPECT_LE(p.match->meanDistance, 1280.0 / 160);
+  EXPECT_FALSE(p.startOn);
+  EXPECT_FALSE(p.endOn);
+}
+
+TEST(StrokeClassifier, ShapeMatchingThresholds) {
+  const auto m = sphereModel();
+  Jitter rng(2);
+  const Vec2 anchor = pixelOf(m->camera, Vec3(1, 0, 0));
+  // About 224 px per unit at the silhouette: 0.13 -> ~29 px off (< δmid = 51.2 px), 0.3 -> ~67.
+  const Polyline2 near = penStroke(m->camera, offsetContour(*m, anchor, 120, 0.13), rng);
+  const Polyline2 far = penStroke(m->camera, offsetContour(*m, anchor, 120, 0.3), rng);
+  const Classification cn = classifyStroke(near, m->shell);
+  const Classification cf = classifyStroke(far, m->shell);
+  ASSERT_EQ(cn.pieces.size(), 1U);
+  EXPECT_TRUE(cn.pieces.front().match.has_value());
+  ASSERT_EQ(cf.pieces.size(), 1U);
+  EXPECT_FALSE(cf.pieces.front().match.has_value());
+  EXPECT_EQ(cf.pieces.front().type, CurveType::ShellContour);  // all off: unmatched contour
+  // The near stroke turned by 60 degrees about its middle no longer matches (little or no global
+  // rotation).
+  const Polyline2 turned = rotatedAboutMiddle(near, 60.0);
+  for (const StrokePiece& p : classifyStroke(turned, m->shell).pieces) {
+    EXPECT_FALSE(p.match.has_value());
+  }
+  // A wiggle along the contour fails the mean distance test (δavg = 8 px) though its midpoint
+  // is close: the offset silhouette plus a 20 px sine across it.
+  Polyline2 wiggly = near;
+  const std::vector<double> arc = geometry::cumulativeArcLength(wiggly);
+  for (std::size_t i = 1; i + 1 < wiggly.size(); ++i) {
+    const Vec2 d = (near[i + 1] - near[i - 1]).normalized();
+    wiggly[i] += 20.0 * std::sin(2 * kPi * 3 * arc[i] / arc.back()) * Vec2(-d.y(), d.x());
+  }
+  for (const StrokePiece& p : classifyStroke(wiggly, m->shell).pieces) {
+    EXPECT_FALSE(p.match.has_value());
+  }
+}
+
+// A flat scene for hand-made contours: camera at z = 5 looking at the origin, no geometry.
+struct FlatScene {
+  scene::RayScene empty;
+  ShellScene shell;
+  FlatScene() {
+    shell.camera =
+        view::Camera::lookAt(Vec3(0, 0, 5), Vec3::Zero(), Vec3::UnitY(), 40.0, 1280, 800);
+    shell.base = &empty;
+  }
+  Polyline3 line(double y) const { return {Vec3(-1, y, 0), Vec3(0, y, 0), Vec3(1, y, 0)}; }
+  Polyline2 strokeAt(double y) const {
+    return straightPixels(pixelOf(shell.camera, Vec3(-0.6, y, 0)),
+                          pixelOf(shell.camera, Vec3(0.6, y, 0)));
+  }
+};
+
+TEST(StrokeClassifier, LowestMidpointDistanceWins) {
+  FlatScene f;
+  f.shell.contours = {f.line(0.0), f.line(0.15)};  // 0.15 units ~ 33 px apart
+  const Classification a = classifyStroke(f.strokeAt(0.04), f.shell);
+  ASSERT_EQ(a.pieces.size(), 1U);
+  ASSERT_TRUE(a.pieces.front().match.has_value());
+  EXPECT_EQ(a.pieces.front().match->index, 0U);
+  const Classification b = classifyStroke(f.strokeAt(0.11), f.shell);
+  ASSERT_TRUE(b.pieces.front().match.has_value());
+  EXPECT_EQ(b.pieces.front().match->index, 1U);
+  // The midpoint distance is the distance between the lines: 0.04 units at depth 5.
+  const double px = 0.04 / f.shell.camera.pixelSizeAt(5.0);
+  EXPECT_NEAR(a.pieces.front().match->midpointDistance, px, 0.5);
+  // A feature curve nearer than both contours wins, and names itself.
+  f.shell.features = {FeatureCurve{"c7", f.line(0.05), 0.2}};
+  const Classification c = classifyStroke(f.strokeAt(0.045), f.shell);
+  ASSERT_TRUE(c.pieces.front().match.has_value());
+  EXPECT_TRUE(c.pieces.front().match->feature);
+  EXPECT_EQ(c.pieces.front().match->index, 0U);
+  EXPECT_EQ(c.pieces.front().match->featureId, "c7");
+  // The segment runs from the stroke's start to its end: reversed for a reversed stroke.
+  Polyline2 reversed = f.strokeAt(0.045);
+  std::reverse(reversed.begin(), reversed.end());
+  const Classification r = classifyStroke(reversed, f.shell);
+  ASSERT_TRUE(r.pieces.front().match.has_value());
+  EXPECT_NEAR(r.pieces.front().match->segment.front().x(), 0.6, 1e-6);
+  EXPECT_NEAR(r.pieces.front().match->segment.back().x(), -0.6, 1e-6);
+}
+
+TEST(StrokeClassifier, SamplesAreOnWhereTheirRaysHitTheBase) {
+  const auto m = sphereModel();
+  const Vec2 c = pixelOf(m->camera, Vec3::Zero());
+  const Polyline2 stroke = straightPixels(c + Vec2(-400, 37), c + Vec2(400, 37));
+  const Classification cl = classifyStroke(stroke, m->shell);
+  ASSERT_EQ(cl.samples.size(), stroke.size());
+  int checked = 0;
+  for (std::size_t i = 0; i < stroke.size(); ++i) {
+    // The ray meets the unit sphere when its distance to the centre is below 1.
+    const geometry::Ray ray = m->camera.rayThroughPixel(stroke[i]);
+    const Vec3 toCentre = -ray.origin;
+    const double miss = (toCentre - toCentre.dot(ray.direction) * ray.direction).norm();
+    if (std::abs(miss - 1.0) < 3e-3) {
+      continue;  // within the tessellation's reach of the rim
+    }
+    EXPECT_EQ(cl.samples[i].on, miss < 1.0) << i;
+    EXPECT_EQ(cl.samples[i].hit.has_value(), cl.samples[i].on);
+    if (cl.samples[i].hit) {
+      EXPECT_NEAR(cl.samples[i].hit->point.norm(), 1.0, 2e-3);  // inside the sphere by the facets
+    }
+    ++checked;
+  }
+  EXPECT_GT(checked, 300);
+  // Both ends off but not all: a surface curve, straight -> tangent plane.
+  ASSERT_EQ(cl.pieces.size(), 1U);
+  EXPECT_EQ(cl.pieces.front().type, CurveType::TangentPlane);
+  EXPECT_FALSE(cl.pieces.front().startOn);
+  EXPECT_FALSE(cl.pieces.front().endOn);
+}
+
+TEST(StrokeClassifier, NormalPlaneNeedsTheTangentAlongTheProjectedNormal) {
+  const auto m = sphereModel();
+  const Vec3 p = dir(0.55, 0.55, 0.63);
+  const auto s = surfaceAt(*m, pixelOf(m->camera, p));
+  ASSERT_TRUE(s.has_value());
+  const Vec2 start = pixelOf(m->camera, s->point);
+  const Vec2 n2 = (pixelOf(m->camera, s->point + 0.01 * s->normal) - start).normalized();
+  const auto rotated = [](const Vec2& v, double deg) {
+    const double a = deg * kPi / 180.0;
+    return Vec2(std::cos(a) * v.x() - std::sin(a) * v.y(),
+                std::sin(a) * v.x() + std::cos(a) * v.y());
+  };
+  const auto typeOf = [&](const Vec2& d) {
+    const Classification c = classifyStroke(straightPixels(start, start + 250.0 * d), m->shell);
+    EXPECT_EQ(c.pieces.size(), 1U);
+    EXPECT_TRUE(c.pieces.front().startOn);
+    EXPECT_FALSE(c.pieces.front().endOn);
+    return c.pieces.front().type;
+  };
+  EXPECT_EQ(typeOf(n2), CurveType::NormalPlane);
+  EXPECT_EQ(typeOf(rotated(n2, 15)), CurveType::NormalPlane);  // within 25 degrees
+  EXPECT_EQ(typeOf(rotated(n2, -15)), CurveType::NormalPlane);
+  EXPECT_NE(typeOf(rotated(n2, 40)), CurveType::NormalPlane);
+  // Along the surface (perpendicular to the normal's image) it is a tangent plane curve.
+  const Classification along =
+      classifyStroke(straightPixels(start, start + 120.0 * rotated(n2, 90)), m->shell);
+  ASSERT_EQ(along.pieces.size(), 1U);
+  EXPECT_TRUE(along.pieces.front().startOn);
+  EXPECT_EQ(along.pieces.front().type, CurveType::TangentPlane);
+}
+
+TEST(StrokeClassifier, StraightnessThresholdIsAMeanRadiusOf40Pixels) {
+  // A big plane facing the eye: every sample is on, the normal points at the eye (no 2D
+  // direction), so straightness alone decides.
+  auto board =
+      makeModel("board", {mesh::plane({20.0, Vec3::Zero(), Vec3::UnitZ(), 4})},
+                view::Camera::lookAt(Vec3(0, 0, 5), Vec3::Zero(), Vec3::UnitY(), 40.0, 1280, 800));
+  const Vec2 c(640, 400);
+  const auto arc = [&c](double r) {
+    Polyline2 out;
+    for (int i = 0; i <= 200; ++i) {
+      const double a = kPi * i / 200.0;
+      out.push_back(c + r * Vec2(std::cos(a), -std::sin(a)));
+    }
+    return out;
+  };
+  for (const double r : {25.0, 30.0, 60.0, 120.0}) {
+    const Classification cl = classifyStroke(arc(r), board->shell);
+    ASSERT_EQ(cl.pieces.size(), 1U) << r;
+    // Menger curvature of points on a circle is exactly 1 / r.
+    EXPECT_NEAR(cl.pieces.front().meanCurvature, 1.0 / r, 0.02 / r) << r;
+    EXPECT_EQ(cl.pieces.front().type,
+              r < 40.0 ? CurveType::ShellProjection : CurveType::TangentPlane)
+        << r;
+  }
+  const Classification line = classifyStroke(straightPixels(c, c + Vec2(200, 50)), board->shell);
+  EXPECT_EQ(line.pieces.front().type, CurveType::TangentPlane);
+  EXPECT_NEAR(line.pieces.front().meanCurvature, 0.0, 1e-9);
+}
+
+TEST(StrokeClassifier, SplitsAtACornerBetweenParts) {
+  // A straight line along the sphere's upper front, then a sharp turn up along the normal: a
+  // tangent plane piece and a normal plane piece meeting at the corner.
+  const auto m = sphereModel();
+  const Vec2 c = pixelOf(m->camera, Vec3::Zero());
+  const Vec2 corner = c + Vec2(0, -150);
+  const auto s = surfaceAt(*m, corner);
+  ASSERT_TRUE(s.has_value());
+  const Vec2 n2 = (pixelOf(m->camera, s->point + 0.01 * s->normal) - corner).normalized();
+  Polyline2 stroke = straightPixels(c + Vec2(-130, -150), corner);
+  const std::size_t cornerIndex = stroke.size() - 1;
+  const Polyline2 up = straightPixels(corner, corner + 220.0 * n2);
+  stroke.insert(stroke.end(), up.begin() + 1, up.end());
+  const Classification cl = classifyStroke(stroke, m->shell);
+  ASSERT_EQ(cl.pieces.size(), 2U);
+  EXPECT_EQ(cl.pieces[0].type, CurveType::TangentPlane);
+  EXPECT_EQ(cl.pieces[1].type, CurveType::NormalPlane);
+  EXPECT_EQ(cl.pieces[0].first, 0U);
+  EXPECT_EQ(cl.pieces[0].last, cl.pieces[1].first);
+  EXPECT_EQ(cl.pieces[1].last, stroke.size() - 1);
+  EXPECT_NEAR(static_cast<double>(cl.pieces[0].last), static_cast<double>(cornerIndex), 3.0);
+  EXPECT_TRUE(cl.pieces[0].startOn);
+  EXPECT_TRUE(cl.pieces[1].startOn);
+  EXPECT_FALSE(cl.pieces[1].endOn);
+}
+
+TEST(StrokeClassifier, BadInputIsAnInputError) {
+  const auto m = sphereModel();
+  const Polyline2 ok = straightPixels(Vec2(100, 100), Vec2(300, 120));
+  EXPECT_THROW(classifyStroke({Vec2(100, 100)}, m->shell), InputError);
+  EXPECT_THROW(classifyStroke({}, m->shell), InputError);
+  EXPECT_THROW(classifyStroke({Vec2(5, 5), Vec2(5, 5), Vec2(5, 5)}, m->shell), InputError);
+  EXPECT_THROW(classifyStroke({Vec2(5, 5), Vec2(std::nan(""), 5)}, m->shell), InputError);
+  EXPECT_THROW(classifyStroke({Vec2(5, 5), Vec2(INFINITY, 5)}, m->shell), InputError);
+  ShellScene noBase = m->shell;
+  noBase.base = nullptr;
+  EXPECT_THROW(classifyStroke(ok, noBase), InputError);
+  ShellScene badCamera = m->shell;
+  badCamera.camera.width = 0;
+  EXPECT_THROW(classifyStroke(ok, badCamera), InputError);
+  ClassifierOptions badOptions;
+  badOptions.curvatureSpacing = 0.0;
+  EXPECT_THROW(classifyStroke(ok, m->shell, badOptions), InputError);
+  try {
+    classifyStroke({Vec2(1, 2)}, m->shell);
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("two distinct points"), std::string::npos) << e.what();
+  }
+}
+
+TEST(StrokeClassifier, EmptySceneReadsEveryStrokeAsAShellContour) {
+  FlatScene f;
+  const Classification c = classifyStroke(straightPixels(Vec2(100, 100), Vec2(900, 500)), f.shell);
+  ASSERT_EQ(c.pieces.size(), 1U);
+  EXPECT_EQ(c.pieces.front().type, CurveType::ShellContour);
+  EXPECT_FALSE(c.pieces.front().match.has_value());
+  for (const StrokeSample& s : c.samples) {
+    EXPECT_FALSE(s.on);
+  }
+  // Two samples are enough.
+  EXPECT_EQ(classifyStroke({Vec2(10, 10), Vec2(20, 10)}, f.shell).pieces.size(), 1U);
+}
+
+TEST(ShellScene, FeaturesAreTheCurvesUpToTheBaseLayerWithTheirHeights) {
+  TwoLayer t;
+  document::Curve plain;  // no "shell.height": its height is its distance to the sphere
+  plain.id = t.doc.allocateId(document::ItemKind::Curve);
+  for (int i = 0; i <= 50; ++i) {
+    plain.points.push_back(1.2 * dir(std::cos(0.03 * i), 0.2, std::sin(0.03 * i)));
+  }
+  t.doc.layer("armour").curves.push_back(plain);
+  const ShellScene s = t.scene();
+  EXPECT_EQ(s.camera, t.camera);
+  ASSERT_NE(s.base, nullptr);
+  EXPECT_EQ(s.base->objectCount(), 1U);
+  ASSERT_EQ(s.features.size(), 2U);
+  EXPECT_EQ(s.features[0].id, t.doc.layer("armour").curves[0].id);
+  EXPECT_EQ(s.features[0].height, 0.08);
+  EXPECT_EQ(s.features[1].id, plain.id);
+  EXPECT_NEAR(s.features[1].height, 0.2, 2e-3);  // the mesh lies within 5e-4 inside the sphere
+  // The contours: the sphere's silhouette, all of it visible.
+  ASSERT_EQ(s.contours.size(), 1U);
+  for (const Vec3& p : s.contours.front()) {
+    EXPECT_LT(silhouetteError(p, t.camera.eye), kRing);
+  }
+  // Asked again: from the cache.
+  const std::size_t reused = t.cache.stats().reused;
+  const ShellScene again = t.scene();
+  EXPECT_GT(t.cache.stats().reused, reused);
+  EXPECT_EQ(again.contours, s.contours);
+  const ToolContext context{t.doc, t.rays, t.camera, t.cache};
+  EXPECT_THROW((void)shellScene(context, "nowhere"), InputError);
+}
+
+TEST(ShellScene, HiddenContourPointsAreLeftOut) {
+  // A small sphere behind a big one, half hidden: no kept contour point of the small one lies
+  // behind the big one (analytic ray test), and some of it is kept.
+  const Vec3 back(0.9, 0.3, -2.0);
+  auto m = makeModel("two spheres",
+                     {mesh::sphere({1.0, Vec3::Zero(), 96}), mesh::sphere({0.6, back, 96})},
+                     testCamera(Vec3(0.3, 0.1, -0.5), 6.0));
+  std::size_t kept = 0;
+  for (const Polyline3& run : m->shell.contours) {
+    for (const Vec3& p : run) {
+      if ((p - back).norm() > 0.61) {
+        continue;  // a point of the big sphere
+      }
+      ++kept;
+      // The segment from the eye to p must not pass within 0.999 of the big sphere's centre.
+      const Vec3 e = m->camera.eye;
+      const Vec3 d = (p - e).normalized();
+      const double t = std::clamp(-e.dot(d), 0.0, (p - e).norm());
+      EXPECT_GT((e + t * d).norm(), 0.999) << p.transpose();
+    }
+  }
+  EXPECT_GT(kept, 20U);
+  EXPECT_GE(m->shell.contours.size(), 2U);
+}
 }  // namespace
 }  // namespace skein::tools::shell
