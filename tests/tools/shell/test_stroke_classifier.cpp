@@ -508,7 +508,7 @@ struct FlatScene {
         view::Camera::lookAt(Vec3(0, 0, 5), Vec3::Zero(), Vec3::UnitY(), 40.0, 1280, 800);
     shell.base = &empty;
   }
-  Polyline3 line(double y) const { return {Vec3(-1, y, 0), Vec3(0, y, 0), Vec3(1, y, 0)}; }
+  static Polyline3 line(double y) { return {Vec3(-1, y, 0), Vec3(0, y, 0), Vec3(1, y, 0)}; }
   Polyline2 strokeAt(double y) const {
     return straightPixels(pixelOf(shell.camera, Vec3(-0.6, y, 0)),
                           pixelOf(shell.camera, Vec3(0.6, y, 0)));
