@@ -52,8 +52,22 @@ std::vector<Polyline3> visibleContourRuns(const std::vector<Polyline3>& contours
   if (!(tolerance > 0.0)) {
     tolerance = 1e-3 * base.bounds().diagonal();
   }
+  const auto visible = [&camera, &base, tolerance](const Vec3& p) {
+    if (!(camera.viewDepth(p) > 0.0)) {
+      return false;
+    }
+    const geometry::Ray ray = camera.rayThroughPixel(camera.project(p).head<2>());
+    const double t = (p - ray.origin).dot(ray.direction);
+    return !base.firstHit(ray, t - tolerance).has_value();
+  };
   std::vector<Polyline3> runs;
   for (const Polyline3& contour : contours) {
+    const std::size_t firstRun = runs.size();
+    std::vector<bool> seen;
+    seen.reserve(contour.size());
+    for (const Vec3& p : contour) {
+      seen.push_back(visible(p));
+    }
     Polyline3 run;
     const auto flush = [&runs, &run] {
       if (run.size() >= 2) {
@@ -61,20 +75,21 @@ std::vector<Polyline3> visibleContourRuns(const std::vector<Polyline3>& contours
       }
       run.clear();
     };
-    for (const Vec3& p : contour) {
-      bool visible = camera.viewDepth(p) > 0.0;
-      if (visible) {
-        const Vec3 pixel = camera.project(p);
-        const geometry::Ray ray = camera.rayThroughPixel(pixel.head<2>());
-        const double t = (p - ray.origin).dot(ray.direction);
-        const auto hit = base.firstHit(ray, t - tolerance);
-        visible = !hit.has_value();
-      }
-      if (visible) {
-        run.push_back(p);
+    for (std::size_t i = 0; i < contour.size(); ++i) {
+      if (seen[i]) {
+        run.push_back(contour[i]);
       } else {
         flush();
       }
+    }
+    // A closed loop hidden somewhere but seen across its seam: the last run continues into the
+    // first one.
+    const bool closed = contour.size() > 2 && contour.front() == contour.back();
+    if (closed && seen.front() && !run.empty() && runs.size() > firstRun) {
+      const Polyline3& head = runs[firstRun];
+      run.insert(run.end(), head.begin() + 1, head.end());
+      runs[firstRun] = std::move(run);
+      run.clear();
     }
     flush();
   }
@@ -102,7 +117,7 @@ ShellScene shellScene(const ToolContext& context, const std::string& baseLayer) 
     std::vector<FeatureCurve> list;
     for (const std::string& name : layers) {
       for (const document::Curve& curve : doc.layer(name).curves) {
-        FeatureCurve f{curve.id, curve.points, 0.0};
+        FeatureCurve f{curve.id, curve.points, curve.closed, 0.0};
         if (const auto* height = curve.data.get<double>("shell.height")) {
           f.height = *height;
         } else {

@@ -43,8 +43,11 @@ struct CurvePoint {
 std::vector<ViewCurve> viewCurves(const ShellScene& scene) {
   std::vector<ViewCurve> out;
   const view::Camera& camera = scene.camera;
-  const auto addCurve = [&out, &camera](const Polyline3& points, bool feature, std::size_t index,
-                                        const document::Id& id) {
+  const auto addCurve = [&out, &camera](Polyline3 points, bool feature, std::size_t index,
+                                        const document::Id& id, bool loop) {
+    if (loop && points.size() > 2 && points.front() != points.back()) {
+      points.push_back(points.front());  // a closed document curve, closed as a polyline
+    }
     const bool closed = points.size() > 3 && (points.front() - points.back()).norm() <= 1e-12;
     ViewCurve run{feature, index, id, {}, {}, {}, false};
     const auto flush = [&out, &run, closed](bool whole) {
@@ -71,10 +74,10 @@ std::vector<ViewCurve> viewCurves(const ShellScene& scene) {
     flush(whole);
   };
   for (std::size_t i = 0; i < scene.contours.size(); ++i) {
-    addCurve(scene.contours[i], false, i, document::Id{});
+    addCurve(scene.contours[i], false, i, document::Id{}, false);
   }
   for (std::size_t i = 0; i < scene.features.size(); ++i) {
-    addCurve(scene.features[i].points, true, i, scene.features[i].id);
+    addCurve(scene.features[i].points, true, i, scene.features[i].id, scene.features[i].closed);
   }
   return out;
 }

@@ -529,7 +529,7 @@ TEST(StrokeClassifier, LowestMidpointDistanceWins) {
   const double px = 0.04 / f.shell.camera.pixelSizeAt(5.0);
   EXPECT_NEAR(a.pieces.front().match->midpointDistance, px, 0.5);
   // A feature curve nearer than both contours wins, and names itself.
-  f.shell.features = {FeatureCurve{"c7", FlatScene::line(0.05), 0.2}};
+  f.shell.features = {FeatureCurve{"c7", FlatScene::line(0.05), false, 0.2}};
   const Classification c = classifyStroke(f.strokeAt(0.045), f.shell);
   ASSERT_TRUE(c.pieces.front().match.has_value());
   EXPECT_TRUE(c.pieces.front().match->feature);
@@ -726,6 +726,33 @@ TEST(ShellScene, FeaturesAreTheCurvesUpToTheBaseLayerWithTheirHeights) {
   EXPECT_EQ(again.contours, s.contours);
   const ToolContext context{t.doc, t.rays, t.camera, t.cache};
   EXPECT_THROW((void)shellScene(context, "nowhere"), InputError);
+}
+
+TEST(ShellScene, AClosedContourSeenAcrossItsSeamIsOneRun) {
+  // A circle of radius 1 in z = 0 starting (and ending) at +x, seen from z = 5; a small sphere
+  // in front of its leftmost point hides a stretch there.
+  const view::Camera camera =
+      view::Camera::lookAt(Vec3(0, 0, 5), Vec3::Zero(), Vec3::UnitY(), 40.0, 1280, 800);
+  Polyline3 circle;
+  for (int i = 0; i <= 64; ++i) {
+    circle.push_back(Vec3(std::cos(2 * kPi * i / 64), std::sin(2 * kPi * i / 64), 0));
+  }
+  circle.back() = circle.front();
+  scene::RayScene blocker;
+  blocker.add(
+      std::make_shared<const mesh::TriangleMesh>(mesh::sphere({0.3, Vec3(-0.85, 0, 1.0), 32})));
+  const std::vector<Polyline3> runs = visibleContourRuns({circle}, camera, blocker);
+  ASSERT_EQ(runs.size(), 1U);
+  // It starts after the hidden stretch and ends before it, through the seam at +x.
+  EXPECT_LT(runs.front().front().x(), 0.0);
+  EXPECT_LT(runs.front().back().x(), 0.0);
+  EXPECT_GT(runs.front().size(), 40U);
+  EXPECT_LT(runs.front().size(), 64U);
+  // Nothing in the way: the loop stays whole and closed.
+  const scene::RayScene nothing;
+  const std::vector<Polyline3> whole = visibleContourRuns({circle}, camera, nothing);
+  ASSERT_EQ(whole.size(), 1U);
+  EXPECT_EQ(whole.front(), circle);
 }
 
 TEST(ShellScene, HiddenContourPointsAreLeftOut) {

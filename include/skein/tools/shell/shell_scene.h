@@ -19,6 +19,7 @@ namespace skein::tools::shell {
 struct FeatureCurve {
   document::Id id;
   Polyline3 points;     // world space, as in the document
+  bool closed = false;  // the curve is a loop (document::Curve::closed)
   double height = 0.0;  // world units above the base geometry (curve data "shell.height" when
                         // present, else the mean distance of its points to `ShellScene::base`)
 };
@@ -45,7 +46,9 @@ ShellScene shellScene(const ToolContext& context, const std::string& baseLayer);
 
 // The visible runs of `contours` seen by `camera`: a contour point is visible when the first
 // hit of `base` along the ray from the eye to it is no nearer than the point less `tolerance`
-// world units (0 = 1e-3 of base's bounding-box diagonal). Runs of fewer than two points go.
+// world units (0 = 1e-3 of base's bounding-box diagonal). Runs of fewer than two points go. A
+// closed contour (first point repeated at the end) seen whole stays closed; one hidden in places
+// but seen across its seam gives one run through the seam.
 std::vector<Polyline3> visibleContourRuns(const std::vector<Polyline3>& contours,
                                           const view::Camera& camera, const scene::RayScene& base,
                                           double tolerance = 0.0);
