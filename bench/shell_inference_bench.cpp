@@ -22,7 +22,7 @@ using tools::shell::CurveType;
 
 constexpr int kSamples = 200;
 
-// The shared fixture: a unit sphere of 100,172 triangles (resolution 316) and a camera.
+// The shared fixture: a unit sphere of 99,224 triangles (resolution 316) and a camera.
 struct ShellFixture {
   mesh::TriangleMesh sphere = mesh::sphere({1.0, Vec3::Zero(), 316});
   scene::RayScene rays;
