@@ -163,9 +163,7 @@ class Context {
   // The distance of p to the base geometry.
   double distanceTo(const Vec3& p) const { return distance_(p); }
   // The exact distance for a sequence of nearby points (see TrackedDistance).
-  TrackedDistance trackedDistance() const {
-    return TrackedDistance(base_, kInfinity, 1e-6 * diagonal_);
-  }
+  TrackedDistance trackedDistance() const { return {base_, kInfinity, 1e-6 * diagonal_}; }
 
   // S_i and d_i: the point of ray i nearest the base geometry (B_i with d_i = 0 when it hits).
   RayClosest closestOnRay(std::size_t i) {

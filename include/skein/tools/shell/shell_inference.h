@@ -92,8 +92,8 @@ bool isFit(const InferredCurve& curve, const view::Camera& camera,
 // The fittest planar reading of `pixels` (Sec. 3.3): candidates are the minimum-skew view plane
 // through `first` and `last` (when given and apart) and the three XYZ planes through each; a fit
 // candidate beats an unfit one, then one through both ends, then the least foreshortened
-// (largest z_min / z_max). Type PlanarFallback, fellBack true, heights from scene's base layer. Throws
-// InputError when no candidate plane meets every pixel's ray in front of the camera.
+// (largest z_min / z_max). Type PlanarFallback, fellBack true, heights from scene's base layer.
+// Throws InputError when no candidate plane meets every pixel's ray in front of the camera.
 InferredCurve fittestPlanarCurve(const geometry::Polyline2& pixels, const Vec3& first,
                                  const std::optional<Vec3>& last, const ShellScene& scene,
                                  const InferenceOptions& options = {});
