@@ -55,6 +55,8 @@ skein_area(geometry
           geometry/local_displacement.cpp geometry/curve_end_pull.cpp
           geometry/coons_patch.cpp
           geometry/loop_corners.cpp
+          geometry/menger_curvature.cpp geometry/similarity_fit.cpp
+          geometry/min_skew_plane.cpp
   DEPENDS base)
 skein_area(view
   SOURCES view/camera.cpp view/framing.cpp view/navigation.cpp view/epipolar_geometry.cpp
@@ -90,6 +92,9 @@ skein_area(tools
           tools/methods3d/crossing_snap.cpp
           # SecondSkin: layered sketching (tools/shell)
           tools/shell/curve_type.cpp
+          tools/shell/shell_scene.cpp
+          tools/shell/stroke_classifier.cpp
+          tools/shell/shell_inference.cpp
           # SecondSkin: loops, patches and volumes (tools/solid)
           tools/solid/curve_graph.cpp
           tools/solid/swept_volume.cpp

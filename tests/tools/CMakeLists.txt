@@ -33,3 +33,6 @@ skein_add_test(test_skip
 # SecondSkin's loops, patches and volumes (issue 9): curve graph, make_patch, make_volume.
 skein_add_test(test_solid SOURCES solid/test_curve_graph.cpp solid/test_solid_tool.cpp
           solid/test_extrude_tool.cpp)
+# SecondSkin (issue 8): stroke classification against a labelled suite, and 3D inference.
+skein_add_test(test_shell
+  SOURCES shell/test_stroke_classifier.cpp shell/test_shell_inference.cpp)
