@@ -117,7 +117,7 @@ ShellScene shellScene(const ToolContext& context, const std::string& baseLayer) 
     std::vector<FeatureCurve> list;
     for (const std::string& name : layers) {
       for (const document::Curve& curve : doc.layer(name).curves) {
-        FeatureCurve f{curve.id, curve.points, curve.closed, 0.0};
+        FeatureCurve f{curve.id, curve.points, 0.0, curve.closed};
         if (const auto* height = curve.data.get<double>("shell.height")) {
           f.height = *height;
         } else {

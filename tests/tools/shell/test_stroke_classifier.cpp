@@ -529,7 +529,7 @@ TEST(StrokeClassifier, LowestMidpointDistanceWins) {
   const double px = 0.04 / f.shell.camera.pixelSizeAt(5.0);
   EXPECT_NEAR(a.pieces.front().match->midpointDistance, px, 0.5);
   // A feature curve nearer than both contours wins, and names itself.
-  f.shell.features = {FeatureCurve{"c7", FlatScene::line(0.05), false, 0.2}};
+  f.shell.features = {FeatureCurve{"c7", FlatScene::line(0.05), 0.2, false}};
   const Classification c = classifyStroke(f.strokeAt(0.045), f.shell);
   ASSERT_TRUE(c.pieces.front().match.has_value());
   EXPECT_TRUE(c.pieces.front().match->feature);

@@ -19,9 +19,9 @@ namespace skein::tools::shell {
 struct FeatureCurve {
   document::Id id;
   Polyline3 points;     // world space, as in the document
-  bool closed = false;  // the curve is a loop (document::Curve::closed)
   double height = 0.0;  // world units above the base geometry (curve data "shell.height" when
                         // present, else the mean distance of its points to `ShellScene::base`)
+  bool closed = false;  // the curve is a loop (document::Curve::closed)
 };
 
 // Everything a stroke is classified and inferred against. Plain data; `base` is borrowed.
