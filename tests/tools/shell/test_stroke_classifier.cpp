@@ -697,6 +697,58 @@ TEST(StrokeClassifier, EmptySceneReadsEveryStrokeAsAShellContour) {
   EXPECT_EQ(classifyStroke({Vec2(10, 10), Vec2(20, 10)}, f.shell).pieces.size(), 1U);
 }
 
+TEST(StrokeClassifier, ScribblesAreDeterministicAndCoveredByPieces) {
+  // Random scribbles, zigzags with repeated samples and a long spiral over the character: every
+  // classification is the same twice, its pieces cover the stroke in order, and matches carry a
+  // segment.
+  const auto m = characterModel();
+  Jitter rng(99);
+  std::vector<Polyline2> strokes;
+  for (int k = 0; k < 12; ++k) {
+    Polyline2 s;
+    Vec2 p(640 + rng.next(300), 400 + rng.next(300));
+    const int n = 20 + static_cast<int>(std::abs(rng.next(200)));
+    for (int i = 0; i < n; ++i) {
+      s.push_back(p);
+      if (i % 7 == 3) {
+        s.push_back(p);  // a repeated sample
+      }
+      p += Vec2(rng.next(15), rng.next(15));
+    }
+    strokes.push_back(s);
+  }
+  Polyline2 spiral;
+  for (int i = 0; i < 4000; ++i) {
+    const double a = 0.01 * i;
+    spiral.push_back(Vec2(640, 400) + (10 + 0.08 * i) * Vec2(std::cos(a), std::sin(a)));
+  }
+  strokes.push_back(spiral);
+  for (const Polyline2& s : strokes) {
+    const Classification a = classifyStroke(s, m->shell);
+    const Classification b = classifyStroke(s, m->shell);
+    ASSERT_EQ(a.samples.size(), s.size());
+    ASSERT_FALSE(a.pieces.empty());
+    EXPECT_EQ(a.pieces.front().first, 0U);
+    EXPECT_EQ(a.pieces.back().last, s.size() - 1);
+    ASSERT_EQ(a.pieces.size(), b.pieces.size());
+    for (std::size_t i = 0; i < a.pieces.size(); ++i) {
+      EXPECT_LT(a.pieces[i].first, a.pieces[i].last);
+      if (i > 0) {
+        EXPECT_EQ(a.pieces[i].first, a.pieces[i - 1].last);
+        EXPECT_NE(a.pieces[i].type, a.pieces[i - 1].type);
+      }
+      EXPECT_EQ(a.pieces[i].type, b.pieces[i].type);
+      EXPECT_EQ(a.pieces[i].first, b.pieces[i].first);
+      EXPECT_EQ(a.pieces[i].meanCurvature, b.pieces[i].meanCurvature);
+      EXPECT_EQ(a.pieces[i].startOn, a.samples[a.pieces[i].first].on);
+      if (a.pieces[i].match) {
+        EXPECT_EQ(a.pieces[i].type, CurveType::ShellContour);
+        EXPECT_GE(a.pieces[i].match->segment.size(), 2U);
+      }
+    }
+  }
+}
+
 TEST(ShellScene, FeaturesAreTheCurvesUpToTheBaseLayerWithTheirHeights) {
   TwoLayer t;
   document::Curve plain;  // no "shell.height": its height is its distance to the sphere
