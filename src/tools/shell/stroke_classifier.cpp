@@ -517,8 +517,24 @@ Classification Classifier::run() {
   const auto surfaceLike = [](CurveType t) {
     return t == CurveType::ShellProjection || t == CurveType::TangentPlane;
   };
-  const auto sameReading = [&surfaceLike](const Part& a, const Part& b) {
+  const auto allOff = [this](const Part& p) {
+    for (std::size_t i = p.first; i <= p.last; ++i) {
+      if (out_.samples[i].on) {
+        return false;
+      }
+    }
+    return true;
+  };
+  const auto sameReading = [&surfaceLike, &allOff](const Part& a, const Part& b) {
     if (surfaceLike(a.type) && surfaceLike(b.type)) {
+      return true;
+    }
+    // A normal plane curve leaves the surface: its continuation in the air is part of it.
+    const auto offTail = [&allOff](const Part& normal, const Part& other) {
+      return normal.type == CurveType::NormalPlane && other.type == CurveType::ShellContour &&
+             !other.match && allOff(other);
+    };
+    if (offTail(a, b) || offTail(b, a)) {
       return true;
     }
     if (a.type != b.type || a.match.has_value() != b.match.has_value()) {

@@ -11,9 +11,10 @@
 // Shape matching is tried on the whole stroke first (a match makes it one matched shell contour).
 // Otherwise the stroke is cut at inflections and points of high curvature into parts that are
 // classified on their own; adjacent parts of the same reading are joined again (the same type
-// and match, or shell projection next to tangent plane: the paper's interchangeable pair, decided
-// by the straightness of their union), as are parts shorter than minPieceFraction, so a piece
-// boundary is always a change of type.
+// and match; shell projection next to tangent plane, the paper's interchangeable pair, decided
+// by the straightness of their union; a normal plane part and an unmatched all-off part after
+// it, the curve's continuation in the air), as are parts shorter than minPieceFraction; the
+// union is classified again. Pieces that remain next to each other differ in type.
 
 #include "skein/document/document.h"
 #include "skein/geometry/bspline.h"
