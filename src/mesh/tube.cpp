@@ -76,8 +76,8 @@ TriangleMesh tube(const Polyline3& centerline, const TubeOptions& options) {
     const Vec3 b = tangents[i].cross(normals[i]);
     for (std::size_t k = 0; k < sides; ++k) {
       const double a = 2.0 * std::numbers::pi * static_cast<double>(k) / static_cast<double>(sides);
-      out.vertices.push_back(pts[i] +
-                             options.radius * (std::cos(a) * normals[i] + std::sin(a) * b));
+      out.vertices.emplace_back(pts[i] +
+                                options.radius * (std::cos(a) * normals[i] + std::sin(a) * b));
     }
   }
   const auto index = [&](std::size_t ring, std::size_t k) {

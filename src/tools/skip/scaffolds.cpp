@@ -217,7 +217,7 @@ document::Edit removeTransient(const ToolContext& context, const json::JsonReade
     return edit;
   }
   if (!args.has("at")) {
-    throw InputError("remove_transient: expected \"id\" or \"at\", found neither");
+    throw InputError("remove_transient: expected an id or a pixel (at), found neither");
   }
   const std::vector<const document::Volume*> extra = scaffolds(context.document);
   if (extra.empty()) {

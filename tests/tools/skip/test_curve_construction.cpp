@@ -89,7 +89,7 @@ NoisyPath noisyPath(const view::Camera& camera, double r, int n, double turn, do
   for (std::size_t i = 0; i < out.truth.size(); ++i) {
     const Vec3 dir = (out.truth[i] - camera.eye).normalized();
     const double push = (i % 2 == 0 ? 1.0 : -1.0) * noise;
-    out.input.points.push_back(out.truth[i] + push * dir);
+    out.input.points.emplace_back(out.truth[i] + push * dir);
     out.input.heights.push_back(r - kRadius);
   }
   return out;
@@ -142,7 +142,7 @@ TEST(CurveConstruction, HeightTermPullsTowardsTheHeight) {
   for (int i = 0; i < 40; ++i) {
     const Vec3 p(-1.5 + 3.0 * i / 39.0, 0.2, 1.3);
     input.points.push_back(p);
-    input.pixels.push_back(camera.project(p).head<2>());
+    input.pixels.emplace_back(camera.project(p).head<2>());
     input.heights.push_back(0.45);
   }
   SmoothingOptions options;

@@ -234,7 +234,7 @@ TEST(SkipTool, TransientsSteerTheCurveAndLeaveNoTraceWhenRemoved) {
   std::vector<Vec2> pixels;
   for (int i = 0; i <= 60; ++i) {
     const Vec3 p(-1.8 + 3.6 * i / 60.0, 1.35, 0.0);
-    pixels.push_back(camera.project(p).head<2>());
+    pixels.emplace_back(camera.project(p).head<2>());
   }
   session::Session plain = sessionOn(sphereScene(), camera);
   plain.apply(strokeThrough(pixels, "skip", nlohmann::json::object()));
