@@ -111,6 +111,59 @@ TEST(SkipTool, TiltedCircleAboutASphereWrapsBehindIt) {
   EXPECT_EQ(record->alternatives.size(), 2U);
 }
 
+TEST(SkipTool, HelixAroundACylinderAlternatesInFrontAndBehind) {
+  // Ground truth: a helix of radius 0.7 about a cylinder of radius 0.5 (axis y, height 4), 2.5
+  // turns over y in [-1.5, 1.5], seen from +z: its projection is a sine wave that passes over the
+  // cylinder in front and behind in turn, and reaches 0.2 from it at the sides (the height).
+  const view::Camera camera = orthoCamera();
+  session::SceneSpec scene;
+  scene.layers.push_back({"base",
+                          {{"builtin:cylinder",
+                            {{"radius", 0.5}, {"height", 4.0}, {"resolution", 96}},
+                            Mat4::Identity()}}});
+  session::Session s = sessionOn(scene, camera);
+  const auto helix = [](int n, double t0, double t1) {
+    Polyline3 out;
+    for (int i = 0; i < n; ++i) {
+      const double t = t0 + (t1 - t0) * i / (n - 1);  // turns
+      out.emplace_back(0.7 * std::cos(2.0 * kPi * t), -1.5 + 3.0 * t / 2.5,
+                       0.7 * std::sin(2.0 * kPi * t));
+    }
+    return out;
+  };
+  const Polyline3 truth = helix(6000, 0.0, 2.5);
+  s.apply(strokeThrough(skein::testing::projectAll(camera, helix(500, 0.0, 2.5)), "skip",
+                        nlohmann::json::object()));
+  s.document().validate();
+  const document::Curve& curve = lastCurve(s);
+  const auto* record = curve.data.get<SkipCurveRecord>("skip.inference");
+  ASSERT_NE(record, nullptr);
+  EXPECT_EQ(record->alternatives.size(), 5U);  // 5 passes over the cylinder
+  // Where it passes over the cylinder (|x| < 0.3) it is in front or behind as the helix is.
+  int passes = 0;
+  for (const Vec3& p : curve.points) {
+    const double t = (p.y() + 1.5) / 3.0 * 2.5;
+    if (std::abs(p.x()) < 0.3) {
+      EXPECT_GT(p.z() * std::sin(2.0 * kPi * t), 0.0) << "t " << t;
+      ++passes;
+    }
+  }
+  EXPECT_GT(passes, 20);
+  // Within 2 % of the cylinder's size (its height, 4) away from the stroke's extrapolated ends
+  // (the first and last quarter turn); measured 0.036, 3.6 % of its diameter, where the off parts
+  // at the sides interpolate depth linearly (Sec. 5.2) instead of following the helix's arc.
+  Polyline3 interior;
+  for (const Vec3& p : curve.points) {
+    const double t = (p.y() + 1.5) / 3.0 * 2.5;
+    if (t > 0.25 && t < 2.25) {
+      interior.push_back(p);
+    }
+  }
+  EXPECT_GT(interior.size(), curve.points.size() / 2);
+  EXPECT_LT(farthest(interior, truth), 0.02 * 4.0);
+  EXPECT_LT(farthest(interior, truth), 0.05);  // and within 5 % of its diameter
+}
+
 TEST(SkipTool, SkipDepthMovesASegmentToTheOtherSideAndBack) {
   const view::Camera camera = orthoCamera();
   session::Session s = sessionOn(sphereScene(), camera);
