@@ -105,7 +105,7 @@ int runReplay(const ReplayArgs& args) {
   const auto s = replayAndWarn(args.session);
   // Everything is computed before anything is written: a failure leaves no partial output.
   std::vector<std::pair<std::filesystem::path, std::string>> outputs;
-  outputs.emplace_back(args.out, io::modelToJson(s->document(), s->timings()).dump(1) + "\n");
+  outputs.emplace_back(args.out, io::modelToJson(*s).dump(1) + "\n");
   if (args.exportObj) {
     outputs.emplace_back(*args.exportObj, io::objText(s->document()));
   }

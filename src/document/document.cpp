@@ -102,7 +102,7 @@ Layer& Document::addLayer(const std::string& name) {
   if (hasLayer(name)) {
     throw InputError("layer name: '" + name + "' is already used");
   }
-  layers.push_back(Layer{name, {}, {}, {}, {}});
+  layers.push_back(Layer{name, {}, {}, {}, {}, true, false});
   return layers.back();
 }
 

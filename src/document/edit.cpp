@@ -236,6 +236,17 @@ std::vector<Id> itemReferences(const Item& item) {
   return out;
 }
 
+namespace {
+
+// Moves the layer at index `from` to index `to`, keeping the order of the others.
+void moveLayer(Document& doc, std::size_t from, std::size_t to) {
+  Layer moved = std::move(doc.layers[from]);
+  doc.layers.erase(doc.layers.begin() + static_cast<std::ptrdiff_t>(from));
+  doc.layers.insert(doc.layers.begin() + static_cast<std::ptrdiff_t>(to), std::move(moved));
+}
+
+}  // namespace
+
 AppliedEdit applyEdit(Document& doc, const Edit& edit) {
   // Check everything first so that a bad edit leaves the document untouched.
   std::set<std::string> newLayers;
@@ -287,10 +298,29 @@ AppliedEdit applyEdit(Document& doc, const Edit& edit) {
     }
   }
   checkReferences(doc, edit, removing);
+  const std::size_t layerCount = doc.layers.size() + edit.addedLayers.size();
+  for (const LayerChange& change : edit.layerChanges) {
+    layerExists(change.layer);
+    if (change.moveTo && *change.moveTo >= layerCount) {
+      throw InputError("edit: cannot move layer '" + change.layer + "' to index " +
+                       std::to_string(*change.moveTo) + "; expected an index below " +
+                       std::to_string(layerCount));
+    }
+  }
 
-  AppliedEdit applied{edit, {}, {}, {}, {}};
+  AppliedEdit applied{edit, {}, {}, {}, {}, {}};
   for (const std::string& name : edit.addedLayers) {
     doc.addLayer(name);
+  }
+  for (const LayerChange& change : edit.layerChanges) {
+    const std::size_t at = doc.layerIndex(change.layer);
+    Layer& l = doc.layers[at];
+    applied.oldLayers.push_back({change.layer, l.visible, l.locked, at});
+    l.visible = change.visible.value_or(l.visible);
+    l.locked = change.locked.value_or(l.locked);
+    if (change.moveTo && *change.moveTo != at) {
+      moveLayer(doc, at, *change.moveTo);
+    }
   }
   for (const Item& r : edit.replacements) {
     PlacedItem old = itemAt(std::as_const(doc), locate(doc, itemId(r)).value());
@@ -332,6 +362,15 @@ void revertEdit(Document& doc, const AppliedEdit& applied) {
   }
   for (auto it = applied.replaced.rbegin(); it != applied.replaced.rend(); ++it) {
     putAt(doc, *it);
+  }
+  for (auto it = applied.oldLayers.rbegin(); it != applied.oldLayers.rend(); ++it) {
+    const std::size_t at = doc.layerIndex(it->layer);
+    Layer& l = doc.layers[at];
+    l.visible = it->visible.value_or(l.visible);
+    l.locked = it->locked.value_or(l.locked);
+    if (it->moveTo && *it->moveTo != at) {
+      moveLayer(doc, at, *it->moveTo);
+    }
   }
   for (auto it = applied.edit.addedLayers.rbegin(); it != applied.edit.addedLayers.rend(); ++it) {
     if (doc.layers.empty() || doc.layers.back().name != *it) {

@@ -79,11 +79,15 @@ nlohmann::json modelToJson(const document::Document& doc) {
     }
   }
   nlohmann::json layers = nlohmann::json::array();
+  nlohmann::json layerStates = nlohmann::json::array();
   for (const document::Layer& layer : doc.layers) {
     layers.push_back(layer.name);
+    layerStates.push_back(
+        {{"name", layer.name}, {"visible", layer.visible}, {"locked", layer.locked}});
   }
   return {{"skein_model", 1},
           {"layers", layers},
+          {"layer_states", layerStates},
           {"curves", curves},
           {"surfaces", surfaces},
           {"volumes", volumes},
@@ -111,6 +115,13 @@ nlohmann::json modelToJson(const document::Document& doc,
     events.push_back(std::move(entry));
   }
   j["events"] = events;
+  return j;
+}
+
+nlohmann::json modelToJson(const session::Session& session) {
+  nlohmann::json j = modelToJson(session.document(), session.timings());
+  j["drawing_layer"] = session.drawingLayer();
+  j["base_layer"] = session.baseLayer();
   return j;
 }
 

@@ -152,6 +152,13 @@ int JsonReader::integer() const {
   return static_cast<int>(v);
 }
 
+bool JsonReader::boolean() const {
+  if (!value_->is_boolean()) {
+    fail("true or false");
+  }
+  return value_->get<bool>();
+}
+
 std::string JsonReader::string() const {
   if (!value_->is_string()) {
     fail("a string");

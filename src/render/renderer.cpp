@@ -447,6 +447,9 @@ void Renderer::draw(const document::Document& doc, const view::Camera& camera,
   const std::unordered_set<document::Id> hidden(overlay.hiddenItems.begin(),
                                                 overlay.hiddenItems.end());
   for (const document::Layer& layer : doc.layers) {
+    if (!layer.visible) {
+      continue;  // a hidden layer is not drawn
+    }
     if (style.showMeshes) {
       for (const document::SceneMesh& sceneMesh : layer.meshes) {
         if (sceneMesh.mesh) {

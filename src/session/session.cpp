@@ -5,6 +5,7 @@
 #include "skein/session/mesh_source.h"
 #include "skein/tools/ink/ink_service.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <set>
@@ -84,7 +85,7 @@ const tools::Preview& LiveStroke::preview() const {
 
 tools::ToolContext Session::toolContext(const view::Camera& camera,
                                         std::optional<double> atMs) const {
-  return tools::ToolContext{document_, *rayScene_, camera, cache_, atMs};
+  return tools::ToolContext{document_, *rayScene_, camera, cache_, atMs, baseLayer()};
 }
 
 void Session::checkTime(const Event& event) const {
@@ -161,14 +162,16 @@ std::unique_ptr<LiveStroke> Session::beginStroke(const StrokeEvent& header,
   live->event_.stroke.points.clear();
   live->event_.toolVersion = tool->version();
   if (live->event_.layer.empty()) {
-    live->event_.layer = activeLayer_;
+    live->event_.layer = drawingLayer();
   }
   document_.layer(live->event_.layer);  // throws for an unknown layer
+  requireUnlocked(live->event_.layer);
   if (!live->event_.parsed) {
     live->event_.parsed = tools::parseToolOptions(*tool, header.options);
   }
   live->camera_ = std::make_unique<view::Camera>(camera);
-  const tools::ToolContext context = toolContext(*live->camera_, header.atMs);
+  tools::ToolContext context = toolContext(*live->camera_, header.atMs);
+  context.baseLayer = baseLayerFor(live->event_.layer);
   if (const std::optional<std::string> why = tool->poll(context)) {
     throw InputError("tool '" + header.tool + "' cannot be used now: " + *why);
   }
@@ -189,9 +192,10 @@ void Session::applyStroke(const StrokeEvent& e, EventTiming& timing, LiveStroke*
   } catch (const InputError& err) {
     throw withContext("tool", err);
   }
-  const std::string& layer = e.layer.empty() ? activeLayer_ : e.layer;
+  const std::string layer = e.layer.empty() ? drawingLayer() : e.layer;
   try {
     document_.layer(layer);
+    requireUnlocked(layer);
   } catch (const InputError& err) {
     throw withContext("layer", err);
   }
@@ -204,7 +208,8 @@ void Session::applyStroke(const StrokeEvent& e, EventTiming& timing, LiveStroke*
   if (!options) {
     options = tools::parseToolOptions(*tool, e.options);
   }
-  const tools::ToolContext context = toolContext(camera_, e.atMs);
+  tools::ToolContext context = toolContext(camera_, e.atMs);
+  context.baseLayer = baseLayerFor(layer);
   if (const std::optional<std::string> why = tool->poll(context)) {
     throw InputError("tool '" + e.tool + "' cannot be used now: " + *why);
   }
@@ -230,7 +235,9 @@ void Session::applyStroke(const StrokeEvent& e, EventTiming& timing, LiveStroke*
   if (settled) {
     try {
       timing = EventTiming{timing.index};
-      edit = tool->apply(toolContext(camera_, e.atMs),
+      tools::ToolContext settledContext = toolContext(camera_, e.atMs);
+      settledContext.baseLayer = context.baseLayer;
+      edit = tool->apply(settledContext,
                          tools::ToolRequest{e.stroke, *options, layer, &timing.outcome},
                          timing.stages);
       timing.outcome.detail =
@@ -286,7 +293,11 @@ void Session::invalidate(const document::AppliedEdit& applied) {
           .insert(p.layer);
     }
   }
-  change.layerList = !applied.edit.addedLayers.empty();
+  // Added or moved layers change which layers are below which.
+  change.layerList =
+      !applied.edit.addedLayers.empty() ||
+      std::ranges::any_of(applied.edit.layerChanges,
+                          [](const document::LayerChange& c) { return c.moveTo.has_value(); });
   cache_.invalidate(change);
 }
 
@@ -412,6 +423,101 @@ void Session::unsettle(const Settled& settled) {
   document_.restoreIdCounters(settled.counters);
 }
 
+const std::string& Session::drawingLayer() const {
+  // An undone add_layer may have taken the layer away: then strokes go to the top layer.
+  return document_.hasLayer(activeLayer_) ? activeLayer_ : document_.layers.back().name;
+}
+
+std::string Session::baseLayerFor(const std::string& drawingLayer) const {
+  if (!baseLayer_.empty() && document_.hasLayer(baseLayer_)) {
+    return baseLayer_;
+  }
+  if (!document_.hasLayer(drawingLayer)) {
+    return drawingLayer;
+  }
+  const std::size_t i = document_.layerIndex(drawingLayer);
+  return document_.layers[i == 0 ? 0 : i - 1].name;
+}
+
+void Session::requireUnlocked(const std::string& layer) const {
+  if (document_.layer(layer).locked) {
+    throw InputError("layer '" + layer +
+                     "' is locked; unlock it (set_layer_locked) or draw on another layer");
+  }
+}
+
+bool Session::applyLayerCommand(const CommandEvent& e, const json::JsonReader& args) {
+  auto only = [&args, &e](const std::vector<std::string>& names) {
+    args.requireKnownKeys(names, "command '" + e.name + "'", "argument");
+  };
+  // The existing layer args["layer"] names.
+  auto namedLayer = [&args, this]() {
+    const std::string name = args["layer"].string();
+    try {
+      document_.layer(name);
+    } catch (const InputError& err) {
+      throw withContext(args["layer"].path(), err);
+    }
+    return name;
+  };
+  auto commitLayerEdit = [&args, this](document::Edit edit) {
+    try {
+      commit(std::move(edit));
+    } catch (const InputError& err) {
+      throw withContext(args.path(), err);
+    }
+  };
+  if (e.name == "set_layer" || e.name == "set_drawing_layer") {
+    only({"layer"});
+    activeLayer_ = namedLayer();
+  } else if (e.name == "set_base_layer") {
+    // No layer (or "") goes back to the default: the layer below the drawing layer.
+    only({"layer"});
+    baseLayer_ = args.has("layer") && !args["layer"].string().empty() ? namedLayer() : "";
+  } else if (e.name == "add_layer") {
+    only({"layer"});
+    document::Edit edit;
+    edit.label = "add layer";
+    edit.addedLayers.push_back(args["layer"].string());
+    try {
+      commit(std::move(edit));
+    } catch (const InputError& err) {
+      throw withContext(args["layer"].path(), err);
+    }
+  } else if (e.name == "move_layer") {
+    only({"layer", "index"});
+    const std::string name = namedLayer();
+    const int index = args["index"].integer();
+    if (index < 0 || static_cast<std::size_t>(index) >= document_.layers.size()) {
+      throw InputError(args["index"].path() + ": expected a layer index from 0 (bottom) to " +
+                       std::to_string(document_.layers.size() - 1) + ", found " +
+                       args["index"].value().dump());
+    }
+    document::Edit edit;
+    edit.label = "move layer";
+    edit.layerChanges.push_back(
+        {name, std::nullopt, std::nullopt, static_cast<std::size_t>(index)});
+    commitLayerEdit(std::move(edit));
+  } else if (e.name == "set_layer_visible") {
+    only({"layer", "visible"});
+    const std::string name = namedLayer();
+    document::Edit edit;
+    edit.label = args["visible"].boolean() ? "show layer" : "hide layer";
+    edit.layerChanges.push_back({name, args["visible"].boolean(), std::nullopt, std::nullopt});
+    commitLayerEdit(std::move(edit));
+  } else if (e.name == "set_layer_locked") {
+    only({"layer", "locked"});
+    const std::string name = namedLayer();
+    document::Edit edit;
+    edit.label = args["locked"].boolean() ? "lock layer" : "unlock layer";
+    edit.layerChanges.push_back({name, std::nullopt, args["locked"].boolean(), std::nullopt});
+    commitLayerEdit(std::move(edit));
+  } else {
+    return false;
+  }
+  return true;
+}
+
 void Session::applyCommand(const CommandEvent& e) {
   const json::JsonReader args(e.args, "args");
   args.requireObject();
@@ -450,9 +556,15 @@ void Session::applyCommand(const CommandEvent& e) {
       ids.fail("at least one id");
     }
     for (std::size_t i = 0; i < named.size(); ++i) {
-      if (document_.layerOf(named[i]) == nullptr) {
+      const document::Layer* in = document_.layerOf(named[i]);
+      if (in == nullptr) {
         throw InputError(ids.at(i).path() + ": no curve, surface or volume with id '" + named[i] +
                          "'");
+      }
+      try {
+        requireUnlocked(in->name);
+      } catch (const InputError& err) {
+        throw withContext(ids.at(i).path(), err);
       }
     }
     document::Edit edit;
@@ -466,25 +578,7 @@ void Session::applyCommand(const CommandEvent& e) {
     } catch (const InputError& err) {
       throw withContext("ids", err);
     }
-  } else if (e.name == "set_layer") {
-    only({"layer"});
-    const std::string name = args["layer"].string();
-    try {
-      document_.layer(name);
-    } catch (const InputError& err) {
-      throw withContext(args["layer"].path(), err);
-    }
-    activeLayer_ = name;
-  } else if (e.name == "add_layer") {
-    only({"layer"});
-    document::Edit edit;
-    edit.label = "add layer";
-    edit.addedLayers.push_back(args["layer"].string());
-    try {
-      commit(std::move(edit));
-    } catch (const InputError& err) {
-      throw withContext(args["layer"].path(), err);
-    }
+  } else if (applyLayerCommand(e, args)) {
   } else if (const tools::Tool* owner = tools_->commandOwner(e.name)) {
     for (const tools::CommandSpec& spec : owner->commands()) {
       if (spec.name == e.name) {

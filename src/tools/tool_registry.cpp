@@ -45,8 +45,9 @@ std::shared_ptr<const ToolRegistry> ToolRegistry::builtin() {
 }
 
 const std::vector<std::string>& ToolRegistry::reservedCommands() {
-  static const std::vector<std::string> names = {"undo", "redo", "delete", "set_layer",
-                                                 "add_layer"};
+  static const std::vector<std::string> names = {
+      "undo",      "redo",           "delete",     "set_layer",         "set_drawing_layer",
+      "add_layer", "set_base_layer", "move_layer", "set_layer_visible", "set_layer_locked"};
   return names;
 }
 

@@ -1,3 +1,4 @@
 skein_add_test(test_session SOURCES test_session.cpp test_auto_rotation.cpp test_auto_tumble_events.cpp)
 skein_add_test(test_session_inputs SOURCES test_session_inputs.cpp)
 skein_add_test(test_engine_platform SOURCES test_engine_platform.cpp)
+skein_add_test(test_layers SOURCES test_layers.cpp)

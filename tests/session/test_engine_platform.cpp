@@ -219,7 +219,8 @@ TEST(EnginePlatform, CommandsAreRoutedToTheToolThatDefinesThem) {
 
   const std::string unknown = errorOf(s, CommandEvent{"explode", nlohmann::json::object()});
   EXPECT_NE(unknown.find("unknown command 'explode'; known commands: undo, redo, delete, "
-                         "set_layer, add_layer, pin, raise, lock, patch, spawn"),
+                         "set_layer, set_drawing_layer, add_layer, set_base_layer, move_layer, "
+                         "set_layer_visible, set_layer_locked, pin, raise, lock, patch, spawn"),
             std::string::npos)
       << unknown;
   const std::string badArg = errorOf(s, CommandEvent{"pin", {{"curve", "c1"}, {"colour", 1}}});

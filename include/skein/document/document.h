@@ -97,13 +97,16 @@ struct SceneMesh {
   }
 };
 
-// A layer; its name is unique in the document and is how events and models refer to it.
+// A layer; its name is unique in the document and is how events and models refer to it. Layers
+// are ordered bottom first; a layer's geometry is the base for the layers above it.
 struct Layer {
   std::string name;
   std::vector<SceneMesh> meshes;
   std::vector<Curve> curves;
   std::vector<Surface> surfaces;
   std::vector<Volume> volumes;
+  bool visible = true;  // hidden layers are not drawn (they still count as base geometry)
+  bool locked = false;  // a locked layer refuses strokes and deletions of its items
 
   bool operator==(const Layer&) const = default;
 };

@@ -10,6 +10,7 @@
 
 #include "skein/document/document.h"
 
+#include <optional>
 #include <string>
 #include <variant>
 #include <vector>
@@ -31,6 +32,16 @@ struct StateChange {
   EngineDataPtr value;
 };
 
+// A change of one layer's visibility, lock or position (unset members stay as they are).
+struct LayerChange {
+  std::string layer;                  // an existing (or added in the same edit) layer
+  std::optional<bool> visible;        // drawn or not
+  std::optional<bool> locked;         // refuses strokes or not
+  std::optional<std::size_t> moveTo;  // its new index, bottom = 0, < the layer count
+
+  bool operator==(const LayerChange&) const = default;
+};
+
 struct Edit {
   std::string label;                     // what the user did, for the undo history ("plane stroke")
   std::vector<std::string> addedLayers;  // appended on top, in this order, before the items
@@ -38,21 +49,23 @@ struct Edit {
   std::vector<Item> replacements;        // each replaces the item with its id, where it is
   std::vector<Id> removals;              // ids of curves, surfaces or volumes to remove
   std::vector<StateChange> stateChanges;  // applied in order
+  std::vector<LayerChange> layerChanges;  // after the added layers, before the items, in order
 
   // True when the edit changes nothing.
   bool empty() const {
     return addedLayers.empty() && additions.empty() && replacements.empty() && removals.empty() &&
-           stateChanges.empty();
+           stateChanges.empty() && layerChanges.empty();
   }
 };
 
 // What applyEdit() did, enough to revert it.
 struct AppliedEdit {
   Edit edit;
-  std::vector<PlacedItem> added;      // where each addition went
-  std::vector<PlacedItem> replaced;   // the old values, where they were, in replacement order
-  std::vector<PlacedItem> removed;    // what was removed and from where, in removal order
-  std::vector<StateChange> oldState;  // the previous values of the changed keys, in change order
+  std::vector<PlacedItem> added;       // where each addition went
+  std::vector<PlacedItem> replaced;    // the old values, where they were, in replacement order
+  std::vector<PlacedItem> removed;     // what was removed and from where, in removal order
+  std::vector<StateChange> oldState;   // the previous values of the changed keys, in change order
+  std::vector<LayerChange> oldLayers;  // each changed layer's previous state, in change order
 };
 
 // Applies an edit. Ids in additions must be set (Document::allocateId), unused and distinct; a

@@ -34,6 +34,7 @@ class JsonReader {
 
   double number() const;  // finite
   int integer() const;
+  bool boolean() const;  // true or false
   std::string string() const;
   Vec2 vec2() const;
   Vec3 vec3() const;

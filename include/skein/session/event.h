@@ -44,8 +44,10 @@ struct StrokeEvent {
   }
 };
 
-// A command: the session's own (undo, redo, delete {"ids"}, set_layer {"layer"}, add_layer
-// {"layer"}) or one a tool defines; `args` are its arguments by name.
+// A command: the session's own (undo, redo, delete {"ids"}, set_drawing_layer {"layer"} (alias
+// set_layer), set_base_layer {"layer"?}, add_layer {"layer"}, move_layer {"layer", "index"},
+// set_layer_visible {"layer", "visible"}, set_layer_locked {"layer", "locked"}) or one a tool
+// defines; `args` are its arguments by name.
 struct CommandEvent {
   std::string name;
   nlohmann::json args = nlohmann::json::object();

@@ -69,8 +69,17 @@ class Session {
   // The current camera; hasCamera() is false until the first camera event.
   const view::Camera& camera() const { return camera_; }
   bool hasCamera() const { return hasCamera_; }
-  // The layer strokes go into by default: the last layer until a set_layer command.
-  const std::string& activeLayer() const { return activeLayer_; }
+  // The drawing layer: the layer strokes go into by default; the top layer until a
+  // set_drawing_layer (alias set_layer) command names another one.
+  const std::string& drawingLayer() const;
+  const std::string& activeLayer() const { return drawingLayer(); }  // = drawingLayer()
+  // The base layer strokes drawn into `drawingLayer` are inferred against (with every layer below
+  // it): the one set_base_layer named, else the layer just below the drawing layer, else (the
+  // drawing layer is the bottom one) the drawing layer itself.
+  std::string baseLayerFor(const std::string& drawingLayer) const;
+  std::string baseLayer() const { return baseLayerFor(drawingLayer()); }
+  // The layer set_base_layer named ("" = none: the default above).
+  const std::string& explicitBaseLayer() const { return baseLayer_; }
   bool canUndo() const { return !done_.empty(); }
   bool canRedo() const { return !undone_.empty(); }
   // The time of the last event that had one (at_ms), if any.
@@ -84,6 +93,11 @@ class Session {
  private:
   void applyStroke(const StrokeEvent& e, EventTiming& timing, LiveStroke* live);
   void applyCommand(const CommandEvent& e);
+  // The layer commands (set_drawing_layer, set_base_layer, add_layer, move_layer,
+  // set_layer_visible, set_layer_locked); false when `e` is none of them.
+  bool applyLayerCommand(const CommandEvent& e, const json::JsonReader& args);
+  // Throws InputError when the layer is locked.
+  void requireUnlocked(const std::string& layer) const;
   void checkTime(const Event& event) const;
   void commit(document::Edit edit);
   // Commits a stroke's edit and then its follow-ups (StrokeOutcome::followUps), each its own undo
@@ -102,7 +116,8 @@ class Session {
   mutable cache::DerivedCache cache_;  // derived data: logically const
   view::Camera camera_;
   bool hasCamera_ = false;
-  std::string activeLayer_;
+  std::string activeLayer_;  // the drawing layer as set (drawingLayer() checks it still exists)
+  std::string baseLayer_;    // set_base_layer's layer, "" = the default
   std::uint64_t revision_ = 0;
   std::optional<double> lastEventTime_;
   // One undo step: the edits applied in it, in order (one, or the step that made a wet curve with

@@ -30,6 +30,10 @@ struct ToolContext {
   // Milliseconds since the session started (the event's at_ms; for a live stroke, the time it
   // began); nullopt when the event has no time, which counts as long after the previous event.
   std::optional<double> atMs = std::nullopt;
+  // The base layer: strokes are inferred against it and every layer below it (the session's
+  // set_base_layer, else the layer below the drawing layer, else the drawing layer when it is the
+  // bottom one; see Session::baseLayerFor). "" = not known: use the request's layer.
+  std::string baseLayer;
 };
 
 // What the session does with a stroke besides committing its edit: a gesture tool's rolls undo
