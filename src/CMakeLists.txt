@@ -86,6 +86,8 @@ skein_area(tools
           tools/methods3d/crossing_snap.cpp
           # SecondSkin: layered sketching (tools/shell)
           tools/shell/curve_type.cpp
+          tools/shell/shell_context.cpp
+          tools/shell/shell_tool.cpp
           # SecondSkin: loops, patches and volumes (tools/solid)
 
           # Skippy: curves that weave around geometry (tools/skip)

@@ -8,6 +8,7 @@
 #include "skein/tools/methods3d/ortho_extrude_tool.h"
 #include "skein/tools/methods3d/ortho_plane_tool.h"
 #include "skein/tools/methods3d/symmetric_tool.h"
+#include "skein/tools/shell/shell_tool.h"
 #include "skein/tools/plane/plane_tool.h"
 #include "skein/tools/sketchbook/sketchbook_tool.h"
 
@@ -39,6 +40,7 @@ std::shared_ptr<const ToolRegistry> ToolRegistry::builtin() {
     r->add(std::make_unique<methods3d::OrthoPlaneTool>());
     r->add(std::make_unique<methods3d::OrthoExtrudeTool>());
     r->add(std::make_unique<methods3d::ObliqueExtrudeTool>());
+    r->add(std::make_unique<shell::ShellTool>());
     return r;
   }();
   return registry;

@@ -1,0 +1,383 @@
+#include "skein/tools/shell/shell_tool.h"
+
+#include "skein/error.h"
+#include "skein/tools/shell/shell_scene.h"
+
+#include <algorithm>
+#include <chrono>
+
+namespace skein::tools::shell {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double msSince(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+// A piece as it will be inferred: the classified piece and the type it is read as.
+struct PlannedPiece {
+  StrokePiece piece;
+  CurveType type = CurveType::ShellProjection;
+  bool swapped = false;
+  bool forced = false;
+};
+
+std::vector<PlannedPiece> planPieces(const Classification& classification,
+                                     const ShellToolOptions& options,
+                                     const ShellModifiers& modifiers) {
+  std::vector<PlannedPiece> out;
+  if (options.forceType) {
+    // One piece of the forced type over the whole stroke; a contour match holds only when the
+    // classifier saw the whole stroke as one matched piece.
+    StrokePiece whole = classification.pieces.front();
+    whole.last = classification.pieces.back().last;
+    whole.endOn = classification.pieces.back().endOn;
+    if (classification.pieces.size() != 1) {
+      whole.match.reset();
+    }
+    out.push_back({whole, *options.forceType, false, true});
+    return out;
+  }
+  for (const StrokePiece& p : classification.pieces) {
+    PlannedPiece planned{p, p.type, false, false};
+    if (modifiers.swap && p.type == CurveType::ShellProjection) {
+      planned.type = CurveType::TangentPlane;
+      planned.swapped = true;
+    } else if (modifiers.swap && p.type == CurveType::TangentPlane) {
+      planned.type = CurveType::ShellProjection;
+      planned.swapped = true;
+    }
+    out.push_back(std::move(planned));
+  }
+  return out;
+}
+
+// What is known at a boundary between pieces (or a stroke end) before a piece is inferred.
+struct Boundary {
+  std::optional<Vec3> point;
+  std::optional<double> height;
+  std::optional<Anchor> anchor;  // a snap to an existing curve
+};
+
+EndConstraint constraintAt(const Boundary& b) {
+  return EndConstraint{b.point, b.height};
+}
+
+std::string describe(const ShellPieceResult& r) {
+  std::string s(curveTypeName(r.info.inferred));
+  std::vector<std::string> notes;
+  if (r.info.matched) {
+    notes.emplace_back("matched");
+  }
+  if (r.info.snappedStart || r.info.snappedEnd) {
+    notes.emplace_back("snapped");
+  }
+  if (r.info.swapped) {
+    notes.emplace_back("swapped");
+  }
+  if (r.info.forced) {
+    notes.emplace_back("forced");
+  }
+  if (r.info.planar) {
+    notes.emplace_back("planar");
+  }
+  if (r.info.fellBack && !r.info.planar) {
+    notes.emplace_back(std::string("unfit ") + std::string(curveTypeName(r.info.classified)));
+  }
+  for (std::size_t i = 0; i < notes.size(); ++i) {
+    s += (i == 0 ? " (" : ", ") + notes[i];
+  }
+  return notes.empty() ? s : s + ")";
+}
+
+std::string describe(const ShellStrokeResult& result) {
+  std::string s = "shell:";
+  for (const ShellPieceResult& r : result.pieces) {
+    s += (s.back() == ':' ? " " : ", ") + describe(r);
+  }
+  return s;
+}
+
+}  // namespace
+
+nlohmann::json toJson(const ShellInfo& info) {
+  return {{"classified", std::string(curveTypeName(info.classified))},
+          {"inferred", std::string(curveTypeName(info.inferred))},
+          {"matched", info.matched},
+          {"matched_feature", info.matchedFeature},
+          {"snapped_start", info.snappedStart},
+          {"snapped_end", info.snappedEnd},
+          {"start_anchor", info.startAnchor},
+          {"end_anchor", info.endAnchor},
+          {"graph_height", info.graphHeight},
+          {"swapped", info.swapped},
+          {"forced", info.forced},
+          {"planar", info.planar},
+          {"fell_back", info.fellBack},
+          {"fit", info.fit},
+          {"mirrored", info.mirrored},
+          {"height", info.height},
+          {"piece", info.piece},
+          {"pieces", info.pieces},
+          {"base_layer", info.baseLayer}};
+}
+
+ShellModifiers shellModifiers(const std::vector<std::string>& modifiers) {
+  ShellModifiers out;
+  out.swap = std::ranges::find(modifiers, "shift") != modifiers.end();
+  out.planar = std::ranges::find(modifiers, "space") != modifiers.end();
+  return out;
+}
+
+Polyline3 mirrored(const Polyline3& points, const geometry::Plane& plane) {
+  Polyline3 out;
+  out.reserve(points.size());
+  for (const Vec3& p : points) {
+    out.push_back(p - 2.0 * plane.signedDistance(p) * plane.normal);
+  }
+  return out;
+}
+
+ShellStrokeResult readShellStroke(const ToolContext& context, const std::vector<Vec2>& pixels,
+                                  const std::string& drawingLayer, const ShellToolOptions& options,
+                                  const ShellModifiers& modifiers, StageTimes& stages) {
+  const std::string base = context.baseLayer.empty() ? drawingLayer : context.baseLayer;
+  const geometry::Polyline2 stroke(pixels.begin(), pixels.end());
+
+  Clock::time_point start = Clock::now();
+  const ShellScene scene = shellScene(context, base);
+  ShellStrokeResult result;
+  result.classification = classifyStroke(stroke, scene);
+  stages.emplace_back("classify", msSince(start));
+
+  // Context: the stroke's ends snap to the curves of the layers up to the drawing layer (and the
+  // base layer, when it is above).
+  start = Clock::now();
+  const std::vector<PlannedPiece> planned = planPieces(result.classification, options, modifiers);
+  const std::size_t top =
+      std::max(context.document.layerIndex(drawingLayer), context.document.layerIndex(base));
+  std::vector<const document::Curve*> curves;
+  for (std::size_t l = 0; l <= top; ++l) {
+    for (const document::Curve& c : context.document.layers[l].curves) {
+      curves.push_back(&c);
+    }
+  }
+  const std::size_t count = planned.size();
+  // Boundary j is where piece j starts (j = count: where the last one ends); a closed stroke's
+  // last boundary is its first.
+  const bool closed =
+      count >= 2 && (pixels.front() - pixels.back()).norm() <= options.context.snapPixels;
+  const std::size_t nodes = closed ? count : count + 1;
+  auto node = [nodes](std::size_t j) { return j % nodes; };
+  std::vector<Boundary> boundaries(nodes);
+  for (const std::size_t j : {std::size_t{0}, count}) {
+    if (j == count && closed) {
+      continue;
+    }
+    const Vec2& pixel = j == 0 ? pixels.front() : pixels.back();
+    if (std::optional<Anchor> a =
+            snapToCurves(pixel, curves, context.camera, *scene.base, options.context)) {
+      boundaries[node(j)] = Boundary{a->point, a->height, a};
+    }
+  }
+  stages.emplace_back("context", msSince(start));
+
+  start = Clock::now();
+  result.pieces.resize(count);
+  auto piecePixels = [&stroke](const StrokePiece& p) {
+    return geometry::Polyline2(stroke.begin() + static_cast<std::ptrdiff_t>(p.first),
+                               stroke.begin() + static_cast<std::ptrdiff_t>(p.last) + 1);
+  };
+  auto infer = [&](std::size_t k, const EndConstraint& first, const EndConstraint& last) {
+    const PlannedPiece& p = planned[k];
+    ShellPieceResult& r = result.pieces[k];
+    r.piece = p.piece;
+    r.curve = inferCurve(piecePixels(p.piece), p.type, p.piece.match, scene, first, last,
+                         modifiers.planar);
+    ShellInfo& info = r.info;
+    info.classified = p.piece.type;
+    info.inferred = r.curve.type;
+    info.matched = p.type == CurveType::ShellContour && p.piece.match.has_value();
+    if (info.matched && p.piece.match->feature) {
+      info.matchedFeature = p.piece.match->featureId;
+    }
+    const Boundary& b0 = boundaries[node(k)];
+    const Boundary& b1 = boundaries[node(k + 1)];
+    info.snappedStart = b0.anchor.has_value();
+    info.snappedEnd = b1.anchor.has_value();
+    info.startAnchor = b0.anchor ? b0.anchor->curve : "";
+    info.endAnchor = b1.anchor ? b1.anchor->curve : "";
+    info.swapped = p.swapped;
+    info.forced = p.forced;
+    info.planar = modifiers.planar;
+    info.fellBack = r.curve.fellBack;
+    info.height = r.curve.height;
+    info.piece = k;
+    info.pieces = count;
+    info.baseLayer = base;
+  };
+  // Contours and normal plane curves first: they need no height, and their ends anchor their
+  // neighbours.
+  auto anchoring = [](CurveType t) {
+    return t == CurveType::ShellContour || t == CurveType::NormalPlane;
+  };
+  for (std::size_t k = 0; k < count; ++k) {
+    if (anchoring(planned[k].type)) {
+      infer(k, constraintAt(boundaries[node(k)]), constraintAt(boundaries[node(k + 1)]));
+    }
+  }
+  std::vector<Boundary> known = boundaries;
+  for (std::size_t k = 0; k < count; ++k) {
+    if (!anchoring(planned[k].type)) {
+      continue;
+    }
+    const InferredCurve& c = result.pieces[k].curve;
+    for (const auto& [j, at] :
+         {std::pair{node(k), std::size_t{0}}, std::pair{node(k + 1), c.points.size() - 1}}) {
+      if (!known[j].point) {
+        known[j].point = c.points[at];
+        known[j].height = c.heights.empty() ? c.height : c.heights[at];
+      }
+    }
+  }
+  // The others: a known end is an adjacent anchor; an end without one gets the height of the
+  // anchors a breadth-first search along the stroke's pieces reaches (weighted 1 / edges).
+  std::vector<std::vector<std::size_t>> adjacency(nodes);
+  for (std::size_t k = 0; k < count; ++k) {
+    if (node(k) != node(k + 1)) {
+      adjacency[node(k)].push_back(node(k + 1));
+      adjacency[node(k + 1)].push_back(node(k));
+    }
+  }
+  std::vector<std::optional<double>> heights(nodes);
+  for (std::size_t j = 0; j < nodes; ++j) {
+    heights[j] = known[j].height;
+  }
+  for (std::size_t k = 0; k < count; ++k) {
+    if (anchoring(planned[k].type)) {
+      continue;
+    }
+    bool fromGraph = false;
+    auto endAt = [&](std::size_t j) {
+      if (known[j].height) {
+        return constraintAt(known[j]);
+      }
+      const std::optional<double> h = graphHeight(adjacency, heights, j);
+      fromGraph = fromGraph || h.has_value();
+      return EndConstraint{std::nullopt, h};
+    };
+    const EndConstraint first = endAt(node(k));
+    const EndConstraint last = endAt(node(k + 1));
+    infer(k, first, last);
+    result.pieces[k].info.graphHeight = fromGraph;
+  }
+  stages.emplace_back("infer", msSince(start));
+
+  start = Clock::now();
+  for (ShellPieceResult& r : result.pieces) {
+    r.info.fit = isFit(r.curve, context.camera);
+  }
+  stages.emplace_back("fitness", msSince(start));
+  return result;
+}
+
+OptionsPtr ShellTool::parseOptions(const json::JsonReader& options) const {
+  auto out = std::make_shared<ShellToolOptions>();
+  if (options.has("force_type")) {
+    const json::JsonReader type = options["force_type"];
+    try {
+      out->forceType = parseCurveType(type.string(), false);
+    } catch (const InputError& err) {
+      throw withContext(type.path(), err);
+    }
+  }
+  if (options.has("symmetry")) {
+    const json::JsonReader plane = options["symmetry"];
+    plane.requireKnownKeys({"point", "normal"}, "a symmetry plane", "field");
+    const json::JsonReader normal = plane["normal"];
+    if (normal.vec3().norm() < 1e-12) {
+      normal.fail("a non-zero normal");
+    }
+    out->symmetry = geometry::Plane::fromPointNormal(plane["point"].vec3(), normal.vec3());
+  }
+  if (options.has("snap_pixels")) {
+    const json::JsonReader px = options["snap_pixels"];
+    if (px.number() < 0) {
+      px.fail("a screen tolerance in pixels (>= 0)");
+    }
+    out->context.snapPixels = px.number();
+  }
+  return out;
+}
+
+std::vector<ToolPreset> ShellTool::presets(const ToolContext& /*context*/) const {
+  std::vector<ToolPreset> out = {{"Auto", nlohmann::json::object()}};
+  for (const CurveType t : kCurveTypes) {
+    if (t != CurveType::PlanarFallback) {
+      out.push_back({"Force " + std::string(curveTypeName(t)),
+                     {{"force_type", std::string(curveTypeName(t))}}});
+    }
+  }
+  return out;
+}
+
+document::Edit ShellTool::apply(const ToolContext& context, const ToolRequest& request,
+                                StageTimes& stages) const {
+  const auto& options = optionsAs<ShellToolOptions>(request.options);
+  const ShellStrokeResult result =
+      readShellStroke(context, request.stroke.distinctPositions(), request.layer, options,
+                      shellModifiers(request.stroke.modifiers), stages);
+  document::Edit edit;
+  edit.label = "shell stroke";
+  const document::DrawnStroke drawn = drawnStroke(context, request);
+  auto add = [&](const Polyline3& points, const ShellPieceResult& r, bool mirror) {
+    document::Curve c;
+    c.points = points;
+    c.tool = "shell";
+    c.type = std::string(curveTypeName(r.curve.type));
+    c.strokes = {drawn};
+    ShellInfo info = r.info;
+    info.mirrored = mirror;
+    c.data.set("shell.info", document::makeData("shell.info", info));
+    c.data.set("shell.height", document::makeData("shell.height", r.curve.height));
+    c.data.set("shell.heights", document::makeData("shell.heights", r.curve.heights));
+    edit.additions.push_back({request.layer, 0, std::move(c)});
+  };
+  for (const ShellPieceResult& r : result.pieces) {
+    add(r.curve.points, r, false);
+    if (options.symmetry) {
+      add(mirrored(r.curve.points, *options.symmetry), r, true);
+    }
+  }
+  if (request.outcome != nullptr) {
+    request.outcome->detail = describe(result);
+  }
+  return edit;
+}
+
+Preview ShellTool::preview(const ToolContext& context, const ToolRequest& request) const {
+  Preview out;
+  const std::vector<Vec2> pixels = request.stroke.distinctPositions();
+  if (pixels.size() < 2) {
+    return out;
+  }
+  try {
+    StageTimes stages;
+    const auto& options = optionsAs<ShellToolOptions>(request.options);
+    const ShellStrokeResult result = readShellStroke(
+        context, pixels, request.layer, options, shellModifiers(request.stroke.modifiers), stages);
+    for (const ShellPieceResult& r : result.pieces) {
+      out.curves.push_back({r.curve.points, PreviewRole::Result});
+      if (options.symmetry) {
+        out.curves.push_back({mirrored(r.curve.points, *options.symmetry), PreviewRole::Result});
+      }
+    }
+    out.message = describe(result);
+  } catch (const InputError& err) {
+    out.message = std::string("shell: ") + err.what();
+  }
+  return out;
+}
+
+}  // namespace skein::tools::shell
