@@ -22,3 +22,6 @@ target_link_libraries(generate_gesture_corpus PRIVATE skein_core)
 # The virtual sketchbook (pages of curves) through the session.
 skein_add_test(test_sketchbook
   SOURCES sketchbook/test_sketchbook.cpp gestures/gesture_corpus.cpp)
+
+# SecondSkin's shell tool (issue 8): stroke context, and the tool through the session.
+skein_add_test(test_shell_tool SOURCES shell/test_shell_context.cpp shell/test_shell_tool.cpp)

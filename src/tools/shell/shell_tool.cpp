@@ -195,6 +195,18 @@ ShellStrokeResult readShellStroke(const ToolContext& context, const std::vector<
     r.piece = p.piece;
     r.curve = inferCurve(piecePixels(p.piece), p.type, p.piece.match, scene, first, last,
                          modifiers.planar);
+    // A snapped end is the anchor itself (at most the snap tolerance from the stroke's end).
+    const Boundary& b0 = boundaries[node(k)];
+    const Boundary& b1 = boundaries[node(k + 1)];
+    for (const auto& [b, at] : {std::pair{&b0, std::size_t{0}},
+                                std::pair{&b1, r.curve.points.size() - 1}}) {
+      if (b->anchor) {
+        r.curve.points[at] = b->anchor->point;
+        if (at < r.curve.heights.size()) {
+          r.curve.heights[at] = b->anchor->height;
+        }
+      }
+    }
     ShellInfo& info = r.info;
     info.classified = p.piece.type;
     info.inferred = r.curve.type;
@@ -202,8 +214,6 @@ ShellStrokeResult readShellStroke(const ToolContext& context, const std::vector<
     if (info.matched && p.piece.match->feature) {
       info.matchedFeature = p.piece.match->featureId;
     }
-    const Boundary& b0 = boundaries[node(k)];
-    const Boundary& b1 = boundaries[node(k + 1)];
     info.snappedStart = b0.anchor.has_value();
     info.snappedEnd = b1.anchor.has_value();
     info.startAnchor = b0.anchor ? b0.anchor->curve : "";
