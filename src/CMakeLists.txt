@@ -89,6 +89,7 @@ skein_area(tools
           tools/shell/curve_type.cpp
           tools/shell/shell_scene.cpp
           tools/shell/stroke_classifier.cpp
+          tools/shell/shell_inference.cpp
           tools/shell/shell_context.cpp
           tools/shell/shell_tool.cpp
           # SecondSkin: loops, patches and volumes (tools/solid)
