@@ -1,6 +1,6 @@
 # The benchmarks behind `skein bench` (Google Benchmark), linked into the skein executable.
 add_library(skein_bench STATIC bench_runner.cpp bare_embree.cpp tool_benchmarks.cpp curve_bench.cpp
-            methods3d_bench.cpp)
+            methods3d_bench.cpp shell_bench.cpp)
 target_compile_options(skein_bench PRIVATE ${SKEIN_WARNINGS})
 target_include_directories(skein_bench PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(skein_bench PUBLIC skein_core PRIVATE embree benchmark::benchmark Threads::Threads)
@@ -12,7 +12,7 @@ target_include_directories(skein_curve_bench PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(skein_curve_bench PRIVATE skein_core benchmark::benchmark Threads::Threads)
 
 # The whole-stroke tool benchmarks alone, without the benchmark meshes.
-add_executable(skein_stroke_bench stroke_bench_main.cpp tool_benchmarks.cpp)
+add_executable(skein_stroke_bench stroke_bench_main.cpp tool_benchmarks.cpp shell_bench.cpp)
 target_compile_options(skein_stroke_bench PRIVATE ${SKEIN_WARNINGS})
 target_include_directories(skein_stroke_bench PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(skein_stroke_bench PRIVATE skein_core benchmark::benchmark Threads::Threads)

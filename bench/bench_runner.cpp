@@ -4,6 +4,7 @@
 #include "bare_embree.h"
 #include "curve_bench.h"
 #include "methods3d_bench.h"
+#include "shell_bench.h"
 
 #include "skein/error.h"
 #include "skein/mesh/mesh_import.h"
@@ -229,6 +230,7 @@ int runBenchmarks(const BenchOptions& options) {
   registerToolBenchmarks();
   registerCurveBenchmarks();
   registerMethods3dBenchmarks();
+  registerShellBenchmarks();
 
   std::vector<std::string> argStorage = {"skein-bench"};
   argStorage.emplace_back(options.quick ? "--benchmark_min_time=0.05" : "--benchmark_min_time=0.5");

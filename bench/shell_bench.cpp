@@ -1,0 +1,117 @@
+#include "shell_bench.h"
+
+#include "skein/session/session.h"
+
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <numbers>
+#include <string>
+#include <vector>
+
+namespace skein::bench {
+namespace {
+
+// The unit sphere seen from 6 units away in a 1280 x 800 view: its silhouette is a circle of
+// about 185 px around the centre.
+const view::Camera kCamera = view::Camera::lookAt({0, 0, 6}, {0, 0, 0}, {0, 1, 0}, 40, 1280, 800);
+const Vec2 kCentre(640, 400);
+constexpr int kSamples = 120;
+
+// A sphere of 316 segments around: 316 * 158 * 2 - 2 * 316 = 99,224 triangles.
+session::SceneSpec sphereScene() {
+  session::SceneSpec scene;
+  scene.layers.push_back(
+      {"base", {{"builtin:sphere", {{"radius", 1.0}, {"resolution", 316}}, Mat4::Identity()}}});
+  return scene;
+}
+
+session::StrokeEvent strokeOf(const std::vector<Vec2>& pixels) {
+  session::StrokeEvent e;
+  e.tool = "shell";
+  e.options = nlohmann::json::object();
+  for (std::size_t i = 0; i < pixels.size(); ++i) {
+    e.stroke.points.push_back({pixels[i], 4.0 * static_cast<double>(i), 1.0});
+  }
+  return e;
+}
+
+std::vector<Vec2> arc(const Vec2& centre, double r, double a0, double a1) {
+  std::vector<Vec2> out;
+  for (int i = 0; i < kSamples; ++i) {
+    const double a = a0 + (a1 - a0) * i / (kSamples - 1);
+    out.push_back(centre + r * Vec2(std::cos(a), std::sin(a)));
+  }
+  return out;
+}
+
+std::vector<Vec2> line(const Vec2& a, const Vec2& b) {
+  std::vector<Vec2> out;
+  for (int i = 0; i < kSamples; ++i) {
+    out.push_back(a + (b - a) * static_cast<double>(i) / (kSamples - 1));
+  }
+  return out;
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0.0 : v[v.size() / 2];
+}
+
+void registerShellStroke(const std::string& name, const session::StrokeEvent& stroke) {
+  benchmark::RegisterBenchmark(("Shell/" + name + "/100K").c_str(), [stroke](
+                                                                        benchmark::State& state) {
+    session::Session s(sphereScene());
+    s.apply(session::CameraEvent{kCamera});
+    s.apply(session::CommandEvent{"add_layer", {{"layer", "shell"}}});
+    s.apply(session::CommandEvent{"set_drawing_layer", {{"layer", "shell"}}});
+    // The first stroke in a view builds the view's contours and the base layer's ray scene.
+    auto start = std::chrono::steady_clock::now();
+    s.apply(stroke);
+    const double firstMs =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    const std::string detail = s.timings().back().outcome.detail;
+    s.apply(session::CommandEvent{"undo", nlohmann::json::object()});
+    std::vector<double> wall;
+    std::map<std::string, std::vector<double>> stages;
+    for (auto _ : state) {
+      start = std::chrono::steady_clock::now();
+      s.apply(stroke);
+      wall.push_back(
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+              .count());
+      state.PauseTiming();
+      for (const auto& [stage, ms] : s.timings().back().stages) {
+        stages[stage].push_back(ms);
+      }
+      s.apply(session::CommandEvent{"undo", nlohmann::json::object()});
+      state.ResumeTiming();
+    }
+    state.SetLabel(detail);  // the pieces' types
+    state.counters["median_ms"] = median(wall);
+    state.counters["first_ms"] = firstMs;
+    for (const auto& [stage, ms] : stages) {
+      state.counters[stage + "_ms"] = median(ms);
+    }
+  })->Unit(benchmark::kMillisecond);
+}
+
+}  // namespace
+
+void registerShellBenchmarks() {
+  // Gentle, across the sphere, both ends off: a tangent plane curve.
+  registerShellStroke("tangent_plane",
+                      strokeOf(arc(kCentre + Vec2(0, 700), 700, -std::numbers::pi / 2 - 0.5,
+                                   -std::numbers::pi / 2 + 0.5)));
+  // From inside the silhouette out along the projected normal: a normal plane curve.
+  registerShellStroke("normal_plane",
+                      strokeOf(line(kCentre + Vec2(100, -30), kCentre + Vec2(330, -99))));
+  // Half a circle 25 px outside the silhouette: a matched shell contour.
+  registerShellStroke("shell_contour", strokeOf(arc(kCentre, 210, -std::numbers::pi * 0.9,
+                                                    -std::numbers::pi * 0.1)));
+}
+
+}  // namespace skein::bench
