@@ -69,7 +69,7 @@ Modifiers currentModifiers(GLFWwindow* w) {
   };
   return {down(GLFW_KEY_LEFT_SHIFT, GLFW_KEY_RIGHT_SHIFT),
           down(GLFW_KEY_LEFT_CONTROL, GLFW_KEY_RIGHT_CONTROL),
-          down(GLFW_KEY_LEFT_ALT, GLFW_KEY_RIGHT_ALT)};
+          down(GLFW_KEY_LEFT_ALT, GLFW_KEY_RIGHT_ALT), glfwGetKey(w, GLFW_KEY_SPACE) == GLFW_PRESS};
 }
 
 double nowMs() {
@@ -91,6 +91,7 @@ void onMouseButton(GLFWwindow* w, int button, int action, int mods) {
                                                   : MouseButton::Left;
   e.position = cursorPixels(w);
   e.modifiers = modifiersOf(mods);
+  e.modifiers.space = glfwGetKey(w, GLFW_KEY_SPACE) == GLFW_PRESS;
   e.timeMs = nowMs();
   stateOf(w).input->handle(e);
 }
@@ -302,6 +303,69 @@ void drawPaperOverlay(const PaperOverlay& overlay, int framebufferWidth) {
 }
 
 // The panel's paper-mode section: the mode, the page buttons and automatic rotation.
+// The layer panel, like an image editor's: the layers top first, each with the drawing-layer and
+// base-layer choice, show and lock, and moves up and down; every click is a command event.
+void drawLayerPanel(DocumentController& doc, InputController& input) {
+  const session::Session& s = doc.session();
+  if (!ImGui::CollapsingHeader("Layers", ImGuiTreeNodeFlags_DefaultOpen)) {
+    return;
+  }
+  const std::vector<document::Layer>& layers = s.document().layers;
+  const std::string drawing = s.drawingLayer();
+  const std::string base = s.baseLayer();
+  ImGui::TextDisabled("draw base show lock");
+  std::optional<session::CommandEvent> clicked;  // submitted after the loop: it edits `layers`
+  for (std::size_t k = layers.size(); k-- > 0;) {
+    const document::Layer& l = layers[k];
+    ImGui::PushID(static_cast<int>(k));
+    if (ImGui::RadioButton("##draw", l.name == drawing)) {
+      clicked = session::CommandEvent{"set_drawing_layer", {{"layer", l.name}}};
+    }
+    ImGui::SameLine();
+    if (ImGui::RadioButton("##base", l.name == base)) {
+      clicked = session::CommandEvent{"set_base_layer", {{"layer", l.name}}};
+    }
+    ImGui::SameLine();
+    bool visible = l.visible;
+    if (ImGui::Checkbox("##show", &visible)) {
+      clicked =
+          session::CommandEvent{"set_layer_visible", {{"layer", l.name}, {"visible", visible}}};
+    }
+    ImGui::SameLine();
+    bool locked = l.locked;
+    if (ImGui::Checkbox("##lock", &locked)) {
+      clicked = session::CommandEvent{"set_layer_locked", {{"layer", l.name}, {"locked", locked}}};
+    }
+    ImGui::SameLine();
+    ImGui::BeginDisabled(k + 1 == layers.size());
+    if (ImGui::ArrowButton("##up", ImGuiDir_Up)) {
+      clicked = session::CommandEvent{"move_layer", {{"layer", l.name}, {"index", k + 1}}};
+    }
+    ImGui::EndDisabled();
+    ImGui::SameLine();
+    ImGui::BeginDisabled(k == 0);
+    if (ImGui::ArrowButton("##down", ImGuiDir_Down)) {
+      clicked = session::CommandEvent{"move_layer", {{"layer", l.name}, {"index", k - 1}}};
+    }
+    ImGui::EndDisabled();
+    ImGui::SameLine();
+    ImGui::Text("%s  (%zu curves)", l.name.c_str(), l.curves.size());
+    ImGui::PopID();
+  }
+  if (ImGui::Button("Add layer  [L]")) {
+    input.addLayer();
+  }
+  if (!s.explicitBaseLayer().empty()) {
+    ImGui::SameLine();
+    if (ImGui::Button("Base: the layer below")) {
+      clicked = session::CommandEvent{"set_base_layer", nlohmann::json::object()};
+    }
+  }
+  if (clicked) {
+    doc.submit(*clicked);
+  }
+}
+
 void drawPaperPanel(DocumentController& doc, InputController& input, double clockMs) {
   ImGui::Separator();
   bool paper = input.paperMode();
@@ -445,14 +509,7 @@ void drawPanel(DocumentController& doc, InputController& input, std::array<char,
   }
   ImGui::EndDisabled();
 
-  if (s.document().layers.size() > 1 && ImGui::BeginCombo("layer", s.activeLayer().c_str())) {
-    for (const document::Layer& l : s.document().layers) {
-      if (ImGui::Selectable(l.name.c_str(), l.name == s.activeLayer())) {
-        doc.submit(session::CommandEvent{"set_layer", {{"layer", l.name}}});
-      }
-    }
-    ImGui::EndCombo();
-  }
+  drawLayerPanel(doc, input);
   ImGui::Text("%zu curves, %zu events", s.document().curveCount(), s.events().size());
   drawPaperPanel(doc, input, clockMs);
 

@@ -21,6 +21,9 @@ std::vector<std::string> modifierNames(const Modifiers& m) {
   if (m.alt) {
     names.emplace_back("alt");
   }
+  if (m.space) {
+    names.emplace_back("space");
+  }
   return names;
 }
 
@@ -196,6 +199,18 @@ std::size_t InputController::minStrokePositions() const {
 
 double InputController::nowMs() {
   return document_.sessionTime(lastInputMs_);
+}
+
+void InputController::addLayer() {
+  const document::Document& doc = document_.session().document();
+  std::size_t n = doc.layers.size() + 1;
+  while (doc.hasLayer("layer " + std::to_string(n))) {
+    ++n;
+  }
+  const std::string name = "layer " + std::to_string(n);
+  if (document_.submit(session::CommandEvent{"add_layer", {{"layer", name}}, nowMs()})) {
+    document_.submit(session::CommandEvent{"set_drawing_layer", {{"layer", name}}, nowMs()});
+  }
 }
 
 void InputController::undo() {
@@ -406,6 +421,8 @@ void InputController::handle(const InputEvent& e) {
         setChoice(static_cast<std::size_t>(e.key - '1'));
       } else if (!e.modifiers.ctrl && e.key == 'a') {
         setAutoTumble(!autoTumble_);
+      } else if (!e.modifiers.ctrl && e.key == 'l') {
+        addLayer();
       }
       break;
   }

@@ -58,6 +58,8 @@ class InputController {
   void setChoice(std::size_t index, bool tumble = true);
   void undo();
   void redo();
+  // Adds a layer on top ("layer N") and makes it the drawing layer (key L).
+  void addLayer();
   // The input clock (ms) at the latest input event.
   double latestInputMs() const { return lastInputMs_; }
 

@@ -12,6 +12,7 @@ struct Modifiers {
   bool shift = false;
   bool ctrl = false;
   bool alt = false;
+  bool space = false;  // the space bar held (the shell tool's planar reading)
 };
 
 struct InputEvent {

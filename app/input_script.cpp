@@ -38,8 +38,10 @@ Modifiers modifiersFrom(const json::JsonReader& r) {
       m.ctrl = true;
     } else if (name == "alt") {
       m.alt = true;
+    } else if (name == "space") {
+      m.space = true;
     } else {
-      mods.at(i).fail(R"("shift", "ctrl" or "alt")");
+      mods.at(i).fail(R"("shift", "ctrl", "alt" or "space")");
     }
   }
   return m;

@@ -111,6 +111,8 @@ nlohmann::json modelToJson(const document::Document& doc,
     if (!t.outcome.gesture.empty()) {
       entry["gesture"] = t.outcome.gesture;
       entry["detail"] = t.outcome.detail;
+    } else if (!t.outcome.detail.empty()) {
+      entry["detail"] = t.outcome.detail;  // what the tool saw (the shell tool's types)
     }
     events.push_back(std::move(entry));
   }
