@@ -198,6 +198,33 @@ TEST(ShellTool, TheStrokesAreReadAsTheTypesAViewerSees) {
   EXPECT_TRUE(infoOf(contour).matched);
 }
 
+TEST(ShellTool, AKnownNormalCurveProjectedIntoTheViewComesBack) {
+  // Ground truth: the segment leaving the unit sphere along its normal at p, 0.8 units long,
+  // projected into the camera and drawn; it must come back within 1 % of the base's bounding-box
+  // diagonal (2 sqrt(3)).
+  session::SceneSpec scene;
+  scene.layers.push_back(
+      {"base", {{"builtin:sphere", {{"radius", 1.0}, {"resolution", 256}}, Mat4::Identity()}}});
+  Session s(scene);
+  s.applyAll(setup());
+  const Vec3 p = Vec3(0.55, 0.35, 0.0).normalized() * 1.0;
+  const Vec3 onSphere = Vec3(p.x(), p.y(), std::sqrt(1.0 - p.squaredNorm() * 0.5)).normalized();
+  std::vector<Vec3> truth;
+  for (int i = 0; i <= 40; ++i) {
+    truth.push_back(onSphere * (1.0 + 0.8 * i / 40.0));
+  }
+  s.apply(shellStroke(skein::testing::projectAll(kCamera, truth)));
+  const std::vector<document::Curve>& curves = s.document().layer("shell").curves;
+  ASSERT_EQ(curves.size(), 1U);
+  EXPECT_EQ(curves[0].type, "normal_plane");
+  ASSERT_EQ(curves[0].points.size(), truth.size());
+  double worst = 0.0;
+  for (std::size_t i = 0; i < truth.size(); ++i) {
+    worst = std::max(worst, (curves[0].points[i] - truth[i]).norm());
+  }
+  EXPECT_LT(worst, 0.01 * 2.0 * std::sqrt(3.0)) << worst;
+}
+
 TEST(ShellTool, ShiftSwapsShellProjectionAndTangentPlane) {
   Session s = shellSession();
   s.apply(acrossStroke({"shift"}));
