@@ -23,9 +23,10 @@ target_link_libraries(generate_gesture_corpus PRIVATE skein_core)
 skein_add_test(test_sketchbook
   SOURCES sketchbook/test_sketchbook.cpp gestures/gesture_corpus.cpp)
 
-# SecondSkin (tools/shell): inference and fitness against analytic ground truth.
+# SecondSkin (issue 8): stroke classification against a labelled suite, and 3D inference and
+# fitness against analytic ground truth.
 skein_add_test(test_shell
-  SOURCES shell/test_shell_inference.cpp)
+  SOURCES shell/test_stroke_classifier.cpp shell/test_shell_inference.cpp)
 
 # SecondSkin's shell tool (issue 8): stroke context, and the tool through the session.
 skein_add_test(test_shell_tool SOURCES shell/test_shell_context.cpp shell/test_shell_tool.cpp)

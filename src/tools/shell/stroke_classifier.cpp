@@ -193,13 +193,14 @@ class Classifier {
     double meanCurvature = 0.0;
   };
 
-  Part classifyPart(std::size_t first, std::size_t last) const;
-  std::optional<ContourMatch> matchPart(const Polyline2& stroke) const;
+  Part classifyPart(std::size_t first, std::size_t last, bool whole) const;
+  std::optional<ContourMatch> matchPart(const Polyline2& stroke, bool whole) const;
   std::optional<ContourMatch> matchCurve(const ViewCurve& curve, const Polyline2& stroke,
                                          const Polyline2& strokeSamples, double strokeLength,
                                          double delta) const;
   bool normalAligned(std::size_t end, const Polyline2& part, bool atStart) const;
   std::vector<std::size_t> cuts() const;
+  double refineCorner(double s, double step) const;
   std::size_t indexAt(double s) const;
 
   const Polyline2& pixels_;
@@ -266,10 +267,12 @@ std::optional<ContourMatch> Classifier::matchCurve(const ViewCurve& curve, const
   return best;
 }
 
-std::optional<ContourMatch> Classifier::matchPart(const Polyline2& stroke) const {
+std::optional<ContourMatch> Classifier::matchPart(const Polyline2& stroke, bool whole) const {
   const std::vector<double> arc = geometry::cumulativeArcLength(stroke);
   const double length = arc.back();
-  if (!(length > 0.0)) {
+  const double minLength =
+      (whole ? options_.minMatchFraction : options_.minPartMatchFraction) * scene_.camera.width;
+  if (!(length > 0.0) || length < minLength) {
     return std::nullopt;
   }
   const auto wanted = static_cast<std::size_t>(std::lround(length * options_.matchSamplesPerPixel));
@@ -319,7 +322,7 @@ bool Classifier::normalAligned(std::size_t end, const Polyline2& part, bool atSt
   return t.normalized().dot(n2.normalized()) >= options_.normalAlignment;
 }
 
-Classifier::Part Classifier::classifyPart(std::size_t first, std::size_t last) const {
+Classifier::Part Classifier::classifyPart(std::size_t first, std::size_t last, bool whole) const {
   Part part;
   part.first = first;
   part.last = last;
@@ -337,7 +340,7 @@ Classifier::Part Classifier::classifyPart(std::size_t first, std::size_t last) c
                                                       : CurveType::ShellProjection;
   };
   // 1. Shape matching.
-  if (auto m = matchPart(stroke)) {
+  if (auto m = matchPart(stroke, whole)) {
     part.type = CurveType::ShellContour;
     part.match = std::move(m);
     return part;
@@ -364,6 +367,30 @@ Classifier::Part Classifier::classifyPart(std::size_t first, std::size_t last) c
   // 3. Straightness.
   part.type = straightType();
   return part;
+}
+
+// The arc length, within `step` of s, of the input sample where the stroke turns most (the
+// angle between the chords to the points `step` before and after it).
+double Classifier::refineCorner(double s, double step) const {
+  double best = s;
+  double bestTurn = -1.0;
+  for (std::size_t i = 0; i < pixels_.size(); ++i) {
+    if (std::abs(arc_[i] - s) > step) {
+      continue;
+    }
+    const Vec2 before = pixels_[i] - geometry::pointAtArcLength(pixels_, arc_, arc_[i] - step);
+    const Vec2 after = geometry::pointAtArcLength(pixels_, arc_, arc_[i] + step) - pixels_[i];
+    if (!(before.norm() > 0.0) || !(after.norm() > 0.0)) {
+      continue;
+    }
+    const double turn =
+        std::abs(std::atan2(before.x() * after.y() - before.y() * after.x(), before.dot(after)));
+    if (turn > bestTurn) {
+      bestTurn = turn;
+      best = arc_[i];
+    }
+  }
+  return best;
 }
 
 std::vector<std::size_t> Classifier::cuts() const {
@@ -407,7 +434,7 @@ std::vector<std::size_t> Classifier::cuts() const {
       isMax = windowed[j] < windowed[k] || (windowed[j] == windowed[k] && j >= k);
     }
     if (isMax) {
-      cutArc.push_back(static_cast<double>(k) * step);
+      cutArc.push_back(refineCorner(static_cast<double>(k) * step, step));
     }
   }
   // Inflections: between consecutive arcs of opposite turning that each turn by at least
@@ -470,21 +497,27 @@ Classification Classifier::run() {
   curves_ = viewCurves(scene_);
 
   std::vector<Part> parts;
-  const Part whole = classifyPart(0, pixels_.size() - 1);
+  const Part whole = classifyPart(0, pixels_.size() - 1, true);
   if (whole.match) {
     parts.push_back(whole);  // shape matching comes first, for the stroke as a whole
   } else {
     std::size_t start = 0;
     for (const std::size_t cut : cuts()) {
-      parts.push_back(classifyPart(start, cut));
+      parts.push_back(classifyPart(start, cut, false));
       start = cut;
     }
-    parts.push_back(classifyPart(start, pixels_.size() - 1));
+    parts.push_back(classifyPart(start, pixels_.size() - 1, false));
   }
   // Join parts that are too short or of the same reading as a neighbour; every join
   // re-classifies the union, and the number of parts falls each time, so this ends.
   const double minLength = options_.minPieceFraction * arc_.back();
-  const auto sameReading = [](const Part& a, const Part& b) {
+  const auto surfaceLike = [](CurveType t) {
+    return t == CurveType::ShellProjection || t == CurveType::TangentPlane;
+  };
+  const auto sameReading = [&surfaceLike](const Part& a, const Part& b) {
+    if (surfaceLike(a.type) && surfaceLike(b.type)) {
+      return true;
+    }
     if (a.type != b.type || a.match.has_value() != b.match.has_value()) {
       return false;
     }
@@ -520,7 +553,8 @@ Classification Classifier::run() {
       }
     }
     if (join < parts.size()) {
-      const Part merged = classifyPart(parts[join].first, parts[join + 1].last);
+      const bool all = join == 0 && parts.size() == 2;
+      const Part merged = classifyPart(parts[join].first, parts[join + 1].last, all);
       parts[join] = merged;
       parts.erase(parts.begin() + static_cast<std::ptrdiff_t>(join) + 1);
       changed = true;
