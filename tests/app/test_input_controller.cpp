@@ -318,8 +318,12 @@ TEST_F(AppLogic, SavedCamerasKeepTheDefaultClipRangeForTheRendererToFit) {
 TEST_F(AppLogic, PrincipalPlaneToolsShowTheirPlaneAsAGrid) {
   EXPECT_TRUE(input_->sketchGuides().empty());  // the view plane has no fixed plane
   // The view plane, XY, YZ, ZX, ink, auto, then the 3D methods (keys 7-9: symmetric, epipolar,
-  // the orthographic plane normal to x; the extrusions appear once there is a curve).
-  ASSERT_EQ(input_->toolChoices().size(), 11U);
+  // the orthographic plane normal to x; the extrusions appear once there is a curve), and last
+  // the shell tool's five (auto, and each type forced).
+  ASSERT_EQ(input_->toolChoices().size(), 16U);
+  EXPECT_EQ(input_->toolChoices()[11].tool, "shell");
+  EXPECT_EQ(input_->toolChoices()[11].label, "Auto");
+  EXPECT_EQ(input_->toolChoices()[15].tool, "shell");
   EXPECT_EQ(input_->toolChoices()[4].tool, "ink");
   EXPECT_EQ(input_->toolChoices()[5].tool, "auto");
   EXPECT_EQ(input_->toolChoices()[6].tool, "symmetric");
