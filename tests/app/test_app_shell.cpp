@@ -106,9 +106,10 @@ TEST(AppShell, AShellContourAShellProjectionAndANormalCurveOverASphereOnANewLaye
   events.push_back({{"type", "key"}, {"key", "s"}, {"mods", {"ctrl"}}});
   std::ofstream(dir / "script.json") << nlohmann::json{{"skein_input", 1}, {"events", events}};
 
-  ASSERT_EQ(runApp(dir, "shell.json --input-script script.json --journal shell.journal.jsonl "
-                        "--screenshot " +
-                            (dir / "shell_layers.png").string()),
+  ASSERT_EQ(runApp(dir,
+                   "shell.json --input-script script.json --journal shell.journal.jsonl "
+                   "--screenshot " +
+                       (dir / "shell_layers.png").string()),
             0)
       << logOf(dir);
   EXPECT_GT(fs::file_size(dir / "shell_layers.png"), 10000U);

@@ -95,8 +95,9 @@ std::optional<double> graphHeight(const std::vector<std::vector<std::size_t>>& a
                                   const std::vector<std::optional<double>>& known,
                                   std::size_t start) {
   if (known.size() != adjacency.size() || start >= adjacency.size()) {
-    throw std::invalid_argument("graphHeight: the graph and its heights differ in size, or the "
-                                "start node is not in it");
+    throw std::invalid_argument(
+        "graphHeight: the graph and its heights differ in size, or the "
+        "start node is not in it");
   }
   if (known[start]) {
     return known[start];

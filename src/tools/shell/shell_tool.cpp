@@ -198,8 +198,8 @@ ShellStrokeResult readShellStroke(const ToolContext& context, const std::vector<
     // A snapped end is the anchor itself (at most the snap tolerance from the stroke's end).
     const Boundary& b0 = boundaries[node(k)];
     const Boundary& b1 = boundaries[node(k + 1)];
-    for (const auto& [b, at] : {std::pair{&b0, std::size_t{0}},
-                                std::pair{&b1, r.curve.points.size() - 1}}) {
+    for (const auto& [b, at] :
+         {std::pair{&b0, std::size_t{0}}, std::pair{&b1, r.curve.points.size() - 1}}) {
       if (b->anchor) {
         r.curve.points[at] = b->anchor->point;
         if (at < r.curve.heights.size()) {

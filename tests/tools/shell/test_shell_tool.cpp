@@ -8,8 +8,8 @@
 
 #include "support/session_builders.h"
 
-#include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
+#include <Eigen/Eigenvalues>
 
 #include <cmath>
 #include <numbers>
@@ -68,17 +68,17 @@ std::vector<Vec2> line(const Vec2& a, const Vec2& b, int n = 30) {
 
 StrokeEvent shellStroke(const std::vector<Vec2>& pixels, nlohmann::json options = {},
                         std::vector<std::string> modifiers = {}) {
-  StrokeEvent e = strokeThrough(pixels, "shell",
-                                options.is_null() ? nlohmann::json::object() : options);
+  StrokeEvent e =
+      strokeThrough(pixels, "shell", options.is_null() ? nlohmann::json::object() : options);
   e.stroke.modifiers = std::move(modifiers);
   return e;
 }
 
 // A gentle stroke across the sphere, both ends off it: a tangent plane curve.
 StrokeEvent acrossStroke(std::vector<std::string> modifiers = {}) {
-  return shellStroke(arc(kCentre + Vec2(0, 400), 400, -std::numbers::pi / 2 - 0.45,
-                         -std::numbers::pi / 2 + 0.45),
-                     {}, std::move(modifiers));
+  return shellStroke(
+      arc(kCentre + Vec2(0, 400), 400, -std::numbers::pi / 2 - 0.45, -std::numbers::pi / 2 + 0.45),
+      {}, std::move(modifiers));
 }
 
 // A stroke from inside the silhouette straight out along the projected normal: a normal plane.
@@ -187,8 +187,7 @@ TEST(ShellTool, TheStrokesAreReadAsTheTypesAViewerSees) {
   Session s = shellSession();
   s.apply(acrossStroke());
   const std::size_t across = s.document().layer("shell").curves.size();
-  EXPECT_EQ(infoOf(s.document().layer("shell").curves.front()).classified,
-            CurveType::TangentPlane);
+  EXPECT_EQ(infoOf(s.document().layer("shell").curves.front()).classified, CurveType::TangentPlane);
   s.apply(normalStroke());
   const document::Curve& normal = s.document().layer("shell").curves.at(across);
   EXPECT_EQ(infoOf(normal).classified, CurveType::NormalPlane);
@@ -247,16 +246,15 @@ TEST(ShellTool, SpaceForcesThePlanarReading) {
 
 TEST(ShellTool, ForceTypeOverridesTheType) {
   Session s = shellSession();
-  s.apply(shellStroke(acrossStroke().stroke.distinctPositions(),
-                      {{"force_type", "shell_projection"}}));
+  s.apply(
+      shellStroke(acrossStroke().stroke.distinctPositions(), {{"force_type", "shell_projection"}}));
   ASSERT_EQ(s.document().layer("shell").curves.size(), 1U);
   const document::Curve& c = s.document().layer("shell").curves.front();
   EXPECT_TRUE(infoOf(c).forced);
   EXPECT_TRUE(c.type == "shell_projection" || c.type == "planar_fallback") << c.type;
 
-  const std::string fallback =
-      errorOf(s, shellStroke(acrossStroke().stroke.distinctPositions(),
-                             {{"force_type", "planar_fallback"}}));
+  const std::string fallback = errorOf(s, shellStroke(acrossStroke().stroke.distinctPositions(),
+                                                      {{"force_type", "planar_fallback"}}));
   EXPECT_NE(fallback.find("force_type"), std::string::npos) << fallback;
   const std::string unknown = errorOf(
       s, shellStroke(acrossStroke().stroke.distinctPositions(), {{"force_type", "spiral"}}));
@@ -265,9 +263,9 @@ TEST(ShellTool, ForceTypeOverridesTheType) {
   const std::string bogus =
       errorOf(s, shellStroke(acrossStroke().stroke.distinctPositions(), {{"bogus", 1}}));
   EXPECT_NE(bogus.find("tool 'shell' has no option 'bogus'"), std::string::npos) << bogus;
-  const std::string plane = errorOf(
-      s, shellStroke(acrossStroke().stroke.distinctPositions(),
-                     {{"symmetry", {{"point", {0, 0, 0}}, {"normal", {0, 0, 0}}}}}));
+  const std::string plane =
+      errorOf(s, shellStroke(acrossStroke().stroke.distinctPositions(),
+                             {{"symmetry", {{"point", {0, 0, 0}}, {"normal", {0, 0, 0}}}}}));
   EXPECT_NE(plane.find("symmetry.normal: expected a non-zero normal"), std::string::npos) << plane;
   EXPECT_EQ(s.document().layer("shell").curves.size(), 1U);  // nothing else was added
 }

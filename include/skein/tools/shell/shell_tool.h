@@ -35,21 +35,21 @@ struct ShellInfo {
   CurveType inferred = CurveType::ShellProjection;    // the curve's type (PlanarFallback too)
   bool matched = false;                               // a matched shell contour
   document::Id matchedFeature;                        // the feature curve it traced, if one
-  bool snappedStart = false;   // its start snapped to an existing curve (an anchor)
-  bool snappedEnd = false;     // its end did
-  document::Id startAnchor;    // the curves the ends snapped to ("" = none)
+  bool snappedStart = false;  // its start snapped to an existing curve (an anchor)
+  bool snappedEnd = false;    // its end did
+  document::Id startAnchor;   // the curves the ends snapped to ("" = none)
   document::Id endAnchor;
-  bool graphHeight = false;    // an end height came from the curve graph's breadth-first search
-  bool swapped = false;        // shift swapped shell projection and tangent plane
-  bool forced = false;         // force_type set the type
-  bool planar = false;         // space forced the planar reading
-  bool fellBack = false;       // replaced by the fittest planar curve
-  bool fit = true;             // the final curve passes the fitness test (isFit)
-  bool mirrored = false;       // the mirror image of another new curve (symmetry)
-  double height = 0.0;         // world units above the base layer (InferredCurve::height)
-  std::size_t piece = 0;       // which piece of the stroke, and how many pieces it had
+  bool graphHeight = false;  // an end height came from the curve graph's breadth-first search
+  bool swapped = false;      // shift swapped shell projection and tangent plane
+  bool forced = false;       // force_type set the type
+  bool planar = false;       // space forced the planar reading
+  bool fellBack = false;     // replaced by the fittest planar curve
+  bool fit = true;           // the final curve passes the fitness test (isFit)
+  bool mirrored = false;     // the mirror image of another new curve (symmetry)
+  double height = 0.0;       // world units above the base layer (InferredCurve::height)
+  std::size_t piece = 0;     // which piece of the stroke, and how many pieces it had
   std::size_t pieces = 1;
-  std::string baseLayer;       // the base layer it was inferred against
+  std::string baseLayer;  // the base layer it was inferred against
 
   bool operator==(const ShellInfo&) const = default;
 };
