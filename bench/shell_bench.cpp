@@ -43,7 +43,7 @@ std::vector<Vec2> arc(const Vec2& centre, double r, double a0, double a1) {
   std::vector<Vec2> out;
   for (int i = 0; i < kSamples; ++i) {
     const double a = a0 + (a1 - a0) * i / (kSamples - 1);
-    out.push_back(centre + r * Vec2(std::cos(a), std::sin(a)));
+    out.emplace_back(centre + r * Vec2(std::cos(a), std::sin(a)));
   }
   return out;
 }
@@ -51,7 +51,7 @@ std::vector<Vec2> arc(const Vec2& centre, double r, double a0, double a1) {
 std::vector<Vec2> line(const Vec2& a, const Vec2& b) {
   std::vector<Vec2> out;
   for (int i = 0; i < kSamples; ++i) {
-    out.push_back(a + (b - a) * static_cast<double>(i) / (kSamples - 1));
+    out.emplace_back(a + (b - a) * static_cast<double>(i) / (kSamples - 1));
   }
   return out;
 }

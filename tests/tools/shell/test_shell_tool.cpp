@@ -52,7 +52,7 @@ std::vector<Vec2> arc(const Vec2& centre, double r, double a0, double a1, int n 
   std::vector<Vec2> out;
   for (int i = 0; i <= n; ++i) {
     const double a = a0 + (a1 - a0) * i / n;
-    out.push_back(centre + r * Vec2(std::cos(a), std::sin(a)));
+    out.emplace_back(centre + r * Vec2(std::cos(a), std::sin(a)));
   }
   return out;
 }
@@ -61,7 +61,7 @@ std::vector<Vec2> arc(const Vec2& centre, double r, double a0, double a1, int n 
 std::vector<Vec2> line(const Vec2& a, const Vec2& b, int n = 30) {
   std::vector<Vec2> out;
   for (int i = 0; i <= n; ++i) {
-    out.push_back(a + (b - a) * i / n);
+    out.emplace_back(a + (b - a) * i / n);
   }
   return out;
 }
@@ -210,7 +210,7 @@ TEST(ShellTool, AKnownNormalCurveProjectedIntoTheViewComesBack) {
   const Vec3 onSphere = Vec3(p.x(), p.y(), std::sqrt(1.0 - p.squaredNorm() * 0.5)).normalized();
   std::vector<Vec3> truth;
   for (int i = 0; i <= 40; ++i) {
-    truth.push_back(onSphere * (1.0 + 0.8 * i / 40.0));
+    truth.emplace_back(onSphere * (1.0 + 0.8 * i / 40.0));
   }
   s.apply(shellStroke(skein::testing::projectAll(kCamera, truth)));
   const std::vector<document::Curve>& curves = s.document().layer("shell").curves;
