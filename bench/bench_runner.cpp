@@ -4,6 +4,7 @@
 #include "bare_embree.h"
 #include "curve_bench.h"
 #include "methods3d_bench.h"
+#include "shell_inference_bench.h"
 #include "shell_bench.h"
 
 #include "skein/error.h"
@@ -230,6 +231,7 @@ int runBenchmarks(const BenchOptions& options) {
   registerToolBenchmarks();
   registerCurveBenchmarks();
   registerMethods3dBenchmarks();
+  registerShellInferenceBenchmarks();
   registerShellBenchmarks();
 
   std::vector<std::string> argStorage = {"skein-bench"};
