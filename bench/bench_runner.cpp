@@ -5,6 +5,7 @@
 #include "curve_bench.h"
 #include "methods3d_bench.h"
 #include "shell_inference_bench.h"
+#include "shell_bench.h"
 
 #include "skein/error.h"
 #include "skein/mesh/mesh_import.h"
@@ -231,6 +232,7 @@ int runBenchmarks(const BenchOptions& options) {
   registerCurveBenchmarks();
   registerMethods3dBenchmarks();
   registerShellInferenceBenchmarks();
+  registerShellBenchmarks();
 
   std::vector<std::string> argStorage = {"skein-bench"};
   argStorage.emplace_back(options.quick ? "--benchmark_min_time=0.05" : "--benchmark_min_time=0.5");

@@ -95,6 +95,8 @@ skein_area(tools
           tools/shell/shell_scene.cpp
           tools/shell/stroke_classifier.cpp
           tools/shell/shell_inference.cpp
+          tools/shell/shell_context.cpp
+          tools/shell/shell_tool.cpp
           # SecondSkin: loops, patches and volumes (tools/solid)
           tools/solid/curve_graph.cpp
           tools/solid/swept_volume.cpp

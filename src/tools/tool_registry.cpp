@@ -8,6 +8,7 @@
 #include "skein/tools/methods3d/ortho_extrude_tool.h"
 #include "skein/tools/methods3d/ortho_plane_tool.h"
 #include "skein/tools/methods3d/symmetric_tool.h"
+#include "skein/tools/shell/shell_tool.h"
 #include "skein/tools/plane/plane_tool.h"
 #include "skein/tools/sketchbook/sketchbook_tool.h"
 #include "skein/tools/skip/skip_tool.h"
@@ -47,14 +48,17 @@ std::shared_ptr<const ToolRegistry> ToolRegistry::builtin() {
     // SecondSkin's patches and volumes (issue 9): commands only, no presets.
     r->add(std::make_unique<solid::SolidTool>());
     r->add(std::make_unique<solid::ExtrudeTool>());
+    // SecondSkin's layered sketching (issue 8), last: its five choices end the app's list.
+    r->add(std::make_unique<shell::ShellTool>());
     return r;
   }();
   return registry;
 }
 
 const std::vector<std::string>& ToolRegistry::reservedCommands() {
-  static const std::vector<std::string> names = {"undo", "redo", "delete", "set_layer",
-                                                 "add_layer"};
+  static const std::vector<std::string> names = {
+      "undo",      "redo",           "delete",     "set_layer",         "set_drawing_layer",
+      "add_layer", "set_base_layer", "move_layer", "set_layer_visible", "set_layer_locked"};
   return names;
 }
 

@@ -367,9 +367,12 @@ TEST_F(AppLogic, PrincipalPlaneToolsShowTheirPlaneAsAGrid) {
   EXPECT_TRUE(input_->sketchGuides().empty());  // the view plane has no fixed plane
   // The view plane, XY, YZ, ZX, ink, auto, then the 3D methods (keys 7-9: symmetric, epipolar,
   // the orthographic plane normal to x; the extrusions appear once there is a curve), and last
-  // Skippy's skip tool.
-  ASSERT_EQ(input_->toolChoices().size(), 12U);
-  EXPECT_EQ(input_->toolChoices().back().tool, "skip");
+  // Skippy's skip tool, then the shell tool's five (auto, and each type forced).
+  ASSERT_EQ(input_->toolChoices().size(), 17U);
+  EXPECT_EQ(input_->toolChoices()[11].tool, "skip");
+  EXPECT_EQ(input_->toolChoices()[12].tool, "shell");
+  EXPECT_EQ(input_->toolChoices()[12].label, "Auto");
+  EXPECT_EQ(input_->toolChoices()[16].tool, "shell");
   EXPECT_EQ(input_->toolChoices()[4].tool, "ink");
   EXPECT_EQ(input_->toolChoices()[5].tool, "auto");
   EXPECT_EQ(input_->toolChoices()[6].tool, "symmetric");
