@@ -99,7 +99,14 @@ TEST(SkipTool, TiltedCircleAboutASphereWrapsBehindIt) {
     }
   }
   EXPECT_GT(interior.size(), curve.points.size() / 2);
-  EXPECT_LT(farthest(interior, c.truth), 0.04);
+  // In this orthographic view the circle and its mirror image in the image plane (z -> -z: the
+  // front pass behind and the back pass in front) draw the same ellipse over a sphere that is its
+  // own mirror image, so both readings wrap and neither is favoured: either is right.
+  Polyline3 mirrored = c.truth;
+  for (Vec3& p : mirrored) {
+    p.z() = -p.z();
+  }
+  EXPECT_LT(std::min(farthest(interior, c.truth), farthest(interior, mirrored)), 0.04);
   // The three stages were timed.
   const tools::StageTimes& stages = s.timings().back().stages;
   ASSERT_EQ(stages.size(), 3U);
@@ -171,7 +178,9 @@ TEST(SkipTool, SkipDepthMovesASegmentToTheOtherSideAndBack) {
   s.apply(
       strokeThrough(skein::testing::projectAll(camera, c.drawn), "skip", nlohmann::json::object()));
   const document::Curve before = lastCurve(s);
-  // The first on segment is the upper pass (y > 0.3 on the screen), in front of the sphere.
+  // The first on segment is the upper pass (y > 0.3 on the screen). The view cannot tell the
+  // circle from its mirror image (see above), so the pass starts on either side; the curve wraps,
+  // so the lower pass is on the other.
   const auto upperZ = [](const Polyline3& pts) {
     double z = 0.0;
     for (const Vec3& p : pts) {
@@ -179,16 +188,6 @@ TEST(SkipTool, SkipDepthMovesASegmentToTheOtherSideAndBack) {
     }
     return z;
   };
-  ASSERT_GT(upperZ(before.points), 0.0);
-  const auto* record = before.data.get<SkipCurveRecord>("skip.inference");
-  ASSERT_NE(record, nullptr);
-  ASSERT_GE(record->alternatives.at(0), 2);
-  s.apply(session::CommandEvent{"skip_depth", {{"curve", before.id}, {"segment", 0}, {"step", 1}}});
-  s.document().validate();
-  const document::Curve& moved = lastCurve(s);
-  EXPECT_EQ(moved.id, before.id);
-  EXPECT_LT(upperZ(moved.points), 0.0);  // now behind
-  // The lower pass stays where it was (behind).
   const auto lowerZ = [](const Polyline3& pts) {
     double z = 0.0;
     for (const Vec3& p : pts) {
@@ -196,14 +195,26 @@ TEST(SkipTool, SkipDepthMovesASegmentToTheOtherSideAndBack) {
     }
     return z;
   };
-  EXPECT_LT(lowerZ(moved.points), 0.0);
+  const double side = upperZ(before.points) > 0.0 ? 1.0 : -1.0;
+  ASSERT_GT(std::abs(upperZ(before.points)), 1.0);
+  ASSERT_LT(side * lowerZ(before.points), -1.0);
+  const auto* record = before.data.get<SkipCurveRecord>("skip.inference");
+  ASSERT_NE(record, nullptr);
+  ASSERT_GE(record->alternatives.at(0), 2);
+  s.apply(session::CommandEvent{"skip_depth", {{"curve", before.id}, {"segment", 0}, {"step", 1}}});
+  s.document().validate();
+  const document::Curve& moved = lastCurve(s);
+  EXPECT_EQ(moved.id, before.id);
+  EXPECT_LT(side * upperZ(moved.points), -1.0);  // now on the other side
+  // The lower pass stays where it was.
+  EXPECT_LT(side * lowerZ(moved.points), -1.0);
   // Stepping back cycles to the original curve, bit for bit.
   s.apply(
       session::CommandEvent{"skip_depth", {{"curve", before.id}, {"segment", 0}, {"step", -1}}});
   EXPECT_EQ(lastCurve(s).points, before.points);
   // Undo restores the moved curve.
   s.apply(session::CommandEvent{"undo", nlohmann::json::object()});
-  EXPECT_LT(upperZ(lastCurve(s).points), 0.0);
+  EXPECT_LT(side * upperZ(lastCurve(s).points), -1.0);
 }
 
 TEST(SkipTool, TheLiveOperationGivesTheEditOfReplay) {
