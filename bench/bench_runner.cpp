@@ -4,8 +4,8 @@
 #include "bare_embree.h"
 #include "curve_bench.h"
 #include "methods3d_bench.h"
-#include "shell_inference_bench.h"
 #include "shell_bench.h"
+#include "shell_inference_bench.h"
 
 #include "skein/error.h"
 #include "skein/mesh/mesh_import.h"
