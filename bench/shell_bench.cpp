@@ -106,6 +106,12 @@ void registerShellBenchmarks() {
   registerShellStroke("tangent_plane",
                       strokeOf(arc(kCentre + Vec2(0, 700), 700, -std::numbers::pi / 2 - 0.5,
                                    -std::numbers::pi / 2 + 0.5)));
+  // The same arc with shift: a shell projection onto the offset surface at max(d1, dn), its
+  // ends bridged off the sphere (offset crossings on the sphere's distance field).
+  session::StrokeEvent projection = strokeOf(
+      arc(kCentre + Vec2(0, 700), 700, -std::numbers::pi / 2 - 0.5, -std::numbers::pi / 2 + 0.5));
+  projection.stroke.modifiers = {"shift"};
+  registerShellStroke("shell_projection", projection);
   // From inside the silhouette out along the projected normal: a normal plane curve.
   registerShellStroke("normal_plane",
                       strokeOf(line(kCentre + Vec2(100, -30), kCentre + Vec2(330, -99))));

@@ -72,4 +72,41 @@ DistanceFunction fieldDistance(std::vector<const DistanceField*> fields) {
   };
 }
 
+double bandedDistance(const std::vector<const DistanceField*>& fields, const RayScene* exact,
+                      const Vec3& p, double maxDistance) {
+  constexpr double kNone = std::numeric_limits<double>::max();
+  double inBand = kNone;
+  double cap = kNone;  // the smallest band a field leaves undecided
+  for (const DistanceField* f : fields) {
+    const double d = f->distance(p);
+    if (d < f->bandWidth()) {
+      inBand = std::min(inBand, d);
+    } else {
+      cap = std::min(cap, f->bandWidth());
+    }
+  }
+  if (inBand <= cap && inBand < kNone) {
+    return inBand;
+  }
+  // Beyond the bands the true distance is at least the smallest of them (and the in-band value).
+  const double lower = std::min(inBand, cap);
+  if (exact == nullptr) {
+    return lower;
+  }
+  if (lower < kNone && lower >= maxDistance) {
+    return lower;
+  }
+  if (const auto closest = exact->closestPoint(p, maxDistance)) {
+    return closest->distance;
+  }
+  return std::isfinite(maxDistance) ? std::max(maxDistance, lower < kNone ? lower : 0.0) : kNone;
+}
+
+DistanceFunction bandedDistanceFunction(std::vector<const DistanceField*> fields,
+                                        const RayScene* exact, double maxDistance) {
+  return [fields = std::move(fields), exact, maxDistance](const Vec3& p) {
+    return bandedDistance(fields, exact, p, maxDistance);
+  };
+}
+
 }  // namespace skein::scene

@@ -6,7 +6,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <memory>
+#include <vector>
 
 namespace skein::scene {
 namespace {
@@ -64,6 +66,31 @@ TEST(LevelSetRay, FieldDistanceMatchesTheMesh) {
   const double x = std::sqrt(1.2 * 1.2 - 0.09);
   EXPECT_NEAR(crossings.front().point.x(), -x, 0.03);
   EXPECT_NEAR(crossings.back().point.x(), x, 0.03);
+}
+
+// Ground truth |p| - 1 for a unit sphere: inside the band the field decides, beyond it the exact
+// distance (within maxDistance), and beyond maxDistance a lower bound stands in.
+TEST(LevelSetRay, BandedDistanceFallsBackToTheExactDistanceBeyondTheBand) {
+  auto sphere = std::make_shared<mesh::TriangleMesh>(mesh::sphere({1.0, Vec3::Zero(), 96}));
+  const DistanceField field(*sphere, {0.02, 0.3});
+  RayScene scene;
+  scene.add(sphere);
+  const std::vector<const DistanceField*> fields{&field};
+  const Vec3 near(1.1, 0.0, 0.0);  // 0.1 out: in the band
+  const Vec3 far(0.0, 2.0, 0.0);   // 1.0 out: beyond it
+  EXPECT_NEAR(bandedDistance(fields, &scene, near), 0.1, 0.01);
+  EXPECT_NEAR(bandedDistance(fields, &scene, far), 1.0, 2e-3);
+  EXPECT_NEAR(bandedDistanceFunction(fields, &scene)(far), 1.0, 2e-3);
+  // Without the exact scene, the band only tells that the point is beyond it.
+  EXPECT_LT(bandedDistance(fields, nullptr, far), 1.0);
+  EXPECT_GT(bandedDistance(fields, nullptr, far), 0.29);
+  // Searched within 0.5: 0.5 stands in (never more than the truth); within 2: exact.
+  EXPECT_DOUBLE_EQ(bandedDistance(fields, &scene, far, 0.5), 0.5);
+  EXPECT_NEAR(bandedDistance(fields, &scene, far, 2.0), 1.0, 2e-3);
+  // A search radius inside the band needs no exact query: the band is a lower bound.
+  EXPECT_NEAR(bandedDistance(fields, &scene, far, 0.2), 0.3, 1e-9);
+  // Nothing at all: +max.
+  EXPECT_EQ(bandedDistance({}, nullptr, far), std::numeric_limits<double>::max());
 }
 
 TEST(LevelSetRay, RejectsBadInput) {

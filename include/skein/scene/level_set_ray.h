@@ -12,6 +12,7 @@
 
 #include <cstddef>
 #include <functional>
+#include <limits>
 #include <vector>
 
 namespace skein::scene {
@@ -47,5 +48,20 @@ DistanceFunction sceneDistance(const RayScene& scene);
 // outlive the function. Beyond a field's band, its band width stands in (never more than the
 // true distance, so marches stay safe).
 DistanceFunction fieldDistance(std::vector<const DistanceField*> fields);
+
+// The distance from p to the nearest object (world units): the smallest in-band value of the
+// fields when it is decided (no larger than the band of every field p is beyond), else the exact
+// closest point of `exact` searched within maxDistance. Where that finds nothing (or `exact` is
+// null), a lower bound stands in: the larger of maxDistance (when `exact` searched) and the
+// smallest in-band value or band (+max double when there is nothing). Accurate to about a voxel
+// where a field decides; exact below maxDistance elsewhere; never more than the true distance
+// (up to the fields' accuracy), so marches on it stay safe.
+double bandedDistance(const std::vector<const DistanceField*>& fields, const RayScene* exact,
+                      const Vec3& p, double maxDistance = std::numeric_limits<double>::infinity());
+
+// bandedDistance() as a DistanceFunction; the fields and `exact` must outlive it.
+DistanceFunction bandedDistanceFunction(
+    std::vector<const DistanceField*> fields, const RayScene* exact,
+    double maxDistance = std::numeric_limits<double>::infinity());
 
 }  // namespace skein::scene

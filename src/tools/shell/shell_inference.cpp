@@ -252,10 +252,17 @@ class Context {
     // The distance clamped to height + reach (still 1-Lipschitz, and each query searches only
     // that far, or as far as the previous closest point), and never below the distance to the
     // bounds.
-    TrackedDistance tracked(base_, height + options_.crossingReach * diagonal_, 1e-6 * diagonal_);
-    const scene::DistanceFunction clamped = [this, &tracked](const Vec3& p) {
+    const double reach = height + options_.crossingReach * diagonal_;
+    TrackedDistance tracked(base_, reach, 1e-6 * diagonal_);
+    const scene::DistanceFunction clamped = [this, &tracked, reach](const Vec3& p) {
       if (options_.offsetDistance) {
         return std::max(boxDistance(bounds_, p), options_.offsetDistance(p));
+      }
+      if (!scene_.baseFields.empty()) {
+        // The base meshes' fields where their bands decide, else the exact distance within
+        // the same reach.
+        return std::max(boxDistance(bounds_, p),
+                        scene::bandedDistance(scene_.baseFields, &base_, p, reach));
       }
       return std::max(boxDistance(bounds_, p), tracked(p));
     };

@@ -130,6 +130,21 @@ ShellScene shellScene(const ToolContext& context, const std::string& baseLayer) 
   };
   out.features = context.cache.require<std::vector<FeatureCurve>>(
       "shell.features:" + baseLayer, cache::Dependencies{layers, false, true, {}}, features);
+
+  // Distance fields exist for scene meshes only: sketched surfaces and volumes keep the march
+  // on the exact distance.
+  bool sketched = false;
+  for (const std::string& name : layers) {
+    const document::Layer& layer = doc.layer(name);
+    sketched = sketched || !layer.surfaces.empty() || !layer.volumes.empty();
+  }
+  if (!sketched) {
+    for (const std::string& name : layers) {
+      for (const document::SceneMesh& m : doc.layer(name).meshes) {
+        out.baseFields.push_back(&context.cache.distanceField(doc, m.id));
+      }
+    }
+  }
   return out;
 }
 

@@ -1,5 +1,6 @@
 #include "skein/tools/skip/skip_scene.h"
 
+#include "skein/scene/level_set_ray.h"
 #include "skein/tools/tool_context.h"
 
 #include <algorithm>
@@ -24,24 +25,7 @@ double SkipScene::voxelSize() const {
 }
 
 double SkipScene::distance(const Vec3& p) const {
-  double inBand = std::numeric_limits<double>::max();
-  double cap = std::numeric_limits<double>::max();  // the smallest band a field leaves undecided
-  for (const scene::DistanceField* f : fields) {
-    const double d = f->distance(p);
-    if (d < f->bandWidth()) {
-      inBand = std::min(inBand, d);
-    } else {
-      cap = std::min(cap, f->bandWidth());
-    }
-  }
-  if (inBand <= cap && inBand < std::numeric_limits<double>::max()) {
-    return inBand;
-  }
-  if (rays == nullptr) {
-    return inBand;
-  }
-  const auto closest = rays->closestPoint(p);
-  return closest ? closest->distance : std::numeric_limits<double>::max();
+  return scene::bandedDistance(fields, rays, p);
 }
 
 Vec3 SkipScene::gradient(const Vec3& p) const {

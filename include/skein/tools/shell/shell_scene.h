@@ -5,6 +5,7 @@
 // feature curves a stroke may trace).
 
 #include "skein/document/document.h"
+#include "skein/scene/distance_field.h"
 #include "skein/scene/ray_scene.h"
 #include "skein/tools/tool_context.h"
 #include "skein/types.h"
@@ -36,6 +37,11 @@ struct ShellScene {
   std::vector<Polyline3> contours;
   // The curves on the layers up to the base layer, in layer and curve order.
   std::vector<FeatureCurve> features;
+  // The distance fields (cache.distanceField, borrowed like `base`) of the scene meshes on the
+  // layers up to the base layer; empty when those layers hold sketched surfaces or volumes
+  // (which have no field) or no meshes, and in a scene a test builds by hand. inferCurve marches
+  // offset surfaces on them (exact beyond their bands) when they are given.
+  std::vector<const scene::DistanceField*> baseFields;
 };
 
 // The scene for a stroke drawn in context.camera against `baseLayer` and the layers below it
