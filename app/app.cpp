@@ -718,6 +718,10 @@ int runApp(const AppOptions& options) {
           for (Polyline3& c : preview.curvesOf(tools::PreviewRole::Guide)) {
             overlay.guides.push_back(std::move(c));
           }
+          // The loop the stroke would close (the shell tool), over the view like the stroke.
+          for (const geometry::Polyline2& loop : preview.loops) {
+            overlay.strokes2d.emplace_back(loop.begin(), loop.end());
+          }
         }
         if (!markers.empty()) {
           overlay.tinted.push_back({markerDiamonds(input->viewCamera(), markers), kMarker});

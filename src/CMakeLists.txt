@@ -96,12 +96,14 @@ skein_area(tools
           tools/shell/stroke_classifier.cpp
           tools/shell/shell_inference.cpp
           tools/shell/shell_context.cpp
+          tools/shell/shell_loops.cpp
           tools/shell/shell_tool.cpp
           # SecondSkin: loops, patches and volumes (tools/solid)
           tools/solid/curve_graph.cpp
           tools/solid/swept_volume.cpp
           tools/solid/envelope.cpp
           tools/solid/surface_pick.cpp
+          tools/solid/loop_patch.cpp
           tools/solid/solid_tool.cpp
           tools/solid/extrude_tool.cpp
           # Skippy: curves that weave around geometry (tools/skip)

@@ -39,4 +39,5 @@ skein_add_test(test_shell
   SOURCES shell/test_stroke_classifier.cpp shell/test_shell_inference.cpp)
 
 # SecondSkin's shell tool (issue 8): stroke context, and the tool through the session.
-skein_add_test(test_shell_tool SOURCES shell/test_shell_context.cpp shell/test_shell_tool.cpp)
+skein_add_test(test_shell_tool SOURCES shell/test_shell_context.cpp shell/test_shell_tool.cpp
+               shell/test_shell_loops.cpp)

@@ -3,6 +3,7 @@
 // would change or delete, patches about to form, and a line of text.
 
 #include "skein/document/document.h"
+#include "skein/geometry/bspline.h"
 #include "skein/types.h"
 
 #include <string>
@@ -38,6 +39,9 @@ struct Preview {
   std::vector<document::Id> changes;  // items the stroke would replace (oversketch, join)
   std::vector<document::Id> deletes;  // items it would remove (scratch-out)
   std::vector<PreviewPatch> patches;
+  // Closed pixel polylines (first point repeated at the end) of loops the stroke would close,
+  // in the preview camera's pixels (solid::loopPreview), drawn over the view.
+  std::vector<geometry::Polyline2> loops;
   std::vector<Vec3> markers;  // world points to mark (where curves cross the sketch surface)
   std::string message;        // what would happen, for the status line ("trim c3"); may be empty
 

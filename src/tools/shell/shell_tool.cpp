@@ -1,7 +1,9 @@
 #include "skein/tools/shell/shell_tool.h"
 
 #include "skein/error.h"
+#include "skein/tools/shell/shell_loops.h"
 #include "skein/tools/shell/shell_scene.h"
+#include "skein/tools/solid/curve_graph.h"
 
 #include <algorithm>
 #include <chrono>
@@ -23,9 +25,39 @@ struct PlannedPiece {
   bool forced = false;
 };
 
+// A closed stroke's pieces cut again at every cut of the classifier inside them (the loop is
+// segmented at inflections and high-curvature points even where one reading spans a cut); a
+// piece that is cut loses its contour match.
+std::vector<StrokePiece> loopSegments(const Classification& classification) {
+  std::vector<StrokePiece> out;
+  for (const StrokePiece& p : classification.pieces) {
+    std::size_t first = p.first;
+    for (const std::size_t cut : classification.cuts) {
+      if (cut > first && cut < p.last) {
+        StrokePiece part = p;
+        part.first = first;
+        part.last = cut;
+        part.match.reset();
+        part.startOn = classification.samples[first].on;
+        part.endOn = classification.samples[cut].on;
+        out.push_back(std::move(part));
+        first = cut;
+      }
+    }
+    StrokePiece part = p;
+    if (first != p.first) {
+      part.first = first;
+      part.match.reset();
+      part.startOn = classification.samples[first].on;
+    }
+    out.push_back(std::move(part));
+  }
+  return out;
+}
+
 std::vector<PlannedPiece> planPieces(const Classification& classification,
                                      const ShellToolOptions& options,
-                                     const ShellModifiers& modifiers) {
+                                     const ShellModifiers& modifiers, bool closedStroke) {
   std::vector<PlannedPiece> out;
   if (options.forceType) {
     // One piece of the forced type over the whole stroke; a contour match holds only when the
@@ -39,7 +71,9 @@ std::vector<PlannedPiece> planPieces(const Classification& classification,
     out.push_back({whole, *options.forceType, false, true});
     return out;
   }
-  for (const StrokePiece& p : classification.pieces) {
+  const std::vector<StrokePiece> pieces =
+      closedStroke ? loopSegments(classification) : classification.pieces;
+  for (const StrokePiece& p : pieces) {
     PlannedPiece planned{p, p.type, false, false};
     if (modifiers.swap && p.type == CurveType::ShellProjection) {
       planned.type = CurveType::TangentPlane;
@@ -89,6 +123,26 @@ std::string describe(const ShellPieceResult& r) {
     s += (i == 0 ? " (" : ", ") + notes[i];
   }
   return notes.empty() ? s : s + ")";
+}
+
+// Whether the stroke ends where it started, within the snap tolerance (pixels).
+bool strokeClosed(const std::vector<Vec2>& pixels, const ShellToolOptions& options) {
+  return pixels.size() >= 3 &&
+         (pixels.front() - pixels.back()).norm() <= options.context.snapPixels;
+}
+
+// The stroke's curves as loop pieces: piece k gets the id ids(k); `mirror`: mirrored copies.
+template <typename IdOf>
+std::vector<solid::LoopPatchCurve> loopPieces(const ShellStrokeResult& result,
+                                              const ShellToolOptions& options, bool mirror,
+                                              const IdOf& ids) {
+  std::vector<solid::LoopPatchCurve> out;
+  for (std::size_t k = 0; k < result.pieces.size(); ++k) {
+    const ShellPieceResult& r = result.pieces[k];
+    out.push_back({ids(k), mirror ? mirrored(r.curve.points, *options.symmetry) : r.curve.points,
+                   std::string(curveTypeName(r.curve.type))});
+  }
+  return out;
 }
 
 std::string describe(const ShellStrokeResult& result) {
@@ -154,7 +208,9 @@ ShellStrokeResult readShellStroke(const ToolContext& context, const std::vector<
   // Context: the stroke's ends snap to the curves of the layers up to the drawing layer (and the
   // base layer, when it is above).
   start = Clock::now();
-  const std::vector<PlannedPiece> planned = planPieces(result.classification, options, modifiers);
+  const bool closedStroke = strokeClosed(pixels, options);
+  const std::vector<PlannedPiece> planned =
+      planPieces(result.classification, options, modifiers, closedStroke);
   const std::size_t top =
       std::max(context.document.layerIndex(drawingLayer), context.document.layerIndex(base));
   std::vector<const document::Curve*> curves;
@@ -166,8 +222,7 @@ ShellStrokeResult readShellStroke(const ToolContext& context, const std::vector<
   const std::size_t count = planned.size();
   // Boundary j is where piece j starts (j = count: where the last one ends); a closed stroke's
   // last boundary is its first.
-  const bool closed =
-      count >= 2 && (pixels.front() - pixels.back()).norm() <= options.context.snapPixels;
+  const bool closed = count >= 2 && closedStroke;
   const std::size_t nodes = closed ? count : count + 1;
   auto node = [nodes](std::size_t j) { return j % nodes; };
   std::vector<Boundary> boundaries(nodes);
@@ -318,6 +373,13 @@ OptionsPtr ShellTool::parseOptions(const json::JsonReader& options) const {
     }
     out->context.snapPixels = px.number();
   }
+  if (options.has("patch")) {
+    const json::JsonReader patch = options["patch"];
+    if (!patch.value().is_boolean()) {
+      patch.fail("true or false");
+    }
+    out->patch = patch.value().get<bool>();
+  }
   return out;
 }
 
@@ -335,9 +397,14 @@ std::vector<ToolPreset> ShellTool::presets(const ToolContext& /*context*/) const
 document::Edit ShellTool::apply(const ToolContext& context, const ToolRequest& request,
                                 StageTimes& stages) const {
   const auto& options = optionsAs<ShellToolOptions>(request.options);
-  const ShellStrokeResult result =
-      readShellStroke(context, request.stroke.distinctPositions(), request.layer, options,
-                      shellModifiers(request.stroke.modifiers), stages);
+  const std::vector<Vec2> pixels = request.stroke.distinctPositions();
+  ShellStrokeResult result = readShellStroke(context, pixels, request.layer, options,
+                                             shellModifiers(request.stroke.modifiers), stages);
+  const bool closed = strokeClosed(pixels, options);
+  if (closed && result.pieces.size() >= 2) {
+    // The pieces of a closed stroke meet where it closes.
+    result.pieces.back().curve.points.back() = result.pieces.front().curve.points.front();
+  }
   document::Edit edit;
   edit.label = "shell stroke";
   const document::DrawnStroke drawn = drawnStroke(context, request);
@@ -360,8 +427,43 @@ document::Edit ShellTool::apply(const ToolContext& context, const ToolRequest& r
       add(mirrored(r.curve.points, *options.symmetry), r, true);
     }
   }
+  if (closed && result.pieces.size() == 1) {
+    // One piece closed on itself: a closed curve (and its mirror image).
+    for (document::PlacedItem& a : edit.additions) {
+      std::get<document::Curve>(a.item).closed = true;
+    }
+  }
+  std::string detail = describe(result);
+  if (options.patch && request.outcome != nullptr) {
+    const document::Document& doc = context.document;
+    const std::uint64_t stride = options.symmetry ? 2 : 1;
+    for (const bool mirror : {false, true}) {
+      if (mirror && !options.symmetry) {
+        continue;
+      }
+      const auto ids = [&](std::size_t k) {
+        return doc.peekId(document::ItemKind::Curve, stride * k + (mirror ? 1 : 0));
+      };
+      const auto loop = strokeLoop(doc, loopPieces(result, options, mirror, ids), closed);
+      if (!loop) {
+        continue;
+      }
+      solid::LoopPatchOptions patch;
+      patch.pendingCurves = edit.additions.size();
+      for (const document::Edit& f : request.outcome->followUps) {
+        patch.pendingCurves += f.additions.size() - 1;  // an envelope's back curves
+      }
+      try {
+        request.outcome->followUps.push_back(
+            solid::loopPatchEdit(context, *loop, request.layer, patch));
+        detail += "; closes a loop of " + std::to_string(loop->size()) + " curves";
+      } catch (const InputError& err) {
+        detail += std::string("; a loop closes but makes no patch: ") + err.what();
+      }
+    }
+  }
   if (request.outcome != nullptr) {
-    request.outcome->detail = describe(result);
+    request.outcome->detail = detail;
   }
   return edit;
 }
@@ -384,6 +486,18 @@ Preview ShellTool::preview(const ToolContext& context, const ToolRequest& reques
       }
     }
     out.message = describe(result);
+    if (options.patch) {
+      const auto ids = [](std::size_t k) { return "(new " + std::to_string(k) + ")"; };
+      if (const auto loop = strokeLoop(context.document, loopPieces(result, options, false, ids),
+                                       strokeClosed(pixels, options))) {
+        std::vector<Polyline3> polylines;
+        for (const solid::LoopPatchCurve& c : *loop) {
+          polylines.push_back(c.points);
+        }
+        out.loops.push_back(solid::loopPreview(polylines, context.camera));
+        out.message += "; closes a loop of " + std::to_string(loop->size()) + " curves";
+      }
+    }
   } catch (const InputError& err) {
     out.message = std::string("shell: ") + err.what();
   }

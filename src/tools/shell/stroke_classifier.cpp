@@ -505,7 +505,8 @@ Classification Classifier::run() {
     parts.push_back(whole);  // shape matching comes first, for the stroke as a whole
   } else {
     std::size_t start = 0;
-    for (const std::size_t cut : cuts()) {
+    out_.cuts = cuts();
+    for (const std::size_t cut : out_.cuts) {
       parts.push_back(classifyPart(start, cut, false));
       start = cut;
     }

@@ -2,13 +2,10 @@
 
 #include "skein/error.h"
 #include "skein/geometry/coons_patch.h"
-#include "skein/geometry/loop_corners.h"
-#include "skein/tools/shell/curve_type.h"
 #include "skein/tools/solid/curve_graph.h"
-#include "skein/tools/solid/envelope.h"
+#include "skein/tools/solid/loop_patch.h"
 #include "skein/tools/solid/swept_volume.h"
 
-#include <array>
 #include <limits>
 #include <optional>
 #include <string>
@@ -47,91 +44,11 @@ geometry::PatchResolution parseResolution(const json::JsonReader& args) {
   return res;
 }
 
-// The base geometry under `layer`: the layers below it with what was sketched on them, or, for
-// the bottom layer, its own meshes.
-const scene::RayScene& baseScene(const ToolContext& context, const std::string& layer) {
-  const document::Document& doc = context.document;
-  const std::size_t index = doc.layerIndex(layer);
-  const cache::LayerSceneSpec spec = index > 0
-                                         ? cache::LayerSceneSpec{doc.layers[index - 1].name, true}
-                                         : cache::LayerSceneSpec{layer, false};
-  return context.cache.layerScene(doc, spec);
-}
-
 Footprint closestPointOn(const scene::RayScene& base) {
   return [&base](const Vec3& p) {
     const auto hit = base.closestPoint(p);
     return hit ? hit->point : Vec3::Constant(std::numeric_limits<double>::quiet_NaN());
   };
-}
-
-// Where the loop's two shell contour curves are, when there are exactly two and they are not
-// neighbours (an enveloping loop), else nullopt.
-std::optional<std::array<std::size_t, 2>> envelopeContours(const document::Document& doc,
-                                                           const CurveLoop& loop) {
-  std::vector<std::size_t> at;
-  for (std::size_t k = 0; k < loop.curves.size(); ++k) {
-    if (doc.findCurve(loop.curves[k].id)->type ==
-        shell::curveTypeName(shell::CurveType::ShellContour)) {
-      at.push_back(k);
-    }
-  }
-  const std::size_t n = loop.curves.size();
-  if (at.size() != 2 || at[1] - at[0] == 1 || at[1] - at[0] == n - 1) {
-    return std::nullopt;
-  }
-  return std::array<std::size_t, 2>{at[0], at[1]};
-}
-
-// The curves from loop position `from` up to, not including, `to` (> from; taken modulo the
-// loop size), joined.
-Polyline3 chain(const std::vector<Polyline3>& polylines, std::size_t from, std::size_t to) {
-  Polyline3 out;
-  const std::size_t n = polylines.size();
-  for (std::size_t k = from; k < to; ++k) {
-    const Polyline3& p = polylines[k % n];
-    out.insert(out.end(), out.empty() ? p.begin() : p.begin() + 1, p.end());
-  }
-  return out;
-}
-
-// The edit of an enveloping loop: its two back curves, and the band around the base geometry.
-document::Edit makeEnvelope(const ToolContext& context, const CurveLoop& loop,
-                            const std::array<std::size_t, 2>& contours,
-                            const geometry::PatchResolution& res) {
-  const document::Document& doc = context.document;
-  const std::vector<Polyline3> polylines = loopPolylines(doc, loop);
-  const std::size_t n = polylines.size();
-  const std::array<Polyline3, 4> front = {
-      polylines[contours[0]], chain(polylines, contours[0] + 1, contours[1]),
-      polylines[contours[1]], chain(polylines, contours[1] + 1, contours[0] + n)};
-  const std::string& layer = doc.layerOf(loop.curves.front().id)->name;
-  const scene::RayScene& base = baseScene(context, layer);
-  const std::optional<Footprint> closest =
-      base.objectCount() > 0 ? std::optional<Footprint>(closestPointOn(base)) : std::nullopt;
-  const BackLoop back = backLoop(front, closest);
-  const geometry::PatchMesh band = envelopeBand(front, back, res);
-  document::Edit edit;
-  edit.label = "make patch (envelope)";
-  document::Surface s;
-  for (const Polyline3* p : {&back.backA, &back.backB}) {
-    document::Curve c;
-    c.points = *p;
-    c.tool = "solid";
-    c.type = "envelope_back";
-    edit.additions.push_back({layer, 0, std::move(c)});
-  }
-  for (const LoopCurve& c : loop.curves) {
-    s.boundary.push_back(c.id);
-  }
-  s.boundary.push_back(doc.peekId(document::ItemKind::Curve, 0));
-  s.boundary.push_back(doc.peekId(document::ItemKind::Curve, 1));
-  s.vertices = band.vertices;
-  s.triangles = band.triangles;
-  s.grid = {static_cast<std::uint32_t>(band.rows), static_cast<std::uint32_t>(band.columns)};
-  s.type = "envelope";
-  edit.additions.push_back({layer, 0, std::move(s)});
-  return edit;
 }
 
 document::Edit makePatch(const ToolContext& context, const json::JsonReader& args) {
@@ -164,23 +81,15 @@ document::Edit makePatch(const ToolContext& context, const json::JsonReader& arg
     throw InputError(args.path() + ".envelope: expected true or false");
   }
   const bool envelope = !args.has("envelope") || args["envelope"].value().get<bool>();
-  if (const auto contours = envelopeContours(doc, loop); envelope && contours) {
-    return makeEnvelope(context, loop, *contours, res);
+  const std::vector<Polyline3> polylines = loopPolylines(doc, loop);
+  std::vector<LoopPatchCurve> curves;
+  for (std::size_t k = 0; k < loop.curves.size(); ++k) {
+    curves.push_back({loop.curves[k].id, polylines[k], doc.findCurve(loop.curves[k].id)->type});
   }
-  const std::vector<Polyline3> sides = geometry::loopSides(loopPolylines(doc, loop));
-  const geometry::PatchMesh patch = geometry::coonsPatch(sides, res);
-  document::Surface s;
-  s.vertices = patch.vertices;
-  s.triangles = patch.triangles;
-  for (const LoopCurve& c : loop.curves) {
-    s.boundary.push_back(c.id);
-  }
-  s.grid = {static_cast<std::uint32_t>(patch.rows), static_cast<std::uint32_t>(patch.columns)};
-  s.type = "coons";
-  document::Edit edit;
-  edit.label = "make patch";
-  edit.additions.push_back({doc.layerOf(ids[0])->name, 0, std::move(s)});
-  return edit;
+  LoopPatchOptions options;
+  options.resolution = res;
+  options.envelope = envelope;
+  return loopPatchEdit(context, curves, doc.layerOf(ids[0])->name, options);
 }
 
 document::Edit makeVolume(const ToolContext& context, const json::JsonReader& args) {

@@ -22,11 +22,13 @@ namespace skein::tools::shell {
 // Options of "shell": {"force_type": "shell_contour" | "shell_projection" | "tangent_plane" |
 // "normal_plane"} (every piece read as that type), {"symmetry": {"point": [x, y, z], "normal":
 // [x, y, z]}} (every new curve mirrored about that plane, as the symmetric tool names planes),
-// {"snap_pixels": px} (ContextOptions::snapPixels). All optional.
+// {"snap_pixels": px} (ContextOptions::snapPixels), {"patch": false} (no patch when a stroke
+// closes a loop; default true). All optional.
 struct ShellToolOptions final : ToolOptions {
   std::optional<CurveType> forceType;       // never PlanarFallback
   std::optional<geometry::Plane> symmetry;  // unit normal
   ContextOptions context;
+  bool patch = true;  // a stroke that closes a loop also makes its patch (a follow-up edit)
 };
 
 // What a shell curve records of how it was made (curve data "shell.info").
@@ -95,17 +97,21 @@ class ShellTool final : public Tool {
   std::string_view name() const override { return "shell"; }
   std::string label() const override { return "Shell (SecondSkin)"; }
   std::vector<std::string> optionNames() const override {
-    return {"force_type", "symmetry", "snap_pixels"};
+    return {"force_type", "symmetry", "snap_pixels", "patch"};
   }
   OptionsPtr parseOptions(const json::JsonReader& options) const override;
   // Auto, and each type forced.
   std::vector<ToolPreset> presets(const ToolContext& context) const override;
   // One curve per piece of the stroke (type curveTypeName(inferred)), tool "shell", with data
   // "shell.info" (ShellInfo), "shell.height" and "shell.heights"; with symmetry, each curve's
-  // mirror image after it. The outcome's detail lists the pieces' types.
+  // mirror image after it. The outcome's detail lists the pieces' types. When the new curves
+  // close a loop (shell_loops.h; a stroke closed on itself: a single piece is a `closed` curve)
+  // and options.patch, the loop's patch (solid::loopPatchEdit, as make_patch) is a follow-up
+  // edit, its own undo step; with symmetry the mirrored curves' loop gets one too.
   document::Edit apply(const ToolContext& context, const ToolRequest& request,
                        StageTimes& stages) const override;
-  // The curves the stroke so far would make, and their types as the message.
+  // The curves the stroke so far would make, and their types as the message; the 2D loop it
+  // would close (Preview::loops).
   Preview preview(const ToolContext& context, const ToolRequest& request) const override;
 };
 

@@ -103,6 +103,10 @@ struct StrokePiece {
 struct Classification {
   std::vector<StrokeSample> samples;
   std::vector<StrokePiece> pieces;
+  // The sample indices where the stroke was cut at inflections and points of high curvature,
+  // increasing, before parts of one reading were joined again (empty when the whole stroke
+  // matched a contour). A closed stroke's loop is cut at these (shell_tool.h).
+  std::vector<std::size_t> cuts;
 };
 
 // Classifies a stroke. `pixels`: the stroke samples in scene.camera's pixel frame (y down, as
