@@ -3,14 +3,16 @@
 #include "skein/error.h"
 #include "skein/tools/tool.h"
 
+#include <utility>
+
 namespace skein::tools {
 
 document::DrawnStroke drawnStroke(const ToolContext& context, const ToolRequest& request) {
   return {request.stroke, context.camera};
 }
 
-StrokeOperation::StrokeOperation(const ToolContext& context, StrokeStart start)
-    : context_(context), start_(std::move(start)) {
+StrokeOperation::StrokeOperation(ToolContext context, StrokeStart start)
+    : context_(std::move(context)), start_(std::move(start)) {
   if (!start_.options) {
     throw std::logic_error("StrokeOperation: no options (parse them with parseToolOptions)");
   }

@@ -25,7 +25,7 @@ struct StrokeStart {
 class StrokeOperation {
  public:
   // `context` must stay valid (the session and the camera it refers to) while the operation lives.
-  StrokeOperation(const ToolContext& context, StrokeStart start);
+  StrokeOperation(ToolContext context, StrokeStart start);
   virtual ~StrokeOperation() = default;
   StrokeOperation(const StrokeOperation&) = delete;
   StrokeOperation& operator=(const StrokeOperation&) = delete;
