@@ -7,6 +7,7 @@
 #include "skein/tools/shell/shell_tool.h"
 
 #include "support/session_builders.h"
+#include "tools/shell/shell_test_scene.h"
 
 #include <gtest/gtest.h>
 #include <Eigen/Eigenvalues>
@@ -24,22 +25,10 @@ using session::Session;
 using session::StrokeEvent;
 using skein::testing::strokeThrough;
 
-// The unit sphere seen from 6 units away: its silhouette is a circle of about 111 px around the
-// centre of the 640 x 480 view.
-const view::Camera kCamera = view::Camera::lookAt({0, 0, 6}, {0, 0, 0}, {0, 1, 0}, 40, 640, 480);
-const Vec2 kCentre(320, 240);
-
-session::SceneSpec sphereScene() {
-  session::SceneSpec scene;
-  scene.layers.push_back(
-      {"base", {{"builtin:sphere", {{"radius", 1.0}, {"resolution", 64}}, Mat4::Identity()}}});
-  return scene;
-}
-
-std::vector<Event> setup() {
-  return {CameraEvent{kCamera}, CommandEvent{"add_layer", {{"layer", "shell"}}},
-          CommandEvent{"set_drawing_layer", {{"layer", "shell"}}}};
-}
+using testing::kCamera;
+using testing::kCentre;
+using testing::setup;
+using testing::sphereScene;
 
 Session shellSession() {
   Session s(sphereScene());
