@@ -20,7 +20,44 @@ std::shared_ptr<const mesh::TriangleMesh> asMesh(const std::vector<Vec3>& vertic
   return m;
 }
 
+// The meshes of `layers`: scene meshes, then (with `sketched`) the surfaces and volumes sketched
+// there, layer by layer in document order.
+std::vector<std::shared_ptr<const mesh::TriangleMesh>> layerMeshes(
+    const document::Document& doc, const std::vector<std::string>& layers, bool sketched) {
+  std::vector<std::shared_ptr<const mesh::TriangleMesh>> out;
+  for (const std::string& name : layers) {
+    const document::Layer& l = doc.layer(name);
+    for (const document::SceneMesh& m : l.meshes) {
+      out.push_back(m.mesh);
+    }
+    if (!sketched) {
+      continue;
+    }
+    for (const document::Surface& s : l.surfaces) {
+      if (auto m = asMesh(s.vertices, s.triangles)) {
+        out.push_back(std::move(m));
+      }
+    }
+    for (const document::Volume& v : l.volumes) {
+      if (auto m = asMesh(v.vertices, v.triangles)) {
+        out.push_back(std::move(m));
+      }
+    }
+  }
+  return out;
+}
+
 }  // namespace
+
+std::vector<std::string> layersAbove(const document::Document& doc, const std::string& baseLayer) {
+  std::vector<std::string> out;
+  for (std::size_t i = doc.layerIndex(baseLayer) + 1; i < doc.layers.size(); ++i) {
+    if (doc.layers[i].visible) {
+      out.push_back(doc.layers[i].name);
+    }
+  }
+  return out;
+}
 
 std::vector<std::string> layersUpTo(const document::Document& doc, const std::string& baseLayer) {
   const std::size_t last = doc.layerIndex(baseLayer);
@@ -46,28 +83,34 @@ const scene::RayScene& DerivedCache::layerScene(const document::Document& doc,
                           (spec.sketchedGeometry ? "all:" : "meshes:") + spec.baseLayer;
   const std::function<scene::RayScene()> build = [&doc, &layers, &spec] {
     scene::RayScene rays;
-    for (const std::string& name : layers) {
-      const document::Layer& l = doc.layer(name);
-      for (const document::SceneMesh& m : l.meshes) {
-        rays.add(m.mesh);
-      }
-      if (!spec.sketchedGeometry) {
-        continue;
-      }
-      for (const document::Surface& s : l.surfaces) {
-        if (auto m = asMesh(s.vertices, s.triangles)) {
-          rays.add(std::move(m));
-        }
-      }
-      for (const document::Volume& v : l.volumes) {
-        if (auto m = asMesh(v.vertices, v.triangles)) {
-          rays.add(std::move(m));
-        }
-      }
+    for (auto& m : layerMeshes(doc, layers, spec.sketchedGeometry)) {
+      rays.add(std::move(m));
     }
     return rays;
   };
   return require<scene::RayScene>(key, Dependencies{layers, false, false, {}}, build);
+}
+
+const scene::RayScene& DerivedCache::aboveScene(const document::Document& doc,
+                                                const std::string& baseLayer) {
+  const std::vector<std::string> layers = layersAbove(doc, baseLayer);
+  // Visibility is not an edit that invalidates: the key names the visible layers.
+  std::string key = "cache.above_scene:" + baseLayer;
+  for (const std::string& name : layers) {
+    key += ":" + name;
+  }
+  std::vector<std::string> all;
+  for (std::size_t i = doc.layerIndex(baseLayer) + 1; i < doc.layers.size(); ++i) {
+    all.push_back(doc.layers[i].name);
+  }
+  const std::function<scene::RayScene()> build = [&doc, &layers] {
+    scene::RayScene rays;
+    for (auto& m : layerMeshes(doc, layers, true)) {
+      rays.add(std::move(m));
+    }
+    return rays;
+  };
+  return require<scene::RayScene>(key, Dependencies{all, false, false, {}}, build);
 }
 
 const std::vector<Polyline3>& DerivedCache::occludingContours(const document::Document& doc,
@@ -76,11 +119,9 @@ const std::vector<Polyline3>& DerivedCache::occludingContours(const document::Do
   const std::vector<std::string> layers = layersUpTo(doc, baseLayer);
   const std::function<std::vector<Polyline3>()> build = [&doc, &layers, &camera] {
     std::vector<Polyline3> out;
-    for (const std::string& name : layers) {
-      for (const document::SceneMesh& m : doc.layer(name).meshes) {
-        std::vector<Polyline3> c = scene::occludingContours(*m.mesh, camera);
-        out.insert(out.end(), std::make_move_iterator(c.begin()), std::make_move_iterator(c.end()));
-      }
+    for (const auto& m : layerMeshes(doc, layers, true)) {
+      std::vector<Polyline3> c = scene::occludingContours(*m, camera);
+      out.insert(out.end(), std::make_move_iterator(c.begin()), std::make_move_iterator(c.end()));
     }
     return out;
   };

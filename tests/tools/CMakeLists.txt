@@ -40,4 +40,4 @@ skein_add_test(test_shell
 
 # SecondSkin's shell tool (issue 8): stroke context, and the tool through the session.
 skein_add_test(test_shell_tool SOURCES shell/test_shell_context.cpp shell/test_shell_tool.cpp
-               shell/test_shell_loops.cpp)
+               shell/test_shell_loops.cpp shell/test_shell_layers.cpp)

@@ -4,8 +4,9 @@
 // and passes it to tools in their context; tools never keep derived data of their own.
 //
 // Ready-made entries: ray queries restricted to the layers up to a base layer (scene meshes plus,
-// optionally, the sketched surfaces and volumes there, as ray-queryable triangles), the occluding
-// contours of those layers' meshes per camera, and a distance field per scene mesh. Engines add
+// optionally, the sketched surfaces and volumes there, as ray-queryable triangles), ray queries on
+// the visible layers above a base layer, the occluding contours of the meshes, surfaces and
+// volumes up to a base layer per camera, and a distance field per scene mesh. Engines add
 // their own with require(), naming what the value depends on.
 
 #include "skein/document/document.h"
@@ -78,8 +79,12 @@ class DerivedCache {
 
   // Ray queries on the layers up to spec.baseLayer (see LayerSceneSpec); the layer must exist.
   const scene::RayScene& layerScene(const document::Document& doc, const LayerSceneSpec& spec);
-  // The occluding contours (scene::occludingContours) of every scene mesh on the layers up to
-  // `baseLayer`, seen by `camera`, in layer and mesh order.
+  // Ray queries on the visible layers above `baseLayer` (layersAbove: scene meshes, sketched
+  // surfaces and volumes), the layer must exist; empty when there are none.
+  const scene::RayScene& aboveScene(const document::Document& doc, const std::string& baseLayer);
+  // The occluding contours (scene::occludingContours) of every scene mesh, sketched surface and
+  // sketched volume on the layers up to `baseLayer`, seen by `camera`, in layer order (per layer
+  // its meshes, then its surfaces, then its volumes).
   const std::vector<Polyline3>& occludingContours(const document::Document& doc,
                                                   const std::string& baseLayer,
                                                   const view::Camera& camera);
@@ -112,6 +117,9 @@ class DerivedCache {
   std::map<std::string, view::Camera> contourCamera_;  // the camera of each contour entry
   CacheStats stats_;
 };
+
+// The visible layers above `baseLayer`, bottom first (throws InputError when it is unknown).
+std::vector<std::string> layersAbove(const document::Document& doc, const std::string& baseLayer);
 
 // The layers from the bottom up to and including `baseLayer` (throws InputError when unknown).
 std::vector<std::string> layersUpTo(const document::Document& doc, const std::string& baseLayer);

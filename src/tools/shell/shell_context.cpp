@@ -133,4 +133,33 @@ std::optional<double> graphHeight(const std::vector<std::vector<std::size_t>>& a
   return weighted / weights;
 }
 
+HeightGraph curveHeightGraph(const std::vector<GraphCurve>& curves, double tolerance,
+                             const scene::RayScene& base) {
+  std::vector<const document::Curve*> list;
+  list.reserve(curves.size());
+  for (const GraphCurve& c : curves) {
+    list.push_back(c.curve);
+  }
+  HeightGraph out;
+  out.graph = solid::buildCurveGraph(list, tolerance);
+  out.adjacency.resize(out.graph.nodes.size());
+  out.heights.resize(out.graph.nodes.size());
+  for (std::size_t e = 0; e < out.graph.edges.size(); ++e) {
+    const solid::CurveGraph::Edge& edge = out.graph.edges[e];
+    const GraphCurve& c = curves[e];
+    if (edge.start != edge.end) {
+      out.adjacency[edge.start].push_back(edge.end);
+      out.adjacency[edge.end].push_back(edge.start);
+    }
+    const std::size_t last = c.curve->points.size() - 1;
+    if (c.settledStart && !out.heights[edge.start]) {
+      out.heights[edge.start] = curveHeightAt(*c.curve, 0, 0.0, base);
+    }
+    if (c.settledEnd && !out.heights[edge.end]) {
+      out.heights[edge.end] = curveHeightAt(*c.curve, last, 0.0, base);
+    }
+  }
+  return out;
+}
+
 }  // namespace skein::tools::shell

@@ -162,6 +162,24 @@ class Context {
 
   // The distance of p to the base geometry.
   double distanceTo(const Vec3& p) const { return distance_(p); }
+
+  // h_i (Sec. 3.2): the height above the base geometry of I_i, the nearest hit of ray i on any
+  // geometric layer, when that is a layer above the base (ShellScene::above); 0 when the ray
+  // meets the base first or no layer above.
+  double aboveHeight(std::size_t i) {
+    if (scene_.above == nullptr || scene_.above->objectCount() == 0) {
+      return 0.0;
+    }
+    const auto h = scene_.above->firstHit(rays_[i]);
+    if (!h) {
+      return 0.0;
+    }
+    const scene::Hit upper = scene_.above->refine(rays_[i], *h);
+    if (const auto& b = hit(i); b && b->t <= upper.t) {
+      return 0.0;
+    }
+    return distanceTo(upper.point);
+  }
   // The exact distance for a sequence of nearby points (see TrackedDistance).
   TrackedDistance trackedDistance() const { return {base_, kInfinity, 1e-6 * diagonal_}; }
 
@@ -378,7 +396,7 @@ std::optional<double> knownHeight(const EndConstraint& constraint, const Context
 }
 
 // Shell heights per sample (Sec. 3.2, shell projection): interpolated along the stroke between
-// the ends' known heights; an unknown end takes the constant max(d1, dn, h1..hn) (h_i = 0 here).
+// the ends' known heights; an unknown end takes the constant max(d1, dn, h1..hn).
 struct ShellHeights {
   std::vector<double> heights;
   std::string detail;
@@ -393,15 +411,21 @@ ShellHeights shellHeights(Context& context, const EndConstraint& start, const En
   if (!known1 || !knownN) {
     const double d1 = context.closestOnRay(0).distance;
     const double dn = context.closestOnRay(n - 1).distance;
-    fallback = std::max(d1, dn);
-    detail = "height max(d1, dn) = " + std::to_string(fallback);
+    double h = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+      h = std::max(h, context.aboveHeight(i));
+    }
+    fallback = std::max({d1, dn, h});
+    detail = std::string(h > std::max(d1, dn) ? "height max(h1..hn)" : "height max(d1, dn)") +
+             " = " + std::to_string(fallback);
   }
   const double h1 = known1.value_or(fallback);
   const double hn = knownN.value_or(fallback);
   if (known1 && knownN) {
     detail = "heights interpolated between the known ends";
   } else if (known1 || knownN) {
-    detail = "heights interpolated from the known end to max(d1, dn) = " + std::to_string(fallback);
+    detail = "heights interpolated from the known end to max(d1, dn, h1..hn) = " +
+             std::to_string(fallback);
   }
   ShellHeights out;
   out.heights.resize(n);

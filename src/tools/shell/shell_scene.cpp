@@ -103,6 +103,7 @@ ShellScene shellScene(const ToolContext& context, const std::string& baseLayer) 
   out.camera = context.camera;
   const scene::RayScene& base = context.cache.layerScene(doc, cache::LayerSceneSpec{baseLayer});
   out.base = &base;
+  out.above = &context.cache.aboveScene(doc, baseLayer);
 
   const std::vector<Polyline3>& contours =
       context.cache.occludingContours(doc, baseLayer, context.camera);

@@ -98,6 +98,69 @@ EndConstraint constraintAt(const Boundary& b) {
   return EndConstraint{b.point, b.height};
 }
 
+// Whether a document curve's height is settled at one end (see GraphCurve): a curve of another
+// tool, or a shell curve that is not a shell projection or tangent plane curve, or whose end there
+// snapped to an anchor.
+bool settledAt(const document::Curve& curve, bool last) {
+  const auto* info = curve.data.get<ShellInfo>("shell.info");
+  if (info == nullptr) {
+    return true;
+  }
+  const bool guessed =
+      info->inferred == CurveType::ShellProjection || info->inferred == CurveType::TangentPlane;
+  return !guessed || (last ? info->snappedEnd : info->snappedStart);
+}
+
+// The stroke's pieces joined to the document's curve graph, for the breadth-first heights: the
+// document's nodes first, then the stroke's boundaries; a boundary that snapped to a curve's end
+// point is that curve's node.
+struct StrokeGraph {
+  std::vector<std::vector<std::size_t>> adjacency;
+  std::vector<std::optional<double>> heights;  // settled anchors only
+  std::vector<std::size_t> node;               // the node of each stroke boundary
+};
+
+StrokeGraph strokeGraph(const std::vector<const document::Curve*>& curves,
+                        const std::vector<std::vector<std::size_t>>& pieceAdjacency,
+                        const std::vector<Boundary>& known, const scene::RayScene& base) {
+  std::vector<GraphCurve> list;
+  std::vector<const document::Curve*> usable;
+  for (const document::Curve* c : curves) {
+    if (c->points.size() >= 2) {
+      list.push_back({c, settledAt(*c, false), settledAt(*c, true)});
+      usable.push_back(c);
+    }
+  }
+  const HeightGraph doc = curveHeightGraph(list, solid::defaultTolerance(usable), base);
+  StrokeGraph out;
+  out.adjacency = doc.adjacency;
+  out.heights = doc.heights;
+  for (std::size_t j = 0; j < known.size(); ++j) {
+    std::optional<std::size_t> at;
+    if (const std::optional<Anchor>& a = known[j].anchor; a && a->atEnd) {
+      for (std::size_t e = 0; e < doc.graph.edges.size() && !at; ++e) {
+        if (doc.graph.edges[e].id == a->curve) {
+          const bool first = a->point == list[e].curve->points.front();
+          at = first ? doc.graph.edges[e].start : doc.graph.edges[e].end;
+        }
+      }
+    }
+    if (at) {
+      out.node.push_back(*at);
+    } else {
+      out.node.push_back(out.adjacency.size());
+      out.adjacency.emplace_back();
+      out.heights.push_back(known[j].height);
+    }
+  }
+  for (std::size_t j = 0; j < pieceAdjacency.size(); ++j) {
+    for (const std::size_t i : pieceAdjacency[j]) {
+      out.adjacency[out.node[j]].push_back(out.node[i]);
+    }
+  }
+  return out;
+}
+
 std::string describe(const ShellPieceResult& r) {
   std::string s(curveTypeName(r.info.inferred));
   std::vector<std::string> notes;
@@ -123,6 +186,17 @@ std::string describe(const ShellPieceResult& r) {
     s += (i == 0 ? " (" : ", ") + notes[i];
   }
   return notes.empty() ? s : s + ")";
+}
+
+// Sets one end of `to` (its last point when `toLast`, else its first) and its height there to
+// one end of `from` (its last point when `fromLast`, else its first), exactly.
+void joinAt(const InferredCurve& from, bool fromLast, InferredCurve& to, bool toLast) {
+  const std::size_t i = fromLast ? from.points.size() - 1 : 0;
+  const std::size_t j = toLast ? to.points.size() - 1 : 0;
+  to.points[j] = from.points[i];
+  if (i < from.heights.size() && j < to.heights.size()) {
+    to.heights[j] = from.heights[i];
+  }
 }
 
 // Whether the stroke ends where it started, within the snap tolerance (pixels).
@@ -307,7 +381,9 @@ ShellStrokeResult readShellStroke(const ToolContext& context, const std::vector<
     }
   }
   // The others: a known end is an adjacent anchor; an end without one gets the height of the
-  // anchors a breadth-first search along the stroke's pieces reaches (weighted 1 / edges).
+  // anchors a breadth-first search reaches (weighted 1 / edges), first through the stroke's pieces
+  // and the document's curve graph (where a stroke end snapped to a curve's end point, the two are
+  // one node) to the settled anchors, else along the stroke's pieces to its known ends.
   std::vector<std::vector<std::size_t>> adjacency(nodes);
   for (std::size_t k = 0; k < count; ++k) {
     if (node(k) != node(k + 1)) {
@@ -319,6 +395,7 @@ ShellStrokeResult readShellStroke(const ToolContext& context, const std::vector<
   for (std::size_t j = 0; j < nodes; ++j) {
     heights[j] = known[j].height;
   }
+  std::optional<StrokeGraph> graph;  // built when an end needs it
   for (std::size_t k = 0; k < count; ++k) {
     if (anchoring(planned[k].type)) {
       continue;
@@ -328,7 +405,13 @@ ShellStrokeResult readShellStroke(const ToolContext& context, const std::vector<
       if (known[j].height) {
         return constraintAt(known[j]);
       }
-      const std::optional<double> h = graphHeight(adjacency, heights, j);
+      if (!graph) {
+        graph = strokeGraph(curves, adjacency, known, *scene.base);
+      }
+      std::optional<double> h = graphHeight(graph->adjacency, graph->heights, graph->node[j]);
+      if (!h) {
+        h = graphHeight(adjacency, heights, j);
+      }
       fromGraph = fromGraph || h.has_value();
       return EndConstraint{std::nullopt, h};
     };
@@ -336,6 +419,16 @@ ShellStrokeResult readShellStroke(const ToolContext& context, const std::vector<
     const EndConstraint last = endAt(node(k + 1));
     infer(k, first, last);
     result.pieces[k].info.graphHeight = fromGraph;
+  }
+  // Joints: each piece starts exactly where the one before it ends (the later piece anchored at
+  // the earlier piece's end, as a snap anchors a stroke end; both points lie on the ray of the
+  // sample they share, so the curve still projects onto the stroke), and a closed stroke's last
+  // piece ends where its first starts.
+  for (std::size_t k = 1; k < count; ++k) {
+    joinAt(result.pieces[k - 1].curve, true, result.pieces[k].curve, false);
+  }
+  if (closed) {
+    joinAt(result.pieces.front().curve, false, result.pieces.back().curve, true);
   }
   stages.emplace_back("infer", msSince(start));
 
@@ -401,10 +494,6 @@ document::Edit ShellTool::apply(const ToolContext& context, const ToolRequest& r
   ShellStrokeResult result = readShellStroke(context, pixels, request.layer, options,
                                              shellModifiers(request.stroke.modifiers), stages);
   const bool closed = strokeClosed(pixels, options);
-  if (closed && result.pieces.size() >= 2) {
-    // The pieces of a closed stroke meet where it closes.
-    result.pieces.back().curve.points.back() = result.pieces.front().curve.points.front();
-  }
   document::Edit edit;
   edit.label = "shell stroke";
   const document::DrawnStroke drawn = drawnStroke(context, request);

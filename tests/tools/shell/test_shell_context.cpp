@@ -106,5 +106,35 @@ TEST(ShellContext, TheGraphHeightWeighsAnchorsInverselyByTheEdgesTraversed) {
   EXPECT_THROW(graphHeight(apart, {std::nullopt}, 0), std::invalid_argument);
 }
 
+TEST(ShellContext, TheCurveGraphsAnchorsAreTheSettledEnds) {
+  // A chain of curves along x: k from 0 to 1 (settled, height 0.3), p from 1 to 2 and q from 2 to
+  // 3 (guessed ends), r from 3 to (3, 1) (settled, height 0.6). Nodes: 0, 1, 2, 3, (3, 1).
+  const scene::RayScene empty;
+  document::Curve k = curveThrough("k", {{0, 0, 0}, {1, 0, 0}});
+  document::Curve p = curveThrough("p", {{1, 0, 0}, {2, 0, 0}});
+  document::Curve q = curveThrough("q", {{2, 0, 0}, {3, 0, 0}});
+  document::Curve r = curveThrough("r", {{3, 0, 0}, {3, 1, 0}});
+  k.data.set("shell.height", document::makeData("shell.height", 0.3));
+  r.data.set("shell.height", document::makeData("shell.height", 0.6));
+  for (document::Curve* c : {&p, &q}) {
+    c->data.set("shell.height", document::makeData("shell.height", 0.9));
+  }
+  const HeightGraph g = curveHeightGraph(
+      {{&k, true, true}, {&p, false, false}, {&q, false, false}, {&r, true, true}}, 1e-6, empty);
+  ASSERT_EQ(g.graph.nodes.size(), 5U);
+  // Node 1 is k's settled end (0.3) although p's guessed end meets it; node 2 has no height.
+  EXPECT_EQ(g.heights[1], std::optional<double>(0.3));
+  EXPECT_FALSE(g.heights[2]);
+  EXPECT_EQ(g.heights[3], std::optional<double>(0.6));
+  // From node 2 the search reaches node 1 and node 3, one edge each: (0.3 + 0.6) / 2.
+  EXPECT_DOUBLE_EQ(*graphHeight(g.adjacency, g.heights, 2), 0.45);
+  // With q's far end settled instead of r, node 3 has q's height there.
+  const HeightGraph h = curveHeightGraph(
+      {{&k, true, true}, {&p, false, false}, {&q, false, true}, {&r, false, false}}, 1e-6, empty);
+  EXPECT_EQ(h.heights[3], std::optional<double>(0.9));
+  EXPECT_FALSE(h.heights[4]);
+  EXPECT_DOUBLE_EQ(*graphHeight(h.adjacency, h.heights, 4), 0.9);
+}
+
 }  // namespace
 }  // namespace skein::tools::shell

@@ -216,14 +216,12 @@ TEST(ShellLoops, AStrokeClosedOnItselfIsALoopOfItsPiecesAndAPatch) {
   ASSERT_EQ(layer.surfaces.size(), 1U);
   EXPECT_EQ(layer.surfaces[0].boundary, curveIds(layer));  // the pieces in stroke order
   EXPECT_EQ(layer.surfaces[0].grid.rows, 17U);
-  // The pieces meet head to tail, the last exactly at the first's start. The joints inside the
-  // stroke are not shared yet: each piece is inferred on its own, so they meet only within the
-  // loop's tolerance (1 % of the curves' bounding-box diagonal, about 0.02 here; measured up to
-  // 1.4e-3). Exact joints are listed in docs/shell.md as still to do.
+  // The pieces share their joints exactly: each starts at the point where the one before it
+  // ends, the last ends at the first's start.
   for (std::size_t k = 0; k < layer.curves.size(); ++k) {
     const Vec3& end = layer.curves[k].points.back();
     const Vec3& next = layer.curves[(k + 1) % layer.curves.size()].points.front();
-    EXPECT_LT((end - next).norm(), k + 1 == layer.curves.size() ? 1e-9 : 5e-3) << k;
+    EXPECT_EQ(end, next) << k;
   }
   s.apply(CommandEvent{"undo", nlohmann::json::object()});
   EXPECT_TRUE(s.document().layer("shell").surfaces.empty());

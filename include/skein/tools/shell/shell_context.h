@@ -7,6 +7,7 @@
 
 #include "skein/document/document.h"
 #include "skein/scene/ray_scene.h"
+#include "skein/tools/solid/curve_graph.h"
 #include "skein/types.h"
 #include "skein/view/camera.h"
 
@@ -55,5 +56,29 @@ std::optional<Anchor> snapToCurves(const Vec2& pixel,
 std::optional<double> graphHeight(const std::vector<std::vector<std::size_t>>& adjacency,
                                   const std::vector<std::optional<double>>& known,
                                   std::size_t start);
+
+// A curve of the document as the curve graph's heights see it: whether its height is settled at
+// its first and its last point (its 3D point there was fixed without a guessed height: a curve of
+// another tool, a shell contour, a normal plane or planar curve, or an end that snapped).
+struct GraphCurve {
+  const document::Curve* curve = nullptr;
+  bool settledStart = true;
+  bool settledEnd = true;
+};
+
+// The heights of a curve graph, for graphHeight.
+struct HeightGraph {
+  solid::CurveGraph graph;  // solid::buildCurveGraph of the curves (nodes = joined end points)
+  std::vector<std::vector<std::size_t>> adjacency;  // per node, the other end of each edge there
+  std::vector<std::optional<double>> heights;       // per node: an anchor's height, else nullopt
+};
+
+// The curve graph of `curves` (world polylines of >= 2 points; ends joined within `tolerance`
+// world units, solid::buildCurveGraph) with the heights of its anchors: a node is an anchor when a
+// curve is settled at an end there; its height is that curve's height at that end (curveHeightAt
+// on `base`; the first such curve in order). Nodes where only unsettled ends meet have no height:
+// the breadth-first search passes through them. A curve closed on itself adds no adjacency.
+HeightGraph curveHeightGraph(const std::vector<GraphCurve>& curves, double tolerance,
+                             const scene::RayScene& base);
 
 }  // namespace skein::tools::shell

@@ -5,9 +5,9 @@
 //
 // Terms (Fig. 5): R_i is the camera ray through pixel s_i; B_i its first hit on the base
 // geometry (ShellScene::base: the layers up to the base layer); S_i the point of R_i closest to
-// the base geometry, at distance d_i. ShellScene has no geometric layers above the base, so
-// I_i = B_i and the heights h_i of the paper are 0 here. Heights are distances to the base
-// geometry (Embree closest point), in world units.
+// the base geometry, at distance d_i; I_i the nearest hit of R_i on any geometric layer (the base
+// or ShellScene::above) and h_i its height above the base geometry (0 when I_i = B_i). Heights
+// are distances to the base geometry (Embree closest point), in world units.
 
 #include "skein/geometry/bspline.h"
 #include "skein/scene/level_set_ray.h"

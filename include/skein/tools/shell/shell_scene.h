@@ -1,8 +1,9 @@
 #pragma once
 // What a SecondSkin stroke is classified and inferred against (secondskin.txt, Sec. 3): the
-// geometry of the layers from the bottom up to the base layer as ray and closest-point queries,
-// its occluding contours in the stroke's view, and the curves sketched on those layers (the
-// feature curves a stroke may trace).
+// geometry of the layers from the bottom up to the base layer (scene meshes, sketched surfaces and
+// volumes) as ray and closest-point queries, its occluding contours in the stroke's view, the
+// curves sketched on those layers (the feature curves a stroke may trace), and ray queries on the
+// visible layers above the base (for the heights h_i of Sec. 3.2).
 
 #include "skein/document/document.h"
 #include "skein/scene/distance_field.h"
@@ -32,7 +33,12 @@ struct ShellScene {
   // surfaces and volumes; cache.layerScene). Never null in a scene made by shellScene(); a test
   // may point it at any RayScene, which must outlive the ShellScene.
   const scene::RayScene* base = nullptr;
-  // Occluding contours of those layers' meshes in `camera` (cache.occludingContours), cut into
+  // Ray queries on the visible layers above the base layer (cache.aboveScene: meshes, sketched
+  // surfaces and volumes), the "higher geometric layers" of Sec. 3.2 whose nearest hits I_i give
+  // the heights h_i. Borrowed like `base`; null or empty: there are none.
+  const scene::RayScene* above = nullptr;
+  // Occluding contours of those layers' meshes, sketched surfaces and sketched volumes in
+  // `camera` (cache.occludingContours), cut into
   // the runs that the eye sees (contour points not hidden by `base`); world space.
   std::vector<Polyline3> contours;
   // The curves on the layers up to the base layer, in layer and curve order.

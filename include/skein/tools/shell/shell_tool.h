@@ -81,9 +81,10 @@ ShellModifiers shellModifiers(const std::vector<std::string>& modifiers);
 // `drawingLayer` against context.baseLayer (or `drawingLayer` when that is empty) and the layers
 // below it: classification, context (stroke ends snap to the curves of the layers up to the
 // drawing layer; ends of contour and normal plane pieces anchor their neighbours; other ends get
-// the curve graph's height), inference and fitness. Stage times "classify", "context", "infer",
-// "fitness" are appended to `stages`. Throws InputError (a forced normal plane with no end on the
-// geometry, ...). Deterministic.
+// the curve graph's height), inference (each piece starts exactly at the previous piece's end
+// point, a closed stroke's last piece ends exactly at the first's start) and fitness. Stage times
+// "classify", "context", "infer", "fitness" are appended to `stages`. Throws InputError (a forced
+// normal plane with no end on the geometry, ...). Deterministic.
 ShellStrokeResult readShellStroke(const ToolContext& context, const std::vector<Vec2>& pixels,
                                   const std::string& drawingLayer, const ShellToolOptions& options,
                                   const ShellModifiers& modifiers, StageTimes& stages);
