@@ -135,9 +135,9 @@ StrokeGraph strokeGraph(const std::vector<const document::Curve*>& curves,
   StrokeGraph out;
   out.adjacency = doc.adjacency;
   out.heights = doc.heights;
-  for (std::size_t j = 0; j < known.size(); ++j) {
+  for (const Boundary& b : known) {
     std::optional<std::size_t> at;
-    if (const std::optional<Anchor>& a = known[j].anchor; a && a->atEnd) {
+    if (const std::optional<Anchor>& a = b.anchor; a && a->atEnd) {
       for (std::size_t e = 0; e < doc.graph.edges.size() && !at; ++e) {
         if (doc.graph.edges[e].id == a->curve) {
           const bool first = a->point == list[e].curve->points.front();
@@ -150,7 +150,7 @@ StrokeGraph strokeGraph(const std::vector<const document::Curve*>& curves,
     } else {
       out.node.push_back(out.adjacency.size());
       out.adjacency.emplace_back();
-      out.heights.push_back(known[j].height);
+      out.heights.push_back(b.height);
     }
   }
   for (std::size_t j = 0; j < pieceAdjacency.size(); ++j) {
