@@ -99,8 +99,9 @@ EndConstraint constraintAt(const Boundary& b) {
 }
 
 // Whether a document curve's height is settled at one end (see GraphCurve): a curve of another
-// tool, or a shell curve that is not a shell projection or tangent plane curve, or whose end there
-// snapped to an anchor.
+// tool, or a shell curve that is not a shell projection or tangent plane curve, or whose point
+// there was known before inference (ShellInfo::settledStart / settledEnd: a snap, or the end of
+// a contour or normal plane piece of its stroke).
 bool settledAt(const document::Curve& curve, bool last) {
   const auto* info = curve.data.get<ShellInfo>("shell.info");
   if (info == nullptr) {
@@ -108,7 +109,7 @@ bool settledAt(const document::Curve& curve, bool last) {
   }
   const bool guessed =
       info->inferred == CurveType::ShellProjection || info->inferred == CurveType::TangentPlane;
-  return !guessed || (last ? info->snappedEnd : info->snappedStart);
+  return !guessed || (last ? info->settledEnd : info->settledStart);
 }
 
 // The stroke's pieces joined to the document's curve graph, for the breadth-first heights: the
@@ -238,6 +239,8 @@ nlohmann::json toJson(const ShellInfo& info) {
           {"snapped_end", info.snappedEnd},
           {"start_anchor", info.startAnchor},
           {"end_anchor", info.endAnchor},
+          {"settled_start", info.settledStart},
+          {"settled_end", info.settledEnd},
           {"graph_height", info.graphHeight},
           {"swapped", info.swapped},
           {"forced", info.forced},
@@ -345,6 +348,10 @@ ShellStrokeResult readShellStroke(const ToolContext& context, const std::vector<
     }
     info.snappedStart = b0.anchor.has_value();
     info.snappedEnd = b1.anchor.has_value();
+    // Contour and normal plane ends are fixed by their own rule.
+    const bool fixedEnds = p.type == CurveType::ShellContour || p.type == CurveType::NormalPlane;
+    info.settledStart = fixedEnds || first.point.has_value();
+    info.settledEnd = fixedEnds || last.point.has_value();
     info.startAnchor = b0.anchor ? b0.anchor->curve : "";
     info.endAnchor = b1.anchor ? b1.anchor->curve : "";
     info.swapped = p.swapped;

@@ -136,14 +136,18 @@ TEST(ShellLayers, AnEndWithoutAnchorsSearchesTheDocumentsCurveGraph) {
   EXPECT_EQ(r.info.startAnchor, "c1");
   EXPECT_FALSE(r.info.snappedEnd);
   EXPECT_TRUE(r.info.graphHeight);
+  EXPECT_TRUE(r.info.settledStart);  // the snapped start is an anchor for later strokes
+  EXPECT_FALSE(r.info.settledEnd);   // the far end's height is the graph's guess
   EXPECT_EQ(r.curve.points.front(), e);
   EXPECT_NEAR(r.curve.heights.back(), 0.35, 5e-3);
   EXPECT_NEAR(r.curve.points.back().norm(), 1.35, 5e-3);
 
-  // Once g1's end at E is settled (it snapped), E is the anchor next to the far end.
+  // Once g1's end at E is settled (its point was known before inference), E is the anchor next
+  // to the far end.
   ShellInfo snapped;
   snapped.inferred = CurveType::ShellProjection;
   snapped.snappedStart = true;
+  snapped.settledStart = true;
   doc.layer("shell").curves[0].data.set("shell.info", document::makeData("shell.info", snapped));
   const ShellStrokeResult settled =
       readStroke(doc, "body", "shell", line(pixelOf(e), pixelOf(far)), options);

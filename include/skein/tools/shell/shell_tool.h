@@ -41,6 +41,10 @@ struct ShellInfo {
   bool snappedEnd = false;    // its end did
   document::Id startAnchor;   // the curves the ends snapped to ("" = none)
   document::Id endAnchor;
+  // Its 3D point at the start (end) was known before inference: a snap, or the end of a contour
+  // or normal plane piece of the same stroke; such an end is an anchor of the curve graph.
+  bool settledStart = false;
+  bool settledEnd = false;
   bool graphHeight = false;  // an end height came from the curve graph's breadth-first search
   bool swapped = false;      // shift swapped shell projection and tangent plane
   bool forced = false;       // force_type set the type
