@@ -5,8 +5,11 @@
 #include "skein/cache/derived_cache.h"
 #include "skein/mesh/primitives.h"
 #include "skein/scene/ray_scene.h"
+#include "skein/session/session.h"
 #include "skein/tools/shell/shell_scene.h"
 #include "skein/tools/shell/shell_tool.h"
+
+#include "support/session_builders.h"
 
 #include <gtest/gtest.h>
 
@@ -41,12 +44,12 @@ std::vector<Vec2> line(const Vec2& a, const Vec2& b, int n = 30) {
   return out;
 }
 
-// Reads a stroke into layer `drawing` against `base` of `doc`.
+// Reads a stroke into layer `drawing` against `base` of `doc`, with `cache` for that document
+// (visibility is part of its keys; the test changes nothing else between strokes).
 ShellStrokeResult readStroke(const document::Document& doc, const std::string& base,
                              const std::string& drawing, const std::vector<Vec2>& pixels,
-                             const ShellToolOptions& options) {
+                             const ShellToolOptions& options, cache::DerivedCache& cache) {
   const scene::RayScene all;
-  cache::DerivedCache cache;
   const ToolContext context{doc, all, kCamera, cache, std::nullopt, base};
   StageTimes stages;
   return readShellStroke(context, pixels, drawing, options, ShellModifiers{}, stages);
@@ -65,7 +68,8 @@ TEST(ShellLayers, AShellProjectionOverAnUpperShellTakesItsHeight) {
   ShellToolOptions options;
   options.forceType = CurveType::ShellProjection;
   const std::vector<Vec2> pixels = line(kCentre + Vec2(-130, 10), kCentre + Vec2(130, 10));
-  const ShellStrokeResult result = readStroke(doc, "body", "shell", pixels, options);
+  cache::DerivedCache cache;
+  const ShellStrokeResult result = readStroke(doc, "body", "shell", pixels, options, cache);
   ASSERT_EQ(result.pieces.size(), 1U);
   const InferredCurve& c = result.pieces[0].curve;
   EXPECT_EQ(c.type, CurveType::ShellProjection);
@@ -75,12 +79,49 @@ TEST(ShellLayers, AShellProjectionOverAnUpperShellTakesItsHeight) {
   }
   // Hidden, the armour is no reference: the height is max(d_1, d_n) again, the curve below it.
   doc.layer("armour").visible = false;
-  const ShellStrokeResult hidden = readStroke(doc, "body", "shell", pixels, options);
+  const ShellStrokeResult hidden = readStroke(doc, "body", "shell", pixels, options, cache);
   EXPECT_LT(hidden.pieces[0].curve.height, 0.2);
   // Against the armour as the base, nothing is above: the ends' distance to it decides.
   doc.layer("armour").visible = true;
-  const ShellStrokeResult onArmour = readStroke(doc, "armour", "shell", pixels, options);
+  const ShellStrokeResult onArmour = readStroke(doc, "armour", "shell", pixels, options, cache);
   EXPECT_LT(onArmour.pieces[0].curve.height, 0.05);
+}
+
+TEST(ShellLayers, TheSessionsStrokesSeeTheUpperShellUntilItIsHidden) {
+  // The same two spheres through the session: the armour's layer above the base layer "body",
+  // drawing on "shell". Hiding the armour (a command, not an edit of the geometry) is seen by
+  // the next stroke; showing it again brings its height back.
+  session::SceneSpec spec;
+  spec.layers.push_back(
+      {"body", {{"builtin:sphere", {{"radius", 1.0}, {"resolution", 64}}, Mat4::Identity()}}});
+  spec.layers.push_back(
+      {"armour", {{"builtin:sphere", {{"radius", 1.3}, {"resolution", 64}}, Mat4::Identity()}}});
+  session::Session s(spec);
+  const auto command = [](const std::string& name, nlohmann::json args) {
+    return session::CommandEvent{name, std::move(args)};
+  };
+  s.applyAll({session::CameraEvent{kCamera}, command("add_layer", {{"layer", "shell"}}),
+              command("set_drawing_layer", {{"layer", "shell"}}),
+              command("set_base_layer", {{"layer", "body"}})});
+  // Three strokes far enough apart (40 px and more) not to snap to each other, their ends
+  // between the two silhouettes.
+  const auto stroke = [](double x, double y) {
+    return skein::testing::strokeThrough(line(kCentre + Vec2(-x, y), kCentre + Vec2(x, y)), "shell",
+                                         {{"force_type", "shell_projection"}});
+  };
+  const auto lastHeight = [&s] {
+    const document::Curve& c = s.document().layer("shell").curves.back();
+    return *c.data.get<double>("shell.height");
+  };
+  s.apply(stroke(130, 10));
+  EXPECT_NEAR(lastHeight(), 0.3, 5e-3);
+  s.apply(command("set_layer_visible", {{"layer", "armour"}, {"visible", false}}));
+  s.apply(stroke(125, -40));
+  EXPECT_LT(lastHeight(), 0.2);
+  s.apply(command("set_layer_visible", {{"layer", "armour"}, {"visible", true}}));
+  s.apply(stroke(120, 50));
+  EXPECT_NEAR(lastHeight(), 0.3, 5e-3);
+  s.document().validate();
 }
 
 document::Curve curveThrough(const document::Id& id, const Polyline3& points) {
@@ -128,8 +169,10 @@ TEST(ShellLayers, AnEndWithoutAnchorsSearchesTheDocumentsCurveGraph) {
   options.forceType = CurveType::ShellProjection;
   // The far end's ray meets the offset sphere of radius 1.35 (it aims at a point on it).
   const Vec3 far(0.3, -0.6, std::sqrt(1.35 * 1.35 - 0.45));
+  cache::DerivedCache first;  // one per document state
+  cache::DerivedCache second;
   const ShellStrokeResult result =
-      readStroke(doc, "body", "shell", line(pixelOf(e), pixelOf(far)), options);
+      readStroke(doc, "body", "shell", line(pixelOf(e), pixelOf(far)), options, first);
   ASSERT_EQ(result.pieces.size(), 1U);
   const ShellPieceResult& r = result.pieces[0];
   EXPECT_TRUE(r.info.snappedStart);
@@ -150,7 +193,7 @@ TEST(ShellLayers, AnEndWithoutAnchorsSearchesTheDocumentsCurveGraph) {
   snapped.settledStart = true;
   doc.layer("shell").curves[0].data.set("shell.info", document::makeData("shell.info", snapped));
   const ShellStrokeResult settled =
-      readStroke(doc, "body", "shell", line(pixelOf(e), pixelOf(far)), options);
+      readStroke(doc, "body", "shell", line(pixelOf(e), pixelOf(far)), options, second);
   EXPECT_GT(settled.pieces[0].curve.heights.back(), 0.8);
 }
 
@@ -185,7 +228,8 @@ TEST(ShellLayers, AContourStrokeMatchesTheSilhouetteOfASketchedVolumeBelow) {
     const double a = -std::numbers::pi * (0.9 - 0.8 * i / 40.0);
     half.emplace_back(kCentre + 131.0 * Vec2(std::cos(a), std::sin(a)));
   }
-  const ShellStrokeResult result = readStroke(doc, "solid", "shell", half, ShellToolOptions{});
+  const ShellStrokeResult result =
+      readStroke(doc, "solid", "shell", half, ShellToolOptions{}, cache);
   ASSERT_EQ(result.pieces.size(), 1U);
   EXPECT_EQ(result.pieces[0].curve.type, CurveType::ShellContour);
   EXPECT_TRUE(result.pieces[0].info.matched);
