@@ -1,7 +1,7 @@
 # The desktop app, linked into the skein executable. document_controller, input_controller and
 # input_script hold no GL and are unit-tested without a window.
 add_library(skein_app STATIC app.cpp axis_widget_view.cpp document_controller.cpp input_controller.cpp
-  input_script.cpp paper_mode.cpp sketch_surface_view.cpp)
+  input_script.cpp paper_mode.cpp patch_command.cpp sketch_surface_view.cpp)
 target_compile_options(skein_app PRIVATE ${SKEIN_WARNINGS})
 target_include_directories(skein_app PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(skein_app PRIVATE SKEIN_DATA_DIR="${PROJECT_SOURCE_DIR}/data")

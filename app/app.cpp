@@ -6,6 +6,7 @@
 #include "document_controller.h"
 #include "input_controller.h"
 #include "input_script.h"
+#include "patch_command.h"
 
 #include "skein/error.h"
 #include "skein/io/model_export.h"
@@ -470,6 +471,24 @@ void drawExportMenu(DocumentController& doc, std::array<char, 512>& exportAs) {
   ImGui::TextDisabled("buttons: beside the document (hover for the path)");
 }
 
+// "Make patch": the drawing layer's curves outside a patch, when they close one loop.
+void drawPatchButton(DocumentController& doc) {
+  const session::Session& s = doc.session();
+  const std::string layer = s.drawingLayer();
+  if (!s.document().hasLayer(layer)) {
+    return;
+  }
+  const PatchCommand patch = layerPatchCommand(s.document(), layer);
+  ImGui::BeginDisabled(!patch.event);
+  if (ImGui::Button("Make patch from the layer's loose curves") && patch.event) {
+    doc.submit(*patch.event);
+  }
+  ImGui::EndDisabled();
+  if (!patch.event && ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) {
+    ImGui::SetTooltip("%s", patch.reason.c_str());
+  }
+}
+
 void drawPanel(DocumentController& doc, InputController& input, std::array<char, 512>& saveAs,
                std::array<char, 512>& exportAs, double clockMs, std::optional<bool>& placedFor) {
   const session::Session& s = doc.session();
@@ -545,6 +564,7 @@ void drawPanel(DocumentController& doc, InputController& input, std::array<char,
   ImGui::EndDisabled();
 
   drawLayerPanel(doc, input);
+  drawPatchButton(doc);
   ImGui::Text("%zu curves, %zu events", s.document().curveCount(), s.events().size());
   drawPaperPanel(doc, input, clockMs);
 
@@ -718,9 +738,14 @@ int runApp(const AppOptions& options) {
           for (Polyline3& c : preview.curvesOf(tools::PreviewRole::Guide)) {
             overlay.guides.push_back(std::move(c));
           }
-          // The loop the stroke would close (the shell tool), over the view like the stroke.
+          // The loop the stroke would close (the shell tool), over the view in the loop colour,
+          // and the patch it would make, translucent in the patch preview colour.
           for (const geometry::Polyline2& loop : preview.loops) {
-            overlay.strokes2d.emplace_back(loop.begin(), loop.end());
+            overlay.loops2d.emplace_back(loop.begin(), loop.end());
+          }
+          for (const tools::PreviewPatch& patch : preview.patches) {
+            overlay.fills.push_back(
+                {mesh::TriangleMesh{patch.vertices, patch.triangles}, style.patchPreviewColor});
           }
         }
         if (!markers.empty()) {

@@ -67,7 +67,7 @@ skein_area(view
 skein_area(mesh
   SOURCES mesh/triangle_mesh.cpp mesh/primitives.cpp mesh/mesh_file_check.cpp mesh/mesh_import.cpp
           mesh/decimate.cpp mesh/tube.cpp
-          mesh/mesh_topology.cpp
+          mesh/mesh_topology.cpp mesh/weld.cpp
   DEPENDS geometry json
   PRIVATE_LIBS assimp::assimp meshoptimizer::meshoptimizer)
 skein_area(scene SOURCES scene/ray_scene.cpp scene/silhouette.cpp scene/distance_field.cpp

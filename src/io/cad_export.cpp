@@ -199,17 +199,82 @@ Handle(Geom_BSplineSurface) gridSurface(const TColgp_Array2OfPnt& grid) {
   return bilinearSurface(grid);
 }
 
-// The grid of a structured surface (rows x columns, row-major vertices).
+// Whether a structured surface's last row repeats its first exactly (an envelope band's seam:
+// the grid closes on itself across its rows).
+bool rowsWrap(const document::Surface& s) {
+  const std::size_t columns = s.grid.columns;
+  const std::size_t last = (static_cast<std::size_t>(s.grid.rows) - 1) * columns;
+  for (std::size_t j = 0; j < columns; ++j) {
+    if (s.vertices[j] != s.vertices[last + j]) {
+      return false;
+    }
+  }
+  return true;
+}
+
+// Whether its last column repeats its first exactly.
+bool columnsWrap(const document::Surface& s) {
+  const std::size_t columns = s.grid.columns;
+  for (std::size_t i = 0; i < s.grid.rows; ++i) {
+    if (s.vertices[i * columns] != s.vertices[i * columns + columns - 1]) {
+      return false;
+    }
+  }
+  return true;
+}
+
+// A bicubic B-spline surface periodic in u through the closed grid `ring` (its first row
+// follows its last: the repeated row left out), uniform parameters; null when OpenCASCADE
+// cannot interpolate it.
+Handle(Geom_BSplineSurface) periodicGridSurface(const TColgp_Array2OfPnt& ring) {
+  try {
+    GeomAPI_PointsToBSplineSurface fit;
+    fit.Interpolate(ring, Approx_IsoParametric, Standard_True);
+    if (fit.IsDone()) {
+      return fit.Surface();
+    }
+  } catch (const Standard_Failure&) {  // the caller falls back to the open interpolation
+  }
+  return {};
+}
+
+// The B-spline surface of a structured surface (rows x columns, row-major vertices). A grid
+// whose last row (or column) repeats its first, an envelope band, is closed: its surface is
+// periodic across the seam (u along the rows, or along the columns with the rows reversed to
+// keep the surface's orientation), so CAD sees one smooth closed face with a seam edge rather
+// than a face whose two ends merely touch.
 Handle(Geom_BSplineSurface) gridSurface(const document::Surface& s) {
   const auto rows = static_cast<Standard_Integer>(s.grid.rows);
   const auto columns = static_cast<Standard_Integer>(s.grid.columns);
+  const auto at = [&](Standard_Integer i, Standard_Integer j) {
+    return toPnt(s.vertices[static_cast<std::size_t>(i) * static_cast<std::size_t>(columns) +
+                            static_cast<std::size_t>(j)]);
+  };
+  if (rows >= 5 && columns >= 4 && rowsWrap(s)) {
+    TColgp_Array2OfPnt ring(1, rows - 1, 1, columns);
+    for (Standard_Integer i = 1; i < rows; ++i) {
+      for (Standard_Integer j = 1; j <= columns; ++j) {
+        ring.SetValue(i, j, at(i - 1, j - 1));
+      }
+    }
+    if (Handle(Geom_BSplineSurface) closed = periodicGridSurface(ring); !closed.IsNull()) {
+      return closed;
+    }
+  } else if (columns >= 5 && rows >= 4 && columnsWrap(s)) {
+    TColgp_Array2OfPnt ring(1, columns - 1, 1, rows);
+    for (Standard_Integer j = 1; j < columns; ++j) {
+      for (Standard_Integer i = 1; i <= rows; ++i) {
+        ring.SetValue(j, i, at(rows - i, j - 1));
+      }
+    }
+    if (Handle(Geom_BSplineSurface) closed = periodicGridSurface(ring); !closed.IsNull()) {
+      return closed;
+    }
+  }
   TColgp_Array2OfPnt grid(1, rows, 1, columns);
   for (Standard_Integer i = 1; i <= rows; ++i) {
     for (Standard_Integer j = 1; j <= columns; ++j) {
-      grid.SetValue(
-          i, j,
-          toPnt(s.vertices[static_cast<std::size_t>(i - 1) * static_cast<std::size_t>(columns) +
-                           static_cast<std::size_t>(j - 1)]));
+      grid.SetValue(i, j, at(i - 1, j - 1));
     }
   }
   return gridSurface(grid);

@@ -1,5 +1,7 @@
 #include "skein/io/glb_export.h"
 
+#include "skein/mesh/weld.h"
+
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -177,7 +179,8 @@ std::string glbBytes(const document::Document& doc) {
                   kTriangles);
     }
     for (const document::Surface& s : layer.surfaces) {
-      glb.addItem(layerNode, s.id, s.vertices, triangleIndices(s.triangles), kTriangles);
+      const mesh::WeldedMesh welded = mesh::weldCoincident(s.vertices, s.triangles);
+      glb.addItem(layerNode, s.id, welded.vertices, triangleIndices(welded.triangles), kTriangles);
     }
     for (const document::Volume& v : layer.volumes) {
       glb.addItem(layerNode, v.id, v.vertices, triangleIndices(v.triangles), kTriangles);

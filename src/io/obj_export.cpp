@@ -1,5 +1,7 @@
 #include "skein/io/obj_export.h"
 
+#include "skein/mesh/weld.h"
+
 #include "skein/io/atomic_file.h"
 
 #include <array>
@@ -57,7 +59,8 @@ void writeObj(const document::Document& doc, std::ostream& out) {
     }
     for (const document::Surface& s : layer.surfaces) {
       out << "o " << objName(s.id) << '\n';
-      writeFaces(out, s.triangles, writeVertices(out, s.vertices, next));
+      const mesh::WeldedMesh welded = mesh::weldCoincident(s.vertices, s.triangles);
+      writeFaces(out, welded.triangles, writeVertices(out, welded.vertices, next));
     }
     for (const document::Volume& v : layer.volumes) {
       out << "o " << objName(v.id) << '\n';

@@ -1,7 +1,10 @@
 #include "skein/io/ply_export.h"
 
+#include "skein/mesh/weld.h"
+
 #include <array>
 #include <cstdio>
+#include <deque>
 #include <sstream>
 
 namespace skein::io {
@@ -26,13 +29,16 @@ std::size_t edgeCount(const Item& item) {
 
 std::string plyText(const document::Document& doc) {
   std::vector<Item> items;
+  std::deque<mesh::WeldedMesh> welded;  // the surfaces' meshes, as written (stable addresses)
   for (const document::Layer& layer : doc.layers) {
     const std::string in = " layer " + layer.name;  // names may hold spaces: the layer goes last
     for (const document::SceneMesh& m : layer.meshes) {
       items.push_back({m.id + " mesh" + in, &m.mesh->vertices, &m.mesh->triangles, false});
     }
     for (const document::Surface& s : layer.surfaces) {
-      items.push_back({s.id + " surface" + in, &s.vertices, &s.triangles, false});
+      const mesh::WeldedMesh& w =
+          welded.emplace_back(mesh::weldCoincident(s.vertices, s.triangles));
+      items.push_back({s.id + " surface" + in, &w.vertices, &w.triangles, false});
     }
     for (const document::Volume& v : layer.volumes) {
       items.push_back({v.id + " volume" + in, &v.vertices, &v.triangles, false});

@@ -380,6 +380,7 @@ struct FrameGeometry {
   std::vector<LineRun> curves;
   std::vector<LineRun> previews;
   std::vector<LineRun> strokes;
+  std::vector<LineRun> loops;
   std::vector<std::pair<Color, std::vector<LineRun>>> tinted;
   geometry::BoundingBox bounds;  // of the 3D items to draw
 
@@ -614,6 +615,9 @@ void Renderer::draw(const document::Document& doc, const view::Camera& camera,
   for (const std::vector<Vec2>& stroke : overlay.strokes2d) {
     frame.addLine(stroke, false, frame.strokes);
   }
+  for (const std::vector<Vec2>& loop : overlay.loops2d) {
+    frame.addLine(loop, false, frame.loops);
+  }
 
   if (style.ambientOcclusion > 0.0f && !meshes.empty()) {
     impl.updateOcclusion(sceneMeshes, meshes);
@@ -726,6 +730,8 @@ void Renderer::draw(const document::Document& doc, const view::Camera& camera,
     lines.set("depthShift", 0.0f);
     lines.set("color", style.strokeColor);
     drawRuns(frame.strokes);
+    lines.set("color", style.loopColor);
+    drawRuns(frame.loops);
   }
 
   glBindVertexArray(0);

@@ -7,6 +7,7 @@
 #include "skein/io/cad_export.h"
 #include "skein/io/glb_export.h"
 #include "skein/io/ply_export.h"
+#include "skein/io/vtu_export.h"
 
 #include "export_test_document.h"
 #include "support/test_output.h"
@@ -703,6 +704,72 @@ TEST(ModelExport, VtuReadsBackAsTheHexahedra) {
     total += hexVolume(corners);
   }
   EXPECT_NEAR(total, 8.0, 1e-12);  // the 2 x 2 x 2 block
+}
+
+// The signed volume of a VTK_WEDGE by the divergence theorem over VTK's outward faces
+// (vtkWedge: base 0-1-2 facing away from the top 3-4-5), quads split at their first corner.
+double wedgeVolume(const std::vector<Vec3>& p) {
+  const std::vector<std::vector<int>> faces = {
+      {0, 1, 2}, {3, 5, 4}, {0, 3, 4, 1}, {1, 4, 5, 2}, {2, 5, 3, 0}};
+  double sum = 0.0;
+  for (const std::vector<int>& f : faces) {
+    for (std::size_t k = 1; k + 1 < f.size(); ++k) {
+      sum += p[f[0]].dot(p[f[k]].cross(p[f[k + 1]])) / 6.0;
+    }
+  }
+  return sum;
+}
+
+TEST(ModelExport, VtuWritesHexahedraWithACollapsedSideAsWedges) {
+  // A block over the quarter unit disc (row 0 at the centre: a 3-sided patch's collapsed side),
+  // counter-clockwise seen from above, 0.3 high in 4 levels: 8 x 8 x 4 cells, the 8 x 4 at the
+  // centre collapsed. Every cell is a translated prism: its volume is its footprint's area x 0.075.
+  const document::Document doc = blockDocument(9, 9, [](double level, double s, double t) {
+    const double a = std::numbers::pi / 2 * t;
+    return Vec3(s * std::cos(a), -s * std::sin(a), 1 - s + 0.3 * level);
+  });
+  const Vtu vtu = parseVtu(vtuText(doc));
+  ASSERT_EQ(vtu.cells, 8U * 8U * 4U);
+  const std::vector<double>& points = vtu.arrays.at("Points");
+  const std::vector<double>& connectivity = vtu.arrays.at("connectivity");
+  const std::vector<double>& offsets = vtu.arrays.at("offsets");
+  const std::vector<double>& types = vtu.arrays.at("types");
+  ASSERT_EQ(types.size(), vtu.cells);
+  ASSERT_EQ(offsets.size(), vtu.cells);
+  ASSERT_EQ(connectivity.size(), static_cast<std::size_t>(offsets.back()));
+  std::size_t wedges = 0;
+  double total = 0.0;
+  double smallest = std::numeric_limits<double>::infinity();
+  for (std::size_t c = 0; c < vtu.cells; ++c) {
+    const std::size_t from = c == 0 ? 0 : static_cast<std::size_t>(offsets[c - 1]);
+    const auto to = static_cast<std::size_t>(offsets[c]);
+    std::vector<Vec3> corners;
+    for (std::size_t k = from; k < to; ++k) {
+      const auto index = static_cast<std::size_t>(connectivity[k]);
+      corners.emplace_back(points[3 * index], points[3 * index + 1], points[3 * index + 2]);
+    }
+    double volume = 0.0;
+    if (types[c] == 13.0) {
+      ASSERT_EQ(corners.size(), 6U) << "cell " << c;
+      ++wedges;
+      volume = wedgeVolume(corners);
+      for (std::size_t a = 0; a < 6; ++a) {
+        for (std::size_t b = a + 1; b < 6; ++b) {
+          EXPECT_NE(corners[a], corners[b]) << "cell " << c;  // no coincident corners left
+        }
+      }
+    } else {
+      ASSERT_EQ(types[c], 12.0) << "cell " << c;
+      ASSERT_EQ(corners.size(), 8U) << "cell " << c;
+      volume = hexVolume(corners);
+    }
+    smallest = std::min(smallest, volume);
+    total += volume;
+  }
+  EXPECT_EQ(wedges, 8U * 4U);  // the cells at the centre
+  EXPECT_GT(smallest, 0.0);    // every cell right side out in VTK's order
+  // The footprint is the 8-sided fan of the quarter disc: area 8 x sin(pi / 16) / 2.
+  EXPECT_NEAR(total, 4.0 * std::sin(std::numbers::pi / 16) * 0.3, 1e-12);
 }
 
 TEST(ModelExport, VtuNeedsHexahedra) {

@@ -462,6 +462,21 @@ TEST(HeadlessRender, StrokesUsePixelCoordinatesWithYDown) {
   EXPECT_TRUE(isBackground(image, 304, 100));
 }
 
+TEST(HeadlessRender, LoopsAreDrawnInTheLoopColourOverTheStrokes) {
+  const view::Camera camera = frontCamera();
+  document::Document doc;
+  doc.addLayer("base");
+  const RenderStyle style;
+  Overlay overlay;
+  overlay.strokes2d.push_back({{40, 60}, {280, 60}});
+  overlay.loops2d.push_back({{160, 20}, {160, 100}, {200, 100}, {160, 20}});
+  const Image image = renderToImage(doc, camera, style, overlay);
+  EXPECT_TRUE(isCurveColour(image, 160, 60, style.loopColor));  // on top of the stroke
+  EXPECT_TRUE(isCurveColour(image, 100, 60, style.strokeColor));
+  EXPECT_TRUE(isCurveColour(image, 180, 100, style.loopColor));
+  EXPECT_TRUE(isBackground(image, 172, 85));  // inside the triangle: an outline only
+}
+
 TEST(HeadlessRender, SurfaceIsTranslucent) {
   const view::Camera camera = frontCamera();
   document::Document doc;

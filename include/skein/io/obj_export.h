@@ -15,7 +15,8 @@ std::string objName(const std::string& name);
 
 // Writes the document as Wavefront OBJ: one object ("o <id>") per scene mesh, surface and volume
 // (v/f), and per curve (v and one `l` polyline, closed curves repeat their first vertex); layers
-// are groups ("g <layer>"). Names are written through objName().
+// are groups ("g <layer>"). Names are written through objName(). Surfaces are written with their
+// exactly coincident vertices welded (mesh::weldCoincident), so a band's seam is shared.
 void writeObj(const document::Document& doc, std::ostream& out);
 // The OBJ text of writeObj, as a string.
 std::string objText(const document::Document& doc);

@@ -40,7 +40,10 @@ struct Overlay {
   std::vector<TintedSurface> fills;          // drawn after the document's surfaces, in order
   std::vector<Polyline3> previewCurves;      // world polylines in the preview colour, never hidden
   std::vector<std::vector<Vec2>> strokes2d;  // viewport-pixel polylines (y down), drawn on top
-  std::vector<document::Id> hiddenItems;     // curves, surfaces, volumes not to draw (other pages)
+  // Viewport-pixel polylines (y down) of loops about to close, drawn on top of the strokes in the
+  // style's loopColor (Preview::loops).
+  std::vector<std::vector<Vec2>> loops2d;
+  std::vector<document::Id> hiddenItems;  // curves, surfaces, volumes not to draw (other pages)
 };
 
 class Renderer {

@@ -1,6 +1,8 @@
 #include "skein/tools/shell/shell_tool.h"
 
 #include "skein/error.h"
+#include "skein/geometry/coons_patch.h"
+#include "skein/geometry/loop_corners.h"
 #include "skein/tools/shell/shell_loops.h"
 #include "skein/tools/shell/shell_scene.h"
 #include "skein/tools/solid/curve_graph.h"
@@ -12,6 +14,9 @@ namespace skein::tools::shell {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+// The grid of the shaded patch a stroke's preview shows (the patch itself is 17 x 17 by default).
+constexpr geometry::PatchResolution kPatchPreviewResolution{9, 9};
 
 double msSince(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
@@ -495,6 +500,15 @@ Preview ShellTool::preview(const ToolContext& context, const ToolRequest& reques
           polylines.push_back(c.points);
         }
         out.loops.push_back(solid::loopPreview(polylines, context.camera));
+        // The loop's Coons patch at a coarse resolution, shaded (an envelope's back half is not
+        // previewed: it needs the base geometry's closest points, too slow for every move).
+        try {
+          const geometry::PatchMesh patch =
+              geometry::coonsPatch(geometry::loopSides(polylines), kPatchPreviewResolution);
+          out.patches.push_back({patch.vertices, patch.triangles});
+        } catch (const InputError&) {
+          // degenerate curves: the 2D loop alone (the message of the edit names the problem)
+        }
         out.message += "; closes a loop of " + std::to_string(loop->size()) + " curves";
       }
     }

@@ -90,7 +90,7 @@ document::Edit ExtrudeTool::apply(const ToolContext& context, const ToolRequest&
   document::Volume v;
   v.vertices = swept.boundary.vertices;
   v.triangles = swept.boundary.triangles;
-  v.closed = swept.topology.solidOutward();
+  v.closed = swept.solid();
   v.surfaces = {hit.id};
   v.hex = swept.hex;
   document::Edit edit;

@@ -123,7 +123,7 @@ document::Edit makeVolume(const ToolContext& context, const json::JsonReader& ar
   document::Volume v;
   v.vertices = swept.boundary.vertices;
   v.triangles = swept.boundary.triangles;
-  v.closed = swept.topology.solidOutward();
+  v.closed = swept.solid();
   v.surfaces = {id};
   v.hex = swept.hex;
   document::Edit edit;

@@ -2,22 +2,54 @@
 
 #include "skein/error.h"
 #include "skein/geometry/arc_length.h"
+#include "skein/mesh/weld.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <map>
 #include <set>
 #include <string>
-#include <tuple>
 #include <utility>
 #include <vector>
 
 namespace skein::tools::solid {
 namespace {
 
-using Key = std::tuple<double, double, double>;
+// How many columns (level 0 to level k of each welded vertex) point to the other side of the
+// surface (`tris` on the columns' level k) than the others: the fewer of those along and those
+// against the area-weighted vertex normals. Columns up to 1e-3 of the longest are left out: a
+// vertex on the base geometry has no side (its footprint is a closest point, in float).
+std::size_t invertedColumns(const std::vector<Vec3i>& tris, const std::vector<Polyline3>& columns,
+                            int k) {
+  const auto uk = static_cast<std::size_t>(k);
+  std::vector<Vec3> normals(columns.size(), Vec3::Zero());
+  for (const Vec3i& t : tris) {
+    const Vec3& a = columns[static_cast<std::size_t>(t[0])][uk];
+    const Vec3& b = columns[static_cast<std::size_t>(t[1])][uk];
+    const Vec3& c = columns[static_cast<std::size_t>(t[2])][uk];
+    const Vec3 n = (b - a).cross(c - a);
+    for (int e = 0; e < 3; ++e) {
+      normals[static_cast<std::size_t>(t[e])] += n;
+    }
+  }
+  double longest = 0.0;
+  for (const Polyline3& c : columns) {
+    longest = std::max(longest, (c[uk] - c[0]).norm());
+  }
+  std::size_t along = 0;
+  std::size_t against = 0;
+  for (std::size_t v = 0; v < columns.size(); ++v) {
+    const Vec3 d = columns[v][uk] - columns[v][0];
+    if (d.norm() <= 1e-3 * longest || normals[v].squaredNorm() == 0.0) {
+      continue;
+    }
+    (d.dot(normals[v]) > 0.0 ? along : against) += 1;
+  }
+  return std::min(along, against);
+}
 
-// The volume swept by the welded surface (`unique` vertices, `tris` triangles) along columns:
+// The volume swept by the welded surface (its `vertices` and `triangles`) along columns:
 // columns[v][l] is vertex v at level l (0 .. k); `weldOf` maps the surface's grid vertices to
 // the welded ones.
 SweptVolume sweepColumns(const document::Surface& top, const std::vector<int>& weldOf,
@@ -81,6 +113,7 @@ SweptVolume sweepColumns(const document::Surface& top, const std::vector<int>& w
       faces.emplace_back(b1, a0, b0);
     }
   }
+  out.invertedColumns = invertedColumns(tris, columns, k);
   out.topology = mesh::meshTopology(out.boundary);
   const bool flip = out.topology.signedVolume < 0.0;
   if (flip) {
@@ -128,34 +161,8 @@ SweptVolume sweepColumns(const document::Surface& top, const std::vector<int>& w
 
 // The surface's vertices welded where they coincide exactly, and its triangles on them without
 // the ones that collapse.
-struct Welded {
-  std::vector<Vec3> unique;
-  std::vector<int> weldOf;
-  std::vector<Vec3i> tris;
-};
-
-Welded weld(const document::Surface& top) {
-  Welded w;
-  std::map<Key, int> index;
-  w.weldOf.resize(top.vertices.size());
-  for (std::size_t v = 0; v < top.vertices.size(); ++v) {
-    const Vec3& p = top.vertices[v];
-    const auto [it, added] =
-        index.try_emplace(Key{p.x(), p.y(), p.z()}, static_cast<int>(w.unique.size()));
-    if (added) {
-      w.unique.push_back(p);
-    }
-    w.weldOf[v] = it->second;
-  }
-  for (const Vec3i& t : top.triangles) {
-    const Vec3i m(w.weldOf[static_cast<std::size_t>(t[0])],
-                  w.weldOf[static_cast<std::size_t>(t[1])],
-                  w.weldOf[static_cast<std::size_t>(t[2])]);
-    if (m[0] != m[1] && m[1] != m[2] && m[2] != m[0]) {
-      w.tris.push_back(m);
-    }
-  }
-  return w;
+mesh::WeldedMesh weld(const document::Surface& top) {
+  return mesh::weldCoincident(top.vertices, top.triangles);
 }
 
 void checkSweep(const document::Surface& top, int layers) {
@@ -174,10 +181,10 @@ SweptVolume sweptVolume(const document::Surface& top, const Footprint& footprint
                         const SweptVolumeOptions& options) {
   checkSweep(top, options.layers);
   const int k = options.layers;
-  const Welded w = weld(top);
+  const mesh::WeldedMesh w = weld(top);
   std::vector<Polyline3> columns;
-  columns.reserve(w.unique.size());
-  for (const Vec3& p : w.unique) {
+  columns.reserve(w.vertices.size());
+  for (const Vec3& p : w.vertices) {
     const Vec3 f = footprint(p);
     if (!allFinite(f)) {
       throw InputError("surface '" + top.id + "': a vertex has no footprint on the base geometry");
@@ -189,7 +196,7 @@ SweptVolume sweptVolume(const document::Surface& top, const Footprint& footprint
     }
     columns.push_back(std::move(column));
   }
-  return sweepColumns(top, w.weldOf, w.tris, columns, k);
+  return sweepColumns(top, w.weldOf, w.triangles, columns, k);
 }
 
 SweptVolume extrudedVolume(const document::Surface& surface, const Polyline3& path,
@@ -210,17 +217,17 @@ SweptVolume extrudedVolume(const document::Surface& surface, const Polyline3& pa
     shift.emplace_back(geometry::pointAtArcLength<3>(path, arc, s) - path.front());
   }
   shift.front() = Vec3::Zero();
-  const Welded w = weld(surface);
+  const mesh::WeldedMesh w = weld(surface);
   std::vector<Polyline3> columns;
-  columns.reserve(w.unique.size());
-  for (const Vec3& p : w.unique) {
+  columns.reserve(w.vertices.size());
+  for (const Vec3& p : w.vertices) {
     Polyline3 column;
     for (const Vec3& d : shift) {
       column.emplace_back(p + d);
     }
     columns.push_back(std::move(column));
   }
-  return sweepColumns(surface, w.weldOf, w.tris, columns, k);
+  return sweepColumns(surface, w.weldOf, w.triangles, columns, k);
 }
 
 }  // namespace skein::tools::solid

@@ -184,6 +184,7 @@ TEST(ShellLoops, TheLivePreviewShowsTheLoopAboutToClose) {
     drawing->extend({&strokes[3].stroke.points[i], 1});
   }
   EXPECT_TRUE(drawing->preview().loops.empty());
+  EXPECT_TRUE(drawing->preview().patches.empty());
   for (std::size_t i = half; i < strokes[3].stroke.points.size(); ++i) {
     drawing->extend({&strokes[3].stroke.points[i], 1});
   }
@@ -202,8 +203,15 @@ TEST(ShellLoops, TheLivePreviewShowsTheLoopAboutToClose) {
     }
     EXPECT_LT(best, 2.0) << corner.transpose();
   }
+  // The shaded patch the loop would make: a 9 x 9 Coons grid of the same loop, so its vertices
+  // are among the 17 x 17 patch's (every other row and column).
+  ASSERT_EQ(preview.patches.size(), 1U);
+  EXPECT_EQ(preview.patches[0].vertices.size(), 81U);
+  EXPECT_EQ(preview.patches[0].triangles.size(), 2U * 8U * 8U);
   s.apply(strokes[3], drawing.get());
-  EXPECT_EQ(s.document().layer("shell").surfaces.size(), 1U);
+  ASSERT_EQ(s.document().layer("shell").surfaces.size(), 1U);
+  const document::Surface& patch = s.document().layer("shell").surfaces[0];
+  EXPECT_LT(farthestFrom(preview.patches[0].vertices, patch.vertices), 1e-6);
 }
 
 TEST(ShellLoops, AStrokeClosedOnItselfIsALoopOfItsPiecesAndAPatch) {
@@ -230,17 +238,59 @@ TEST(ShellLoops, AStrokeClosedOnItselfIsALoopOfItsPiecesAndAPatch) {
   EXPECT_FALSE(s.document().layer("shell").curves.empty());
 }
 
-TEST(ShellLoops, ThePatchMakesAClosedVolumeWithTheSphere) {
+// A square of 180 px, its corners just outside the silhouette (in the air, about 0.12 from the
+// sphere), its sides read as shell projections (shift swaps the tangent-plane reading of a
+// straight stroke): curves on the offset sphere at the corners' height, whose patch stays over
+// the sphere. (Strokes wholly over the sphere would have height 0: curves on the sphere.)
+std::vector<StrokeEvent> shellProjectionSquare() {
+  const std::vector<Vec2> c = {kCentre + Vec2(-90, -90), kCentre + Vec2(90, -90),
+                               kCentre + Vec2(90, 90), kCentre + Vec2(-90, 90)};
+  std::vector<StrokeEvent> strokes;
+  for (std::size_t k = 0; k < 4; ++k) {
+    strokes.push_back(shellStroke(line(c[k], c[(k + 1) % 4])));
+    strokes.back().stroke.modifiers = {"shift"};
+  }
+  return strokes;
+}
+
+TEST(ShellLoops, ThePatchOfShellProjectionsMakesAClosedVolumeWithTheSphere) {
+  Session s(sphereScene());
+  s.applyAll(setup());
+  for (const StrokeEvent& e : shellProjectionSquare()) {
+    s.apply(e);
+  }
+  const document::Layer& layer = s.document().layer("shell");
+  for (const document::Curve& c : layer.curves) {
+    EXPECT_EQ(c.type, "shell_projection") << c.id;
+  }
+  for (const Vec3& v : layer.surfaces.at(0).vertices) {
+    EXPECT_GT(v.norm(), 1.05);  // over the sphere everywhere (measured: down to 1.124)
+  }
+  const document::Id surface = layer.surfaces.at(0).id;
+  s.apply(CommandEvent{"make_volume", {{"surface", surface}}});
+  s.document().validate();
+  ASSERT_EQ(s.document().layer("shell").volumes.size(), 1U);
+  EXPECT_TRUE(s.document().layer("shell").volumes[0].closed);
+}
+
+TEST(ShellLoops, APatchDippingIntoTheSphereMakesNoClosedVolume) {
+  // Straight strokes read as tangent-plane curves: four straight lines touching the shell, whose
+  // Coons patch (nearly flat) cuts into the sphere in the middle; its volume folds over itself.
   Session s(sphereScene());
   s.applyAll(setup());
   for (const StrokeEvent& e : squareStrokes()) {
     s.apply(e);
   }
-  const document::Id surface = s.document().layer("shell").surfaces.at(0).id;
-  s.apply(CommandEvent{"make_volume", {{"surface", surface}}});
+  const document::Layer& layer = s.document().layer("shell");
+  double lowest = 2.0;
+  for (const Vec3& v : layer.surfaces.at(0).vertices) {
+    lowest = std::min(lowest, v.norm());
+  }
+  EXPECT_LT(lowest, 0.98);  // measured: 0.928
+  s.apply(CommandEvent{"make_volume", {{"surface", layer.surfaces.at(0).id}}});
   s.document().validate();
   ASSERT_EQ(s.document().layer("shell").volumes.size(), 1U);
-  EXPECT_TRUE(s.document().layer("shell").volumes[0].closed);
+  EXPECT_FALSE(s.document().layer("shell").volumes[0].closed);
 }
 
 TEST(ShellLoops, PatchFalseMakesNoPatchAndBadValuesAreErrors) {

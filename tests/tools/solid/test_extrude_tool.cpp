@@ -1,11 +1,13 @@
 // The extrude tool: a stroke from a surface along its normal plane sweeps the surface into a
 // volume, checked against the exact prism volume, and through the session.
 #include "skein/error.h"
+#include "skein/geometry/coons_patch.h"
 #include "skein/io/model_json.h"
 #include "skein/mesh/mesh_topology.h"
 #include "skein/session/session.h"
 #include "skein/tools/solid/extrude_tool.h"
 #include "skein/tools/solid/solid_tool.h"
+#include "skein/tools/solid/swept_volume.h"
 #include "solid_test_util.h"
 #include "support/session_builders.h"
 
@@ -127,6 +129,47 @@ TEST(ExtrudeTool, ThroughTheSessionItReplaysAndUndoes) {
   a.apply(session::CommandEvent{"undo", nlohmann::json::object()});
   a.document().validate();
   EXPECT_EQ(a.document().findVolume("v1"), nullptr);
+}
+
+}  // namespace
+}  // namespace skein::tools::solid
+
+namespace skein::tools::solid {
+namespace {
+
+// A flat 5 x 5 grid over the unit square at height 1 (counter-clockwise seen from +z).
+document::Surface flatGrid() {
+  document::Surface s;
+  s.id = "s1";
+  s.grid = {5, 5};
+  for (int i = 0; i < 5; ++i) {
+    for (int j = 0; j < 5; ++j) {
+      s.vertices.emplace_back(j / 4.0, i / 4.0, 1.0);
+    }
+  }
+  s.triangles = geometry::gridTriangles(s.vertices, 5, 5);
+  return s;
+}
+
+TEST(SweptVolume, AColumnToTheOtherSideOfTheSurfaceIsAFoldNotASolid) {
+  const document::Surface s = flatGrid();
+  // The base z = 0 below every vertex: a solid.
+  const SweptVolume flat = sweptVolume(s, [](const Vec3& p) { return Vec3(p.x(), p.y(), 0); }, {});
+  EXPECT_EQ(flat.invertedColumns, 0U);
+  EXPECT_TRUE(flat.solid());
+  EXPECT_NEAR(flat.topology.signedVolume, 1.0, 1e-12);
+  // The base bulges through the surface at the middle vertex (its footprint above it): the
+  // boundary is still closed and oriented, but it passes through itself.
+  const SweptVolume folded = sweptVolume(s,
+                                         [](const Vec3& p) {
+                                           const bool middle =
+                                               (p - Vec3(0.5, 0.5, 1.0)).norm() < 1e-9;
+                                           return Vec3(p.x(), p.y(), middle ? 1.5 : 0.0);
+                                         },
+                                         {});
+  EXPECT_TRUE(folded.topology.solidOutward());
+  EXPECT_EQ(folded.invertedColumns, 1U);
+  EXPECT_FALSE(folded.solid());
 }
 
 }  // namespace

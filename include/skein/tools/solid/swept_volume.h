@@ -9,6 +9,7 @@
 #include "skein/mesh/triangle_mesh.h"
 #include "skein/types.h"
 
+#include <cstddef>
 #include <functional>
 
 namespace skein::tools::solid {
@@ -26,6 +27,14 @@ struct SweptVolume {
   mesh::TriangleMesh boundary;
   document::HexMesh hex;
   mesh::MeshTopology topology;
+  // Columns that run to the other side of the surface than the rest (the column's direction
+  // against the surface's vertex normal; columns up to 1e-3 of the longest are not counted): a
+  // surface that dips into the base geometry, or one folded over the extrusion path. The boundary
+  // then passes through itself even when its topology is closed.
+  std::size_t invertedColumns = 0;
+
+  // A solid: closed, manifold, oriented outward, and not folded over itself.
+  bool solid() const { return topology.solidOutward() && invertedColumns == 0; }
 };
 
 // The volume between `top` (its vertices welded where they coincide exactly, as at the collapsed
