@@ -88,7 +88,7 @@ mesh::TriangleMesh objMesh(const std::string& text) {
     } else if (tag == "f") {
       Vec3i t;
       fields >> t[0] >> t[1] >> t[2];
-      m.triangles.push_back(t - Vec3i::Ones());
+      m.triangles.emplace_back(t - Vec3i::Ones());
     }
   }
   return m;
