@@ -7,9 +7,13 @@
 #include <openvdb/tools/Interpolation.h>
 #include <openvdb/tools/MeshToVolume.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <mutex>
 #include <string>
+#include <unordered_map>
+#include <vector>
 
 namespace skein::scene {
 
@@ -17,13 +21,89 @@ struct DistanceField::Impl {
   openvdb::FloatGrid::Ptr grid;
   double voxel = 0.0;
   double band = 0.0;
+  openvdb::FloatGrid::Ptr far;  // the coarse level (null when off)
+  double farVoxel = 0.0;
+  double farBand = 0.0;
 };
+
+namespace {
+
+// The unsigned distance field of the mesh on voxels of `voxel` out to `band` (world units).
+openvdb::FloatGrid::Ptr buildGrid(const std::vector<openvdb::Vec3s>& points,
+                                  const std::vector<openvdb::Vec3I>& triangles, double voxel,
+                                  double band) {
+  const openvdb::math::Transform::Ptr xform =
+      openvdb::math::Transform::createLinearTransform(voxel);
+  return openvdb::tools::meshToUnsignedDistanceField<openvdb::FloatGrid>(
+      *xform, points, triangles, {}, static_cast<float>(band / voxel));
+}
+
+// The trilinear value of `grid` at world point p, `band` where it is at the background (beyond
+// the band). An unsafe (unregistered) accessor: the grid is never modified after the build, and
+// the eight lookups share its cached nodes.
+double sampleGrid(const openvdb::FloatGrid& grid, double band, const Vec3& p) {
+  const openvdb::FloatGrid::ConstUnsafeAccessor accessor = grid.getConstUnsafeAccessor();
+  const openvdb::Vec3R index = grid.transform().worldToIndex(openvdb::Vec3R(p.x(), p.y(), p.z()));
+  float value = 0.0F;
+  openvdb::tools::BoxSampler::sample(accessor, index, value);
+  const double d = value;
+  // The background (outside the band) is the band width in single precision.
+  return d >= static_cast<float>(band) * (1.0 - 1e-6) ? band : d;
+}
+
+// The mesh with its vertices clustered on a grid of `cell` (each vertex moves to the mean of its
+// cell's vertices; triangles that collapse are dropped), as OpenVDB's points and triangles. Every
+// point of it is within a cell diagonal of the mesh and back, so on voxels of several cells its
+// distance field is the mesh's to a fraction of a voxel, and voxelizing it costs far less than
+// the original's (OpenVDB voxelizes every triangle on its own). Deterministic: clusters are
+// numbered in vertex order.
+void clusteredMesh(const mesh::TriangleMesh& mesh, const Vec3& origin, double cell,
+                   std::vector<openvdb::Vec3s>& points, std::vector<openvdb::Vec3I>& triangles) {
+  std::unordered_map<std::uint64_t, openvdb::Index32> clusterOf;
+  clusterOf.reserve(mesh.vertices.size());
+  std::vector<openvdb::Index32> vertexCluster(mesh.vertices.size());
+  std::vector<Vec3> sum;
+  std::vector<double> count;
+  for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
+    const Vec3 q = ((mesh.vertices[i] - origin) / cell).array().floor();
+    const auto key = (static_cast<std::uint64_t>(q.x()) & 0x1FFFFFU) |
+                     ((static_cast<std::uint64_t>(q.y()) & 0x1FFFFFU) << 21U) |
+                     ((static_cast<std::uint64_t>(q.z()) & 0x1FFFFFU) << 42U);
+    const auto [it, added] = clusterOf.try_emplace(key, static_cast<openvdb::Index32>(sum.size()));
+    if (added) {
+      sum.emplace_back(Vec3::Zero());
+      count.push_back(0.0);
+    }
+    vertexCluster[i] = it->second;
+    sum[it->second] += mesh.vertices[i];
+    count[it->second] += 1.0;
+  }
+  points.clear();
+  points.reserve(sum.size());
+  for (std::size_t c = 0; c < sum.size(); ++c) {
+    const Vec3 v = sum[c] / count[c];
+    points.emplace_back(static_cast<float>(v.x()), static_cast<float>(v.y()),
+                        static_cast<float>(v.z()));
+  }
+  triangles.clear();
+  for (const Vec3i& t : mesh.triangles) {
+    const openvdb::Index32 a = vertexCluster[static_cast<std::size_t>(t[0])];
+    const openvdb::Index32 b = vertexCluster[static_cast<std::size_t>(t[1])];
+    const openvdb::Index32 c = vertexCluster[static_cast<std::size_t>(t[2])];
+    if (a != b && b != c && a != c) {
+      triangles.emplace_back(a, b, c);
+    }
+  }
+}
+
+}  // namespace
 
 DistanceField::DistanceField(const mesh::TriangleMesh& mesh, const DistanceFieldOptions& options)
     : impl_(std::make_unique<Impl>()) {
   static std::once_flag initialised;
   std::call_once(initialised, [] { openvdb::initialize(); });
-  for (const double v : {options.voxelSize, options.bandWidth}) {
+  for (const double v :
+       {options.voxelSize, options.bandWidth, options.farVoxelSize, options.farBandWidth}) {
     if (!std::isfinite(v) || v < 0.0) {
       throw InputError(
           "distance field: expected a finite, non-negative voxel size and band "
@@ -35,6 +115,8 @@ DistanceField::DistanceField(const mesh::TriangleMesh& mesh, const DistanceField
   const double diagonal = std::max(box.diagonal(), 1e-12);
   impl_->voxel = options.voxelSize > 0.0 ? options.voxelSize : diagonal / 128.0;
   impl_->band = options.bandWidth > 0.0 ? options.bandWidth : 16.0 * impl_->voxel;
+  impl_->farVoxel = options.farVoxelSize > 0.0 ? options.farVoxelSize : diagonal / 32.0;
+  impl_->farBand = options.farBandWidth > 0.0 ? options.farBandWidth : diagonal / 2.0;
   // The band around the surface holds about (area / voxel^2) * (2 * band / voxel) voxels.
   double area = 0.0;
   for (const Vec3i& t : mesh.triangles) {
@@ -43,8 +125,15 @@ DistanceField::DistanceField(const mesh::TriangleMesh& mesh, const DistanceField
                       .cross(mesh.vertices[static_cast<std::size_t>(t[2])] - a)
                       .norm();
   }
-  const double estimate =
+  double estimate =
       (area / (impl_->voxel * impl_->voxel) + 1.0) * (2.0 * impl_->band / impl_->voxel + 1.0);
+  if (impl_->farBand > impl_->band) {
+    // The coarse level fills at most the box grown by its band.
+    const Vec3 side =
+        box.max - box.min + Vec3::Constant(2.0 * (impl_->farBand + 2.0 * impl_->farVoxel));
+    estimate += side.prod() / (impl_->farVoxel * impl_->farVoxel * impl_->farVoxel) +
+                (area / (impl_->farVoxel * impl_->farVoxel) + 1.0);
+  }
   if (estimate > static_cast<double>(options.maxVoxels)) {
     throw InputError("distance field: about " + std::to_string(static_cast<long long>(estimate)) +
                      " voxels for voxel size " + std::to_string(impl_->voxel) + " and band " +
@@ -63,10 +152,21 @@ DistanceField::DistanceField(const mesh::TriangleMesh& mesh, const DistanceField
     triangles.emplace_back(static_cast<openvdb::Index32>(t[0]), static_cast<openvdb::Index32>(t[1]),
                            static_cast<openvdb::Index32>(t[2]));
   }
-  const openvdb::math::Transform::Ptr xform =
-      openvdb::math::Transform::createLinearTransform(impl_->voxel);
-  impl_->grid = openvdb::tools::meshToUnsignedDistanceField<openvdb::FloatGrid>(
-      *xform, points, triangles, {}, static_cast<float>(impl_->band / impl_->voxel));
+  impl_->grid = buildGrid(points, triangles, impl_->voxel, impl_->band);
+  if (impl_->farBand > impl_->band) {
+    // Two voxels beyond the reported band, so that every trilinear lookup closer than farBand
+    // reads active voxels only (none of the background, which would pull the value down).
+    // On a proxy clustered to a quarter of the coarse voxel (at most the fine voxel).
+    std::vector<openvdb::Vec3s> proxyPoints;
+    std::vector<openvdb::Vec3I> proxyTriangles;
+    clusteredMesh(mesh, box.min, std::min(impl_->voxel, 0.25 * impl_->farVoxel), proxyPoints,
+                  proxyTriangles);
+    impl_->far = buildGrid(proxyPoints, proxyTriangles, impl_->farVoxel,
+                           impl_->farBand + 2.0 * impl_->farVoxel);
+  } else {
+    impl_->farVoxel = impl_->voxel;
+    impl_->farBand = impl_->band;
+  }
 }
 
 DistanceField::~DistanceField() = default;
@@ -74,11 +174,7 @@ DistanceField::DistanceField(DistanceField&& other) noexcept = default;
 DistanceField& DistanceField::operator=(DistanceField&& other) noexcept = default;
 
 double DistanceField::distance(const Vec3& p) const {
-  const openvdb::tools::GridSampler<openvdb::FloatGrid, openvdb::tools::BoxSampler> sampler(
-      *impl_->grid);
-  const double d = sampler.wsSample(openvdb::Vec3R(p.x(), p.y(), p.z()));
-  // The background (outside the band) is the band width in single precision.
-  return d >= static_cast<float>(impl_->band) * (1.0 - 1e-6) ? impl_->band : d;
+  return sampleGrid(*impl_->grid, impl_->band, p);
 }
 
 Vec3 DistanceField::gradient(const Vec3& p) const {
@@ -92,6 +188,33 @@ Vec3 DistanceField::gradient(const Vec3& p) const {
   return g;
 }
 
+double DistanceField::farDistance(const Vec3& p) const {
+  if (!impl_->far) {
+    return distance(p);
+  }
+  return std::min(sampleGrid(*impl_->far, impl_->farBand + 2.0 * impl_->farVoxel, p),
+                  impl_->farBand);
+}
+
+Vec3 DistanceField::farGradient(const Vec3& p) const {
+  const double h = impl_->farVoxel;
+  Vec3 g;
+  for (int k = 0; k < 3; ++k) {
+    Vec3 e = Vec3::Zero();
+    e[k] = h;
+    g[k] = (farDistance(p + e) - farDistance(p - e)) / (2.0 * h);
+  }
+  return g;
+}
+
+double DistanceField::farVoxelSize() const {
+  return impl_->farVoxel;
+}
+
+double DistanceField::farBandWidth() const {
+  return impl_->farBand;
+}
+
 double DistanceField::voxelSize() const {
   return impl_->voxel;
 }
@@ -101,11 +224,13 @@ double DistanceField::bandWidth() const {
 }
 
 std::size_t DistanceField::activeVoxels() const {
-  return static_cast<std::size_t>(impl_->grid->activeVoxelCount());
+  return static_cast<std::size_t>(impl_->grid->activeVoxelCount()) +
+         (impl_->far ? static_cast<std::size_t>(impl_->far->activeVoxelCount()) : 0U);
 }
 
 std::size_t DistanceField::memoryBytes() const {
-  return static_cast<std::size_t>(impl_->grid->memUsage());
+  return static_cast<std::size_t>(impl_->grid->memUsage()) +
+         (impl_->far ? static_cast<std::size_t>(impl_->far->memUsage()) : 0U);
 }
 
 }  // namespace skein::scene

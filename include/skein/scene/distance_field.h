@@ -17,6 +17,11 @@ struct DistanceFieldOptions {
   double voxelSize = 0.0;  // world units; 0 = the mesh's bounding-box diagonal / 128
   double bandWidth = 0.0;  // world units of valid distances around the surface; 0 = 16 voxels
   std::size_t maxVoxels = 200'000'000;  // refuse a field whose band would hold more (memory)
+  // A second, coarse level for points beyond the band (farDistance): the same unsigned distance
+  // on voxels of farVoxelSize out to farBandWidth. Either 0 = the default; farBandWidth below
+  // bandWidth turns the level off (farDistance() is then bandWidth() beyond the band).
+  double farVoxelSize = 0.0;  // world units; 0 = the mesh's bounding-box diagonal / 32
+  double farBandWidth = 0.0;  // world units; 0 = the bounding-box diagonal / 2
 };
 
 class DistanceField {
@@ -40,9 +45,19 @@ class DistanceField {
   // the surface, zero outside the band).
   Vec3 gradient(const Vec3& p) const;
 
+  // The distance from p to the mesh where p lies beyond the band: the coarse level's value,
+  // accurate to about (farVoxelSize^2 / distance) away from the surface; farBandWidth() beyond
+  // the coarse level. Within the band it is the coarse value too (use distance() there).
+  double farDistance(const Vec3& p) const;
+  // The gradient of farDistance by central differences over one coarse voxel.
+  Vec3 farGradient(const Vec3& p) const;
+
   double voxelSize() const;
   double bandWidth() const;
-  // Active voxels and the memory the grid uses, in bytes.
+  // The coarse level's voxel and reach (farBandWidth() == bandWidth() when it is off).
+  double farVoxelSize() const;
+  double farBandWidth() const;
+  // Active voxels and the memory the grids use (both levels), in bytes.
   std::size_t activeVoxels() const;
   std::size_t memoryBytes() const;
 

@@ -1,10 +1,9 @@
 #include "skein/tools/skip/skip_scene.h"
 
-#include "skein/scene/level_set_ray.h"
+#include "skein/scene/layered_distance.h"
 #include "skein/tools/tool_context.h"
 
 #include <algorithm>
-#include <limits>
 
 namespace skein::tools::skip {
 
@@ -25,33 +24,11 @@ double SkipScene::voxelSize() const {
 }
 
 double SkipScene::distance(const Vec3& p) const {
-  return scene::bandedDistance(fields, rays, p);
+  return scene::layeredDistance(fields, rays, p);
 }
 
 Vec3 SkipScene::gradient(const Vec3& p) const {
-  // The nearest in-band field's gradient, else the direction from the exact closest point.
-  const scene::DistanceField* nearest = nullptr;
-  double best = std::numeric_limits<double>::max();
-  for (const scene::DistanceField* f : fields) {
-    const double d = f->distance(p);
-    if (d < f->bandWidth() && d < best) {
-      best = d;
-      nearest = f;
-    }
-  }
-  if (nearest != nullptr) {
-    const Vec3 g = nearest->gradient(p);
-    const double n = g.norm();
-    if (n > 1e-12) {
-      return g / n;
-    }
-  }
-  if (rays != nullptr) {
-    if (const auto closest = rays->closestPoint(p); closest && closest->distance > 1e-12) {
-      return (p - closest->point) / closest->distance;
-    }
-  }
-  return Vec3::Zero();
+  return scene::layeredGradient(fields, rays, p);
 }
 
 std::function<double(const Vec3&)> SkipScene::distanceFunction() const {

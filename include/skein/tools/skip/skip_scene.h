@@ -28,8 +28,8 @@ struct SkipScene {
   // The smallest voxel size of the fields (0 when there are none).
   double voxelSize() const;
 
-  // The Euclidean distance from p to the nearest object (world units): the fields' trilinear
-  // value where p lies within a band that decides it, else the exact closest point of `rays`.
+  // The Euclidean distance from p to the nearest object (world units): scene::layeredDistance,
+  // the fields' fine band, then their coarse far level, else the exact closest point of `rays`.
   // 1-Lipschitz up to the fields' accuracy (about a voxel). +max double when there is nothing.
   double distance(const Vec3& p) const;
   // The unit gradient of distance() at p (away from the nearest surface); zero when undefined.

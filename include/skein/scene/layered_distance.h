@@ -1,0 +1,29 @@
+#pragma once
+// The distance to the nearest of several objects from their distance fields' two levels (the fine
+// narrow band, then the coarse far level), falling back to the exact closest point only beyond
+// both. Skippy's distance (tools/skip) queries it millions of times a stroke, mostly beyond the
+// fine band, where an exact Embree query costs about a hundred trilinear lookups.
+
+#include "skein/scene/distance_field.h"
+#include "skein/scene/ray_scene.h"
+#include "skein/types.h"
+
+#include <vector>
+
+namespace skein::scene {
+
+// The distance from p to the nearest object (world units). Each field gives its fine value within
+// its band, else its coarse value (at least its band) within its far band, else its far band as a
+// lower bound. The smallest value is the answer when no lower bound is below it; otherwise the
+// exact closest point of `exact` (or, when `exact` is null, the smallest lower bound). Accurate to
+// about a voxel near the surface and to about farVoxel^2 / distance farther out; +max double when
+// there is nothing. Safe to call from several threads.
+double layeredDistance(const std::vector<const DistanceField*>& fields, const RayScene* exact,
+                       const Vec3& p);
+
+// The unit gradient of layeredDistance at p (away from the nearest object): the deciding field's
+// fine or coarse gradient, else the direction from the exact closest point; zero when undefined.
+Vec3 layeredGradient(const std::vector<const DistanceField*>& fields, const RayScene* exact,
+                     const Vec3& p);
+
+}  // namespace skein::scene
