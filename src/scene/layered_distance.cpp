@@ -47,13 +47,13 @@ Layered layered(const std::vector<const DistanceField*>& fields, const Vec3& p) 
 }  // namespace
 
 double layeredDistance(const std::vector<const DistanceField*>& fields, const RayScene* exact,
-                       const Vec3& p) {
+                       const Vec3& p, double maxDistance) {
   const Layered l = layered(fields, p);
   if (l.value <= l.lower && l.value < kNone) {
     return l.value;
   }
   const double lower = std::min(l.value, l.lower);
-  if (exact == nullptr) {
+  if (exact == nullptr || (lower < kNone && lower >= maxDistance)) {
     return lower;
   }
   if (const auto closest = exact->closestPoint(p)) {

@@ -8,6 +8,7 @@
 #include "skein/scene/ray_scene.h"
 #include "skein/types.h"
 
+#include <limits>
 #include <vector>
 
 namespace skein::scene {
@@ -17,9 +18,11 @@ namespace skein::scene {
 // lower bound. The smallest value is the answer when no lower bound is below it; otherwise the
 // exact closest point of `exact` (or, when `exact` is null, the smallest lower bound). Accurate to
 // about a voxel near the surface and to about farVoxel^2 / distance farther out; +max double when
-// there is nothing. Safe to call from several threads.
+// there is nothing. When the lower bound is at least maxDistance, it is returned without the
+// exact query (a march towards a level below maxDistance only needs to know it is farther).
+// Safe to call from several threads.
 double layeredDistance(const std::vector<const DistanceField*>& fields, const RayScene* exact,
-                       const Vec3& p);
+                       const Vec3& p, double maxDistance = std::numeric_limits<double>::infinity());
 
 // The unit gradient of layeredDistance at p (away from the nearest object): the deciding field's
 // fine or coarse gradient, else the direction from the exact closest point; zero when undefined.

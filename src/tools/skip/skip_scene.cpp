@@ -27,6 +27,18 @@ double SkipScene::distance(const Vec3& p) const {
   return scene::layeredDistance(fields, rays, p);
 }
 
+double SkipScene::distance(const Vec3& p, double maxDistance) const {
+  return scene::layeredDistance(fields, rays, p, maxDistance);
+}
+
+double SkipScene::farReach() const {
+  double r = 0.0;
+  for (const scene::DistanceField* f : fields) {
+    r = r == 0.0 ? f->farBandWidth() : std::min(r, f->farBandWidth());
+  }
+  return r;
+}
+
 Vec3 SkipScene::gradient(const Vec3& p) const {
   return scene::layeredGradient(fields, rays, p);
 }

@@ -12,6 +12,8 @@
 #include <limits>
 #include <queue>
 #include <string>
+#include <tuple>
+#include <utility>
 
 namespace skein::tools::skip {
 
@@ -143,7 +145,16 @@ RaySample castRay(const SkipScene& scene, const view::Camera& camera, const Vec2
     s.rayDistance = kMax;
     s.closestT = 0.0;
   } else {
-    const auto [d, t] = rayDistance(s.ray, farT(scene, s.ray), distance, tolerance);
+    // First with the fields' lower bound beyond their far levels (no exact queries there: the
+    // bound of an interval stays a bound, and values at least the reach never win); exactly
+    // only when the ray stays beyond the reach.
+    const double reach = scene.farReach();
+    const auto bounded = [&scene](const Vec3& p) { return scene.distance(p, 0.0); };
+    auto [d, t] = reach > 0.0 ? rayDistance(s.ray, farT(scene, s.ray), bounded, tolerance)
+                              : std::pair<double, double>(kMax, 0.0);
+    if (!(d < reach)) {
+      std::tie(d, t) = rayDistance(s.ray, farT(scene, s.ray), distance, tolerance);
+    }
     s.rayDistance = d;
     s.closestT = t;
   }
@@ -239,7 +250,9 @@ std::vector<CandidateVertex> candidatesOf(const SkipScene& scene, const RaySampl
     scene::LevelSetRayOptions march;
     march.tolerance = 1e-5 * scene.unitScale();
     const double tMax = farT(scene, sample.ray);
-    const auto distance = scene.distanceFunction();
+    // Beyond the fields' far levels, a lower bound above the level is all a march needs.
+    const double enough = h * (1.0 + 1e-6) + 1e-9 * scene.unitScale();
+    const auto distance = [&scene, enough](const Vec3& p) { return scene.distance(p, enough); };
     // March only the stretches outside the objects (before the first hit, between an exit and
     // the next entry, after the last exit): the unsigned distance also has level sets inside.
     std::vector<std::pair<double, double>> outside;

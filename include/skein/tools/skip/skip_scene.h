@@ -32,6 +32,12 @@ struct SkipScene {
   // the fields' fine band, then their coarse far level, else the exact closest point of `rays`.
   // 1-Lipschitz up to the fields' accuracy (about a voxel). +max double when there is nothing.
   double distance(const Vec3& p) const;
+  // distance(p), except that beyond every field's far level, when their far bands are at least
+  // maxDistance, that lower bound stands in for the exact query (never more than the truth).
+  double distance(const Vec3& p, double maxDistance) const;
+  // The smallest far band of the fields (world units): within it distance() needs no exact
+  // query; 0 when there are no fields.
+  double farReach() const;
   // The unit gradient of distance() at p (away from the nearest surface); zero when undefined.
   Vec3 gradient(const Vec3& p) const;
   // distance() as a scene::DistanceFunction (for scene::levelCrossings); borrows *this.
