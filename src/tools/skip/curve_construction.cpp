@@ -132,6 +132,8 @@ double smoothCurve(ConstructedCurve& curve, const CurveConstructionInput& input,
   const double h = 0.25 * curve.spacing;  // forward-difference step of the distance gradient
   std::vector<Vec3> gradient(m);
   std::vector<Vec3> second(m, Vec3::Zero());  // v[i-1] - 2 v[i] + v[i+1] (zero at open ends)
+  std::vector<Vec3> edge(m, Vec3::Zero());    // v[i+1] - v[i]
+  std::vector<double> edgeLength(m, 0.0);     // |edge[i]|
   double lastMove = 0.0;
   // The distance and its gradient at each vertex, re-evaluated every iterationsPerFrame
   // iterations (4 distance queries a vertex) and linearized in between: the height term is small.
@@ -155,13 +157,15 @@ double smoothCurve(ConstructedCurve& curve, const CurveConstructionInput& input,
     const auto next = [&](std::size_t i) { return i + 1 == m ? 0 : i + 1; };
     double mean = 0.0;
     const std::size_t edges = closed ? m : m - 1;
+    // Each edge's vector v[e + 1] - v[e] and length once an iteration (both of its vertices use
+    // them; the same values as computing them at each vertex).
     for (std::size_t e = 0; e < edges; ++e) {
-      mean += (v[next(e)] - v[e]).norm() / static_cast<double>(edges);
+      edge[e] = v[next(e)] - v[e];
+      edgeLength[e] = edge[e].norm();
+      mean += edgeLength[e] / static_cast<double>(edges);
     }
-    // The gradient at a of (|a - b| - mean)^2 / 2.
-    const auto spring = [mean](const Vec3& a, const Vec3& b) -> Vec3 {
-      const Vec3 d = a - b;
-      const double len = d.norm();
+    // The gradient at a of (|a - b| - mean)^2 / 2, for d = a - b of length len.
+    const auto spring = [mean](const Vec3& d, double len) -> Vec3 {
       return len > 1e-15 ? Vec3((len - mean) / len * d) : Vec3::Zero();
     };
     for (std::size_t i = 0; i < m; ++i) {
@@ -175,10 +179,10 @@ double smoothCurve(ConstructedCurve& curve, const CurveConstructionInput& input,
       // Continuity: sum over edges (|v[j+1] - v[j]| - mean edge)^2, equal spacing (Williams and
       // Shah's form of the snake's first-order term: it does not shrink the curve).
       if (hasPrev) {
-        g += options.alpha * spring(v[i], v[prev(i)]);
+        g += options.alpha * spring(edge[prev(i)], edgeLength[prev(i)]);
       }
       if (hasNext) {
-        g += options.alpha * spring(v[i], v[next(i)]);
+        g += options.alpha * spring(Vec3(-edge[i]), edgeLength[i]);
       }
       // Smoothness: sum over interior vertices |second difference|^2.
       g += options.beta * (-2.0 * second[i]);
