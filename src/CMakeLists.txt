@@ -114,6 +114,7 @@ skein_area(tools
           tools/skip/curve_construction.cpp
           tools/skip/scaffolds.cpp
           tools/skip/skip_tool.cpp
+          tools/skip/segment_pick.cpp
 
   DEPENDS cache json
   PRIVATE_LIBS TBB::tbb)

@@ -79,6 +79,16 @@ void LiveStroke::extend(std::span<const document::StrokePoint> samples) {
   operation_->extend(samples);
 }
 
+bool LiveStroke::setOptions(const nlohmann::json& options) {
+  const tools::OptionsPtr parsed = tools::parseToolOptions(*tool_, options);
+  if (!operation_->setOptions(parsed)) {
+    return false;
+  }
+  event_.options = options;
+  event_.parsed = parsed;
+  return true;
+}
+
 const tools::Preview& LiveStroke::preview() const {
   return operation_->preview();
 }
@@ -178,6 +188,7 @@ std::unique_ptr<LiveStroke> Session::beginStroke(const StrokeEvent& header,
   live->operation_ = tool->begin(
       context,
       tools::StrokeStart{live->event_.parsed, live->event_.layer, header.stroke.modifiers});
+  live->tool_ = tool;
   live->revision_ = revision_;
   return live;
 }

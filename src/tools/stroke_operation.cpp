@@ -32,6 +32,21 @@ void StrokeOperation::extend(std::span<const document::StrokePoint> samples) {
   }
 }
 
+bool StrokeOperation::setOptions(OptionsPtr options) {
+  if (!options || !acceptsOptions()) {
+    return false;
+  }
+  start_.options = std::move(options);
+  if (!stroke_.points.empty()) {
+    try {
+      extended(0);
+    } catch (const InputError&) {
+      preview_ = {};
+    }
+  }
+  return true;
+}
+
 ReplayOperation::ReplayOperation(const Tool& tool, const ToolContext& context, StrokeStart start)
     : StrokeOperation(context, std::move(start)), tool_(tool) {}
 

@@ -29,7 +29,9 @@ skein_add_test(test_skip
   SOURCES skip/test_vertex_estimation.cpp
           skip/test_segment_graph.cpp
           skip/test_curve_construction.cpp
-          skip/test_skip_tool.cpp)
+          skip/test_skip_tool.cpp
+          skip/test_skip_ground_truth.cpp
+          skip/test_segment_pick.cpp)
 # SecondSkin's loops, patches and volumes (issue 9): curve graph, make_patch, make_volume.
 skein_add_test(test_solid SOURCES solid/test_curve_graph.cpp solid/test_solid_tool.cpp
           solid/test_extrude_tool.cpp)

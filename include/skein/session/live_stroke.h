@@ -26,6 +26,10 @@ class LiveStroke {
   const tools::Preview& preview() const;
   // The stroke event so far (its points are the samples fed in).
   const StrokeEvent& event() const { return event_; }
+  // Replaces the stroke's options while it is drawn (the event's and the operation's), when its
+  // tool's operation takes them (StrokeOperation::setOptions): false otherwise, changing nothing.
+  // Throws InputError for options the tool rejects.
+  bool setOptions(const nlohmann::json& options);
   // The camera the stroke is drawn in.
   const view::Camera& camera() const { return *camera_; }
 
@@ -36,7 +40,8 @@ class LiveStroke {
   StrokeEvent event_;
   std::unique_ptr<view::Camera> camera_;  // stable address: the operation's context refers to it
   std::unique_ptr<tools::StrokeOperation> operation_;
-  std::uint64_t revision_ = 0;  // the session's revision when the stroke began
+  const tools::Tool* tool_ = nullptr;  // the session's tool (lives as long as the session)
+  std::uint64_t revision_ = 0;         // the session's revision when the stroke began
 };
 
 }  // namespace skein::session

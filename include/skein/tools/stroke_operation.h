@@ -47,8 +47,15 @@ class StrokeOperation {
   virtual document::Edit finish(StageTimes& stages) = 0;
   // What finish() reported beyond its edit (see StrokeOutcome).
   const StrokeOutcome& outcome() const { return outcome_; }
+  // Replaces the stroke's options while it is drawn (the skip tool's depth steps from the wheel)
+  // and updates the preview; finish() then equals apply() with `options`. Returns false, changing
+  // nothing, for operations that cannot (the default). Precondition: `options` parsed for the
+  // same tool.
+  bool setOptions(OptionsPtr options);
 
  protected:
+  // Whether this operation takes new options mid-stroke (see setOptions); false by default.
+  virtual bool acceptsOptions() const { return false; }
   // Called by extend() after stroke() grew by the samples from index `firstNew` on.
   virtual void extended(std::size_t firstNew) = 0;
   // The request for the whole stroke so far; finish() passes it to the tool's apply().

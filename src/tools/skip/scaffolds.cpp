@@ -198,6 +198,10 @@ document::Edit addTransient(const ToolContext& context, const json::JsonReader& 
   v.closed = true;
   v.data.set(kScaffoldKey, document::makeData(kScaffoldKey, std::string(kTransientType)));
   v.data.set("skip.transient_source", document::makeData("skip.transient_source", source));
+  const Vec3 anchor = at ? *at : Vec3::Zero();
+  v.data.set(kTransientAnchorKey,
+             document::makeData(kTransientAnchorKey,
+                                std::vector<double>{anchor.x(), anchor.y(), anchor.z()}));
   document::Edit edit;
   edit.label = "add transient";
   edit.additions.push_back({context.document.layers.back().name, 0, std::move(v)});
@@ -219,21 +223,74 @@ document::Edit removeTransient(const ToolContext& context, const json::JsonReade
   if (!args.has("at")) {
     throw InputError("remove_transient: expected an id or a pixel (at), found neither");
   }
-  const std::vector<const document::Volume*> extra = scaffolds(context.document);
-  if (extra.empty()) {
+  if (scaffolds(context.document).empty()) {
     args["at"].fail("a pixel on a transient object (there are none)");
   }
+  const std::optional<document::Id> id = scaffoldAt(context, args["at"].vec2());
+  if (!id) {
+    args["at"].fail("a pixel on a transient object (its ray meets none)");
+  }
+  edit.removals.push_back(*id);
+  return edit;
+}
+
+std::optional<document::Id> scaffoldAt(const ToolContext& context, const Vec2& pixel) {
+  if (scaffolds(context.document).empty()) {
+    return std::nullopt;
+  }
   const ScaffoldRays& rays = scaffoldRays(context);
-  const geometry::Ray ray = context.camera.rayThroughPixel(args["at"].vec2());
+  const geometry::Ray ray = context.camera.rayThroughPixel(pixel);
   for (const scene::Hit& hit : rays.rays.allHits(ray)) {
     for (const auto& [object, id] : rays.scaffoldObjects) {
       if (object == hit.object) {
-        edit.removals.push_back(id);
-        return edit;
+        return id;
       }
     }
   }
-  args["at"].fail("a pixel on a transient object (its ray meets none)");
+  return std::nullopt;
+}
+
+document::Edit scaleTransient(const ToolContext& context, const json::JsonReader& args) {
+  const double factor = args["factor"].number();
+  if (!(factor > 0.0) || !std::isfinite(factor)) {
+    args["factor"].fail("a finite factor > 0");
+  }
+  std::string id;
+  if (args.has("id")) {
+    id = args["id"].string();
+  } else if (args.has("at")) {
+    const std::optional<document::Id> hit = scaffoldAt(context, args["at"].vec2());
+    if (!hit) {
+      args["at"].fail("a pixel on a transient object (its ray meets none)");
+    }
+    id = *hit;
+  } else {
+    throw InputError("scale_transient: expected an id or a pixel (at), found neither");
+  }
+  const document::Volume* v = context.document.findVolume(id);
+  const auto* type = v == nullptr ? nullptr : v->data.get<std::string>(kScaffoldKey);
+  if (type == nullptr || *type != kTransientType) {
+    args[args.has("id") ? "id" : "at"].fail("a transient object (found '" + id + "')");
+  }
+  Vec3 anchor = Vec3::Zero();
+  const auto* stored = v->data.get<std::vector<double>>(kTransientAnchorKey);
+  if (stored != nullptr && stored->size() == 3) {
+    anchor = Vec3((*stored)[0], (*stored)[1], (*stored)[2]);
+  } else {
+    geometry::BoundingBox box;
+    for (const Vec3& p : v->vertices) {
+      box.extend(p);
+    }
+    anchor = box.center();
+  }
+  document::Volume scaled = *v;
+  for (Vec3& p : scaled.vertices) {
+    p = anchor + factor * (p - anchor);
+  }
+  document::Edit edit;
+  edit.label = "scale transient";
+  edit.replacements.emplace_back(std::move(scaled));
+  return edit;
 }
 
 document::Edit curveToGeometry(const ToolContext& context, const json::JsonReader& args) {

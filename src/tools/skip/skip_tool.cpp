@@ -182,6 +182,22 @@ StrokeInference inferStroke(const ToolContext& context, const SkipScene& scene,
   return out;
 }
 
+// The on segment of each curve vertex: that of its nearest resampled sample (-1 off).
+std::vector<int> vertexSegments(const SkipInference& inference) {
+  const std::vector<int>& segment = inference.path.segment;
+  std::vector<int> out;
+  out.reserve(inference.curve.sampleParameter.size());
+  for (const double t : inference.curve.sampleParameter) {
+    if (segment.empty()) {
+      out.push_back(-1);
+      continue;
+    }
+    const auto i = static_cast<std::size_t>(std::max(0.0, std::floor(t + 0.5)));
+    out.push_back(segment[i % segment.size()]);  // a loop's wrap (t = n) is sample 0
+  }
+  return out;
+}
+
 SkipCurveRecord recordOf(const SkipToolOptions& options, const document::Stroke& stroke,
                          const StrokeInference& result) {
   SkipCurveRecord r;
@@ -205,6 +221,7 @@ SkipCurveRecord recordOf(const SkipToolOptions& options, const document::Stroke&
     }
     r.segmentEnd[ks] = static_cast<int>(i) + 1;
   }
+  r.vertexSegment = vertexSegments(result.inference);
   return r;
 }
 
@@ -258,22 +275,25 @@ document::Edit editOf(const std::string& layer, const StrokeInference& result,
 class SkipOperation final : public StrokeOperation {
  public:
   SkipOperation(const ToolContext& context, StrokeStart start)
-      : StrokeOperation(context, std::move(start)),
-        options_(optionsAs<SkipToolOptions>(*this->start().options)),
-        scene_(scaffoldedScene(this->context())) {}
+      : StrokeOperation(context, std::move(start)), scene_(scaffoldedScene(this->context())) {}
 
   document::Edit finish(StageTimes& stages) override {
     const ToolRequest req = request();
     const StrokeInference result =
-        inferStroke(context(), scene_, req.stroke, options_, rays_, &stages);
-    return editOf(req.layer, result, options_, req.stroke, drawnStroke(context(), req));
+        inferStroke(context(), scene_, req.stroke, options(), rays_, &stages);
+    return editOf(req.layer, result, options(), req.stroke, drawnStroke(context(), req));
   }
 
  private:
+  // The options as they are now (the wheel's depth steps replace them while drawing).
+  const SkipToolOptions& options() const { return optionsAs<SkipToolOptions>(*start().options); }
+  bool acceptsOptions() const override { return true; }
+
   void extended(std::size_t /*firstNew*/) override {
     try {
       const document::Stroke& s = stroke();
-      const SkipOptions opts = effectiveOptions(options_, s);
+      const SkipToolOptions& current = options();
+      const SkipOptions opts = effectiveOptions(current, s);
       const std::vector<Vec2> positions = s.distinctPositions();
       if (!hasTwoDistinct(positions)) {
         return;
@@ -284,19 +304,18 @@ class SkipOperation final : public StrokeOperation {
       }
       const SkipInference live = inferCurve(
           scene_, context().camera, rays_.cast(scene_, context().camera, pixels, opts), opts, {},
-          sampleSteps(s, options_.depthSteps, opts.sampleSpacingPx, s.points.size()), true,
+          sampleSteps(s, current.depthSteps, opts.sampleSpacingPx, s.points.size()), true,
           std::nullopt, std::nullopt, nullptr);
       preview_.curves = {PreviewCurve{live.curve.points, PreviewRole::Result}};
       preview_.message = std::to_string(live.path.alternatives.size()) + " on segments";
-      if (options_.redraw) {
-        preview_.changes = {*options_.redraw};
+      if (current.redraw) {
+        preview_.changes = {*current.redraw};
       }
     } catch (const InputError&) {
       preview_.curves.clear();  // a partial stroke that cannot be inferred yet
     }
   }
 
-  const SkipToolOptions& options_;
   SkipScene scene_;
   RayCache rays_;
 };
@@ -318,6 +337,7 @@ nlohmann::json toJson(const SkipCurveRecord& record) {
           {"alternatives", record.alternatives},
           {"segment_begin", record.segmentBegin},
           {"segment_end", record.segmentEnd},
+          {"vertex_segment", record.vertexSegment},
           {"before", points(record.before)},
           {"after", points(record.after)},
           {"reversed", record.reversed}};
@@ -399,6 +419,13 @@ SkipInference inferCurve(const SkipScene& scene, const view::Camera& camera,
   }
   start = Clock::now();
   out.graph = buildSegmentGraph(scene, camera, out.estimate, options);
+  // The first on sequence is not occluded (Sec. 4.2.1: "the user starts drawing either off or in
+  // front of the geometry"): the automatic path takes its nearest alternative. Its others stay
+  // in the graph for skip_depth and the wheel. (A stroke that starts on a surface has only that
+  // one, see estimateVertices.)
+  if (forced.empty()) {
+    forced.push_back(0);
+  }
   for (const SampleStep& step : steps) {
     const SkipPath path = bestPath(out.graph, forced);
     if (path.segment.empty()) {
@@ -482,6 +509,9 @@ std::vector<CommandSpec> SkipTool::commands() const {
            {"source", "at", "scale"},
            "places a transient object (a sphere by default) on the surface at a pixel"},
           {"remove_transient", {"id", "at"}, "removes a transient object or tube"},
+          {"scale_transient",
+           {"id", "at", "factor"},
+           "scales a transient object about the point it rests on"},
           {"curve_to_geometry",
            {"curve", "radius"},
            "makes a tube around a curve that later skip strokes wrap around"}};
@@ -494,6 +524,9 @@ document::Edit SkipTool::command(const ToolContext& context, const std::string& 
   }
   if (name == "remove_transient") {
     return removeTransient(context, args);
+  }
+  if (name == "scale_transient") {
+    return scaleTransient(context, args);
   }
   if (name == "curve_to_geometry") {
     return curveToGeometry(context, args);
@@ -560,6 +593,7 @@ document::Edit SkipTool::command(const ToolContext& context, const std::string& 
   r.forced = forced;
   r.chosen = inference.path.chosen;
   r.alternatives.assign(inference.path.alternatives.begin(), inference.path.alternatives.end());
+  r.vertexSegment = vertexSegments(inference);
   Polyline3 part = inference.curve.points;
   if (record->reversed) {
     std::reverse(part.begin(), part.end());

@@ -252,7 +252,9 @@ std::vector<CandidateVertex> candidatesOf(const SkipScene& scene, const RaySampl
       depthInside = k % 2 == 0 ? 1 : 0;
       from = sample.hitT[k];
     }
-    if (depthInside == 0 && from < tMax) {
+    // After the last hit even when the count is odd: a ray grazing a tessellated object's rim
+    // meets it once (an entry with no exit), and its far side is outside all the same.
+    if (from < tMax) {
       outside.emplace_back(from, tMax);
     }
     std::vector<scene::LevelCrossing> crossings;

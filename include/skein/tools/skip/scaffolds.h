@@ -22,6 +22,8 @@ namespace skein::tools::skip {
 inline constexpr const char* kScaffoldKey = "skip.scaffold";  // Volume::data key: what it is
 inline constexpr const char* kTransientType = "transient";    // a transient object
 inline constexpr const char* kTubeType = "tube";              // a curve's tube
+// Volume::data key of a transient: the point it rests on [x, y, z] (it scales about it).
+inline constexpr const char* kTransientAnchorKey = "skip.transient_anchor";
 
 // Where a tube came from (Volume::data "skip.tube"): deleting the curve deletes the tube.
 struct TubeRecord {
@@ -63,6 +65,15 @@ document::Edit addTransient(const ToolContext& context, const json::JsonReader& 
 // The "remove_transient" command: {"id": a scaffold volume} or {"at": [x, y]}: the first
 // scaffold the pixel's ray meets. Throws InputError when there is none.
 document::Edit removeTransient(const ToolContext& context, const json::JsonReader& args);
+
+// The first scaffold (transient or tube) the ray of `pixel` (context.camera) meets, in front of
+// or behind other geometry; nullopt when it meets none.
+std::optional<document::Id> scaffoldAt(const ToolContext& context, const Vec2& pixel);
+
+// The "scale_transient" command: {"id": a transient volume} or {"at": [x, y]} (the first scaffold
+// the pixel's ray meets, which must be a transient), and "factor" > 0: scales it about the point
+// it rests on (its centre when placed at the origin). The mouse wheel over a transient sends it.
+document::Edit scaleTransient(const ToolContext& context, const json::JsonReader& args);
 
 // The "curve_to_geometry" command: {"curve": ID, "radius": R > 0 (default 1 % of the scene's
 // size)}: a tube of radius R around the curve (mesh::tube), a scaffold volume on the curve's

@@ -58,9 +58,12 @@ struct SkipCurveRecord {
   std::vector<int> alternatives;  // per on segment: how many
   std::vector<int> segmentBegin;  // per on segment: first resampled sample
   std::vector<int> segmentEnd;    // per on segment: one past the last
-  Polyline3 before;               // vertices of the redrawn curve kept before the new part
-  Polyline3 after;                // ... and after it
-  bool reversed = false;          // the new part runs against the stroke
+  // Per vertex of the inferred part (in inference order, before `reversed`): the on segment of
+  // its nearest resampled sample, -1 off (for picking a segment on the screen).
+  std::vector<int> vertexSegment;
+  Polyline3 before;       // vertices of the redrawn curve kept before the new part
+  Polyline3 after;        // ... and after it
+  bool reversed = false;  // the new part runs against the stroke
   bool operator==(const SkipCurveRecord&) const = default;
 };
 nlohmann::json toJson(const SkipCurveRecord& record);
@@ -86,8 +89,9 @@ SmoothingOptions smoothingOptions(const SkipOptions& options, double unitScale);
 
 // Infers the curve of cast rays (see castRays): estimate, graph, best path with `forced` after
 // applying `steps` in order (DepthStep), and curve construction (`drawing`: 32 iterations, else
-// until settled). `pinFirst` / `pinLast` fix the curve's ends (a redraw). Stage times are
-// appended to `stages` when given.
+// until settled). An empty `forced` (the automatic choice) forces the first on segment to its
+// nearest alternative, in front (Sec. 4.2.1). `pinFirst` / `pinLast` fix the curve's ends (a
+// redraw). Stage times are appended to `stages` when given.
 SkipInference inferCurve(const SkipScene& scene, const view::Camera& camera,
                          std::vector<RaySample> samples, const SkipOptions& options,
                          std::vector<int> forced, const std::vector<SampleStep>& steps,
