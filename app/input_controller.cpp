@@ -4,9 +4,14 @@
 #include "skein/session/auto_tumble_events.h"
 #include "skein/tools/gestures/auto_tool.h"
 #include "skein/tools/ink/ink_service.h"
+#include "skein/tools/skip/scaffolds.h"
+#include "skein/tools/skip/segment_pick.h"
 #include "skein/tools/solid/surface_pick.h"
 #include "skein/view/framing.h"
 #include "skein/view/navigation.h"
+
+#include <algorithm>
+#include <cmath>
 
 namespace skein::app {
 namespace {
@@ -26,6 +31,19 @@ std::vector<std::string> modifierNames(const Modifiers& m) {
     names.emplace_back("space");
   }
   return names;
+}
+
+// True when a press at `pressAt`, the stroke's samples and the release at `releaseAt` all lie
+// within kClickPx of the press: a click, not a drag.
+constexpr double kClickPx = 3.0;
+bool isClick(const document::Stroke& stroke, const Vec2& pressAt, const Vec2& releaseAt) {
+  if ((releaseAt - pressAt).norm() >= kClickPx) {
+    return false;
+  }
+  return std::all_of(stroke.points.begin(), stroke.points.end(),
+                     [&pressAt](const document::StrokePoint& p) {
+                       return (p.position - pressAt).norm() < kClickPx;
+                     });
 }
 
 }  // namespace
@@ -79,9 +97,40 @@ std::vector<ToolChoice> InputController::toolChoices() const {
   return out;
 }
 
+std::size_t InputController::choiceIndex() const {
+  if (choiceTool_.empty()) {
+    return choice_;
+  }
+  const std::vector<ToolChoice> all = toolChoices();
+  if (choice_ < all.size() && all[choice_].tool == choiceTool_ &&
+      all[choice_].label == choiceLabel_) {
+    return choice_;
+  }
+  // The list changed: the same tool and preset, else the tool's first preset.
+  std::optional<std::size_t> sameTool;
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    if (all[i].tool == choiceTool_ && all[i].label == choiceLabel_) {
+      return i;
+    }
+    if (all[i].tool == choiceTool_ && !sameTool) {
+      sameTool = i;
+    }
+  }
+  return sameTool.value_or(choice_);
+}
+
 ToolChoice InputController::choice() const {
   const std::vector<ToolChoice> all = toolChoices();
-  return choice_ < all.size() ? all[choice_] : ToolChoice{};
+  const std::size_t i = choiceIndex();
+  return i < all.size() ? all[i] : ToolChoice{};
+}
+
+void InputController::selectChoice(std::size_t index, const std::vector<ToolChoice>& all) {
+  choice_ = index;
+  if (index < all.size()) {
+    choiceTool_ = all[index].tool;
+    choiceLabel_ = all[index].label;
+  }
 }
 
 void InputController::setChoice(std::size_t index, bool tumble) {
@@ -89,8 +138,8 @@ void InputController::setChoice(std::size_t index, bool tumble) {
   if (index >= all.size()) {
     return;
   }
-  const bool changed = index != choice_;
-  choice_ = index;
+  const bool changed = index != choiceIndex();
+  selectChoice(index, all);
   if (changed && tumble) {
     startAutoTumble(all[index].tool, all[index].options);
   }
@@ -248,7 +297,7 @@ void InputController::setPaperMode(bool on, double clockMs) {
     const std::vector<ToolChoice> choices = toolChoices();
     for (std::size_t i = 0; i < choices.size(); ++i) {
       if (choices[i].tool == "auto") {
-        choice_ = i;  // gestures and ink on the page
+        selectChoice(i, choices);  // gestures and ink on the page
         break;
       }
     }
@@ -332,6 +381,76 @@ void InputController::appendLift(const InputEvent& e) {
   live_->extend(std::span(&lift, 1));
 }
 
+bool InputController::skipTool() const {
+  return choice().tool == "skip";
+}
+
+bool InputController::skipWheelWhileDrawing(double scroll) {
+  if (!live_ || live_->event().tool != "skip" || live_->event().stroke.points.empty() ||
+      scroll == 0.0) {
+    return false;
+  }
+  nlohmann::json options = live_->event().options;
+  if (!options.is_object()) {
+    options = nlohmann::json::object();
+  }
+  nlohmann::json& steps = options["depth_steps"];
+  if (!steps.is_array()) {
+    steps = nlohmann::json::array();
+  }
+  steps.push_back({live_->event().stroke.points.size() - 1, scroll > 0.0 ? 1 : -1});
+  try {
+    return live_->setOptions(options);
+  } catch (const InputError&) {
+    return false;
+  }
+}
+
+bool InputController::skipClick(const Vec2& pixel, const Modifiers& modifiers, double inputMs) {
+  const double at = document_.sessionTime(inputMs);
+  const session::Session& s = document_.session();
+  if (modifiers.shift) {
+    // Shift-click on a transient (or a curve's tube) removes it.
+    if (!tools::skip::scaffoldAt(s.toolContext(camera_), pixel)) {
+      return false;
+    }
+    return syncCamera(at) && document_.submit(session::CommandEvent{
+                                 "remove_transient", {{"at", {pixel.x(), pixel.y()}}}, at});
+  }
+  if (modifiers.ctrl) {
+    // Ctrl-click on a surface (or anywhere in an empty scene) places a transient sphere.
+    const bool empty = s.rayScene().bounds().empty();
+    if (!empty && !s.rayScene().firstHit(camera_.rayThroughPixel(pixel))) {
+      return false;
+    }
+    return syncCamera(at) && document_.submit(session::CommandEvent{
+                                 "add_transient", {{"at", {pixel.x(), pixel.y()}}}, at});
+  }
+  const std::optional<tools::skip::SegmentPick> pick =
+      tools::skip::pickSegment(s.document(), camera_, pixel);
+  if (!pick) {
+    return false;
+  }
+  return document_.submit(session::CommandEvent{
+      "skip_depth", {{"curve", pick->curve}, {"segment", pick->segment}, {"step", 1}}, at});
+}
+
+bool InputController::skipWheelOverTransient(const Vec2& pixel, double scroll, double inputMs) {
+  if (scroll == 0.0 || !skipTool()) {
+    return false;
+  }
+  const session::Session& s = document_.session();
+  const std::optional<document::Id> id = tools::skip::scaffoldAt(s.toolContext(camera_), pixel);
+  const document::Volume* v = id ? s.document().findVolume(*id) : nullptr;
+  const auto* type = v == nullptr ? nullptr : v->data.get<std::string>(tools::skip::kScaffoldKey);
+  if (type == nullptr || *type != tools::skip::kTransientType) {
+    return false;
+  }
+  const double at = document_.sessionTime(inputMs);
+  return document_.submit(session::CommandEvent{
+      "scale_transient", {{"id", *id}, {"factor", std::pow(1.1, scroll)}}, at});
+}
+
 void InputController::handle(const InputEvent& e) {
   using Kind = InputEvent::Kind;
   lastInputMs_ = std::max(lastInputMs_, e.timeMs);
@@ -354,6 +473,10 @@ void InputController::handle(const InputEvent& e) {
       }
       last_ = e.position;
       ctrlClickAt_.reset();
+      leftPressAt_.reset();
+      if (e.button == MouseButton::Left) {
+        leftPressAt_ = e.position;
+      }
       if (e.button == MouseButton::Left && e.modifiers.ctrl && !e.modifiers.alt) {
         ctrlClickAt_ = e.position;
       }
@@ -402,6 +525,16 @@ void InputController::handle(const InputEvent& e) {
       break;
     }
     case Kind::MouseUp:
+      // A click (no motion) with the skip tool: a segment's depth, or a transient.
+      if (drag_ == Drag::Stroke && leftPressAt_ && live_ && live_->event().tool == "skip" &&
+          isClick(live_->event().stroke, *leftPressAt_, e.position) &&
+          skipClick(*leftPressAt_, e.modifiers, e.timeMs)) {
+        drag_ = Drag::None;
+        live_.reset();
+        ctrlClickAt_.reset();
+        leftPressAt_.reset();
+        break;
+      }
       // A Ctrl-click (no motion) on a surface makes its volume instead of a stroke.
       if (ctrlClickAt_ && (drag_ == Drag::Stroke || drag_ == Drag::None) &&
           (e.position - *ctrlClickAt_).norm() < 1.0 &&
@@ -433,6 +566,14 @@ void InputController::handle(const InputEvent& e) {
       }
       break;
     case Kind::Scroll:
+      // With the skip tool the wheel steps the depth while drawing, and scales a transient.
+      if (drag_ == Drag::Stroke && live_ && live_->event().tool == "skip") {
+        skipWheelWhileDrawing(e.scroll);
+        break;
+      }
+      if (drag_ == Drag::None && skipWheelOverTransient(last_, e.scroll, e.timeMs)) {
+        break;
+      }
       camera_ = view::dolly(camera_, e.scroll);
       syncCamera(document_.sessionTime(e.timeMs));
       break;
@@ -449,7 +590,8 @@ void InputController::handle(const InputEvent& e) {
         // The next or previous choice (beyond the nine of the number keys), wrapping around.
         const std::size_t n = toolChoices().size();
         if (n > 0) {
-          choice_ = (std::min(choice_, n - 1) + (e.key == ']' ? 1 : n - 1)) % n;
+          selectChoice((std::min(choiceIndex(), n - 1) + (e.key == ']' ? 1 : n - 1)) % n,
+                       toolChoices());
         }
       } else if (!e.modifiers.ctrl && e.key >= '1' && e.key <= '9') {
         setChoice(static_cast<std::size_t>(e.key - '1'));

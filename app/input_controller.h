@@ -12,6 +12,12 @@
 // live; a camera event is submitted when a navigation gesture ends and before any stroke drawn in a
 // camera the session has not seen.
 //
+// With the skip tool (Skippy; docs/skippy.md "In the app"): the wheel while drawing steps the
+// depth of the last inferred segment (recorded in the stroke's "depth_steps"); a click on a skip
+// curve, or on the geometry covering it, cycles that segment's depths (skip_depth); Ctrl-click
+// on a surface places a transient sphere there (add_transient); the wheel over a transient scales
+// it (scale_transient); Shift-click on a transient or tube removes it (remove_transient).
+//
 // Auto-tumble (ILoveSketch): when a choice with a sketch surface is picked, the camera follows
 // session::autoTumbleEvents' path towards sketchability 0.8, one camera event a frame (tick()),
 // so the journal holds the path and replay reaches the same camera. Any mouse press stops it.
@@ -51,8 +57,9 @@ class InputController {
 
   // Every tool of the registry with each of its presets, in registry order.
   std::vector<ToolChoice> toolChoices() const;
-  // The current choice (an index into toolChoices()) and its entry.
-  std::size_t choiceIndex() const { return choice_; }
+  // The current choice (an index into toolChoices()) and its entry. The choice follows its tool
+  // and preset when the list changes (a new curve adds extrude presets before later tools).
+  std::size_t choiceIndex() const;
   ToolChoice choice() const;
   // Picks a choice; out-of-range indices are ignored. A different choice starts the auto-tumble
   // for it (when on, and `tumble`).
@@ -138,10 +145,29 @@ class InputController {
   // time of `clockMs` (not after an undo: the session then lets it dry unconnected).
   void settleInk(double clockMs);
 
+  // True when the current choice is the skip tool.
+  bool skipTool() const;
+  // The wheel while drawing a skip stroke: appends [last point, +1 or -1] to the live stroke's
+  // "depth_steps", so its preview and its event (replay) move that segment. False when nothing
+  // was drawn yet or the live stroke cannot take new options.
+  bool skipWheelWhileDrawing(double scroll);
+  // A click (no drag) with the skip tool at `pixel`: Shift on a scaffold removes it, Ctrl on a
+  // surface places a transient, otherwise the skip segment under it cycles one depth on. True
+  // when it sent a command.
+  bool skipClick(const Vec2& pixel, const Modifiers& modifiers, double inputMs);
+  // The wheel over a transient with the skip tool (not drawing): scales it by 1.1 a step. True
+  // when it sent the command.
+  bool skipWheelOverTransient(const Vec2& pixel, double scroll, double inputMs);
+
   DocumentController& document_;
   view::Camera camera_;
   PaperMode paper_;
+  // Picks choice `index` of `all` and remembers its tool and label.
+  void selectChoice(std::size_t index, const std::vector<ToolChoice>& all);
+
   std::size_t choice_ = 0;
+  std::string choiceTool_;     // the picked choice's tool ("" until one is picked)
+  std::string choiceLabel_;    // ... and its preset's label
   bool autoEpipolar_ = false;  // the auto tool's "method": "epipolar"
   Drag drag_ = Drag::None;
   Vec2 last_ = Vec2::Zero();
@@ -150,6 +176,7 @@ class InputController {
   double strokeStartMs_ = 0.0;                 // the input clock at the stroke's first sample
   double strokeSessionMs_ = 0.0;               // the same moment in session time
   std::optional<Vec2> ctrlClickAt_;            // where a Ctrl + left press began
+  std::optional<Vec2> leftPressAt_;            // where the left press of a stroke began
   bool autoTumble_ = true;                     // auto-tumble on a new sketch surface
   std::deque<view::Camera> tumblePath_;        // the auto-tumble's cameras still to submit
   document::EngineDataPtr settleChecked_;      // the wet state settleInk() last found dried
