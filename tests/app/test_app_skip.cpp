@@ -118,7 +118,8 @@ TEST_F(SkipAppLogic, TheWheelWhileDrawingStepsTheLastSegmentAndReplaysTheSame) {
   const view::Camera camera = session().camera();
   std::vector<Vec2> pixels;
   for (int i = 0; i < 300; ++i) {
-    pixels.push_back(camera.project(tilted((-20.0 + 390.0 * i / 299.0) / 180.0 * kPi)).head<2>());
+    pixels.emplace_back(
+        camera.project(tilted((-20.0 + 390.0 * i / 299.0) / 180.0 * kPi)).head<2>());
   }
   // Point 141 (theta 164 degrees) is past the upper pass, off the sphere: the wheel steps it.
   const std::size_t stepAt = 141;
@@ -152,7 +153,8 @@ TEST_F(SkipAppLogic, ClicksCycleASegmentAndPlaceScaleAndRemoveTransients) {
   const view::Camera camera = session().camera();
   std::vector<Vec2> pixels;
   for (int i = 0; i < 300; ++i) {
-    pixels.push_back(camera.project(tilted((-20.0 + 390.0 * i / 299.0) / 180.0 * kPi)).head<2>());
+    pixels.emplace_back(
+        camera.project(tilted((-20.0 + 390.0 * i / 299.0) / 180.0 * kPi)).head<2>());
   }
   input_->handle(event(InputEvent::Kind::MouseDown, pixels[0]));
   for (std::size_t i = 1; i < pixels.size(); ++i) {
