@@ -99,6 +99,41 @@ void registerShellStroke(const std::string& name, const session::StrokeEvent& st
   })->Unit(benchmark::kMillisecond);
 }
 
+// The first stroke in a new view: every iteration moves the eye a little (a camera the cache has
+// not seen), so the stroke also builds that view's occluding contours and their visibility.
+void registerFirstStroke(const std::string& name, const session::StrokeEvent& stroke) {
+  benchmark::RegisterBenchmark(
+      ("Shell/" + name + "/first_in_view/100K").c_str(),
+      [stroke](benchmark::State& state) {
+        session::Session s(sphereScene());
+        s.apply(session::CameraEvent{kCamera});
+        s.apply(session::CommandEvent{"add_layer", {{"layer", "shell"}}});
+        s.apply(session::CommandEvent{"set_drawing_layer", {{"layer", "shell"}}});
+        s.apply(stroke);  // the base layer's ray scene and fields
+        s.apply(session::CommandEvent{"undo", nlohmann::json::object()});
+        std::vector<double> wall;
+        int k = 0;
+        for (auto _ : state) {
+          state.PauseTiming();
+          ++k;
+          const double dx = 1e-4 * k;
+          s.apply(session::CameraEvent{
+              view::Camera::lookAt({dx, 0, 6}, {dx, 0, 0}, {0, 1, 0}, 40, 1280, 800)});
+          state.ResumeTiming();
+          const auto start = std::chrono::steady_clock::now();
+          s.apply(stroke);
+          wall.push_back(
+              std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+                  .count());
+          state.PauseTiming();
+          s.apply(session::CommandEvent{"undo", nlohmann::json::object()});
+          state.ResumeTiming();
+        }
+        state.counters["median_ms"] = median(wall);
+      })
+      ->Unit(benchmark::kMillisecond);
+}
+
 }  // namespace
 
 void registerShellBenchmarks() {
@@ -117,6 +152,9 @@ void registerShellBenchmarks() {
                       strokeOf(line(kCentre + Vec2(100, -30), kCentre + Vec2(330, -99))));
   // Half a circle 25 px outside the silhouette: a matched shell contour.
   registerShellStroke("shell_contour", strokeOf(arc(kCentre, 210, -std::numbers::pi * 0.9,
+                                                    -std::numbers::pi * 0.1)));
+  // The matched contour again, as the first stroke in a new view (contours built once per view).
+  registerFirstStroke("shell_contour", strokeOf(arc(kCentre, 210, -std::numbers::pi * 0.9,
                                                     -std::numbers::pi * 0.1)));
 }
 

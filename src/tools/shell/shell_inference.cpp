@@ -76,29 +76,48 @@ struct RayClosest {
 };
 
 // The exact distance to a ray scene for a sequence of nearby query points (a march along a
-// ray, a curve's points): each query searches only as far as the previous closest point (an
-// upper bound of the distance, so the answer stays exact) and never beyond `cap`, where it
-// answers `cap` (never more than the true distance, so marches stay safe).
+// ray, a curve's points, neighbouring rays): each query searches only as far as the previous
+// closest point (any point of the geometry bounds the distance from above, so the answer stays
+// exact) and never beyond the cap, where it answers the cap (never more than the true distance,
+// so marches stay safe).
 class TrackedDistance {
  public:
   TrackedDistance(const scene::RayScene& scene, double cap, double margin)
       : scene_(scene), cap_(cap), margin_(margin) {}
 
-  double operator()(const Vec3& p) {
-    double radius = cap_;
+  double operator()(const Vec3& p) { return capped(p, cap_); }
+
+  // The distance from p, clamped at `cap` (searched no farther).
+  double capped(const Vec3& p, double cap) {
+    double radius = cap;
     if (hasLast_) {
       radius = std::min(radius, (p - last_).norm() + margin_);
     }
     auto closest = scene_.closestPoint(p, radius);
-    if (!closest && radius < cap_) {
-      closest = scene_.closestPoint(p, cap_);
+    if (!closest && radius < cap) {
+      closest = scene_.closestPoint(p, cap);
     }
+    found_ = closest.has_value();
     if (!closest) {
-      return cap_;
+      return cap;
     }
     last_ = closest->point;
     hasLast_ = true;
-    return std::min(closest->distance, cap_);
+    return std::min(closest->distance, cap);
+  }
+
+  // The closest point the last query found (nullopt when it found none within its cap).
+  std::optional<Vec3> found() const { return found_ ? std::optional<Vec3>(last_) : std::nullopt; }
+
+  // Bounds the next query's search by a known point of the geometry (any point will do; a near
+  // one makes the search small).
+  void seed(const Vec3& point) {
+    last_ = point;
+    hasLast_ = true;
+  }
+  // The closest point of the last query that found one, when there was one.
+  std::optional<Vec3> lastPoint() const {
+    return hasLast_ ? std::optional<Vec3>(last_) : std::nullopt;
   }
 
  private:
@@ -107,7 +126,24 @@ class TrackedDistance {
   double margin_ = 0.0;
   Vec3 last_ = Vec3::Zero();  // the previous closest point, when hasLast_
   bool hasLast_ = false;
+  bool found_ = false;  // the last query found last_
 };
+
+// The first t >= t0 where the ray is within `radius` of q, or nullopt.
+std::optional<double> ballEntry(const Ray& ray, double t0, const Vec3& q, double radius) {
+  const Vec3 oq = q - ray.origin;
+  const double along = oq.dot(ray.direction);
+  const double across = oq.squaredNorm() - along * along;
+  const double r2 = radius * radius;
+  if (across > r2) {
+    return std::nullopt;
+  }
+  const double half = std::sqrt(r2 - across);
+  if (along + half < t0) {
+    return std::nullopt;
+  }
+  return std::max(t0, along - half);
+}
 
 // The distance from p to a box (0 inside): a lower bound of the distance to what it bounds.
 double boxDistance(const geometry::BoundingBox& box, const Vec3& p) {
@@ -124,13 +160,14 @@ class Context {
         base_(*scene.base),
         bounds_(scene.base->bounds()),
         diagonal_(bounds_.diagonal()),
-        distance_(scene::sceneDistance(*scene.base)) {
+        nearest_(*scene.base, kInfinity, 1e-6 * diagonal_) {
     rays_.reserve(pixels.size());
     for (const Vec2& pixel : pixels) {
       rays_.push_back(scene.camera.rayThroughPixel(pixel));
     }
     hits_.resize(pixels.size());
     hitsDone_.assign(pixels.size(), false);
+    closest_.resize(pixels.size());
     // 2D arc-length fractions of the samples.
     fractions_.assign(pixels.size(), 0.0);
     double length = 0.0;
@@ -160,73 +197,61 @@ class Context {
     return hits_[i];
   }
 
-  // The distance of p to the base geometry.
-  double distanceTo(const Vec3& p) const { return distance_(p); }
+  // The distance of p to the base geometry (exact).
+  double distanceTo(const Vec3& p) const { return nearest_(p); }
   // The exact distance for a sequence of nearby points (see TrackedDistance).
   TrackedDistance trackedDistance() const { return {base_, kInfinity, 1e-6 * diagonal_}; }
 
-  // S_i and d_i: the point of ray i nearest the base geometry (B_i with d_i = 0 when it hits).
-  RayClosest closestOnRay(std::size_t i) {
-    if (const auto& h = hit(i)) {
-      return {h->point, 0.0};
+  // S_i and d_i: the point of ray i nearest the base geometry (B_i with d_i = 0 when it hits),
+  // computed once per ray.
+  const RayClosest& closestOnRay(std::size_t i) {
+    if (!closest_[i]) {
+      closest_[i] = computeClosestOnRay(i);
     }
-    const Ray& r = rays_[i];
-    // The nearest ray point lies between the projections of the bounds' corners on the ray.
-    double lo = kInfinity;
-    double hi = -kInfinity;
-    for (int corner = 0; corner < 8; ++corner) {
-      const Vec3 c((corner & 1) != 0 ? bounds_.max.x() : bounds_.min.x(),
-                   (corner & 2) != 0 ? bounds_.max.y() : bounds_.min.y(),
-                   (corner & 4) != 0 ? bounds_.max.z() : bounds_.min.z());
-      const double t = (c - r.origin).dot(r.direction);
-      lo = std::min(lo, t);
-      hi = std::max(hi, t);
+    return *closest_[i];
+  }
+
+  // The distance to the base geometry that offset surfaces are marched on, clamped at `reach`
+  // (1-Lipschitz, never above the true distance) and never below the distance to the bounds:
+  // options.offsetDistance when set; else the base meshes' fields where their bands decide (as
+  // scene::bandedDistance) and the exact distance within `reach` elsewhere; else the exact
+  // distance. Exact queries search only as far as the previous closest point (TrackedDistance).
+  double marchDistance(const Vec3& p, double reach, std::optional<Vec3>* closest = nullptr) const {
+    if (closest != nullptr) {
+      closest->reset();
     }
-    lo = std::max(lo, 0.0);
-    hi = std::max(hi, lo);
-    const int samples = std::max(3, options_.closestRaySamples);
-    TrackedDistance tracked(base_, kInfinity, 1e-6 * diagonal_);
-    auto at = [&](double t) { return tracked(r.at(t)); };
-    int best = 0;
-    double bestDistance = kInfinity;
-    const double step = (hi - lo) / (samples - 1);
-    for (int k = 0; k < samples; ++k) {
-      const double d = at(lo + k * step);
-      if (d < bestDistance) {
-        bestDistance = d;
-        best = k;
-      }
+    const double box = boxDistance(bounds_, p);
+    if (options_.offsetDistance) {
+      return std::max(box, options_.offsetDistance(p));
     }
-    // Golden-section search around the best sample.
-    double a = lo + std::max(0, best - 1) * step;
-    double b = lo + std::min(samples - 1, best + 1) * step;
-    constexpr double kGolden = 0.6180339887498949;
-    double x1 = b - kGolden * (b - a);
-    double x2 = a + kGolden * (b - a);
-    double f1 = at(x1);
-    double f2 = at(x2);
-    const double tolerance = std::max(options_.crossingTolerance * diagonal_, 1e-12);
-    for (int iteration = 0; iteration < 200 && b - a > tolerance; ++iteration) {
-      if (f1 < f2) {
-        b = x2;
-        x2 = x1;
-        f2 = f1;
-        x1 = b - kGolden * (b - a);
-        f1 = at(x1);
+    double inBand = kInfinity;
+    double cap = kInfinity;  // the smallest band a field leaves undecided
+    for (const scene::DistanceField* field : scene_.baseFields) {
+      const double d = field->distance(p);
+      if (d < field->bandWidth()) {
+        inBand = std::min(inBand, d);
       } else {
-        a = x1;
-        x1 = x2;
-        f1 = f2;
-        x2 = a + kGolden * (b - a);
-        f2 = at(x2);
+        cap = std::min(cap, field->bandWidth());
       }
     }
-    const double t = 0.5 * (a + b);
-    const double d = at(t);
-    if (d <= bestDistance) {
-      return {r.at(t), d};
+    if (inBand <= cap && inBand < kInfinity) {
+      return std::max(box, inBand);
     }
-    return {r.at(lo + best * step), bestDistance};
+    // Beyond the bands the true distance is at least the smallest of them.
+    const double lower = std::min(inBand, cap);
+    if (lower < kInfinity && lower >= reach) {
+      return std::max(box, lower);
+    }
+    const double exact = nearest_.capped(p, reach);
+    if (closest != nullptr) {
+      *closest = nearest_.found();
+    }
+    if (firstOfRay_) {
+      // The next ray's march starts near this one's start: its first search is bounded by it.
+      rayStartSeed_ = nearest_.lastPoint();
+      firstOfRay_ = false;
+    }
+    return std::max({box, lower < kInfinity ? lower : 0.0, exact});
   }
 
   // The first point from the eye where ray i enters the offset surface at `height` (the base
@@ -249,37 +274,68 @@ class Context {
     if (stop <= start) {
       return std::nullopt;
     }
-    // The distance clamped to height + reach (still 1-Lipschitz, and each query searches only
-    // that far, or as far as the previous closest point), and never below the distance to the
-    // bounds.
+    // The distance clamped to height + reach (still 1-Lipschitz; each exact query searches only
+    // that far, or as far as the previous closest point).
     const double reach = height + options_.crossingReach * diagonal_;
-    TrackedDistance tracked(base_, reach, 1e-6 * diagonal_);
-    const scene::DistanceFunction clamped = [this, &tracked, reach](const Vec3& p) {
-      if (options_.offsetDistance) {
-        return std::max(boxDistance(bounds_, p), options_.offsetDistance(p));
+    // Neighbouring rays start their marches at nearby points: the closest point found at the
+    // previous ray's start bounds this ray's first exact search (else the search would reach
+    // from wherever the last query was, a large ball over many triangles).
+    if (rayStartSeed_) {
+      nearest_.seed(*rayStartSeed_);
+    }
+    firstOfRay_ = true;
+    return firstEntering(r, start, stop, height, reach);
+  }
+
+  // The first point of r for t in [start, stop] where the march distance (clamped at `reach`)
+  // falls to `height`: sphere tracing (steps of d - height, no crossing can be nearer; at least
+  // crossingMinStep, so a crossing that grazes the offset surface by less may be missed), with
+  // an upper bound from every exact query: the offset surface holds the ball of radius `height`
+  // around the closest point found, so the crossing is no farther than where the ray enters it.
+  // The crossing is bracketed to crossingTolerance (by bisection once a step lands inside).
+  std::optional<Vec3> firstEntering(const Ray& r, double start, double stop, double height,
+                                    double reach) const {
+    const double tolerance = std::max(options_.crossingTolerance * diagonal_, 1e-12);
+    const double minStep = std::max(options_.crossingMinStep * diagonal_, 1e-12);
+    std::optional<Vec3> closest;
+    double outside = start;    // the last t certified outside (d > height)
+    double upper = kInfinity;  // d <= height there (a ball entry), when finite
+    double t = start;
+    for (int step = 0; step < 100'000; ++step) {
+      const double d = marchDistance(r.at(t), reach, &closest);
+      if (d <= height) {
+        // Inside: the crossing is in (outside, t]; bisect it.
+        double lo = outside;
+        double hi = t;
+        while (hi - lo > tolerance) {
+          const double mid = 0.5 * (lo + hi);
+          if (marchDistance(r.at(mid), reach) > height) {
+            lo = mid;
+          } else {
+            hi = mid;
+          }
+        }
+        return r.at(0.5 * (lo + hi));
       }
-      if (!scene_.baseFields.empty()) {
-        // The base meshes' fields where their bands decide, else the exact distance within
-        // the same reach.
-        return std::max(boxDistance(bounds_, p),
-                        scene::bandedDistance(scene_.baseFields, &base_, p, reach));
-      }
-      return std::max(boxDistance(bounds_, p), tracked(p));
-    };
-    scene::LevelSetRayOptions levelOptions;
-    levelOptions.tolerance = std::max(options_.crossingTolerance * diagonal_, 1e-12);
-    levelOptions.minStep = std::max(options_.crossingMinStep * diagonal_, 1e-12);
-    // March in chunks, so that the first entering crossing ends the search.
-    const double chunk = std::max(options_.crossingChunk * diagonal_, 1e-9);
-    for (double t0 = start; t0 < stop; t0 += chunk) {
-      const double t1 = std::min(stop, t0 + chunk);
-      const Ray shifted{r.at(t0), r.direction};
-      for (const scene::LevelCrossing& crossing :
-           scene::levelCrossings(shifted, t1 - t0, height, clamped, levelOptions)) {
-        if (crossing.entering) {
-          return crossing.point;
+      outside = t;
+      if (closest) {
+        if (const auto entry = ballEntry(r, t, *closest, height)) {
+          upper = std::min(upper, *entry);
         }
       }
+      const double safe = t + (d - height);  // no crossing before it
+      if (upper <= stop && upper - safe <= tolerance) {
+        return r.at(std::max(t, std::min(upper, 0.5 * (safe + upper))));
+      }
+      if (t >= stop) {
+        return std::nullopt;
+      }
+      double next = t + std::max(d - height, minStep);
+      if (next >= upper) {
+        // The step passes the ball's entry: the crossing is in (safe, upper], evaluate there.
+        next = std::max(safe, std::min(upper, next));
+      }
+      t = std::min(stop, next);
     }
     return std::nullopt;
   }
@@ -312,16 +368,96 @@ class Context {
   }
 
  private:
+  // S_i of a ray that misses the base: the minimum of the distance along the ray's stretch
+  // across the bounds. A scan with safe steps (the distance is 1-Lipschitz, so no point within
+  // d(t) - best of t is nearer than the best so far; at most the sample spacing of
+  // closestRaySamples, and the distance to the bounds skips without a query), then a
+  // golden-section search around the best.
+  RayClosest computeClosestOnRay(std::size_t i) {
+    if (const auto& h = hit(i)) {
+      return {h->point, 0.0};
+    }
+    const Ray& r = rays_[i];
+    // The nearest ray point lies between the projections of the bounds' corners on the ray.
+    double lo = kInfinity;
+    double hi = -kInfinity;
+    for (int corner = 0; corner < 8; ++corner) {
+      const Vec3 c((corner & 1) != 0 ? bounds_.max.x() : bounds_.min.x(),
+                   (corner & 2) != 0 ? bounds_.max.y() : bounds_.min.y(),
+                   (corner & 4) != 0 ? bounds_.max.z() : bounds_.min.z());
+      const double t = (c - r.origin).dot(r.direction);
+      lo = std::min(lo, t);
+      hi = std::max(hi, t);
+    }
+    lo = std::max(lo, 0.0);
+    hi = std::max(hi, lo);
+    const int samples = std::max(3, options_.closestRaySamples);
+    auto at = [&](double t) { return nearest_(r.at(t)); };
+    const double step = (hi - lo) / (samples - 1);
+    double best = kInfinity;
+    double bestT = lo;
+    for (double t = lo;;) {
+      const double lower = boxDistance(bounds_, r.at(t));
+      double skip = lower - best;  // no point within it is nearer than the best
+      if (!(skip > step)) {
+        const double d = at(t);
+        if (d < best) {
+          best = d;
+          bestT = t;
+        }
+        skip = std::max(step, d - best);
+      }
+      if (t >= hi) {
+        break;
+      }
+      t = std::min(hi, t + skip);
+    }
+    // Golden-section search around the best sample.
+    double a = std::max(lo, bestT - step);
+    double b = std::min(hi, bestT + step);
+    constexpr double kGolden = 0.6180339887498949;
+    double x1 = b - kGolden * (b - a);
+    double x2 = a + kGolden * (b - a);
+    double f1 = at(x1);
+    double f2 = at(x2);
+    const double tolerance = std::max(options_.crossingTolerance * diagonal_, 1e-12);
+    for (int iteration = 0; iteration < 200 && b - a > tolerance; ++iteration) {
+      if (f1 < f2) {
+        b = x2;
+        x2 = x1;
+        f2 = f1;
+        x1 = b - kGolden * (b - a);
+        f1 = at(x1);
+      } else {
+        a = x1;
+        x1 = x2;
+        f1 = f2;
+        x2 = a + kGolden * (b - a);
+        f2 = at(x2);
+      }
+    }
+    const double t = 0.5 * (a + b);
+    const double d = at(t);
+    if (d <= best) {
+      return {r.at(t), d};
+    }
+    return {r.at(bestT), best};
+  }
+
   const Polyline2& pixels_;
   const ShellScene& scene_;
   const InferenceOptions& options_;
   const scene::RayScene& base_;
   geometry::BoundingBox bounds_;
   double diagonal_ = 0.0;
-  scene::DistanceFunction distance_;
+  // The exact distance, tracked across every query of the piece (see TrackedDistance).
+  mutable TrackedDistance nearest_;
+  mutable std::optional<Vec3> rayStartSeed_;  // the closest point at the last march's start
+  mutable bool firstOfRay_ = false;           // the next exact march query starts a ray
   std::vector<Ray> rays_;
   std::vector<std::optional<scene::Hit>> hits_;
   std::vector<bool> hitsDone_;
+  std::vector<std::optional<RayClosest>> closest_;
   std::vector<double> fractions_;
 };
 
@@ -435,14 +571,47 @@ Vec3 onBridge(Context& context, std::size_t i, const Vec3& a, const Vec3& b) {
 
 // ---- The types (Sec. 3.2) ----
 
+// The segment's view depths smoothed along its own rays (each point keeps its pixel), with
+// `iterations` passes of z_k <- (z_{k-1} + 2 z_k + z_{k+1}) / 4 on the interior points: a mesh's
+// occluding contour follows its edges, zigzagging in depth across the silhouette's triangles.
+Polyline3 depthSmoothedSegment(const Polyline3& segment, const view::Camera& camera,
+                               int iterations) {
+  const std::size_t n = segment.size();
+  if (n < 3 || iterations <= 0) {
+    return segment;
+  }
+  std::vector<double> z(n);
+  std::vector<Vec2> pixels(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    z[k] = camera.viewDepth(segment[k]);
+    pixels[k] = camera.project(segment[k]).head<2>();
+    if (!(z[k] > 0.0) || !pixels[k].allFinite()) {
+      return segment;  // a point not in front of the eye: leave the segment as it is
+    }
+  }
+  std::vector<double> next = z;
+  for (int pass = 0; pass < iterations; ++pass) {
+    for (std::size_t k = 1; k + 1 < n; ++k) {
+      next[k] = 0.25 * (z[k - 1] + 2.0 * z[k] + z[k + 1]);
+    }
+    std::swap(z, next);
+  }
+  Polyline3 out = segment;
+  for (std::size_t k = 1; k + 1 < n; ++k) {
+    out[k] = camera.unproject(pixels[k], z[k]);
+  }
+  return out;
+}
+
 Polyline3 matchedContour(Context& context, const ContourMatch& match) {
-  const Polyline3& segment = match.segment;
-  if (segment.size() < 2) {
+  if (match.segment.size() < 2) {
     throw InputError(
         "shell inference: expected a contour match segment of at least 2 points, "
         "found " +
-        std::to_string(segment.size()));
+        std::to_string(match.segment.size()));
   }
+  const Polyline3 segment = depthSmoothedSegment(match.segment, context.camera(),
+                                                 context.options().contourSmoothingIterations);
   // Resample the segment at the stroke samples' arc-length fractions, measured in the view (its
   // projection), or in 3D when it projects to a point.
   std::vector<double> along(segment.size(), 0.0);

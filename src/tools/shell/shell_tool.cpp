@@ -4,9 +4,11 @@
 #include "skein/tools/shell/shell_loops.h"
 #include "skein/tools/shell/shell_scene.h"
 #include "skein/tools/solid/curve_graph.h"
+#include "skein/tools/stroke_operation.h"
 
 #include <algorithm>
 #include <chrono>
+#include <memory>
 
 namespace skein::tools::shell {
 namespace {
@@ -502,6 +504,69 @@ Preview ShellTool::preview(const ToolContext& context, const ToolRequest& reques
     out.message = std::string("shell: ") + err.what();
   }
   return out;
+}
+
+bool fullPreviewDue(std::size_t samples, std::size_t lastFull) {
+  if (lastFull == 0) {
+    return samples >= 2;
+  }
+  constexpr std::size_t kEvery = 4;   // samples between full readings of a short stroke
+  constexpr std::size_t kGrowth = 8;  // then a full reading after 1/8 more of the stroke
+  return samples >= lastFull + std::max(kEvery, lastFull / kGrowth);
+}
+
+namespace {
+
+// The shell tool's stroke in progress: full readings on fullPreviewDue's schedule, and in between
+// the last reading's last curve extended by the new samples at its end's view depth (a cheap
+// stand-in while the pen moves). finish() is apply(), so the edit equals replay's bit for bit.
+class ShellOperation final : public StrokeOperation {
+ public:
+  ShellOperation(const ShellTool& tool, const ToolContext& context, StrokeStart start)
+      : StrokeOperation(context, std::move(start)), tool_(tool) {}
+
+  document::Edit finish(StageTimes& stages) override {
+    return tool_.apply(context(), request(), stages);
+  }
+
+ private:
+  void extended(std::size_t /*firstNew*/) override {
+    const std::vector<Vec2> pixels = stroke().distinctPositions();
+    if (fullPreviewDue(pixels.size(), lastFull_)) {
+      full_ = tool_.preview(context(), request());
+      lastFull_ = pixels.size();
+      preview_ = full_;
+      return;
+    }
+    if (full_.curves.empty() || pixels.size() <= lastFull_) {
+      return;
+    }
+    // The new samples at the view depth of the last reading's end.
+    const view::Camera& camera = context().camera;
+    preview_ = full_;
+    PreviewCurve& last = preview_.curves.back();
+    if (last.points.empty()) {
+      return;
+    }
+    const double depth = camera.viewDepth(last.points.back());
+    if (!(depth > 0.0) || !std::isfinite(depth)) {
+      return;
+    }
+    for (std::size_t i = lastFull_; i < pixels.size(); ++i) {
+      last.points.push_back(camera.unproject(pixels[i], depth));
+    }
+  }
+
+  const ShellTool& tool_;
+  Preview full_;              // the last full reading
+  std::size_t lastFull_ = 0;  // the distinct samples it read (0 = none yet)
+};
+
+}  // namespace
+
+std::unique_ptr<StrokeOperation> ShellTool::begin(const ToolContext& context,
+                                                  StrokeStart start) const {
+  return std::make_unique<ShellOperation>(*this, context, std::move(start));
 }
 
 }  // namespace skein::tools::shell

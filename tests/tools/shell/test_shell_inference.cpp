@@ -10,6 +10,7 @@
 #include "skein/scene/distance_field.h"
 #include "skein/scene/level_set_ray.h"
 #include "skein/scene/ray_scene.h"
+#include "skein/scene/silhouette.h"
 #include "skein/tools/shell/shell_inference.h"
 
 #include <gtest/gtest.h>
@@ -185,6 +186,62 @@ TEST(ShellInference, MatchedShellContourIsTheOffsetSilhouette) {
     EXPECT_FALSE(curve.fellBack);
     expectWithinOnePercent(curve, truth, base.diagonal, "matched_contour_" + cameraName(camera));
     EXPECT_NEAR(curve.height, h, 0.01 * base.diagonal);
+  }
+}
+
+// The largest second difference of the view depths along a curve, |z_{i-1} - 2 z_i + z_{i+1}|:
+// how much it wobbles towards and away from the eye from one sample to the next.
+double depthWobble(const Polyline3& curve, const view::Camera& camera) {
+  double worst = 0.0;
+  for (std::size_t i = 1; i + 1 < curve.size(); ++i) {
+    worst =
+        std::max(worst, std::abs(camera.viewDepth(curve[i - 1]) - 2.0 * camera.viewDepth(curve[i]) +
+                                 camera.viewDepth(curve[i + 1])));
+  }
+  return worst;
+}
+
+// A matched contour on a coarse sphere (96 segments around, as in the app test), traced through
+// the classifier against the mesh's own occluding contour (which follows mesh edges and zigzags
+// in depth across the silhouette's triangles): the curve follows the analytic offset silhouette
+// within 1 % of the diagonal, its view depth wobbles by at most 1e-3 of the diagonal per sample
+// (the largest second difference; the analytic curve's own are below 1e-4), and by at most half
+// as much as without the contour's depth smoothing (contourSmoothingIterations = 0).
+TEST(ShellInference, MatchedContourOfATessellatedSphereDoesNotWobble) {
+  const mesh::TriangleMesh sphere = mesh::sphere({1.0, Vec3::Zero(), 96});
+  const Base base(sphere);
+  const double h = 0.1;
+  for (const view::Camera& camera : bothCameras()) {
+    ShellScene scene = base.scene(camera);
+    scene.contours = scene::occludingContours(sphere, camera);
+    Polyline3 truth;
+    for (int i = 0; i <= 80; ++i) {
+      truth.push_back(sphereSilhouette(camera, Vec3::Zero(), 1.0 + h, 0.3 + 1.9 * i / 80.0));
+    }
+    const Polyline2 pixels = project(camera, truth);
+    const Classification classification = classifyStroke(pixels, scene);
+    ASSERT_EQ(classification.pieces.size(), 1U);
+    ASSERT_TRUE(classification.pieces[0].match.has_value());
+    const InferredCurve curve = inferCurve(pixels, CurveType::ShellContour,
+                                           classification.pieces[0].match, scene, {}, {}, false);
+    InferenceOptions unsmoothed;
+    unsmoothed.contourSmoothingIterations = 0;
+    const InferredCurve raw =
+        inferCurve(pixels, CurveType::ShellContour, classification.pieces[0].match, scene, {}, {},
+                   false, unsmoothed);
+    EXPECT_EQ(curve.type, CurveType::ShellContour);
+    expectWithinOnePercent(curve, truth, base.diagonal,
+                           "coarse_matched_contour_" + cameraName(camera));
+    const double wobble = depthWobble(curve.points, camera);
+    const double rawWobble = depthWobble(raw.points, camera);
+    std::printf(
+        "coarse matched contour %s: depth wobble %.5f of the diagonal, %.5f without the "
+        "contour's smoothing (truth %.5f)\n",
+        cameraName(camera).c_str(), wobble / base.diagonal, rawWobble / base.diagonal,
+        depthWobble(truth, camera) / base.diagonal);
+    EXPECT_LE(depthWobble(truth, camera), 1e-4 * base.diagonal);
+    EXPECT_LE(wobble, 1e-3 * base.diagonal) << cameraName(camera);
+    EXPECT_LE(wobble, 0.5 * rawWobble) << cameraName(camera);
   }
 }
 

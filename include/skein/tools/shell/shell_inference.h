@@ -39,6 +39,10 @@ struct InferenceOptions {
   // Depth smoothing along the rays (Sec. 3.2, last paragraph): passes of neighbour averaging
   // z_i <- (z_{i-1} + 2 z_i + z_{i+1}) / 4 of the interior points' view depths.
   int depthSmoothingIterations = 2;
+  // A matched contour segment's view depths are smoothed along its own rays first, with this
+  // many passes of the same averaging over its points: a mesh's occluding contour follows mesh
+  // edges and zigzags in depth across the silhouette's triangles (seen from the side, a wobble).
+  int contourSmoothingIterations = 8;
   // Offset-surface crossings (scene::levelCrossings on the exact distance), as fractions of the
   // base geometry's bounding-box diagonal: the |t| accuracy of a crossing, the smallest march
   // step (a crossing that grazes the offset surface by less is missed and bridged), the reach of

@@ -13,6 +13,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cstddef>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -88,6 +90,13 @@ ShellStrokeResult readShellStroke(const ToolContext& context, const std::vector<
                                   const std::string& drawingLayer, const ShellToolOptions& options,
                                   const ShellModifiers& modifiers, StageTimes& stages);
 
+// The incremental preview's schedule: with `samples` distinct samples drawn and the last full
+// reading made at `lastFull` samples (0 = none yet), whether to read the stroke so far in full
+// again. Full readings come every 4 samples up to 32, then each after the stroke has grown by
+// 1/8 (so a stroke of n samples is read about 8 ln(n / 32) + 8 times, not n times); between them
+// the preview extends the last reading by the new samples at its end's view depth.
+bool fullPreviewDue(std::size_t samples, std::size_t lastFull);
+
 // `points` mirrored about `plane` (unit normal).
 Polyline3 mirrored(const Polyline3& points, const geometry::Plane& plane);
 
@@ -113,6 +122,10 @@ class ShellTool final : public Tool {
   // The curves the stroke so far would make, and their types as the message; the 2D loop it
   // would close (Preview::loops).
   Preview preview(const ToolContext& context, const ToolRequest& request) const override;
+  // The incremental preview (fullPreviewDue: a full preview() now and then, the new samples at
+  // the last curve's end depth in between); finish() is apply() on the whole stroke.
+  std::unique_ptr<StrokeOperation> begin(const ToolContext& context,
+                                         StrokeStart start) const override;
 };
 
 }  // namespace skein::tools::shell
