@@ -93,11 +93,36 @@ class TrackedDistance {
     if (hasLast_) {
       radius = std::min(radius, (p - last_).norm() + margin_);
     }
-    auto closest = scene_.closestPoint(p, radius);
+    // The previous query's distance less the step from it is a lower bound (1-Lipschitz): search
+    // a quarter of the way from it to the upper bound first, a smaller ball over fewer
+    // triangles (sphere tracing towards the surface mostly lands near the lower bound).
+    std::optional<scene::ClosestPoint> closest;
+    if (hasQuery_) {
+      const double lower = lastDistance_ - (p - lastQuery_).norm();
+      if (lower > 0.0 && radius - lower > 0.1 * radius) {
+        closest = scene_.closestPoint(p, lower + 0.25 * (radius - lower) + margin_);
+      }
+    }
+    if (!closest && !hasLast_) {
+      // Nothing bounds the search yet: grow it gently from the distance to the bounds (one
+      // search of a large radius would visit most of the triangles).
+      const geometry::BoundingBox box = scene_.bounds();
+      const double start = (p - p.cwiseMax(box.min).cwiseMin(box.max)).norm();
+      const double grow = box.diagonal() / 64.0;
+      for (double r = start + grow; r < radius && !closest; r = 1.25 * r + grow) {
+        closest = scene_.closestPoint(p, r);
+      }
+    }
+    if (!closest) {
+      closest = scene_.closestPoint(p, radius);
+    }
     if (!closest && radius < cap) {
       closest = scene_.closestPoint(p, cap);
     }
     found_ = closest.has_value();
+    hasQuery_ = true;
+    lastQuery_ = p;
+    lastDistance_ = closest ? std::min(closest->distance, cap) : cap;  // a lower bound of it
     if (!closest) {
       return cap;
     }
@@ -126,7 +151,10 @@ class TrackedDistance {
   double margin_ = 0.0;
   Vec3 last_ = Vec3::Zero();  // the previous closest point, when hasLast_
   bool hasLast_ = false;
-  bool found_ = false;  // the last query found last_
+  bool found_ = false;     // the last query found last_
+  bool hasQuery_ = false;  // a query was made: at lastQuery_, the distance lastDistance_
+  Vec3 lastQuery_ = Vec3::Zero();
+  double lastDistance_ = 0.0;  // exact, or the cap it was searched to (then a lower bound)
 };
 
 // The first t >= t0 where the ray is within `radius` of q, or nullopt.
@@ -199,8 +227,6 @@ class Context {
 
   // The distance of p to the base geometry (exact).
   double distanceTo(const Vec3& p) const { return nearest_(p); }
-  // The exact distance for a sequence of nearby points (see TrackedDistance).
-  TrackedDistance trackedDistance() const { return {base_, kInfinity, 1e-6 * diagonal_}; }
 
   // S_i and d_i: the point of ray i nearest the base geometry (B_i with d_i = 0 when it hits),
   // computed once per ray.
@@ -300,6 +326,13 @@ class Context {
     std::optional<Vec3> closest;
     double outside = start;    // the last t certified outside (d > height)
     double upper = kInfinity;  // d <= height there (a ball entry), when finite
+    if (crossingFoot_) {
+      // The ball around the previous ray's crossing's closest point is inside this offset
+      // surface too, and a neighbouring ray enters it near its own crossing.
+      if (const auto entry = ballEntry(r, start, *crossingFoot_, height)) {
+        upper = *entry;
+      }
+    }
     double t = start;
     for (int step = 0; step < 100'000; ++step) {
       const double d = marchDistance(r.at(t), reach, &closest);
@@ -315,6 +348,7 @@ class Context {
             hi = mid;
           }
         }
+        crossingFoot_ = nearest_.lastPoint();
         return r.at(0.5 * (lo + hi));
       }
       outside = t;
@@ -325,6 +359,7 @@ class Context {
       }
       const double safe = t + (d - height);  // no crossing before it
       if (upper <= stop && upper - safe <= tolerance) {
+        crossingFoot_ = nearest_.lastPoint();
         return r.at(std::max(t, std::min(upper, 0.5 * (safe + upper))));
       }
       if (t >= stop) {
@@ -454,6 +489,7 @@ class Context {
   mutable TrackedDistance nearest_;
   mutable std::optional<Vec3> rayStartSeed_;  // the closest point at the last march's start
   mutable bool firstOfRay_ = false;           // the next exact march query starts a ray
+  mutable std::optional<Vec3> crossingFoot_;  // the closest point near the last crossing found
   std::vector<Ray> rays_;
   std::vector<std::optional<scene::Hit>> hits_;
   std::vector<bool> hitsDone_;
@@ -853,10 +889,9 @@ bool fitStats(const DepthStats& stats, const InferenceOptions& options) {
 // Fills heights (each point's distance to the base) and, when unset, the mean height.
 void finish(InferredCurve& curve, Context& context, std::optional<double> shellHeight) {
   curve.heights.resize(curve.points.size());
-  TrackedDistance tracked = context.trackedDistance();
   double sum = 0.0;
   for (std::size_t i = 0; i < curve.points.size(); ++i) {
-    curve.heights[i] = tracked(curve.points[i]);
+    curve.heights[i] = context.distanceTo(curve.points[i]);
     sum += curve.heights[i];
   }
   curve.height = shellHeight

@@ -172,6 +172,60 @@ TEST(ShellTool, ReplayAndTheLiveStrokeGiveTheSameDocument) {
   EXPECT_EQ(live.document(), direct.document());
 }
 
+// The incremental preview reads the stroke in full on fullPreviewDue's schedule only (every 4
+// samples up to 32, then after 1/8 more: about 30 readings for 400 samples, not 400); at each
+// full reading it is ShellTool::preview of the stroke so far, and in between that reading with
+// the new samples appended to its last curve. finish() equals apply() (the test above).
+TEST(ShellTool, ThePreviewReadsTheStrokeInFullOnlyNowAndThen) {
+  EXPECT_FALSE(tools::shell::fullPreviewDue(1, 0));
+  EXPECT_TRUE(tools::shell::fullPreviewDue(2, 0));
+  EXPECT_FALSE(tools::shell::fullPreviewDue(5, 2));
+  EXPECT_TRUE(tools::shell::fullPreviewDue(6, 2));
+  EXPECT_FALSE(tools::shell::fullPreviewDue(224, 200));
+  EXPECT_TRUE(tools::shell::fullPreviewDue(225, 200));
+  std::size_t readings = 0;
+  std::size_t last = 0;
+  for (std::size_t n = 1; n <= 400; ++n) {
+    if (tools::shell::fullPreviewDue(n, last)) {
+      ++readings;
+      last = n;
+    }
+  }
+  EXPECT_GE(readings, 10U);
+  EXPECT_LE(readings, 32U);
+
+  Session live = shellSession();
+  const StrokeEvent e = acrossStroke();
+  StrokeEvent header = e;
+  header.stroke.points.clear();
+  const auto drawing = live.beginStroke(header, kCamera);
+  std::size_t lastFull = 0;
+  tools::Preview full;
+  std::size_t checkedFull = 0;
+  std::size_t checkedBetween = 0;
+  for (const document::StrokePoint& p : e.stroke.points) {
+    drawing->extend({&p, 1});
+    const std::size_t n = drawing->event().stroke.distinctPositions().size();
+    if (tools::shell::fullPreviewDue(n, lastFull)) {
+      // A stroke fed the samples so far at once reads them in full.
+      const auto whole = live.beginStroke(header, kCamera);
+      whole->extend(drawing->event().stroke.points);
+      full = whole->preview();
+      lastFull = n;
+      EXPECT_EQ(drawing->preview(), full) << n << " samples";
+      ++checkedFull;
+    } else if (!full.curves.empty() && n > lastFull) {
+      const tools::Preview& now = drawing->preview();
+      ASSERT_EQ(now.curves.size(), full.curves.size());
+      EXPECT_EQ(now.curves.back().points.size(), full.curves.back().points.size() + n - lastFull);
+      EXPECT_EQ(now.curves.front().points.front(), full.curves.front().points.front());
+      ++checkedBetween;
+    }
+  }
+  EXPECT_GE(checkedFull, 3U);
+  EXPECT_GE(checkedBetween, 3U);
+}
+
 TEST(ShellTool, TheStrokesAreReadAsTheTypesAViewerSees) {
   Session s = shellSession();
   s.apply(acrossStroke());
