@@ -489,6 +489,37 @@ void drawPatchButton(DocumentController& doc) {
   }
 }
 
+// The skip tool's scaffolds (docs/skippy.md "In the app"): each transient and tube with a
+// remove button (remove_transient), and "Tube from curve" (curve_to_geometry). Every click is a
+// command event.
+void drawSkipPanel(InputController& input, double clockMs) {
+  if (input.choice().tool != "skip") {
+    return;
+  }
+  ImGui::Separator();
+  const std::vector<InputController::ScaffoldItem> items = input.scaffolds();
+  ImGui::Text("Scaffolds (%zu)", items.size());
+  for (const InputController::ScaffoldItem& item : items) {
+    ImGui::PushID(item.id.c_str());
+    if (ImGui::SmallButton("remove")) {
+      input.removeScaffold(item.id, clockMs);
+    }
+    ImGui::SameLine();
+    ImGui::TextUnformatted(item.label.c_str());
+    ImGui::PopID();
+  }
+  static std::array<char, 32> curve{};
+  static float radius = 0.0F;
+  ImGui::SetNextItemWidth(60);
+  ImGui::InputText("curve", curve.data(), curve.size());
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(80);
+  ImGui::InputFloat("radius (0: auto)", &radius, 0.0F, 0.0F, "%.3f");
+  if (ImGui::Button("Tube from curve") && curve[0] != 0) {
+    input.tubeFromCurve(curve.data(), radius, clockMs);
+  }
+}
+
 void drawPanel(DocumentController& doc, InputController& input, std::array<char, 512>& saveAs,
                std::array<char, 512>& exportAs, double clockMs, std::optional<bool>& placedFor) {
   const session::Session& s = doc.session();
@@ -567,6 +598,7 @@ void drawPanel(DocumentController& doc, InputController& input, std::array<char,
   drawPatchButton(doc);
   ImGui::Text("%zu curves, %zu events", s.document().curveCount(), s.events().size());
   drawPaperPanel(doc, input, clockMs);
+  drawSkipPanel(input, clockMs);
 
   ImGui::Separator();
   ImGui::TextWrapped("%s", doc.status().c_str());
@@ -574,6 +606,10 @@ void drawPanel(DocumentController& doc, InputController& input, std::array<char,
   ImGui::TextDisabled("left drag: draw   right drag / alt+left: tumble");
   ImGui::TextDisabled("ctrl+right drag: dolly-zoom (up: more perspective)");
   ImGui::TextDisabled("middle / shift+right drag: pan   wheel: zoom");
+  if (input.choice().tool == "skip") {
+    ImGui::TextDisabled("skip: space+drag: ignore geometry   wheel: depth");
+    ImGui::TextDisabled("ctrl+click: guide   shift+click: remove it");
+  }
   ImGui::End();
 }
 

@@ -6,6 +6,7 @@
 #include "skein/tools/ink/ink_service.h"
 #include "skein/tools/skip/scaffolds.h"
 #include "skein/tools/skip/segment_pick.h"
+#include "skein/tools/skip/skip_tool.h"
 #include "skein/tools/solid/surface_pick.h"
 #include "skein/view/framing.h"
 #include "skein/view/navigation.h"
@@ -235,6 +236,17 @@ session::StrokeEvent InputController::strokeHeader(
   return e;
 }
 
+std::vector<std::string> InputController::strokeModifiers(const Modifiers& modifiers) const {
+  std::vector<std::string> names = modifierNames(modifiers);
+  if (skipTool() && modifiers.space) {
+    // The space bar held with the skip tool: the stroke ignores the geometry (as it gives the
+    // shell tool's planar reading), so the event names the skip tool's modifier instead.
+    std::replace(names.begin(), names.end(), std::string("space"),
+                 std::string(tools::skip::kNoIntersectModifier));
+  }
+  return names;
+}
+
 std::vector<Vec2> InputController::strokePixels() const {
   std::vector<Vec2> pixels;
   if (drag_ == Drag::Stroke && live_) {
@@ -435,6 +447,41 @@ bool InputController::skipClick(const Vec2& pixel, const Modifiers& modifiers, d
       "skip_depth", {{"curve", pick->curve}, {"segment", pick->segment}, {"step", 1}}, at});
 }
 
+std::vector<InputController::ScaffoldItem> InputController::scaffolds() const {
+  std::vector<ScaffoldItem> out;
+  for (const document::Layer& layer : document_.session().document().layers) {
+    for (const document::Volume& v : layer.volumes) {
+      if (!tools::skip::isScaffold(v)) {
+        continue;
+      }
+      ScaffoldItem item{v.id, *v.data.get<std::string>(tools::skip::kScaffoldKey), v.id};
+      item.label += "  " + item.type;
+      if (const auto* source = v.data.get<std::string>("skip.transient_source")) {
+        item.label += " " + *source;
+      }
+      if (const auto* tube = v.data.get<tools::skip::TubeRecord>("skip.tube")) {
+        item.label += " of " + tube->curve;
+      }
+      out.push_back(std::move(item));
+    }
+  }
+  return out;
+}
+
+bool InputController::removeScaffold(const document::Id& id, double inputMs) {
+  return document_.submit(
+      session::CommandEvent{"remove_transient", {{"id", id}}, document_.sessionTime(inputMs)});
+}
+
+bool InputController::tubeFromCurve(const document::Id& curve, double radius, double inputMs) {
+  nlohmann::json args = {{"curve", curve}};
+  if (radius > 0.0) {
+    args["radius"] = radius;
+  }
+  return document_.submit(
+      session::CommandEvent{"curve_to_geometry", std::move(args), document_.sessionTime(inputMs)});
+}
+
 bool InputController::skipWheelOverTransient(const Vec2& pixel, double scroll, double inputMs) {
   if (scroll == 0.0 || !skipTool()) {
     return false;
@@ -485,7 +532,7 @@ void InputController::handle(const InputEvent& e) {
         strokeStartMs_ = e.timeMs;
         strokeSessionMs_ = document_.sessionTime(e.timeMs);
         // The tool previews the stroke as it is drawn, seen by the camera the user looks through.
-        session::StrokeEvent header = strokeHeader(modifierNames(e.modifiers));
+        session::StrokeEvent header = strokeHeader(strokeModifiers(e.modifiers));
         header.atMs = strokeSessionMs_;
         // Ctrl + a drag from a surface extrudes it along the stroke (a click makes its volume).
         if (ctrlClickAt_ &&

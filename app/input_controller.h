@@ -16,7 +16,8 @@
 // depth of the last inferred segment (recorded in the stroke's "depth_steps"); a click on a skip
 // curve, or on the geometry covering it, cycles that segment's depths (skip_depth); Ctrl-click
 // on a surface places a transient sphere there (add_transient); the wheel over a transient scales
-// it (scale_transient); Shift-click on a transient or tube removes it (remove_transient).
+// it (scale_transient); Shift-click on a transient or tube removes it (remove_transient); the
+// space bar held while drawing makes the stroke ignore the geometry (modifier "no_intersect").
 //
 // Auto-tumble (ILoveSketch): when a choice with a sketch surface is picked, the camera follows
 // session::autoTumbleEvents' path towards sketchability 0.8, one camera event a frame (tick()),
@@ -121,6 +122,21 @@ class InputController {
   // What paper mode draws over the frame (empty outside it).
   PaperOverlay paperOverlay() const { return paper_.overlay(camera_, document_); }
 
+  // A scaffold of the document for the skip panel's list (tools/skip/scaffolds.h).
+  struct ScaffoldItem {
+    document::Id id;    // the volume
+    std::string type;   // "transient" or "tube"
+    std::string label;  // e.g. "v2  transient builtin:sphere" or "v3  tube of c1"
+  };
+  // Every transient and tube of the document, in layer then volume order.
+  std::vector<ScaffoldItem> scaffolds() const;
+  // The panel's remove button: submits remove_transient {"id": id} at `inputMs` (app clock, ms).
+  // False when the session refused it (the status line says why).
+  bool removeScaffold(const document::Id& id, double inputMs);
+  // The panel's "Tube from curve": submits curve_to_geometry {"curve": curve, "radius": radius}
+  // (radius <= 0 leaves it out: 1 % of the scene's size). False when refused.
+  bool tubeFromCurve(const document::Id& curve, double radius, double inputMs);
+
  private:
   enum class Drag { None, Stroke, Tumble, DollyZoom, Pan };
   // The start of a stroke event for the current choice (tool, options, modifiers; no points).
@@ -147,6 +163,9 @@ class InputController {
 
   // True when the current choice is the skip tool.
   bool skipTool() const;
+  // The stroke modifiers for keys held at the press: "shift", "ctrl", "alt", "space"; with the
+  // skip tool the space bar gives "no_intersect" (the stroke ignores the geometry) instead.
+  std::vector<std::string> strokeModifiers(const Modifiers& modifiers) const;
   // The wheel while drawing a skip stroke: appends [last point, +1 or -1] to the live stroke's
   // "depth_steps", so its preview and its event (replay) move that segment. False when nothing
   // was drawn yet or the live stroke cannot take new options.

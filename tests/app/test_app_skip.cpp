@@ -15,6 +15,7 @@
 
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -149,6 +150,52 @@ TEST_F(SkipAppLogic, TheWheelWhileDrawingStepsTheLastSegmentAndReplaysTheSame) {
   EXPECT_EQ(io::replaySessionFile(dir_ / "sphere.journal.jsonl")->document(), session().document());
 }
 
+// The space bar held while drawing a skip stroke: the event carries "no_intersect" and the curve
+// ignores the sphere (every ray off: it stays on the depth-0 reading, never wraps the sphere), so
+// its upper pass differs from the same stroke drawn without the key.
+TEST_F(SkipAppLogic, TheSpaceBarHeldWhileDrawingMakesTheStrokeIgnoreTheGeometry) {
+  const view::Camera camera = session().camera();
+  std::vector<Vec2> pixels;
+  for (int i = 0; i < 120; ++i) {
+    pixels.emplace_back(camera.project(tilted((30.0 + 120.0 * i / 119.0) / 180.0 * kPi)).head<2>());
+  }
+  const auto draw = [&](Modifiers mods) {
+    input_->handle(event(InputEvent::Kind::MouseDown, pixels[0], mods));
+    for (std::size_t i = 1; i < pixels.size(); ++i) {
+      input_->handle(event(InputEvent::Kind::MouseMove, pixels[i], mods));
+    }
+    input_->handle(event(InputEvent::Kind::MouseUp, pixels.back(), mods));
+  };
+  Modifiers space;
+  space.space = true;
+  draw(space);
+  ASSERT_EQ(session().document().curveCount(), 1U);
+  const auto& ignoring = std::get<session::StrokeEvent>(session().events().back());
+  EXPECT_EQ(ignoring.stroke.modifiers, (std::vector<std::string>{"no_intersect"}));
+  const auto* record =
+      lastCurve(session()).data.get<tools::skip::SkipCurveRecord>("skip.inference");
+  ASSERT_NE(record, nullptr);
+  EXPECT_TRUE(record->noIntersect);
+  const Polyline3 flat = lastCurve(session()).points;
+
+  draw({});
+  ASSERT_EQ(session().document().curveCount(), 2U);
+  const auto& plain = std::get<session::StrokeEvent>(session().events().back());
+  EXPECT_TRUE(plain.stroke.modifiers.empty());
+  // Without the key the stroke's middle lies on the sphere (|p| = 1); with it, no point does.
+  const Polyline3 onSphere = lastCurve(session()).points;
+  const auto nearSphere = [](const Polyline3& points) {
+    std::size_t n = 0;
+    for (const Vec3& p : points) {
+      n += std::abs(p.norm() - 1.0) < 1e-3 ? 1 : 0;
+    }
+    return n;
+  };
+  EXPECT_GT(nearSphere(onSphere), onSphere.size() / 4);
+  EXPECT_EQ(nearSphere(flat), 0U);
+  EXPECT_EQ(io::replaySessionFile(dir_ / "sphere.journal.jsonl")->document(), session().document());
+}
+
 TEST_F(SkipAppLogic, ClicksCycleASegmentAndPlaceScaleAndRemoveTransients) {
   const view::Camera camera = session().camera();
   std::vector<Vec2> pixels;
@@ -208,6 +255,75 @@ TEST_F(SkipAppLogic, ClicksCycleASegmentAndPlaceScaleAndRemoveTransients) {
         Modifiers{true, false, false, false});
   EXPECT_TRUE(session().document().layers.back().volumes.empty());
   EXPECT_EQ(std::get<session::CommandEvent>(session().events().back()).name, "remove_transient");
+  EXPECT_EQ(io::replaySessionFile(dir_ / "sphere.journal.jsonl")->document(), session().document());
+}
+
+// The panel's scaffold list: a transient (Ctrl-click) and a tube made by "Tube from curve" are
+// listed, each remove button sends remove_transient by id, and every click is a command event.
+TEST_F(SkipAppLogic, ThePanelListsScaffoldsRemovesThemAndMakesATubeFromACurve) {
+  const view::Camera camera = session().camera();
+  click(camera.project(Vec3(0.0, 0.0, 1.0)).head<2>(), Modifiers{false, true, false, false});
+  ASSERT_EQ(input_->scaffolds().size(), 1U) << doc_->status();
+  const InputController::ScaffoldItem transient = input_->scaffolds().at(0);
+  EXPECT_EQ(transient.type, "transient");
+  EXPECT_NE(transient.label.find("builtin:sphere"), std::string::npos) << transient.label;
+
+  std::vector<Vec2> pixels;
+  for (int i = 0; i < 60; ++i) {
+    pixels.emplace_back(camera.project(tilted((150.0 + 60.0 * i / 59.0) / 180.0 * kPi)).head<2>());
+  }
+  input_->handle(event(InputEvent::Kind::MouseDown, pixels[0]));
+  for (std::size_t i = 1; i < pixels.size(); ++i) {
+    input_->handle(event(InputEvent::Kind::MouseMove, pixels[i]));
+  }
+  input_->handle(event(InputEvent::Kind::MouseUp, pixels.back()));
+  ASSERT_EQ(session().document().curveCount(), 1U);
+  const document::Curve curve = lastCurve(session());
+
+  const double radius = 0.05;
+  ASSERT_TRUE(input_->tubeFromCurve(curve.id, radius, clock_ += 8.0)) << doc_->status();
+  const auto& made = std::get<session::CommandEvent>(session().events().back());
+  EXPECT_EQ(made.name, "curve_to_geometry");
+  EXPECT_EQ(made.args, (nlohmann::json{{"curve", curve.id}, {"radius", radius}}));
+  const std::vector<InputController::ScaffoldItem> both = input_->scaffolds();
+  ASSERT_EQ(both.size(), 2U);
+  const auto tubeIt =
+      std::find_if(both.begin(), both.end(), [](const auto& item) { return item.type == "tube"; });
+  ASSERT_NE(tubeIt, both.end());
+  EXPECT_NE(tubeIt->label.find("of " + curve.id), std::string::npos) << tubeIt->label;
+  // The tube lies `radius` from the curve (its ends' caps aside): the median vertex distance.
+  const document::Volume* tube = session().document().findVolume(tubeIt->id);
+  ASSERT_NE(tube, nullptr);
+  std::vector<double> distances;
+  for (const Vec3& p : tube->vertices) {
+    double d = 1e9;
+    for (std::size_t i = 0; i + 1 < curve.points.size(); ++i) {
+      const Vec3 a = curve.points[i];
+      const Vec3 ab = curve.points[i + 1] - a;
+      const double t = std::clamp((p - a).dot(ab) / std::max(ab.squaredNorm(), 1e-30), 0.0, 1.0);
+      d = std::min(d, (p - (a + t * ab)).norm());
+    }
+    distances.push_back(d);
+  }
+  std::nth_element(distances.begin(), distances.begin() + distances.size() / 2, distances.end());
+  EXPECT_NEAR(distances[distances.size() / 2], radius, 0.1 * radius);
+
+  // The transient's remove button.
+  ASSERT_TRUE(input_->removeScaffold(transient.id, clock_ += 8.0)) << doc_->status();
+  const auto& removed = std::get<session::CommandEvent>(session().events().back());
+  EXPECT_EQ(removed.name, "remove_transient");
+  EXPECT_EQ(removed.args, (nlohmann::json{{"id", transient.id}}));
+  ASSERT_EQ(input_->scaffolds().size(), 1U);
+  EXPECT_EQ(input_->scaffolds().at(0).type, "tube");
+  // Bad ids are refused and add no event.
+  const std::size_t events = session().events().size();
+  EXPECT_FALSE(input_->removeScaffold("v999", clock_ += 8.0));
+  EXPECT_FALSE(input_->tubeFromCurve("c999", radius, clock_ += 8.0));
+  EXPECT_EQ(session().events().size(), events);
+  // The tube's remove button.
+  ASSERT_TRUE(input_->removeScaffold(tubeIt->id, clock_ += 8.0)) << doc_->status();
+  EXPECT_TRUE(input_->scaffolds().empty());
+  EXPECT_EQ(session().document().curveCount(), 1U) << "removing the tube keeps its curve";
   EXPECT_EQ(io::replaySessionFile(dir_ / "sphere.journal.jsonl")->document(), session().document());
 }
 
