@@ -151,8 +151,7 @@ TEST_F(SkipAppLogic, TheWheelWhileDrawingStepsTheLastSegmentAndReplaysTheSame) {
 }
 
 // The space bar held while drawing a skip stroke: the event carries "no_intersect" and the curve
-// ignores the sphere (every ray off: it stays on the depth-0 reading, never wraps the sphere), so
-// its upper pass differs from the same stroke drawn without the key.
+// ignores the sphere (every ray off), unlike the same stroke without the key.
 TEST_F(SkipAppLogic, TheSpaceBarHeldWhileDrawingMakesTheStrokeIgnoreTheGeometry) {
   const view::Camera camera = session().camera();
   std::vector<Vec2> pixels;
@@ -182,17 +181,17 @@ TEST_F(SkipAppLogic, TheSpaceBarHeldWhileDrawingMakesTheStrokeIgnoreTheGeometry)
   ASSERT_EQ(session().document().curveCount(), 2U);
   const auto& plain = std::get<session::StrokeEvent>(session().events().back());
   EXPECT_TRUE(plain.stroke.modifiers.empty());
-  // Without the key the stroke's middle lies on the sphere (|p| = 1); with it, no point does.
-  const Polyline3 onSphere = lastCurve(session()).points;
-  const auto nearSphere = [](const Polyline3& points) {
-    std::size_t n = 0;
-    for (const Vec3& p : points) {
-      n += std::abs(p.norm() - 1.0) < 1e-3 ? 1 : 0;
-    }
-    return n;
+  // With the key every ray is off: no vertex belongs to an on segment (-1), and no on segment
+  // has depth alternatives; without it the stroke's middle crosses the sphere (on vertices).
+  const auto onVertices = [](const document::Curve& c) {
+    const auto* r = c.data.get<tools::skip::SkipCurveRecord>("skip.inference");
+    return r == nullptr ? 0L
+                        : std::count_if(r->vertexSegment.begin(), r->vertexSegment.end(),
+                                        [](int s) { return s >= 0; });
   };
-  EXPECT_GT(nearSphere(onSphere), onSphere.size() / 4);
-  EXPECT_EQ(nearSphere(flat), 0U);
+  EXPECT_EQ(onVertices(session().document().layers.back().curves.front()), 0);
+  EXPECT_GT(onVertices(lastCurve(session())), 10);
+  EXPECT_NE(flat, lastCurve(session()).points);
   EXPECT_EQ(io::replaySessionFile(dir_ / "sphere.journal.jsonl")->document(), session().document());
 }
 
