@@ -304,7 +304,8 @@ TEST_F(SkipAppLogic, ThePanelListsScaffoldsRemovesThemAndMakesATubeFromACurve) {
     }
     distances.push_back(d);
   }
-  std::nth_element(distances.begin(), distances.begin() + distances.size() / 2, distances.end());
+  const auto middle = static_cast<std::ptrdiff_t>(distances.size() / 2);
+  std::nth_element(distances.begin(), distances.begin() + middle, distances.end());
   EXPECT_NEAR(distances[distances.size() / 2], radius, 0.1 * radius);
 
   // The transient's remove button.
