@@ -7,6 +7,9 @@
 #include <cmath>
 #include <string>
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 namespace skein::tools::skip {
 
 namespace {
@@ -112,7 +115,8 @@ Polyline3 catmullRom(const Polyline3& points, int samplesPerSpan, bool closed) {
 
 double smoothCurve(ConstructedCurve& curve, const CurveConstructionInput& input,
                    const view::Camera& camera, const scene::DistanceFunction& distance,
-                   const SmoothingOptions& options, int iterations) {
+                   const SmoothingOptions& options, int iterations,
+                   const GradientFunction& gradientFn) {
   const std::size_t m = curve.points.size();
   const std::size_t n = input.points.size();
   if (m < 3 || iterations <= 0 || curve.spacing <= 0.0) {
@@ -129,8 +133,7 @@ double smoothCurve(ConstructedCurve& curve, const CurveConstructionInput& input,
     heights[i] = (1.0 - br.w) * input.heights[br.a] + br.w * input.heights[br.b];
   }
   const bool useHeight = options.delta > 0.0 && static_cast<bool>(distance);
-  const double h = 0.25 * curve.spacing;  // forward-difference step of the distance gradient
-  std::vector<Vec3> gradient(m);
+  const double h = 0.25 * curve.spacing;      // forward-difference step of the distance gradient
   std::vector<Vec3> second(m, Vec3::Zero());  // v[i-1] - 2 v[i] + v[i+1] (zero at open ends)
   std::vector<Vec3> edge(m, Vec3::Zero());    // v[i+1] - v[i]
   std::vector<double> edgeLength(m, 0.0);     // |edge[i]|
@@ -145,12 +148,28 @@ double smoothCurve(ConstructedCurve& curve, const CurveConstructionInput& input,
     const Polyline3& v = curve.points;
     if (useHeight && iteration % relinearize == 0) {
       base = v;
-      for (std::size_t i = 0; i < m; ++i) {
+      // Each vertex on its own (the distance is safe to query from several threads), so the
+      // values do not depend on the thread count; small curves stay serial.
+      const auto linearize = [&](std::size_t i) {
         const double d = distance(v[i]);
         baseDistance[i] = d;
-        baseGradient[i] =
-            Vec3((distance(v[i] + Vec3(h, 0, 0)) - d) / h, (distance(v[i] + Vec3(0, h, 0)) - d) / h,
-                 (distance(v[i] + Vec3(0, 0, h)) - d) / h);
+        baseGradient[i] = gradientFn ? gradientFn(v[i])
+                                     : Vec3((distance(v[i] + Vec3(h, 0, 0)) - d) / h,
+                                            (distance(v[i] + Vec3(0, h, 0)) - d) / h,
+                                            (distance(v[i] + Vec3(0, 0, h)) - d) / h);
+      };
+      constexpr std::size_t kGrain = 32;
+      if (m < 2 * kGrain) {
+        for (std::size_t i = 0; i < m; ++i) {
+          linearize(i);
+        }
+      } else {
+        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, m, kGrain),
+                          [&](const tbb::blocked_range<std::size_t>& r) {
+                            for (std::size_t i = r.begin(); i != r.end(); ++i) {
+                              linearize(i);
+                            }
+                          });
       }
     }
     const auto prev = [&](std::size_t i) { return i == 0 ? m - 1 : i - 1; };
@@ -172,6 +191,9 @@ double smoothCurve(ConstructedCurve& curve, const CurveConstructionInput& input,
       const bool interior = closed || (i > 0 && i + 1 < m);
       second[i] = interior ? Vec3(v[prev(i)] - 2.0 * v[i] + v[next(i)]) : Vec3::Zero();
     }
+    // The gradient and the step in one pass: vertex i's gradient reads only edge[], second[] (of
+    // the previous iterate) and its own v[i], which the step of vertex i alone overwrites.
+    lastMove = 0.0;
     for (std::size_t i = 0; i < m; ++i) {
       Vec3 g = Vec3::Zero();
       const bool hasPrev = closed || i > 0;
@@ -197,16 +219,12 @@ double smoothCurve(ConstructedCurve& curve, const CurveConstructionInput& input,
         const double d = baseDistance[i] + baseGradient[i].dot(v[i] - base[i]);
         g += options.delta * (d - heights[i]) * baseGradient[i];
       }
-      gradient[i] = g;
-    }
-    lastMove = 0.0;
-    for (std::size_t i = 0; i < m; ++i) {
       if ((i == 0 && input.pinFirst && !closed) || (i + 1 == m && input.pinLast && !closed)) {
         continue;
       }
       // The explicit step of the soft terms, then the stiff sketch term's implicit step: the
       // offset from the sketch ray's line shrinks by 1 / (1 + step gamma).
-      const Vec3 moved = curve.points[i] - options.step * gradient[i];
+      const Vec3 moved = curve.points[i] - options.step * g;
       const Vec3 rel = moved - rays[i].origin;
       const Vec3 along = rel.dot(rays[i].direction) * rays[i].direction;
       const Vec3 target =
@@ -222,7 +240,8 @@ double smoothCurve(ConstructedCurve& curve, const CurveConstructionInput& input,
 
 ConstructedCurve constructCurve(const CurveConstructionInput& input, const view::Camera& camera,
                                 const scene::DistanceFunction& distance,
-                                const SmoothingOptions& options, bool drawing) {
+                                const SmoothingOptions& options, bool drawing,
+                                const GradientFunction& gradient) {
   const std::size_t n = input.points.size();
   if (n < 2) {
     throw InputError("curve construction: expected at least 2 path points, found " +
@@ -283,15 +302,15 @@ ConstructedCurve constructCurve(const CurveConstructionInput& input, const view:
   CurveConstructionInput effective = input;
   effective.closed = closed;
   if (drawing) {
-    const double move =
-        smoothCurve(curve, effective, camera, distance, options, options.drawingIterations);
+    const double move = smoothCurve(curve, effective, camera, distance, options,
+                                    options.drawingIterations, gradient);
     curve.settled = move <= settle;
     return curve;
   }
   while (curve.iterations < options.maxIterations) {
     const int round =
         std::min(options.iterationsPerFrame, options.maxIterations - curve.iterations);
-    const double move = smoothCurve(curve, effective, camera, distance, options, round);
+    const double move = smoothCurve(curve, effective, camera, distance, options, round, gradient);
     if (move <= settle) {
       curve.settled = true;
       break;

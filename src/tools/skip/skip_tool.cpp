@@ -447,8 +447,13 @@ SkipInference inferCurve(const SkipScene& scene, const view::Camera& camera,
   }
   const scene::DistanceFunction distance =
       scene.workspace.empty() ? scene::DistanceFunction{} : scene.distanceFunction();
+  // The scene's own gradient: one query a vertex instead of three forward differences.
+  const GradientFunction gradient =
+      scene.workspace.empty()
+          ? GradientFunction{}
+          : GradientFunction([&scene](const Vec3& p) { return scene.gradient(p); });
   out.curve = constructCurve(input, camera, distance, smoothingOptions(options, scene.unitScale()),
-                             drawing);
+                             drawing, gradient);
   if (stages != nullptr) {
     stages->emplace_back(kCurveConstructionStage, msSince(start));
   }

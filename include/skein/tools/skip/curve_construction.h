@@ -11,9 +11,14 @@
 #include "skein/view/camera.h"
 
 #include <cstddef>
+#include <functional>
 #include <vector>
 
 namespace skein::tools::skip {
+
+// The unit gradient of a distance function at a point (away from the geometry); zero when
+// undefined.
+using GradientFunction = std::function<Vec3(const Vec3&)>;
 
 // The weights and iteration counts of the smoothing (the paper's values; they sum to 1).
 struct SmoothingOptions {
@@ -67,17 +72,22 @@ Polyline3 catmullRom(const Polyline3& points, int samplesPerSpan, bool closed = 
 
 // Builds the curve (Catmull-Rom, 3D resampling to the input's sample count, smoothing). `drawing`
 // runs options.drawingIterations; otherwise rounds of iterationsPerFrame until settled or
-// maxIterations. `distance` may be empty (no geometry: the height term is left out). Throws
-// InputError for mismatched sizes, fewer than 2 points or non-finite values.
+// maxIterations. `distance` may be empty (no geometry: the height term is left out); `gradient`,
+// when given, is distance's gradient (one query a vertex instead of three forward differences).
+// Throws InputError for mismatched sizes, fewer than 2 points or non-finite values.
 ConstructedCurve constructCurve(const CurveConstructionInput& input, const view::Camera& camera,
                                 const scene::DistanceFunction& distance,
-                                const SmoothingOptions& options, bool drawing);
+                                const SmoothingOptions& options, bool drawing,
+                                const GradientFunction& gradient = {});
 
 // Runs `iterations` smoothing iterations on `curve` in place (its sampleParameter gives each
 // vertex's sketch ray and height from `input`); returns the largest vertex move of the last
-// iteration, in world units. Used by constructCurve; exposed for tests and incremental callers.
+// iteration, in world units. `gradient` as in constructCurve (may be empty). Large curves evaluate
+// the distance in parallel (each vertex on its own: the same result on any thread count). Used by
+// constructCurve; exposed for tests and incremental callers.
 double smoothCurve(ConstructedCurve& curve, const CurveConstructionInput& input,
                    const view::Camera& camera, const scene::DistanceFunction& distance,
-                   const SmoothingOptions& options, int iterations);
+                   const SmoothingOptions& options, int iterations,
+                   const GradientFunction& gradient = {});
 
 }  // namespace skein::tools::skip
