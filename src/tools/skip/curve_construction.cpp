@@ -135,7 +135,7 @@ double smoothCurve(ConstructedCurve& curve, const CurveConstructionInput& input,
   const bool useHeight = options.delta > 0.0 && static_cast<bool>(distance);
   const double h = 0.25 * curve.spacing;      // forward-difference step of the distance gradient
   std::vector<Vec3> second(m, Vec3::Zero());  // v[i-1] - 2 v[i] + v[i+1] (zero at open ends)
-  std::vector<Vec3> edge(m, Vec3::Zero());    // v[i+1] - v[i]
+  std::vector<Vec3> edge(m, Vec3::Zero());    // v[i+1] - v[i], then its continuity force
   std::vector<double> edgeLength(m, 0.0);     // |edge[i]|
   double lastMove = 0.0;
   // The distance and its gradient at each vertex, re-evaluated every iterationsPerFrame
@@ -144,6 +144,7 @@ double smoothCurve(ConstructedCurve& curve, const CurveConstructionInput& input,
   std::vector<double> baseDistance(m, 0.0);
   std::vector<Vec3> baseGradient(m, Vec3::Zero());
   const int relinearize = std::max(1, options.iterationsPerFrame);
+  const double shrink = 1.0 / (1.0 + options.step * options.gamma);  // the sketch term's step
   for (int iteration = 0; iteration < iterations; ++iteration) {
     const Polyline3& v = curve.points;
     if (useHeight && iteration % relinearize == 0) {
@@ -181,19 +182,22 @@ double smoothCurve(ConstructedCurve& curve, const CurveConstructionInput& input,
     for (std::size_t e = 0; e < edges; ++e) {
       edge[e] = v[next(e)] - v[e];
       edgeLength[e] = edge[e].norm();
-      mean += edgeLength[e] / static_cast<double>(edges);
+      mean += edgeLength[e];
     }
-    // The gradient at a of (|a - b| - mean)^2 / 2, for d = a - b of length len.
-    const auto spring = [mean](const Vec3& d, double len) -> Vec3 {
-      return len > 1e-15 ? Vec3((len - mean) / len * d) : Vec3::Zero();
-    };
+    mean /= static_cast<double>(edges);
+    // Each edge's continuity force once: alpha times the gradient at v[e + 1] of
+    // (|v[e + 1] - v[e]| - mean)^2 / 2 (its negation at v[e]).
+    for (std::size_t e = 0; e < edges; ++e) {
+      const double len = edgeLength[e];
+      edge[e] = len > 1e-15 ? Vec3(options.alpha * ((len - mean) / len) * edge[e]) : Vec3::Zero();
+    }
     for (std::size_t i = 0; i < m; ++i) {
       const bool interior = closed || (i > 0 && i + 1 < m);
       second[i] = interior ? Vec3(v[prev(i)] - 2.0 * v[i] + v[next(i)]) : Vec3::Zero();
     }
     // The gradient and the step in one pass: vertex i's gradient reads only edge[], second[] (of
     // the previous iterate) and its own v[i], which the step of vertex i alone overwrites.
-    lastMove = 0.0;
+    lastMove = 0.0;  // the largest squared move, then its root
     for (std::size_t i = 0; i < m; ++i) {
       Vec3 g = Vec3::Zero();
       const bool hasPrev = closed || i > 0;
@@ -201,10 +205,10 @@ double smoothCurve(ConstructedCurve& curve, const CurveConstructionInput& input,
       // Continuity: sum over edges (|v[j+1] - v[j]| - mean edge)^2, equal spacing (Williams and
       // Shah's form of the snake's first-order term: it does not shrink the curve).
       if (hasPrev) {
-        g += options.alpha * spring(edge[prev(i)], edgeLength[prev(i)]);
+        g += edge[prev(i)];
       }
       if (hasNext) {
-        g += options.alpha * spring(Vec3(-edge[i]), edgeLength[i]);
+        g -= edge[i];
       }
       // Smoothness: sum over interior vertices |second difference|^2.
       g += options.beta * (-2.0 * second[i]);
@@ -227,12 +231,11 @@ double smoothCurve(ConstructedCurve& curve, const CurveConstructionInput& input,
       const Vec3 moved = curve.points[i] - options.step * g;
       const Vec3 rel = moved - rays[i].origin;
       const Vec3 along = rel.dot(rays[i].direction) * rays[i].direction;
-      const Vec3 target =
-          rays[i].origin + along + (rel - along) / (1.0 + options.step * options.gamma);
-      const Vec3 move = target - curve.points[i];
+      const Vec3 target = rays[i].origin + along + shrink * (rel - along);
+      lastMove = std::max(lastMove, (target - curve.points[i]).squaredNorm());
       curve.points[i] = target;
-      lastMove = std::max(lastMove, move.norm());
     }
+    lastMove = std::sqrt(lastMove);
     ++curve.iterations;
   }
   return lastMove;
