@@ -178,6 +178,29 @@ double boxDistance(const geometry::BoundingBox& box, const Vec3& p) {
   return (p - p.cwiseMax(box.min).cwiseMin(box.max)).norm();
 }
 
+// A lower bound of the distance from p to a distance field's mesh from its coarse far level
+// (scene::DistanceField::farDistance), 0 when it has none. The far level is OpenVDB's distance to
+// a proxy mesh (vertices clustered on cells of min(voxel, farVoxel / 4): every point of the mesh
+// is within a cell diagonal c of it) at voxel corners, interpolated trilinearly. The proxy's
+// distance is the minimum of convex distances to its triangles, so the interpolation reads at most
+// as high as that of the nearest triangle's distance f: by at most (v^2 / 8) * sum |f_kk| <=
+// 3 v^2 / (8 m) for voxels of v, m the least f over the voxel (f's curvature is at most 1 / f),
+// and never more than sqrt(3) / 2 v (f is 1-Lipschitz). So the far value less that, c and a
+// float rounding allowance never exceeds the true distance.
+double farLowerBound(const scene::DistanceField& field, const Vec3& p) {
+  if (field.farBandWidth() <= field.bandWidth()) {
+    return 0.0;
+  }
+  const double v = field.farVoxelSize();
+  const double cell = std::sqrt(3.0) * std::min(field.voxelSize(), 0.25 * v);
+  const double far = field.farDistance(p);
+  const double lipschitz = 0.5 * std::sqrt(3.0) * v;
+  const double least = far - lipschitz - std::sqrt(3.0) * v - cell;  // m, when positive
+  const double interpolation =
+      least > 0.0 ? std::min(lipschitz, 3.0 * v * v / (8.0 * least)) : lipschitz;
+  return std::max(0.0, far - interpolation - cell - 1e-5 * field.farBandWidth());
+}
+
 // Everything inference reads from the scene, for one piece.
 class Context {
  public:
@@ -189,6 +212,11 @@ class Context {
         bounds_(scene.base->bounds()),
         diagonal_(bounds_.diagonal()),
         nearest_(*scene.base, kInfinity, 1e-6 * diagonal_) {
+    // The far level's bound reads low by up to about a coarse voxel: the march switches to exact
+    // queries when it is within a quarter of that of the level (nearer, its steps would be small).
+    for (const scene::DistanceField* field : scene_.baseFields) {
+      farMargin_ = std::min(farMargin_, 0.25 * field->farVoxelSize());
+    }
     rays_.reserve(pixels.size());
     for (const Vec2& pixel : pixels) {
       rays_.push_back(scene.camera.rayThroughPixel(pixel));
@@ -260,7 +288,8 @@ class Context {
   // options.offsetDistance when set; else the base meshes' fields where their bands decide (as
   // scene::bandedDistance) and the exact distance within `reach` elsewhere; else the exact
   // distance. Exact queries search only as far as the previous closest point (TrackedDistance).
-  double marchDistance(const Vec3& p, double reach, std::optional<Vec3>* closest = nullptr) const {
+  double marchDistance(const Vec3& p, double reach, double level,
+                       std::optional<Vec3>* closest = nullptr) const {
     if (closest != nullptr) {
       closest->reset();
     }
@@ -269,21 +298,27 @@ class Context {
       return std::max(box, options_.offsetDistance(p));
     }
     double inBand = kInfinity;
-    double cap = kInfinity;  // the smallest band a field leaves undecided
+    double cap = kInfinity;     // the smallest band a field leaves undecided
+    double beyond = kInfinity;  // the undecided fields' lower bounds (band or far level)
     for (const scene::DistanceField* field : scene_.baseFields) {
       const double d = field->distance(p);
       if (d < field->bandWidth()) {
         inBand = std::min(inBand, d);
       } else {
         cap = std::min(cap, field->bandWidth());
+        beyond = std::min(beyond, std::max(field->bandWidth(), farLowerBound(*field, p)));
       }
     }
     if (inBand <= cap && inBand < kInfinity) {
       return std::max(box, inBand);
     }
-    // Beyond the bands the true distance is at least the smallest of them.
-    const double lower = std::min(inBand, cap);
-    if (lower < kInfinity && lower >= reach) {
+    // Beyond the bands the true distance is at least the smallest of them, and at least the far
+    // levels' safe lower bound (farLowerBound). While that shows p beyond `reach`, or clearly
+    // outside the level set (above `level` by farMargin_), the march steps on it without an exact
+    // query; a value at or below the level always comes from a fine band or an exact query, so
+    // the march's inside test stays exact and no step passes a crossing.
+    const double lower = std::min(inBand, beyond);
+    if (lower < kInfinity && (lower >= reach || lower > level + farMargin_)) {
       return std::max(box, lower);
     }
     const double exact = nearest_.capped(p, reach);
@@ -351,25 +386,31 @@ class Context {
         upper = *entry;
       }
     }
+    double outsideDistance = height;  // the march distance at `outside` (> height once set)
     double t = start;
     for (int step = 0; step < 100'000; ++step) {
-      const double d = marchDistance(r.at(t), reach, &closest);
+      const double d = marchDistance(r.at(t), reach, height, &closest);
       if (d <= height) {
-        // Inside: the crossing is in (outside, t]; bisect it.
-        double lo = outside;
-        double hi = t;
+        // Inside: the crossing is in (outside, t]; bisect it. The distance changes by at most 1
+        // per unit along the ray, so an outside value d > height also certifies (d - height)
+        // past it outside, and an inside one (height - d) before it inside: both ends move by
+        // that too (a steep crossing brackets in a few queries).
+        double lo = std::min(t, outside + (outsideDistance - height));
+        double hi = std::max(lo, t - (height - d));
         while (hi - lo > tolerance) {
           const double mid = 0.5 * (lo + hi);
-          if (marchDistance(r.at(mid), reach) > height) {
-            lo = mid;
+          const double dm = marchDistance(r.at(mid), reach, height);
+          if (dm > height) {
+            lo = std::min(hi, mid + (dm - height));
           } else {
-            hi = mid;
+            hi = std::max(lo, mid - (height - dm));
           }
         }
         crossingFoot_ = nearest_.lastPoint();
         return r.at(0.5 * (lo + hi));
       }
       outside = t;
+      outsideDistance = d;
       if (closest) {
         if (const auto entry = ballEntry(r, t, *closest, height)) {
           upper = std::min(upper, *entry);
@@ -503,6 +544,7 @@ class Context {
   const scene::RayScene& base_;
   geometry::BoundingBox bounds_;
   double diagonal_ = 0.0;
+  double farMargin_ = kInfinity;  // marchDistance goes exact within this of the level (far level)
   // The exact distance, tracked across every query of the piece (see TrackedDistance).
   mutable TrackedDistance nearest_;
   mutable std::optional<Vec3> rayStartSeed_;  // the closest point at the last march's start
