@@ -7,6 +7,7 @@
 
 #include "support/polyline_distance.h"
 #include "support/session_builders.h"
+#include "tools/skip/skip_test_scene.h"
 
 #include <gtest/gtest.h>
 
@@ -19,6 +20,7 @@ namespace {
 using skein::testing::distanceToPolyline;
 using skein::testing::projectAll;
 using skein::testing::strokeThrough;
+using test::orthoCamera;  // on +z, orthographic, 800 x 800 px over 4 world units
 
 // Two spheres of radius 0.5 side by side on the x axis, 0.4 apart (centres at x = -0.7 and 0.7),
 // seen orthographically from +z (800 x 800 px over 4 world units).
@@ -26,15 +28,6 @@ constexpr double kRadius = 0.5;
 constexpr double kHeight = 0.2;  // half the gap: the largest distance of a ray between them
 constexpr double kCentre = kRadius + kHeight;
 constexpr double kOffset = kRadius + kHeight;  // the offset spheres the curve lies on
-
-view::Camera orthoCamera() {
-  view::Camera c =
-      view::Camera::lookAt({0.0, 0.0, 10.0}, Vec3::Zero(), Vec3::UnitY(), 40.0, 800, 800);
-  c.projection = view::Projection::Orthographic;
-  c.orthoHeight = 4.0;
-  c.validate();
-  return c;
-}
 
 session::Session twoSpheres(const view::Camera& camera) {
   session::SceneSpec scene;

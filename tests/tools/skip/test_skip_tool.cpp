@@ -8,6 +8,7 @@
 
 #include "support/polyline_distance.h"
 #include "support/session_builders.h"
+#include "tools/skip/skip_test_scene.h"
 
 #include <gtest/gtest.h>
 
@@ -20,17 +21,9 @@ namespace {
 
 using skein::testing::distanceToPolyline;
 using skein::testing::strokeThrough;
+using test::orthoCamera;  // on +z, orthographic, 800 x 800 px over 4 world units
 
 constexpr double kPi = std::numbers::pi;
-
-view::Camera orthoCamera() {
-  view::Camera c =
-      view::Camera::lookAt({0.0, 0.0, 10.0}, Vec3::Zero(), Vec3::UnitY(), 40.0, 800, 800);
-  c.projection = view::Projection::Orthographic;
-  c.orthoHeight = 4.0;
-  c.validate();
-  return c;
-}
 
 session::SceneSpec sphereScene(double radius = 1.0, const Vec3& center = Vec3::Zero()) {
   session::SceneSpec scene;
