@@ -4,6 +4,7 @@
 #include "skein/tools/shell/shell_context.h"
 
 #include "skein/mesh/primitives.h"
+#include "tools/shell/shell_test_scene.h"
 
 #include <gtest/gtest.h>
 
@@ -12,15 +13,9 @@
 namespace skein::tools::shell {
 namespace {
 
-const view::Camera kCamera = view::Camera::lookAt({0, 0, 6}, {0, 0, 0}, {0, 1, 0}, 40, 640, 480);
+using testing::kCamera;  // the unit sphere seen from 6 units away, 640 x 480
 
-document::Curve curveThrough(const document::Id& id, const Polyline3& points) {
-  document::Curve c;
-  c.id = id;
-  c.points = points;
-  c.tool = "test";
-  return c;
-}
+using testing::curveThrough;
 
 Vec2 pixelOf(const Vec3& p) {
   return kCamera.project(p).head<2>();

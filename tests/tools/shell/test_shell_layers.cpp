@@ -10,6 +10,7 @@
 #include "skein/tools/shell/shell_tool.h"
 
 #include "support/session_builders.h"
+#include "tools/shell/shell_test_scene.h"
 
 #include <gtest/gtest.h>
 
@@ -124,13 +125,7 @@ TEST(ShellLayers, TheSessionsStrokesSeeTheUpperShellUntilItIsHidden) {
   s.document().validate();
 }
 
-document::Curve curveThrough(const document::Id& id, const Polyline3& points) {
-  document::Curve c;
-  c.id = id;
-  c.points = points;
-  c.tool = "test";
-  return c;
-}
+using testing::curveThrough;
 
 // A shell projection curve whose ends did not snap: its heights are guesses.
 document::Curve guessedCurve(const document::Id& id, const Polyline3& points, double height) {
