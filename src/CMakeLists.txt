@@ -57,6 +57,7 @@ skein_area(geometry
           geometry/loop_corners.cpp
           geometry/menger_curvature.cpp geometry/similarity_fit.cpp
           geometry/min_skew_plane.cpp
+          geometry/banded_cholesky.cpp
   DEPENDS base)
 skein_area(view
   SOURCES view/camera.cpp view/framing.cpp view/navigation.cpp view/epipolar_geometry.cpp

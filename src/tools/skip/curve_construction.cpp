@@ -2,6 +2,7 @@
 
 #include "skein/error.h"
 #include "skein/geometry/arc_length.h"
+#include "skein/geometry/banded_cholesky.h"
 
 #include <algorithm>
 #include <cmath>
@@ -43,6 +44,109 @@ Bracket bracket(double parameter, std::size_t n, bool closed) {
   }
   const std::size_t b = closed ? (a + 1) % n : std::min(a + 1, n - 1);
   return {a % n, b, w};
+}
+
+// Each vertex's sketch ray and height (interpolated from the input samples at its parameter),
+// fixed while smoothing.
+struct SketchFrame {
+  std::vector<geometry::Ray> rays;
+  std::vector<double> heights;
+};
+
+SketchFrame sketchFrame(const ConstructedCurve& curve, const CurveConstructionInput& input,
+                        const view::Camera& camera) {
+  const std::size_t m = curve.points.size();
+  const std::size_t n = input.points.size();
+  SketchFrame frame;
+  frame.rays.resize(m);
+  frame.heights.resize(m);
+  for (std::size_t i = 0; i < m; ++i) {
+    const Bracket br = bracket(curve.sampleParameter[i], n, input.closed);
+    const Vec2 pixel = (1.0 - br.w) * input.pixels[br.a] + br.w * input.pixels[br.b];
+    frame.rays[i] = camera.rayThroughPixel(pixel);
+    frame.heights[i] = (1.0 - br.w) * input.heights[br.a] + br.w * input.heights[br.b];
+  }
+  return frame;
+}
+
+// Runs body(i) for i in [0, m): in parallel for large m, each index on its own (so the results
+// do not depend on the thread count).
+template <typename Body>
+void forEachVertex(std::size_t m, const Body& body) {
+  constexpr std::size_t kGrain = 32;
+  if (m < 2 * kGrain) {
+    for (std::size_t i = 0; i < m; ++i) {
+      body(i);
+    }
+    return;
+  }
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, m, kGrain),
+                    [&](const tbb::blocked_range<std::size_t>& r) {
+                      for (std::size_t i = r.begin(); i != r.end(); ++i) {
+                        body(i);
+                      }
+                    });
+}
+
+// The distance at each vertex and (when `gradients` is given) its gradient: the scene's
+// gradient function, or forward differences of step h.
+void sampleDistance(const Polyline3& v, const scene::DistanceFunction& distance,
+                    const GradientFunction& gradientFn, double h, std::vector<double>& values,
+                    std::vector<Vec3>* gradients) {
+  values.resize(v.size());
+  if (gradients != nullptr) {
+    gradients->resize(v.size());
+  }
+  forEachVertex(v.size(), [&](std::size_t i) {
+    const double d = distance(v[i]);
+    values[i] = d;
+    if (gradients != nullptr) {
+      (*gradients)[i] = gradientFn ? gradientFn(v[i])
+                                   : Vec3((distance(v[i] + Vec3(h, 0, 0)) - d) / h,
+                                          (distance(v[i] + Vec3(0, h, 0)) - d) / h,
+                                          (distance(v[i] + Vec3(0, 0, h)) - d) / h);
+    }
+  });
+}
+
+// Whether vertex i is held where it is (a pinned end of an open curve).
+bool pinned(std::size_t i, std::size_t m, const CurveConstructionInput& input) {
+  return !input.closed && ((i == 0 && input.pinFirst) || (i + 1 == m && input.pinLast));
+}
+
+// The smoothing energy of vertices v given their distances (empty: no height term).
+double energyOf(const Polyline3& v, const SketchFrame& frame, const std::vector<double>& dist,
+                const SmoothingOptions& options, bool closed) {
+  const std::size_t m = v.size();
+  const std::size_t edges = closed ? m : m - 1;
+  const auto next = [&](std::size_t i) { return i + 1 == m ? 0 : i + 1; };
+  const auto prev = [&](std::size_t i) { return i == 0 ? m - 1 : i - 1; };
+  std::vector<double> length(edges);
+  double mean = 0.0;
+  for (std::size_t e = 0; e < edges; ++e) {
+    length[e] = (v[next(e)] - v[e]).norm();
+    mean += length[e];
+  }
+  mean /= static_cast<double>(edges);
+  double continuity = 0.0;
+  for (std::size_t e = 0; e < edges; ++e) {
+    continuity += (length[e] - mean) * (length[e] - mean);
+  }
+  double smoothness = 0.0;
+  double sketch = 0.0;
+  double height = 0.0;
+  for (std::size_t i = 0; i < m; ++i) {
+    if (closed || (i > 0 && i + 1 < m)) {
+      smoothness += (v[prev(i)] - 2.0 * v[i] + v[next(i)]).squaredNorm();
+    }
+    const Vec3 rel = v[i] - frame.rays[i].origin;
+    sketch += (rel - rel.dot(frame.rays[i].direction) * frame.rays[i].direction).squaredNorm();
+    if (!dist.empty()) {
+      height += (dist[i] - frame.heights[i]) * (dist[i] - frame.heights[i]);
+    }
+  }
+  return 0.5 * (options.alpha * continuity + options.beta * smoothness + options.gamma * sketch +
+                options.delta * height);
 }
 
 }  // namespace
@@ -118,20 +222,14 @@ double smoothCurve(ConstructedCurve& curve, const CurveConstructionInput& input,
                    const SmoothingOptions& options, int iterations,
                    const GradientFunction& gradientFn) {
   const std::size_t m = curve.points.size();
-  const std::size_t n = input.points.size();
   if (m < 3 || iterations <= 0 || curve.spacing <= 0.0) {
     return 0.0;
   }
   const bool closed = input.closed;
   // Each vertex's sketch ray and height, fixed while smoothing.
-  std::vector<geometry::Ray> rays(m);
-  std::vector<double> heights(m);
-  for (std::size_t i = 0; i < m; ++i) {
-    const Bracket br = bracket(curve.sampleParameter[i], n, closed);
-    const Vec2 pixel = (1.0 - br.w) * input.pixels[br.a] + br.w * input.pixels[br.b];
-    rays[i] = camera.rayThroughPixel(pixel);
-    heights[i] = (1.0 - br.w) * input.heights[br.a] + br.w * input.heights[br.b];
-  }
+  const SketchFrame frame = sketchFrame(curve, input, camera);
+  const std::vector<geometry::Ray>& rays = frame.rays;
+  const std::vector<double>& heights = frame.heights;
   const bool useHeight = options.delta > 0.0 && static_cast<bool>(distance);
   const double h = 0.25 * curve.spacing;      // forward-difference step of the distance gradient
   std::vector<Vec3> second(m, Vec3::Zero());  // v[i-1] - 2 v[i] + v[i+1] (zero at open ends)
@@ -149,29 +247,8 @@ double smoothCurve(ConstructedCurve& curve, const CurveConstructionInput& input,
     const Polyline3& v = curve.points;
     if (useHeight && iteration % relinearize == 0) {
       base = v;
-      // Each vertex on its own (the distance is safe to query from several threads), so the
-      // values do not depend on the thread count; small curves stay serial.
-      const auto linearize = [&](std::size_t i) {
-        const double d = distance(v[i]);
-        baseDistance[i] = d;
-        baseGradient[i] = gradientFn ? gradientFn(v[i])
-                                     : Vec3((distance(v[i] + Vec3(h, 0, 0)) - d) / h,
-                                            (distance(v[i] + Vec3(0, h, 0)) - d) / h,
-                                            (distance(v[i] + Vec3(0, 0, h)) - d) / h);
-      };
-      constexpr std::size_t kGrain = 32;
-      if (m < 2 * kGrain) {
-        for (std::size_t i = 0; i < m; ++i) {
-          linearize(i);
-        }
-      } else {
-        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, m, kGrain),
-                          [&](const tbb::blocked_range<std::size_t>& r) {
-                            for (std::size_t i = r.begin(); i != r.end(); ++i) {
-                              linearize(i);
-                            }
-                          });
-      }
+      // Each vertex on its own (the distance is safe to query from several threads).
+      sampleDistance(v, distance, gradientFn, h, baseDistance, &baseGradient);
     }
     const auto prev = [&](std::size_t i) { return i == 0 ? m - 1 : i - 1; };
     const auto next = [&](std::size_t i) { return i + 1 == m ? 0 : i + 1; };
@@ -223,7 +300,7 @@ double smoothCurve(ConstructedCurve& curve, const CurveConstructionInput& input,
         const double d = baseDistance[i] + baseGradient[i].dot(v[i] - base[i]);
         g += options.delta * (d - heights[i]) * baseGradient[i];
       }
-      if ((i == 0 && input.pinFirst && !closed) || (i + 1 == m && input.pinLast && !closed)) {
+      if (pinned(i, m, input)) {
         continue;
       }
       // The explicit step of the soft terms, then the stiff sketch term's implicit step: the
@@ -237,6 +314,214 @@ double smoothCurve(ConstructedCurve& curve, const CurveConstructionInput& input,
     }
     lastMove = std::sqrt(lastMove);
     ++curve.iterations;
+  }
+  return lastMove;
+}
+
+double smoothingEnergy(const ConstructedCurve& curve, const CurveConstructionInput& input,
+                       const view::Camera& camera, const scene::DistanceFunction& distance,
+                       const SmoothingOptions& options) {
+  if (curve.points.size() < 2) {
+    return 0.0;
+  }
+  const SketchFrame frame = sketchFrame(curve, input, camera);
+  std::vector<double> dist;
+  if (options.delta > 0.0 && static_cast<bool>(distance)) {
+    sampleDistance(curve.points, distance, {}, 0.0, dist, nullptr);
+  }
+  return energyOf(curve.points, frame, dist, options, input.closed && curve.points.size() >= 3);
+}
+
+double solveCurve(ConstructedCurve& curve, const CurveConstructionInput& input,
+                  const view::Camera& camera, const scene::DistanceFunction& distance,
+                  const SmoothingOptions& options, int iterations, double settle,
+                  const GradientFunction& gradientFn) {
+  const std::size_t m = curve.points.size();
+  if (m < 3 || iterations <= 0 || curve.spacing <= 0.0 || options.step <= 0.0) {
+    return 0.0;
+  }
+  const bool closed = input.closed;
+  const SketchFrame frame = sketchFrame(curve, input, camera);
+  const bool useHeight = options.delta > 0.0 && static_cast<bool>(distance);
+  const double h = 0.25 * curve.spacing;  // forward-difference step without a gradient function
+  const auto prev = [&](std::size_t i) { return i == 0 ? m - 1 : i - 1; };
+  const auto next = [&](std::size_t i) { return i + 1 == m ? 0 : i + 1; };
+  const std::size_t edges = closed ? m : m - 1;
+
+  std::vector<double> dist;
+  std::vector<Vec3> grad;
+  if (useHeight) {
+    sampleDistance(curve.points, distance, gradientFn, h, dist, &grad);
+  }
+  double energy = energyOf(curve.points, frame, dist, options, closed);
+
+  // Backward Euler over time T: (H + I / T) dx = -g, H the energy's Gauss-Newton Hessian, 3
+  // unknowns a vertex. H couples vertices at most 2 apart along the curve: a band of 2 blocks in
+  // curve order; a loop's wrap joins its ends, so a loop takes the order 0, m-1, 1, m-2, ...,
+  // in which cyclic neighbours 2 apart are at most 4 places apart (a band of 4 blocks).
+  std::vector<std::size_t> place(m);
+  std::vector<char> held(m);
+  for (std::size_t i = 0; i < m; ++i) {
+    place[i] = !closed ? i : (2 * i < m ? 2 * i : 2 * (m - 1 - i) + 1);
+    held[i] = pinned(i, m, input) ? 1 : 0;
+  }
+  geometry::BandedCholesky system(3 * m, closed ? 3 * 4 + 2 : 3 * 2 + 2);
+  std::vector<double> gradient(3 * m);
+  const int frameIterations = std::max(1, options.implicitFrameIterations);
+  int perFrame = std::min(frameIterations, iterations);   // this frame's descent iterations
+  double frameDamping = 1.0 / (perFrame * options.step);  // 1 / T
+  double damping = frameDamping;
+  constexpr int kMaxRetries = 8;  // a frame over T / 4^8 is nearly a single explicit step
+  int retries = 0;
+  double lastMove = 0.0;
+  const int startIterations = curve.iterations;
+  curve.settled = false;
+  std::vector<double> trialDist;
+  std::vector<Vec3> trialGrad;
+  Polyline3 trial(m);
+  while (curve.iterations < startIterations + iterations) {
+    const Polyline3& v = curve.points;
+    system.setZero();
+    std::fill(gradient.begin(), gradient.end(), 0.0);
+    // Adds a block of the symmetric H (every block is added, so only its lower triangle is
+    // kept); a pinned vertex's couplings are left out (its row becomes the identity below).
+    const auto addBlock = [&](std::size_t a, std::size_t b, const Mat3& block) {
+      if (held[a] != 0 || held[b] != 0) {
+        return;
+      }
+      for (int r = 0; r < 3; ++r) {
+        for (int c = 0; c < 3; ++c) {
+          const std::size_t row = 3 * place[a] + static_cast<std::size_t>(r);
+          const std::size_t col = 3 * place[b] + static_cast<std::size_t>(c);
+          if (row >= col) {
+            system.add(row, col, block(r, c));
+          }
+        }
+      }
+    };
+    const auto addGradient = [&](std::size_t a, const Vec3& g) {
+      for (int r = 0; r < 3; ++r) {
+        gradient[3 * place[a] + static_cast<std::size_t>(r)] += g[r];
+      }
+    };
+    // Continuity: (|e| - mean)^2 / 2 with the edge's direction u held (Gauss-Newton: u u^T).
+    double mean = 0.0;
+    for (std::size_t e = 0; e < edges; ++e) {
+      mean += (v[next(e)] - v[e]).norm();
+    }
+    mean /= static_cast<double>(edges);
+    for (std::size_t e = 0; e < edges; ++e) {
+      const Vec3 d = v[next(e)] - v[e];
+      const double len = d.norm();
+      if (len <= 1e-15) {
+        continue;
+      }
+      const Vec3 u = d / len;
+      const Mat3 block = options.alpha * (u * u.transpose());
+      addGradient(next(e), options.alpha * (len - mean) * u);
+      addGradient(e, -options.alpha * (len - mean) * u);
+      addBlock(e, e, block);
+      addBlock(next(e), next(e), block);
+      addBlock(e, next(e), -block);
+      addBlock(next(e), e, -block);
+    }
+    // Smoothness: |v[p] - 2 v[i] + v[n]|^2 / 2 over interior vertices (exactly quadratic).
+    for (std::size_t i = 0; i < m; ++i) {
+      if (!closed && (i == 0 || i + 1 == m)) {
+        continue;
+      }
+      const std::size_t idx[3] = {prev(i), i, next(i)};
+      const double coef[3] = {1.0, -2.0, 1.0};
+      const Vec3 second = v[idx[0]] - 2.0 * v[i] + v[idx[2]];
+      for (int a = 0; a < 3; ++a) {
+        addGradient(idx[a], options.beta * coef[a] * second);
+        for (int b = 0; b < 3; ++b) {
+          // A multiple of the identity: its diagonal only.
+          if (held[idx[a]] != 0 || held[idx[b]] != 0 || place[idx[a]] < place[idx[b]]) {
+            continue;
+          }
+          for (std::size_t r = 0; r < 3; ++r) {
+            system.add(3 * place[idx[a]] + r, 3 * place[idx[b]] + r,
+                       options.beta * coef[a] * coef[b]);
+          }
+        }
+      }
+    }
+    // Sketch (distance from the ray's line, a projector) and height (linearized distance), and
+    // the damping; a pinned vertex's row is the identity (it does not move).
+    for (std::size_t i = 0; i < m; ++i) {
+      if (held[i] != 0) {
+        for (std::size_t r = 0; r < 3; ++r) {
+          system.add(3 * place[i] + r, 3 * place[i] + r, 1.0);
+        }
+        continue;
+      }
+      const Vec3& dir = frame.rays[i].direction;
+      const Mat3 projector = Mat3::Identity() - dir * dir.transpose();
+      Mat3 block = options.gamma * projector + damping * Mat3::Identity();
+      addGradient(i, options.gamma * (projector * (v[i] - frame.rays[i].origin)));
+      if (useHeight) {
+        addGradient(i, options.delta * (dist[i] - frame.heights[i]) * grad[i]);
+        block += options.delta * (grad[i] * grad[i].transpose());
+      }
+      addBlock(i, i, block);
+    }
+    for (std::size_t i = 0; i < m; ++i) {
+      if (held[i] != 0) {
+        for (std::size_t r = 0; r < 3; ++r) {
+          gradient[3 * place[i] + r] = 0.0;
+        }
+      }
+    }
+    if (!system.factorize()) {  // H + I / T is positive definite: not expected
+      break;
+    }
+    for (double& g : gradient) {
+      g = -g;
+    }
+    system.solve(gradient);  // now the step dx
+    double move = 0.0;
+    for (std::size_t i = 0; i < m; ++i) {
+      const std::size_t k = 3 * place[i];
+      const Vec3 step(gradient[k], gradient[k + 1], gradient[k + 2]);
+      trial[i] = v[i] + step;
+      move = std::max(move, step.squaredNorm());
+    }
+    move = std::sqrt(move) / perFrame;  // per descent iteration, as smoothCurve measures it
+    if (!std::isfinite(move)) {
+      break;
+    }
+    if (useHeight) {
+      sampleDistance(trial, distance, gradientFn, h, trialDist, &trialGrad);
+    }
+    const double trialEnergy = energyOf(trial, frame, trialDist, options, closed);
+    const bool worse = !(trialEnergy <= energy);  // NaN (a failed distance) is worse too
+    if (worse && move > settle && retries < kMaxRetries) {
+      // The linearization was poor over this long a time: a shorter frame.
+      damping *= 4.0;
+      ++retries;
+      continue;
+    }
+    if (worse) {
+      // No descent even over a short time, or only a move below the settle distance: settled.
+      curve.settled = move <= settle;
+      lastMove = move;
+      break;
+    }
+    curve.points.swap(trial);
+    dist.swap(trialDist);
+    grad.swap(trialGrad);
+    energy = trialEnergy;
+    retries = 0;
+    lastMove = move;
+    curve.iterations += perFrame;
+    perFrame = std::min(frameIterations, startIterations + iterations - curve.iterations);
+    frameDamping = perFrame > 0 ? 1.0 / (perFrame * options.step) : frameDamping;
+    damping = frameDamping;
+    if (move <= settle) {
+      curve.settled = true;
+      break;
+    }
   }
   return lastMove;
 }
@@ -304,6 +589,11 @@ ConstructedCurve constructCurve(const CurveConstructionInput& input, const view:
                                                      : options.settleTolerance * curve.spacing;
   CurveConstructionInput effective = input;
   effective.closed = closed;
+  if (options.solver == SmoothingSolver::ImplicitFlow) {
+    const int iterations = drawing ? options.drawingIterations : options.maxIterations;
+    solveCurve(curve, effective, camera, distance, options, iterations, settle, gradient);
+    return curve;
+  }
   if (drawing) {
     const double move = smoothCurve(curve, effective, camera, distance, options,
                                     options.drawingIterations, gradient);

@@ -158,6 +158,10 @@ TEST(CurveConstruction, DrawingRunsThirtyTwoIterationsAndLoopsClose) {
   const view::Camera camera = frontCamera();
   NoisyPath path = noisyPath(camera, 1.3, 40, 1.0, 0.02);
   path.input.closed = true;
+  SmoothingOptions descent;
+  descent.solver = SmoothingSolver::GradientDescent;
+  EXPECT_EQ(constructCurve(path.input, camera, sphereDistance, descent, true).iterations, 32);
+  // The implicit flow covers the same 32 iterations in one frame.
   const ConstructedCurve drawing =
       constructCurve(path.input, camera, sphereDistance, SmoothingOptions{}, true);
   EXPECT_EQ(drawing.iterations, 32);
@@ -169,6 +173,53 @@ TEST(CurveConstruction, DrawingRunsThirtyTwoIterationsAndLoopsClose) {
   const ConstructedCurve again =
       constructCurve(path.input, camera, sphereDistance, SmoothingOptions{}, true);
   EXPECT_EQ(drawing.points, again.points);
+}
+
+// The largest distance between corresponding vertices of two curves, in spacings of the first.
+double largestGap(const ConstructedCurve& a, const ConstructedCurve& b) {
+  double worst = 0.0;
+  for (std::size_t i = 0; i < a.points.size(); ++i) {
+    worst = std::max(worst, (a.points[i] - b.points[i]).norm());
+  }
+  return worst / a.spacing;
+}
+
+TEST(CurveConstruction, ImplicitFlowFollowsThePapersGradientDescent) {
+  // The implicit frames integrate the same flow as the paper's explicit descent (512 iterations
+  // of step 8), so both end near the same curve, with the same or lower energy, open or closed,
+  // pinned or not; the descent's own result is the reference.
+  const view::Camera camera = frontCamera();
+  SmoothingOptions descent;
+  descent.solver = SmoothingSolver::GradientDescent;
+  SmoothingOptions none;
+  none.maxIterations = 0;
+  NoisyPath open = noisyPath(camera, 1.4, 60, 0.75, 0.03);
+  NoisyPath loop = noisyPath(camera, 1.3, 40, 1.0, 0.02);
+  loop.input.closed = true;
+  NoisyPath pinned = noisyPath(camera, 1.4, 30, 0.5, 0.03);
+  pinned.input.pinFirst = true;
+  pinned.input.pinLast = true;
+  for (const NoisyPath* path : {&open, &loop, &pinned}) {
+    const CurveConstructionInput& in = path->input;
+    const ConstructedCurve flow = constructCurve(in, camera, sphereDistance, {}, false);
+    const ConstructedCurve reference = constructCurve(in, camera, sphereDistance, descent, false);
+    const ConstructedCurve start = constructCurve(in, camera, sphereDistance, none, false);
+    EXPECT_EQ(start.iterations, 0);
+    EXPECT_LE(flow.iterations, 512);
+    const double gap = largestGap(reference, flow);
+    const double e0 = smoothingEnergy(start, in, camera, sphereDistance, {});
+    const double eFlow = smoothingEnergy(flow, in, camera, sphereDistance, {});
+    const double eRef = smoothingEnergy(reference, in, camera, sphereDistance, {});
+    // Measured 0.09, 0.01 and 0.06 spacings (the descent settles after 32 to 64 iterations, the
+    // flow after its first 128-iteration frame or two); the unsmoothed path is ~0.2 away.
+    EXPECT_LT(gap, 0.15);
+    EXPECT_LT(eFlow, e0);
+    EXPECT_LT(eFlow, eRef * 1.01);
+    if (in.pinFirst) {
+      EXPECT_EQ(flow.points.front(), in.points.front());
+      EXPECT_EQ(flow.points.back(), in.points.back());
+    }
+  }
 }
 
 TEST(CurveConstruction, PinnedEndsStayAndEmptyDistanceWorks) {

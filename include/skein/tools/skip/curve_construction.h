@@ -20,6 +20,16 @@ namespace skein::tools::skip {
 // undefined.
 using GradientFunction = std::function<Vec3(const Vec3&)>;
 
+// How the smoothing integrates the paper's gradient descent on its energy.
+enum class SmoothingSolver {
+  // Backward (implicit) Euler on the same gradient flow: one sparse solve (banded, or cyclic for
+  // a loop; the height and continuity terms linearized) covers a frame's iterationsPerFrame
+  // steps of size `step`. The same stopping rule, a few solves instead of hundreds of sweeps.
+  ImplicitFlow,
+  // The paper's explicit gradient descent (Sec. 6.2): iterationsPerFrame steps a frame.
+  GradientDescent,
+};
+
 // The weights and iteration counts of the smoothing (the paper's values; they sum to 1).
 struct SmoothingOptions {
   double alpha = 0.0039;        // continuity: |dv/ds|^2 (prefers equal spacing)
@@ -36,6 +46,10 @@ struct SmoothingOptions {
   // 2 / (4 alpha + 16 beta + delta)); the stiff sketch term takes an implicit step of this size.
   double step = 8.0;
   int samplesPerSpan = 8;  // Catmull-Rom samples per span before the 3D resampling
+  SmoothingSolver solver = SmoothingSolver::ImplicitFlow;  // same flow, far fewer sweeps
+  // ImplicitFlow: descent iterations one backward-Euler frame covers (after the stroke, 512 are
+  // 4 frames; the drawing's 32, one).
+  int implicitFrameIterations = 128;
 };
 
 // What to build a curve from: one 3D point per resampled stroke sample (the best path), the
@@ -56,8 +70,9 @@ struct ConstructedCurve {
   Polyline3 points;
   std::vector<double> sampleParameter;  // in [0, n - 1] (n = input size); n for a loop's wrap
   double spacing = 0.0;                 // world distance between consecutive vertices
-  int iterations = 0;                   // smoothing iterations run
-  bool settled = false;                 // the last round moved no vertex beyond the tolerance
+  // Gradient-descent iterations run (an implicit frame counts as iterationsPerFrame of them).
+  int iterations = 0;
+  bool settled = false;  // the last round moved no vertex beyond the tolerance
 };
 
 // The point at t in [0, 1] on the centripetal Catmull-Rom span from p1 to p2 (p0 and p3 are its
@@ -71,10 +86,10 @@ Vec3 catmullRomPoint(const Vec3& p0, const Vec3& p1, const Vec3& p2, const Vec3&
 Polyline3 catmullRom(const Polyline3& points, int samplesPerSpan, bool closed = false);
 
 // Builds the curve (Catmull-Rom, 3D resampling to the input's sample count, smoothing). `drawing`
-// runs options.drawingIterations; otherwise rounds of iterationsPerFrame until settled or
-// maxIterations. `distance` may be empty (no geometry: the height term is left out); `gradient`,
-// when given, is distance's gradient (one query a vertex instead of three forward differences).
-// Throws InputError for mismatched sizes, fewer than 2 points or non-finite values.
+// runs options.drawingIterations; otherwise rounds (frames) of iterationsPerFrame until settled
+// or maxIterations, either solver. `distance` may be empty (no geometry: the height term is left
+// out); `gradient`, when given, is distance's gradient (one query a vertex instead of three forward
+// differences). Throws InputError for mismatched sizes, fewer than 2 points or non-finite values.
 ConstructedCurve constructCurve(const CurveConstructionInput& input, const view::Camera& camera,
                                 const scene::DistanceFunction& distance,
                                 const SmoothingOptions& options, bool drawing,
@@ -89,5 +104,25 @@ double smoothCurve(ConstructedCurve& curve, const CurveConstructionInput& input,
                    const view::Camera& camera, const scene::DistanceFunction& distance,
                    const SmoothingOptions& options, int iterations,
                    const GradientFunction& gradient = {});
+
+// Integrates the smoothing's gradient flow on `curve` in place over the time of `iterations`
+// descent steps of size options.step, by backward-Euler frames of
+// options.implicitFrameIterations steps (the last shorter), the energy linearized at each
+// frame's start; a frame that would raise the energy is retried over a shorter time. Stops
+// early, settled, when a frame's largest vertex move over its iterations is at most `settle`
+// (world units: the per-iteration move, as smoothCurve measures it); curve.iterations counts
+// the steps covered. Returns that per-iteration move of the last frame. Pinned ends stay;
+// `gradient` as in constructCurve. Deterministic on any thread count.
+double solveCurve(ConstructedCurve& curve, const CurveConstructionInput& input,
+                  const view::Camera& camera, const scene::DistanceFunction& distance,
+                  const SmoothingOptions& options, int iterations, double settle,
+                  const GradientFunction& gradient = {});
+
+// The smoothing energy of `curve` (world units squared): alpha/2 sum (|edge| - mean edge)^2 +
+// beta/2 sum |second difference|^2 + gamma/2 sum (distance from the sketch ray's line)^2 +
+// delta/2 sum (d(v) - h)^2 (the last left out when `distance` is empty). Both solvers lower it.
+double smoothingEnergy(const ConstructedCurve& curve, const CurveConstructionInput& input,
+                       const view::Camera& camera, const scene::DistanceFunction& distance,
+                       const SmoothingOptions& options);
 
 }  // namespace skein::tools::skip
