@@ -15,6 +15,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <fstream>
@@ -348,6 +349,25 @@ int runSkippyBench(const SkippyBenchOptions& options) {
     }
     for (const SceneCase& c : kScenes) {
       cases.push_back(&c);
+    }
+  }
+
+  if (!options.scene.empty()) {
+    const auto lower = [](std::string text) {
+      std::transform(text.begin(), text.end(), text.begin(),
+                     [](unsigned char ch) { return static_cast<char>(std::tolower(ch)); });
+      return text;
+    };
+    std::string names;
+    for (const SceneCase& c : kScenes) {
+      names += std::string(names.empty() ? "" : ", ") + c.paperScene;
+    }
+    std::erase_if(cases,
+                  [&](const SceneCase* c) { return lower(c->paperScene) != lower(options.scene); });
+    if (cases.empty()) {
+      throw InputError("skein bench skippy: --scene: expected one of " + names +
+                       (options.quick ? " (quick runs have the built-in ones)" : "") +
+                       ", found \"" + options.scene + "\"");
     }
   }
 

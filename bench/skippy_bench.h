@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <optional>
+#include <string>
 
 namespace skein::bench {
 
@@ -17,6 +18,9 @@ struct SkippyBenchOptions {
   // A full run without the fetched meshes skips with a message (true) or throws (false).
   bool skipWhenMissing = false;
   std::optional<std::filesystem::path> jsonOut;  // the measured table as JSON
+  // Only the scene of this name (Table 1's, e.g. "Tree"; case-insensitive); empty: every scene.
+  // A filtered run checks only that scene's targets.
+  std::string scene;
 };
 
 // Runs the scenes and prints the table. Returns 1 when a full run misses a target (per-stroke

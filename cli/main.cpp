@@ -30,7 +30,7 @@ constexpr const char* kUsage =
     "  skein render SESSION --out FILE.png [--width W --height H]\n"
     "  skein export SESSION --out FILE.{obj,ply,glb,step,stp,iges,igs,vtu}\n"
     "  skein export SESSION --out PAGE.svg [--page N]\n"
-    "  skein bench [rays|skippy|all] [--meshes DIR] [--quick] [--json FILE]\n\n"
+    "  skein bench [rays|skippy|all] [--meshes DIR] [--quick] [--json FILE] [--scene NAME]\n\n"
     "Each verb takes --help. Exit codes: 0 ok, 1 failure, 2 bad input.\n";
 
 // Parses a verb's arguments; returns an exit code when parsing ended the run (help, error).
@@ -109,6 +109,8 @@ int benchVerb(const std::vector<std::string>& args) {
       "folder with the benchmark meshes (fetched there by scripts/fetch_bench_meshes.sh)");
   app.add_flag("--quick", o.quick, "fewer rays and repetitions (a smoke run)");
   app.add_option("--json", o.jsonOut, "also write Google Benchmark's JSON report to this file");
+  std::string scene;
+  app.add_option("--scene", scene, "skippy: only this scene of Table 1 (e.g. Tree)");
   if (auto code = parse(app, args)) {
     return *code;
   }
@@ -120,6 +122,7 @@ int benchVerb(const std::vector<std::string>& args) {
     skein::bench::SkippyBenchOptions so;
     so.meshDir = o.meshDir;
     so.quick = o.quick;
+    so.scene = scene;
     // `skein bench` (all) skips Skippy's scenes when they were never fetched.
     so.skipWhenMissing = suite == "all";
     if (o.jsonOut) {

@@ -4,21 +4,29 @@
 #include "skein/error.h"
 
 #include <openvdb/openvdb.h>
-#include <openvdb/tools/Interpolation.h>
 #include <openvdb/tools/MeshToVolume.h>
 
 #include <algorithm>
+#include <array>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <unordered_map>
 #include <vector>
 
 namespace skein::scene {
 
+namespace {
+// Serial numbers of grids, never reused (see threadAccessor).
+std::atomic<std::uint64_t> nextGridSerial{1};
+}  // namespace
+
 struct DistanceField::Impl {
   openvdb::FloatGrid::Ptr grid;
+  std::uint64_t gridSerial = nextGridSerial.fetch_add(2);  // the far grid's is gridSerial + 1
   double voxel = 0.0;
   double band = 0.0;
   openvdb::FloatGrid::Ptr far;  // the coarse level (null when off)
@@ -38,15 +46,68 @@ openvdb::FloatGrid::Ptr buildGrid(const std::vector<openvdb::Vec3s>& points,
       *xform, points, triangles, {}, static_cast<float>(band / voxel));
 }
 
+// This thread's accessor of the grid numbered `serial`, kept across queries so that its cached
+// nodes serve the next query nearby (a fresh accessor walks the tree from the root each time).
+// Grid serials are never reused, so an accessor of a destroyed grid is never matched again (an
+// unsafe accessor's destructor does not touch its tree); the few slots cycle.
+const openvdb::FloatGrid::ConstUnsafeAccessor& threadAccessor(const openvdb::FloatGrid& grid,
+                                                              std::uint64_t serial) {
+  struct Slot {
+    std::uint64_t serial = 0;
+    std::optional<openvdb::FloatGrid::ConstUnsafeAccessor> accessor;
+  };
+  constexpr std::size_t kSlots = 8;
+  thread_local std::array<Slot, kSlots> slots;
+  thread_local std::size_t next = 0;
+  for (Slot& slot : slots) {
+    if (slot.serial == serial) {
+      return *slot.accessor;
+    }
+  }
+  Slot& slot = slots[next];
+  next = (next + 1) % kSlots;
+  slot.accessor.emplace(grid.getConstUnsafeAccessor());
+  slot.serial = serial;
+  return *slot.accessor;
+}
+
 // The trilinear value of `grid` at world point p, `band` where it is at the background (beyond
-// the band). An unsafe (unregistered) accessor: the grid is never modified after the build, and
-// the eight lookups share its cached nodes.
-double sampleGrid(const openvdb::FloatGrid& grid, double band, const Vec3& p) {
-  const openvdb::FloatGrid::ConstUnsafeAccessor accessor = grid.getConstUnsafeAccessor();
-  const openvdb::Vec3R index = grid.transform().worldToIndex(openvdb::Vec3R(p.x(), p.y(), p.z()));
-  float value = 0.0F;
-  openvdb::tools::BoxSampler::sample(accessor, index, value);
-  const double d = value;
+// the band). The grid's transform is a uniform scale by `voxel` (buildGrid's), so index space is
+// p / voxel. A 2 x 2 x 2 stencil inside one leaf (7 in 8 per axis) is read from the leaf's
+// buffer directly; else each corner through the accessor, whose cached nodes the lookups share.
+// An unsafe (unregistered) accessor: the grid is never modified after the build.
+double sampleGrid(const openvdb::FloatGrid::ConstUnsafeAccessor& accessor, double voxel,
+                  double band, const Vec3& p) {
+  const Vec3 index = p / voxel;
+  const Vec3 base = index.array().floor();
+  const Vec3 w = index - base;
+  const openvdb::Coord c(static_cast<openvdb::Int32>(base.x()),
+                         static_cast<openvdb::Int32>(base.y()),
+                         static_cast<openvdb::Int32>(base.z()));
+  std::array<float, 8> v{};  // corner (dx, dy, dz) at 4 dx + 2 dy + dz
+  constexpr openvdb::Int32 kLast = openvdb::FloatTree::LeafNodeType::DIM - 1;
+  if ((c.x() & kLast) != kLast && (c.y() & kLast) != kLast && (c.z() & kLast) != kLast) {
+    if (const auto* leaf = accessor.probeConstLeaf(c)) {
+      // Leaf offsets: x * DIM^2 + y * DIM + z.
+      constexpr openvdb::Index kDim = openvdb::FloatTree::LeafNodeType::DIM;
+      const float* data = leaf->buffer().data();
+      const openvdb::Index o = openvdb::FloatTree::LeafNodeType::coordToOffset(c);
+      for (openvdb::Index k = 0; k < 8; ++k) {
+        v[k] = data[o + ((k >> 2U) & 1U) * kDim * kDim + ((k >> 1U) & 1U) * kDim + (k & 1U)];
+      }
+    } else {
+      v.fill(accessor.getValue(c));  // one tile or the background holds all eight
+    }
+  } else {
+    for (int k = 0; k < 8; ++k) {
+      v[static_cast<std::size_t>(k)] =
+          accessor.getValue(c.offsetBy((k >> 2) & 1, (k >> 1) & 1, k & 1));
+    }
+  }
+  const auto lerp = [](double a, double b, double t) { return a + t * (b - a); };
+  const double x0 = lerp(lerp(v[0], v[1], w.z()), lerp(v[2], v[3], w.z()), w.y());
+  const double x1 = lerp(lerp(v[4], v[5], w.z()), lerp(v[6], v[7], w.z()), w.y());
+  const double d = static_cast<float>(lerp(x0, x1, w.x()));
   // The background (outside the band) is the band width in single precision.
   return d >= static_cast<float>(band) * (1.0 - 1e-6) ? band : d;
 }
@@ -174,16 +235,20 @@ DistanceField::DistanceField(DistanceField&& other) noexcept = default;
 DistanceField& DistanceField::operator=(DistanceField&& other) noexcept = default;
 
 double DistanceField::distance(const Vec3& p) const {
-  return sampleGrid(*impl_->grid, impl_->band, p);
+  return sampleGrid(threadAccessor(*impl_->grid, impl_->gridSerial), impl_->voxel, impl_->band, p);
 }
 
 Vec3 DistanceField::gradient(const Vec3& p) const {
   const double h = impl_->voxel;
+  const openvdb::FloatGrid::ConstUnsafeAccessor& accessor =
+      threadAccessor(*impl_->grid, impl_->gridSerial);
   Vec3 g;
   for (int k = 0; k < 3; ++k) {
     Vec3 e = Vec3::Zero();
     e[k] = h;
-    g[k] = (distance(p + e) - distance(p - e)) / (2.0 * h);
+    g[k] = (sampleGrid(accessor, h, impl_->band, p + e) -
+            sampleGrid(accessor, h, impl_->band, p - e)) /
+           (2.0 * h);
   }
   return g;
 }
@@ -192,7 +257,8 @@ double DistanceField::farDistance(const Vec3& p) const {
   if (!impl_->far) {
     return distance(p);
   }
-  return std::min(sampleGrid(*impl_->far, impl_->farBand + 2.0 * impl_->farVoxel, p),
+  return std::min(sampleGrid(threadAccessor(*impl_->far, impl_->gridSerial + 1), impl_->farVoxel,
+                             impl_->farBand + 2.0 * impl_->farVoxel, p),
                   impl_->farBand);
 }
 

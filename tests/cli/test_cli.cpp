@@ -217,6 +217,13 @@ TEST_F(Cli, EveryVerbHasHelp) {
   EXPECT_NE(top.output.find("skein replay SESSION"), std::string::npos) << top.output;
 }
 
+TEST_F(Cli, BenchSkippyRejectsAnUnknownScene) {
+  const Result r = run("bench skippy --quick --scene Atlantis");
+  EXPECT_NE(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("Atlantis"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("Kraken"), std::string::npos) << r.output;  // the names it knows
+}
+
 TEST_F(Cli, ExportWritesCurvesAsPolylines) {
   const fs::path obj = dir_ / "model.obj";
   const Result r =
