@@ -1,6 +1,7 @@
 #include "shell_bench.h"
 
 #include "skein/session/session.h"
+#include "skein/tools/solid/curve_graph.h"
 
 #include <benchmark/benchmark.h>
 
@@ -9,6 +10,7 @@
 #include <cmath>
 #include <map>
 #include <numbers>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -61,13 +63,47 @@ double median(std::vector<double> v) {
   return v.empty() ? 0.0 : v[v.size() / 2];
 }
 
-void registerShellStroke(const std::string& name, const session::StrokeEvent& stroke) {
-  benchmark::RegisterBenchmark(("Shell/" + name + "/100K").c_str(), [stroke](
-                                                                        benchmark::State& state) {
+// `count` short strokes (6 samples, 16 px across) on a 36 px grid over the view, away from the
+// sphere (outside 270 px of the centre) and 40 px clear of `avoid`'s samples, 20 px apart: they
+// do not snap to each other or `avoid`, so each becomes one curve (an unmatched shell contour in
+// the air) and `avoid`'s ends take their heights from the curve graph.
+std::vector<session::StrokeEvent> gridStrokes(std::size_t count,
+                                              const session::StrokeEvent& avoid) {
+  auto clear = [&avoid](const Vec2& p) {
+    return std::all_of(avoid.stroke.points.begin(), avoid.stroke.points.end(),
+                       [&p](const auto& s) { return (s.position - p).norm() > 40; });
+  };
+  std::vector<session::StrokeEvent> out;
+  for (double y = 18; y < 800 && out.size() < count; y += 36) {
+    for (double x = 10; x + 16 < 1280 && out.size() < count; x += 36) {
+      if ((Vec2(x + 8, y) - kCentre).norm() > 270 && clear(Vec2(x, y)) && clear(Vec2(x + 16, y))) {
+        std::vector<Vec2> pixels;
+        for (int i = 0; i < 6; ++i) {
+          pixels.emplace_back(x + 16.0 * i / 5.0, y + 0.5 * (i % 2));
+        }
+        out.push_back(strokeOf(pixels));
+      }
+    }
+  }
+  return out;
+}
+
+// One stroke over the 100K sphere on a new layer "shell" (after `existingCurves` curves drawn on
+// it: gridStrokes), timed with its stages; each iteration undoes it.
+void registerShellStroke(const std::string& name, const session::StrokeEvent& stroke,
+                         std::size_t existingCurves = 0) {
+  const std::string suffix =
+      existingCurves == 0 ? "/100K" : "/" + std::to_string(existingCurves) + "_curves/100K";
+  benchmark::RegisterBenchmark(("Shell/" + name + suffix).c_str(), [stroke, existingCurves](
+                                                                       benchmark::State& state) {
     session::Session s(sphereScene());
     s.apply(session::CameraEvent{kCamera});
     s.apply(session::CommandEvent{"add_layer", {{"layer", "shell"}}});
     s.apply(session::CommandEvent{"set_drawing_layer", {{"layer", "shell"}}});
+    for (const session::StrokeEvent& e : gridStrokes(existingCurves, stroke)) {
+      s.apply(e);
+    }
+    state.counters["curves"] = static_cast<double>(s.document().curveCount());
     // The first stroke in a view builds the view's contours and the base layer's ray scene.
     auto start = std::chrono::steady_clock::now();
     s.apply(stroke);
@@ -134,6 +170,39 @@ void registerFirstStroke(const std::string& name, const session::StrokeEvent& st
       ->Unit(benchmark::kMillisecond);
 }
 
+// The curve graph alone (solid::buildCurveGraph, as the shell context builds it per stroke):
+// `count` 3-point curves with random ends in the unit cube, half of them starting at another's
+// end (so nodes join), the tolerance 1 % of their bounding box's diagonal.
+void registerCurveGraph(std::size_t count) {
+  benchmark::RegisterBenchmark(
+      ("Shell/curve_graph/" + std::to_string(count)).c_str(),
+      [count](benchmark::State& state) {
+        std::mt19937 random(17);
+        std::uniform_real_distribution<double> unit(0.0, 1.0);
+        std::vector<document::Curve> curves(count);
+        for (std::size_t k = 0; k < count; ++k) {
+          const Vec3 a = k % 2 == 1 ? curves[k - 1].points.back()
+                                    : Vec3(unit(random), unit(random), unit(random));
+          const Vec3 b(unit(random), unit(random), unit(random));
+          curves[k].id = "c" + std::to_string(k);
+          curves[k].points = {a, 0.5 * (a + b), b};
+        }
+        std::vector<const document::Curve*> list;
+        for (const document::Curve& c : curves) {
+          list.push_back(&c);
+        }
+        const double tolerance = tools::solid::defaultTolerance(list);
+        std::size_t nodes = 0;
+        for (auto _ : state) {
+          const tools::solid::CurveGraph g = tools::solid::buildCurveGraph(list, tolerance);
+          nodes = g.nodes.size();
+          benchmark::DoNotOptimize(nodes);
+        }
+        state.counters["nodes"] = static_cast<double>(nodes);
+      })
+      ->Unit(benchmark::kMicrosecond);
+}
+
 }  // namespace
 
 void registerShellBenchmarks() {
@@ -147,6 +216,12 @@ void registerShellBenchmarks() {
       arc(kCentre + Vec2(0, 700), 700, -std::numbers::pi / 2 - 0.5, -std::numbers::pi / 2 + 0.5));
   projection.stroke.modifiers = {"shift"};
   registerShellStroke("shell_projection", projection);
+  // The shell projection again with 500 curves on the drawing layer: the context's curve graph
+  // (and the loop search's) over them, per stroke.
+  registerShellStroke("shell_projection", projection, 500);
+  for (const std::size_t count : {500, 2000, 8000}) {
+    registerCurveGraph(count);
+  }
   // From inside the silhouette out along the projected normal: a normal plane curve.
   registerShellStroke("normal_plane",
                       strokeOf(line(kCentre + Vec2(100, -30), kCentre + Vec2(330, -99))));

@@ -4,12 +4,17 @@
 #include "skein/geometry/bounding_box.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
 #include <deque>
+#include <functional>
 #include <limits>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <string>
+#include <unordered_map>
 
 namespace skein::tools::solid {
 namespace {
@@ -28,14 +33,126 @@ std::string formatNumber(double x) {
   return out.str();
 }
 
-std::size_t nodeFor(std::vector<Vec3>& nodes, const Vec3& p, double tolerance) {
-  for (std::size_t n = 0; n < nodes.size(); ++n) {
-    if ((nodes[n] - p).norm() <= tolerance) {
-      return n;
-    }
+// The nodes of a graph being built, with a hash grid over them: an end point joins the first
+// node (lowest index) within the tolerance, as a scan of every node in order would find, but
+// looks only at the nodes of 8 cells. Cells are 3 * tolerance wide, so the nodes within the
+// tolerance of a point are within a third of a cell of it on each axis: in its own cell or the
+// neighbour on the side of the cell's middle it lies on, with a sixth of a cell to spare for
+// rounding. Points whose cell is out of range (not finite, or huge over the tolerance) and a
+// tolerance that is not finite and positive go through a plain scan (`loose_` holds the nodes
+// not in the grid), so the result is always that of the scan.
+class NodeIndex {
+ public:
+  // `points`: how many end points will come (a capacity hint).
+  NodeIndex(std::vector<Vec3>& nodes, double tolerance, std::size_t points)
+      : nodes_(nodes),
+        tolerance_(tolerance),
+        cell_(3.0 * tolerance),
+        hashed_(std::isfinite(tolerance) && tolerance > 0.0) {
+    grid_.reserve(points);
+    next_.reserve(points);
   }
-  nodes.push_back(p);
-  return nodes.size() - 1;
+
+  // The node of p: the first node within the tolerance, or a new one at p.
+  std::size_t nodeFor(const Vec3& p) {
+    const std::optional<Cell> cell = hashed_ ? cellOf(p) : std::nullopt;
+    if (!cell) {
+      return scanAll(p);
+    }
+    std::size_t best = kNone;
+    for (const std::size_t n : loose_) {
+      if (n < best && (nodes_[n] - p).norm() <= tolerance_) {
+        best = n;
+      }
+    }
+    // The neighbour to look at on each axis: towards the nearer side of the cell.
+    Cell side{};
+    for (std::size_t k = 0; k < 3; ++k) {
+      const double f = p[static_cast<Eigen::Index>(k)] / cell_ - static_cast<double>((*cell)[k]);
+      side[k] = f < 0.5 ? -1 : 1;
+    }
+    for (int corner = 0; corner < 8; ++corner) {
+      const Cell c{(*cell)[0] + ((corner & 1) != 0 ? side[0] : 0),
+                   (*cell)[1] + ((corner & 2) != 0 ? side[1] : 0),
+                   (*cell)[2] + ((corner & 4) != 0 ? side[2] : 0)};
+      const auto it = grid_.find(c);
+      if (it == grid_.end()) {
+        continue;
+      }
+      for (std::size_t n = it->second; n != kNone; n = next_[n]) {
+        if (n < best && (nodes_[n] - p).norm() <= tolerance_) {
+          best = n;
+        }
+      }
+    }
+    if (best != kNone) {
+      return best;
+    }
+    nodes_.push_back(p);
+    next_.resize(nodes_.size(), kNone);
+    const auto [it, fresh] = grid_.try_emplace(*cell, nodes_.size() - 1);
+    if (!fresh) {  // the cell's list, newest first
+      next_.back() = it->second;
+      it->second = nodes_.size() - 1;
+    }
+    return nodes_.size() - 1;
+  }
+
+ private:
+  using Cell = std::array<std::int64_t, 3>;
+  struct CellHash {
+    std::size_t operator()(const Cell& c) const {
+      std::size_t h = std::hash<std::int64_t>{}(c[0]);
+      h = h * 1000003U ^ std::hash<std::int64_t>{}(c[1]);
+      return h * 1000003U ^ std::hash<std::int64_t>{}(c[2]);
+    }
+  };
+  static constexpr std::size_t kNone = std::numeric_limits<std::size_t>::max();
+
+  std::optional<Cell> cellOf(const Vec3& p) const {
+    // Cell coordinates below 1e12 are exact to 1e-4 of a cell (well within the sixth to spare).
+    constexpr double kRange = 1e12;
+    Cell c{};
+    for (int k = 0; k < 3; ++k) {
+      const double x = std::floor(p[k] / cell_);
+      if (!(std::abs(x) < kRange)) {
+        return std::nullopt;
+      }
+      c[static_cast<std::size_t>(k)] = static_cast<std::int64_t>(x);
+    }
+    return c;
+  }
+
+  // The plain scan of every node in order (the definition), for points off the grid.
+  std::size_t scanAll(const Vec3& p) {
+    for (std::size_t n = 0; n < nodes_.size(); ++n) {
+      if ((nodes_[n] - p).norm() <= tolerance_) {
+        return n;
+      }
+    }
+    nodes_.push_back(p);
+    loose_.push_back(nodes_.size() - 1);
+    return nodes_.size() - 1;
+  }
+
+  std::vector<Vec3>& nodes_;
+  double tolerance_;
+  double cell_;
+  bool hashed_;
+  std::unordered_map<Cell, std::size_t, CellHash> grid_;  // the newest node of each cell
+  std::vector<std::size_t> next_;   // per node, the next (older) node of its cell, or kNone
+  std::vector<std::size_t> loose_;  // nodes not in the grid, in order
+};
+
+// The edges at each node of g, as CurveGraph::edgesAt lists them (edge order; a curve closed on
+// itself twice), for every node at once.
+std::vector<std::vector<std::size_t>> incidence(const CurveGraph& g) {
+  std::vector<std::vector<std::size_t>> out(g.nodes.size());
+  for (std::size_t e = 0; e < g.edges.size(); ++e) {
+    out[g.edges[e].start].push_back(e);
+    out[g.edges[e].end].push_back(e);
+  }
+  return out;
 }
 
 const document::Curve& curveOrThrow(const document::Document& doc, const document::Id& id,
@@ -85,11 +202,13 @@ std::vector<std::size_t> CurveGraph::edgesAt(std::size_t node) const {
 
 CurveGraph buildCurveGraph(const std::vector<const document::Curve*>& curves, double tolerance) {
   CurveGraph g;
+  NodeIndex index(g.nodes, tolerance, 2 * curves.size());
+  g.edges.reserve(curves.size());
   for (const document::Curve* c : curves) {
     CurveGraph::Edge e;
     e.id = c->id;
-    e.start = nodeFor(g.nodes, c->points.front(), tolerance);
-    e.end = c->closed ? e.start : nodeFor(g.nodes, c->points.back(), tolerance);
+    e.start = index.nodeFor(c->points.front());
+    e.end = c->closed ? e.start : index.nodeFor(c->points.back());
     g.edges.push_back(e);
   }
   return g;
@@ -194,12 +313,13 @@ std::optional<CurveLoop> loopClosedBy(const document::Document& doc,
   std::vector<std::size_t> viaEdge(g.nodes.size(), none);
   std::vector<std::size_t> fromNode(g.nodes.size(), none);
   std::vector<bool> reached(g.nodes.size(), false);
+  const std::vector<std::vector<std::size_t>> edgesAt = incidence(g);
   std::deque<std::size_t> queue = {first.end};
   reached[first.end] = true;
   while (!queue.empty() && !reached[first.start]) {
     const std::size_t at = queue.front();
     queue.pop_front();
-    for (std::size_t e : g.edgesAt(at)) {
+    for (std::size_t e : edgesAt[at]) {
       if (e == 0) {
         continue;
       }
