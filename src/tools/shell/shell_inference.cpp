@@ -754,6 +754,72 @@ std::optional<Polyline3> unmatchedContour(Context& context, const EndConstraint&
   return context.projectAll(plane);
 }
 
+// Bends the depths of a bridge's samples out[p + 1 .. q - 1] (on their rays, on the minimum-skew
+// plane) between its joins p and q by a cubic Hermite correction in the bridge's parameter
+// s = (u_k - u_p) / (u_q - u_p) (u the stroke's arc-length fraction): zero at both joins, with
+// end slopes that give the bridge's first (last) segment the depth slope of the projected part's
+// last (first) segment, where that part has two projected samples (InferenceOptions::
+// hermiteBridges). Each sample stays on its ray; a bridge whose correction would put a sample
+// behind its ray's origin is left on the plane.
+void blendBridge(Context& context, const std::vector<std::optional<Vec3>>& projected, std::size_t p,
+                 std::size_t q, Polyline3& out) {
+  const std::size_t n = context.size();
+  const double span = context.fraction(q) - context.fraction(p);
+  if (q <= p + 1 || !(span > 0.0)) {
+    return;
+  }
+  auto depth = [&context, &out](std::size_t k) {
+    const Ray& r = context.ray(k);
+    return (out[k] - r.origin).dot(r.direction);
+  };
+  // Ray depth per unit of the stroke's arc-length fraction from sample a to sample b.
+  auto slope = [&context, &depth](std::size_t a, std::size_t b) -> std::optional<double> {
+    const double du = context.fraction(b) - context.fraction(a);
+    if (!(du > 0.0)) {
+      return std::nullopt;
+    }
+    return (depth(b) - depth(a)) / du;
+  };
+  double length = 0.0;
+  for (std::size_t k = p; k < q; ++k) {
+    length += (out[k + 1] - out[k]).norm();
+  }
+  const double limit = context.options().bridgeSlopeLimit * length;
+  // The correction's slopes at s = 0 and s = 1 (ray depth per unit s).
+  double m0 = 0.0;
+  double m1 = 0.0;
+  if (p >= 1 && projected[p - 1] && projected[p]) {
+    const std::optional<double> part = slope(p - 1, p);
+    const std::optional<double> plane = slope(p, p + 1);
+    if (part && plane) {
+      m0 = std::clamp((*part - *plane) * span, -limit, limit);
+    }
+  }
+  if (q + 1 < n && projected[q] && projected[q + 1]) {
+    const std::optional<double> part = slope(q, q + 1);
+    const std::optional<double> plane = slope(q - 1, q);
+    if (part && plane) {
+      m1 = std::clamp((*part - *plane) * span, -limit, limit);
+    }
+  }
+  if (m0 == 0.0 && m1 == 0.0) {
+    return;
+  }
+  std::vector<double> bent(q - p - 1);
+  for (std::size_t k = p + 1; k < q; ++k) {
+    const double u = (context.fraction(k) - context.fraction(p)) / span;
+    const double h10 = u * (u - 1.0) * (u - 1.0);  // Hermite basis of the slope at s = 0
+    const double h11 = u * u * (u - 1.0);          // and at s = 1
+    bent[k - p - 1] = depth(k) + m0 * h10 + m1 * h11;
+    if (!(bent[k - p - 1] > 0.0)) {
+      return;
+    }
+  }
+  for (std::size_t k = p + 1; k < q; ++k) {
+    out[k] = context.ray(k).at(bent[k - p - 1]);
+  }
+}
+
 Polyline3 shellProjection(Context& context, const EndConstraint& start, const EndConstraint& end,
                           const std::vector<double>& heights, std::string& detail) {
   const std::size_t n = context.size();
@@ -768,6 +834,7 @@ Polyline3 shellProjection(Context& context, const EndConstraint& start, const En
   // Bridge each run of failures on the minimum-skew view plane between its neighbours that
   // project (the piece's end anchors at its ends).
   Polyline3 out(n);
+  std::vector<std::pair<std::size_t, std::size_t>> bridges;  // the joins of each bridge
   std::size_t i = 0;
   while (i < n) {
     if (projected[i]) {
@@ -790,7 +857,13 @@ Polyline3 shellProjection(Context& context, const EndConstraint& start, const En
         out[k] = onBridge(context, k, a, b);
       }
     }
+    bridges.emplace_back(i > 0 ? i - 1 : 0, j < n ? j : n - 1);
     i = j;
+  }
+  if (context.options().hermiteBridges) {
+    for (const auto& [p, q] : bridges) {  // now that every projected point is in `out`
+      blendBridge(context, projected, p, q, out);
+    }
   }
   if (failures > 0) {
     detail += "; " + std::to_string(failures) + " samples bridged on minimum-skew view planes";

@@ -15,6 +15,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -410,6 +411,113 @@ TEST(ShellInference, ShellProjectionAroundACylinder) {
     EXPECT_NEAR(curve.height, h, 2e-3);
     expectWithinOnePercent(curve, truth, base.diagonal,
                            "shell_projection_cylinder_" + cameraName(camera));
+  }
+}
+
+// The turning angle (degrees) of a polyline at its point k (0 < k < size - 1): the angle between
+// the segments into and out of it.
+double turningDegrees(const Polyline3& p, std::size_t k) {
+  const Vec3 a = p[k] - p[k - 1];
+  const Vec3 b = p[k + 1] - p[k];
+  const double c = std::clamp(a.dot(b) / (a.norm() * b.norm()), -1.0, 1.0);
+  return std::acos(c) * 180.0 / kPi;
+}
+
+// A shell projection whose middle runs off the offset surface: a stroke over the sphere (known
+// end heights 0.1, so every sample's level is 0.1) that bulges out past the offset sphere's
+// silhouette and comes back. The samples whose rays meet the offset sphere (analytic ray-sphere
+// test) are projected onto it (within 1 % of the diagonal); the others are bridged. Near a
+// grazing ray the offset surface's depth runs steeply away from the eye, so a bridge on the
+// minimum-skew plane alone meets the projected part with a kink (the hook of
+// docs/images/shell_layers_side.png); the Hermite bridge leaves it with its depth slope. The
+// largest turning angle of the curve within 3 samples of each join must stay under 20 degrees,
+// and the plane-only bridge must exceed that (measured: 6.3 / 5.7 degrees with the Hermite
+// bridge, perspective / orthographic, 39.8 / 38.0 with the plane alone). 20 degrees is five
+// times what the offset curve itself turns per sample next to the joins here (up to 3.6 degrees:
+// its segments near a grazing ray are long, ~0.06, on a sphere of radius 1.1) and half the
+// plane's kink.
+TEST(ShellInference, ShellProjectionBridgeMeetsTheOffsetSurfaceWithoutAKink) {
+  const Base base = sphereBase();
+  const double h = 0.1;
+  const double rho = 1.0 + h;
+  constexpr double kBound = 20.0;
+  for (const view::Camera& camera : bothCameras()) {
+    const Vec2 centre = camera.project(Vec3::Zero()).head<2>();
+    double silhouette = 0.0;  // the offset sphere's mean silhouette radius, px
+    for (int k = 0; k < 16; ++k) {
+      const Vec3 q = sphereSilhouette(camera, Vec3::Zero(), rho, 2.0 * kPi * k / 16.0);
+      silhouette += (camera.project(q).head<2>() - centre).norm() / 16.0;
+    }
+    Polyline2 pixels;
+    constexpr int kSamples = 120;
+    for (int i = 0; i < kSamples; ++i) {
+      const double u = static_cast<double>(i) / (kSamples - 1);
+      const double angle = -0.9 * kPi + 0.5 * kPi * u;
+      const double r = silhouette * (0.7 + 0.5 * std::sin(kPi * u));
+      pixels.push_back(centre + r * Vec2(std::cos(angle), std::sin(angle)));
+    }
+    // The analytic on/off pattern: on at both ends, one run off in the middle.
+    std::vector<std::optional<Vec3>> truth;
+    for (const Vec2& pixel : pixels) {
+      truth.push_back(raySphere(camera.rayThroughPixel(pixel), Vec3::Zero(), rho));
+    }
+    std::size_t p = 0;
+    while (p + 1 < truth.size() && truth[p + 1]) {
+      ++p;
+    }
+    std::size_t q = p + 1;
+    while (q < truth.size() && !truth[q]) {
+      ++q;
+    }
+    ASSERT_TRUE(truth.front() && truth.back()) << cameraName(camera);
+    ASSERT_GT(q, p + 5) << cameraName(camera);
+    ASSERT_LT(q + 5, truth.size()) << cameraName(camera);
+    for (std::size_t k = q; k < truth.size(); ++k) {
+      ASSERT_TRUE(truth[k]) << cameraName(camera) << ": one run off, sample " << k;
+    }
+    EndConstraint start;
+    start.height = h;
+    EndConstraint end;
+    end.height = h;
+    auto worstNearJoins = [&](const InferredCurve& curve) {
+      double worst = 0.0;
+      for (const std::size_t join : {p, q}) {
+        for (std::size_t k = join - 3; k <= join + 3; ++k) {
+          worst = std::max(worst, turningDegrees(curve.points, k));
+        }
+      }
+      return worst;
+    };
+    InferenceOptions plane;
+    plane.hermiteBridges = false;
+    for (const bool hermite : {true, false}) {
+      const InferredCurve curve =
+          inferCurve(pixels, CurveType::ShellProjection, std::nullopt, base.scene(camera), start,
+                     end, false, hermite ? InferenceOptions{} : plane);
+      EXPECT_EQ(curve.type, CurveType::ShellProjection) << curve.detail;
+      ASSERT_EQ(curve.points.size(), pixels.size());
+      // The projected samples lie on the offset sphere, away from the joins' smoothing.
+      double worstProjected = 0.0;
+      for (std::size_t k = 0; k < pixels.size(); ++k) {
+        if (truth[k] && (k + 3 < p || k > q + 3)) {
+          worstProjected = std::max(worstProjected, (curve.points[k] - *truth[k]).norm());
+        }
+      }
+      EXPECT_LE(worstProjected, 0.01 * base.diagonal) << cameraName(camera);
+      const double worst = worstNearJoins(curve);
+
+      std::printf("bridge %-8s %-12s worst turning near the joins %.1f deg  [%s]\n",
+                  hermite ? "hermite" : "plane", cameraName(camera).c_str(), worst,
+                  curve.detail.c_str());
+      ::testing::Test::RecordProperty(
+          std::string("bridge_turning_") + (hermite ? "hermite_" : "plane_") + cameraName(camera),
+          std::to_string(worst));
+      if (hermite) {
+        EXPECT_LT(worst, kBound) << cameraName(camera);
+      } else {
+        EXPECT_GT(worst, kBound) << cameraName(camera) << ": the plane bridge kinks";
+      }
+    }
   }
 }
 

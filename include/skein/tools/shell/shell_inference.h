@@ -43,6 +43,17 @@ struct InferenceOptions {
   // many passes of the same averaging over its points: a mesh's occluding contour follows mesh
   // edges and zigzags in depth across the silhouette's triangles (seen from the side, a wobble).
   int contourSmoothingIterations = 8;
+  // Shell projection bridges (a run of samples whose rays miss the offset surface): with
+  // `hermiteBridges`, the bridge's depths along its rays are the minimum-skew view plane's plus
+  // a cubic Hermite correction, zero at both joins, whose slopes (ray depth per stroke arc-length
+  // fraction) make the bridge leave and meet the projected part with that part's depth slope, so
+  // the curve turns smoothly there instead of kinking; false: the plane alone (the paper's
+  // bridge). The correction's end slopes are clamped to `bridgeSlopeLimit` times the plane
+  // bridge's 3D length (per unit of the bridge's own parameter), which keeps its bulge within
+  // 4/27 of that (0.3 of the bridge's length at the default): a ray grazing the offset surface
+  // has a near-infinite depth slope, which a bridge should follow a little, not dive after.
+  bool hermiteBridges = true;
+  double bridgeSlopeLimit = 2.0;
   // Offset-surface crossings (scene::levelCrossings on the exact distance), as fractions of the
   // base geometry's bounding-box diagonal: the |t| accuracy of a crossing, the smallest march
   // step (a crossing that grazes the offset surface by less is missed and bridged), the reach of

@@ -110,6 +110,8 @@ class ShellTool final : public Tool {
  public:
   std::string_view name() const override { return "shell"; }
   std::string label() const override { return "Shell (SecondSkin)"; }
+  // 2: shell projection bridges meet the offset surface with its depth slope (hermiteBridges).
+  int version() const override { return 2; }
   std::vector<std::string> optionNames() const override {
     return {"force_type", "symmetry", "snap_pixels", "patch"};
   }
