@@ -490,10 +490,13 @@ TEST(ShellInference, ShellProjectionBridgeMeetsTheOffsetSurfaceWithoutAKink) {
     };
     InferenceOptions plane;
     plane.hermiteBridges = false;
+    const InferredCurve planeCurve = inferCurve(pixels, CurveType::ShellProjection, std::nullopt,
+                                                base.scene(camera), start, end, false, plane);
     for (const bool hermite : {true, false}) {
-      const InferredCurve curve =
-          inferCurve(pixels, CurveType::ShellProjection, std::nullopt, base.scene(camera), start,
-                     end, false, hermite ? InferenceOptions{} : plane);
+      const InferredCurve curve = hermite
+                                      ? inferCurve(pixels, CurveType::ShellProjection, std::nullopt,
+                                                   base.scene(camera), start, end, false)
+                                      : planeCurve;
       EXPECT_EQ(curve.type, CurveType::ShellProjection) << curve.detail;
       ASSERT_EQ(curve.points.size(), pixels.size());
       // The projected samples lie on the offset sphere, away from the joins' smoothing.
@@ -505,6 +508,26 @@ TEST(ShellInference, ShellProjectionBridgeMeetsTheOffsetSurfaceWithoutAKink) {
       }
       EXPECT_LE(worstProjected, 0.01 * base.diagonal) << cameraName(camera);
       const double worst = worstNearJoins(curve);
+      // Only the depth changes: every point is on its sample's ray (it projects onto the
+      // stroke), and the Hermite bridge stays within half the plane bridge's length of the
+      // plane bridge (bridgeSlopeLimit 2: end slopes of at most twice that length, and the
+      // Hermite correction m0 h10(s) + m1 h11(s) is at most max(|m0|, |m1|) / 4, as
+      // |h10| + |h11| = s (1 - s); measured: 0.49).
+      double offRay = 0.0;
+      double bulge = 0.0;
+      double length = 0.0;
+      for (std::size_t k = 0; k < pixels.size(); ++k) {
+        offRay = std::max(offRay, (camera.project(curve.points[k]).head<2>() - pixels[k]).norm());
+        bulge = std::max(bulge, (curve.points[k] - planeCurve.points[k]).norm());
+        if (k >= p && k < q) {
+          length += (planeCurve.points[k + 1] - planeCurve.points[k]).norm();
+        }
+      }
+      EXPECT_LT(offRay, 1e-6) << cameraName(camera) << ": px off the stroke";
+      EXPECT_LE(bulge, 0.5 * length) << cameraName(camera);
+      std::printf("bridge %-8s %-12s bulge %.3f of the plane bridge's length %.3f\n",
+                  hermite ? "hermite" : "plane", cameraName(camera).c_str(), bulge / length,
+                  length);
 
       std::printf("bridge %-8s %-12s worst turning near the joins %.1f deg  [%s]\n",
                   hermite ? "hermite" : "plane", cameraName(camera).c_str(), worst,

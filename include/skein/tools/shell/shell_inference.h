@@ -49,9 +49,10 @@ struct InferenceOptions {
   // fraction) make the bridge leave and meet the projected part with that part's depth slope, so
   // the curve turns smoothly there instead of kinking; false: the plane alone (the paper's
   // bridge). The correction's end slopes are clamped to `bridgeSlopeLimit` times the plane
-  // bridge's 3D length (per unit of the bridge's own parameter), which keeps its bulge within
-  // 4/27 of that (0.3 of the bridge's length at the default): a ray grazing the offset surface
-  // has a near-infinite depth slope, which a bridge should follow a little, not dive after.
+  // bridge's 3D length (per unit of the bridge's own parameter), which keeps its bulge within a
+  // quarter of that (half the bridge's length at the default; 1 gives a quarter and turns twice
+  // as sharply at the joins): a ray grazing the offset surface has a near-infinite depth slope,
+  // which a bridge should follow some way, not dive after.
   bool hermiteBridges = true;
   double bridgeSlopeLimit = 2.0;
   // Offset-surface crossings (scene::levelCrossings on the exact distance), as fractions of the
