@@ -24,6 +24,7 @@ struct DistanceField::Impl {
   openvdb::FloatGrid::Ptr far;  // the coarse level (null when off)
   double farVoxel = 0.0;
   double farBand = 0.0;
+  double farCell = 0.0;  // the proxy's clustering cell (0 when off)
 };
 
 namespace {
@@ -159,8 +160,8 @@ DistanceField::DistanceField(const mesh::TriangleMesh& mesh, const DistanceField
     // On a proxy clustered to a quarter of the coarse voxel (at most the fine voxel).
     std::vector<openvdb::Vec3s> proxyPoints;
     std::vector<openvdb::Vec3I> proxyTriangles;
-    clusteredMesh(mesh, box.min, std::min(impl_->voxel, 0.25 * impl_->farVoxel), proxyPoints,
-                  proxyTriangles);
+    impl_->farCell = std::min(impl_->voxel, 0.25 * impl_->farVoxel);
+    clusteredMesh(mesh, box.min, impl_->farCell, proxyPoints, proxyTriangles);
     impl_->far = buildGrid(proxyPoints, proxyTriangles, impl_->farVoxel,
                            impl_->farBand + 2.0 * impl_->farVoxel);
   } else {
@@ -213,6 +214,10 @@ double DistanceField::farVoxelSize() const {
 
 double DistanceField::farBandWidth() const {
   return impl_->farBand;
+}
+
+double DistanceField::farProxyCell() const {
+  return impl_->farCell;
 }
 
 double DistanceField::voxelSize() const {

@@ -29,6 +29,7 @@ TEST(DistanceField, TheFarLevelIsTheDistanceBeyondTheBand) {
   const DistanceField field(sphere, options);
   EXPECT_EQ(field.farVoxelSize(), 0.1);
   EXPECT_EQ(field.farBandWidth(), 1.5);
+  EXPECT_EQ(field.farProxyCell(), 0.02);  // min(voxel, farVoxel / 4)
   std::mt19937 rng(5);
   std::normal_distribution<double> gauss;
   std::uniform_real_distribution<double> radius(1.25, 2.4);
@@ -47,6 +48,7 @@ TEST(DistanceField, TheFarLevelIsTheDistanceBeyondTheBand) {
   options.farBandWidth = 0.1;
   const DistanceField fineOnly(sphere, options);
   EXPECT_EQ(fineOnly.farBandWidth(), fineOnly.bandWidth());
+  EXPECT_EQ(fineOnly.farProxyCell(), 0.0);
   EXPECT_EQ(fineOnly.farDistance({0, 0, 1.5}), 0.2);
   EXPECT_LT(fineOnly.memoryBytes(), field.memoryBytes());
 }

@@ -57,6 +57,10 @@ class DistanceField {
   // The coarse level's voxel and reach (farBandWidth() == bandWidth() when it is off).
   double farVoxelSize() const;
   double farBandWidth() const;
+  // The cell edge (world units) the far level's proxy mesh is clustered on: every point of the
+  // mesh is within sqrt(3) * farProxyCell() of the proxy and back (min(voxelSize(),
+  // farVoxelSize() / 4)); 0 when the far level is off.
+  double farProxyCell() const;
   // Active voxels and the memory the grids use (both levels), in bytes.
   std::size_t activeVoxels() const;
   std::size_t memoryBytes() const;

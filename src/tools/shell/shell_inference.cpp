@@ -180,8 +180,8 @@ double boxDistance(const geometry::BoundingBox& box, const Vec3& p) {
 
 // A lower bound of the distance from p to a distance field's mesh from its coarse far level
 // (scene::DistanceField::farDistance), 0 when it has none. The far level is OpenVDB's distance to
-// a proxy mesh (vertices clustered on cells of min(voxel, farVoxel / 4): every point of the mesh
-// is within a cell diagonal c of it) at voxel corners, interpolated trilinearly. The proxy's
+// a proxy mesh (vertices clustered on cells of farProxyCell(): every point of the mesh is within
+// a cell diagonal c of it) at voxel corners, interpolated trilinearly. The proxy's
 // distance is the minimum of convex distances to its triangles, so the interpolation reads at most
 // as high as that of the nearest triangle's distance f: by at most (v^2 / 8) * sum |f_kk| <=
 // 3 v^2 / (8 m) for voxels of v, m the least f over the voxel (f's curvature is at most 1 / f),
@@ -192,7 +192,7 @@ double farLowerBound(const scene::DistanceField& field, const Vec3& p) {
     return 0.0;
   }
   const double v = field.farVoxelSize();
-  const double cell = std::sqrt(3.0) * std::min(field.voxelSize(), 0.25 * v);
+  const double cell = std::sqrt(3.0) * field.farProxyCell();
   const double far = field.farDistance(p);
   const double lipschitz = 0.5 * std::sqrt(3.0) * v;
   const double least = far - lipschitz - std::sqrt(3.0) * v - cell;  // m, when positive
