@@ -356,6 +356,19 @@ class Context {
     // The distance clamped to height + reach (still 1-Lipschitz; each exact query searches only
     // that far, or as far as the previous closest point).
     const double reach = height + options_.crossingReach * diagonal_;
+    // A ray whose nearest point S_i is known (the end rays, for max(d_1, d_n)): at its height it
+    // touches the offset surface there (the ray comes no nearer; marching to a tangency would
+    // creep), and below it S_i is a point inside, which bounds the crossing.
+    std::optional<double> inside;
+    if (closest_[i] && !h) {
+      const double tolerance = std::max(options_.crossingTolerance * diagonal_, 1e-12);
+      if (std::abs(closest_[i]->distance - height) <= tolerance) {
+        return closest_[i]->point;
+      }
+      if (closest_[i]->distance < height) {
+        inside = (closest_[i]->point - r.origin).dot(r.direction);
+      }
+    }
     // Neighbouring rays start their marches at nearby points: the closest point found at the
     // previous ray's start bounds this ray's first exact search (else the search would reach
     // from wherever the last query was, a large ball over many triangles).
@@ -363,7 +376,7 @@ class Context {
       nearest_.seed(*rayStartSeed_);
     }
     firstOfRay_ = true;
-    return firstEntering(r, start, stop, height, reach);
+    return firstEntering(r, start, stop, height, reach, inside);
   }
 
   // The first point of r for t in [start, stop] where the march distance (clamped at `reach`)
@@ -372,12 +385,14 @@ class Context {
   // an upper bound from every exact query: the offset surface holds the ball of radius `height`
   // around the closest point found, so the crossing is no farther than where the ray enters it.
   // The crossing is bracketed to crossingTolerance (by bisection once a step lands inside).
+  // After an exact query the march also probes ahead of its safe step (see below); `inside`, when
+  // set, is a t known to be inside (an upper bound of the crossing).
   std::optional<Vec3> firstEntering(const Ray& r, double start, double stop, double height,
-                                    double reach) const {
+                                    double reach, std::optional<double> inside) const {
     const double tolerance = std::max(options_.crossingTolerance * diagonal_, 1e-12);
     const double minStep = std::max(options_.crossingMinStep * diagonal_, 1e-12);
     std::optional<Vec3> closest;
-    double outside = start;    // the last t certified outside (d > height)
+    double safe = start;       // no crossing in [start, safe] (certified outside, see below)
     double upper = kInfinity;  // d <= height there (a ball entry), when finite
     if (crossingFoot_) {
       // The ball around the previous ray's crossing's closest point is inside this offset
@@ -386,16 +401,23 @@ class Context {
         upper = *entry;
       }
     }
-    double outsideDistance = height;  // the march distance at `outside` (> height once set)
+    if (inside && *inside >= start) {
+      upper = std::min(upper, *inside);
+    }
+    // A certified stretch beyond `safe` (a probe's, below), empty when aheadLo > aheadHi.
+    double aheadLo = kInfinity;
+    double aheadHi = -kInfinity;
+    bool probe = false;  // t is a probe beyond `safe`
     double t = start;
     for (int step = 0; step < 100'000; ++step) {
-      const double d = marchDistance(r.at(t), reach, height, &closest);
+      const Vec3 p = r.at(t);
+      const double d = marchDistance(p, reach, height, &closest);
       if (d <= height) {
-        // Inside: the crossing is in (outside, t]; bisect it. The distance changes by at most 1
+        // Inside: a crossing is in (safe, t]; bisect it. The distance changes by at most 1
         // per unit along the ray, so an outside value d > height also certifies (d - height)
         // past it outside, and an inside one (height - d) before it inside: both ends move by
         // that too (a steep crossing brackets in a few queries).
-        double lo = std::min(t, outside + (outsideDistance - height));
+        double lo = std::min(t, safe);
         double hi = std::max(lo, t - (height - d));
         while (hi - lo > tolerance) {
           const double mid = 0.5 * (lo + hi);
@@ -409,25 +431,64 @@ class Context {
         crossingFoot_ = nearest_.lastPoint();
         return r.at(0.5 * (lo + hi));
       }
-      outside = t;
-      outsideDistance = d;
+      // Outside: no crossing within `gap` of t either way (1-Lipschitz). A march step (t <= safe,
+      // or at most crossingMinStep past it) extends `safe`; a probe's stretch is kept aside until
+      // `safe` reaches it.
+      const double gap = d - height;
+      if (!probe || t - gap <= safe) {
+        safe = std::max(safe, t + gap);
+      } else if (t - gap <= aheadHi && t + gap >= aheadLo) {
+        aheadLo = std::min(aheadLo, t - gap);
+        aheadHi = std::max(aheadHi, t + gap);
+      } else if (t - gap < aheadLo) {
+        aheadLo = t - gap;  // the nearer stretch; a farther one would be probed again
+        aheadHi = t + gap;
+      }
+      if (aheadLo <= safe) {
+        safe = std::max(safe, aheadHi);
+        aheadLo = kInfinity;
+        aheadHi = -kInfinity;
+      }
       if (closest) {
-        if (const auto entry = ballEntry(r, t, *closest, height)) {
+        if (const auto entry = ballEntry(r, safe, *closest, height)) {
           upper = std::min(upper, *entry);
         }
       }
-      const double safe = t + (d - height);  // no crossing before it
       if (upper <= stop && upper - safe <= tolerance) {
         crossingFoot_ = nearest_.lastPoint();
-        return r.at(std::max(t, std::min(upper, 0.5 * (safe + upper))));
+        return r.at(upper >= safe ? 0.5 * (safe + upper) : upper);
       }
-      if (t >= stop) {
+      if (safe >= stop) {
         return std::nullopt;
       }
-      double next = t + std::max(d - height, minStep);
+      // The march step: to `safe`, at least crossingMinStep (a crossing that grazes the offset
+      // surface by less may be missed); after a probe that left a gap, back to `safe`.
+      double next = probe ? safe : std::max(safe, t + minStep);
+      probe = false;
+      if (closest && aheadLo > aheadHi) {
+        // After an exact query, probe farther than `safe`: with s = -d'(t) (the closest point's
+        // direction along the ray) the distance is d(t) - s (u - t) to first order, so the
+        // crossing is near e = t + gap / s (not beyond it when the distance is convex along the
+        // ray, as near a convex base), and the point u = (safe + s e) / (1 + s) is one whose
+        // certified stretch reaches back to `safe` (exactly so when the distance is convex; the
+        // probe's value decides, never this model). So each query covers (1 + s) / (1 - s) of
+        // the remaining distance instead of 1 / (1 - s).
+        const Vec3 foot = p - *closest;
+        const double norm = foot.norm();
+        const double slope = norm > 0.0 ? std::clamp(-r.direction.dot(foot) / norm, 0.0, 1.0) : 0.0;
+        if (slope > 1e-3) {
+          const double target = std::min({t + gap / slope, upper, stop});
+          const double u = safe + (1.0 - 1e-3) * (target - safe) * slope / (1.0 + slope);
+          if (u > next + tolerance) {
+            next = u;
+            probe = true;
+          }
+        }
+      }
       if (next >= upper) {
         // The step passes the ball's entry: the crossing is in (safe, upper], evaluate there.
         next = std::max(safe, std::min(upper, next));
+        probe = false;
       }
       t = std::min(stop, next);
     }
