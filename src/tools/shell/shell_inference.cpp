@@ -432,10 +432,12 @@ class Context {
         return r.at(0.5 * (lo + hi));
       }
       // Outside: no crossing within `gap` of t either way (1-Lipschitz). A march step (t <= safe,
-      // or at most crossingMinStep past it) extends `safe`; a probe's stretch is kept aside until
-      // `safe` reaches it.
+      // or at most crossingMinStep past it) and a probe whose stretch reaches back to within
+      // crossingMinStep of `safe` extend `safe` (a crossing that grazes the offset surface by less
+      // than the minimum step may be missed, as with the steps); a probe's stretch farther ahead
+      // is kept aside until `safe` reaches it.
       const double gap = d - height;
-      if (!probe || t - gap <= safe) {
+      if (!probe || t - gap <= safe + minStep) {
         safe = std::max(safe, t + gap);
       } else if (t - gap <= aheadHi && t + gap >= aheadLo) {
         aheadLo = std::min(aheadLo, t - gap);
@@ -469,16 +471,18 @@ class Context {
         // After an exact query, probe farther than `safe`: with s = -d'(t) (the closest point's
         // direction along the ray) the distance is d(t) - s (u - t) to first order, so the
         // crossing is near e = t + gap / s (not beyond it when the distance is convex along the
-        // ray, as near a convex base), and the point u = (safe + s e) / (1 + s) is one whose
-        // certified stretch reaches back to `safe` (exactly so when the distance is convex; the
-        // probe's value decides, never this model). So each query covers (1 + s) / (1 - s) of
-        // the remaining distance instead of 1 / (1 - s).
+        // ray, as near a convex base), and the point u = (safe + m + s e) / (1 + s) (m the
+        // minimum step) is one whose certified stretch reaches back to within m of `safe`
+        // (exactly so when the distance is convex; the probe's value decides, never this model).
+        // So each query covers about (1 + s) / (1 - s) of the remaining distance instead of
+        // 1 / (1 - s), and within m of e the probe is e itself (a Newton step).
         const Vec3 foot = p - *closest;
         const double norm = foot.norm();
         const double slope = norm > 0.0 ? std::clamp(-r.direction.dot(foot) / norm, 0.0, 1.0) : 0.0;
         if (slope > 1e-3) {
           const double target = std::min({t + gap / slope, upper, stop});
-          const double u = safe + (1.0 - 1e-3) * (target - safe) * slope / (1.0 + slope);
+          const double u = std::min(
+              target, safe + (1.0 - 1e-3) * (minStep + slope * (target - safe)) / (1.0 + slope));
           if (u > next + tolerance) {
             next = u;
             probe = true;

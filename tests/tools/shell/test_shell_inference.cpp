@@ -384,6 +384,60 @@ TEST(ShellInference, ShellProjectionOnADistanceField) {
   }
 }
 
+// Far beyond the fields' fine band (h = 0.8 > 16 voxels = 0.43): the march steps on the far
+// level's lower bound, then on exact queries with probes ahead of the safe step. A line across
+// the offset sphere's image out to 97 % of its silhouette (grazing rays at the ends), without the
+// depth smoothing (which moves the steep ends off the offset sphere by up to 0.4 %): every
+// sample's crossing on the offset sphere (analytic ray-sphere truth) within 0.1 % of the
+// diagonal, on the base's fields (ShellScene::baseFields, as in the tool) and on the exact
+// distance alike.
+TEST(ShellInference, ShellProjectionFarBeyondTheBandIsOnTheOffsetSphere) {
+  const Base base = sphereBase();
+  const mesh::TriangleMesh sphere = mesh::sphere({1.0, Vec3::Zero(), 160});
+  const scene::DistanceField field(sphere);
+  ASSERT_GT(0.8, field.bandWidth());
+  const double h = 0.8;
+  const double rho = 1.0 + h;
+  for (const view::Camera& camera : bothCameras()) {
+    const Vec2 centre = camera.project(Vec3::Zero()).head<2>();
+    const Vec2 a = camera.project(sphereSilhouette(camera, Vec3::Zero(), rho, kPi + 0.1)).head<2>();
+    const Vec2 b = camera.project(sphereSilhouette(camera, Vec3::Zero(), rho, 0.1)).head<2>();
+    Polyline2 pixels;
+    Polyline3 truth;
+    for (int i = 0; i <= 80; ++i) {
+      const double u = i / 80.0;
+      pixels.push_back(centre + 0.97 * ((1.0 - u) * a + u * b - centre) +
+                       25.0 * std::sin(kPi * u) * Vec2(0.0, 1.0));
+      const auto p = raySphere(camera.rayThroughPixel(pixels.back()), Vec3::Zero(), rho);
+      ASSERT_TRUE(p.has_value());
+      truth.push_back(*p);
+    }
+    EndConstraint known;
+    known.height = h;
+    InferenceOptions options;
+    options.depthSmoothingIterations = 0;
+    for (const bool onFields : {true, false}) {
+      ShellScene scene = base.scene(camera);
+      if (onFields) {
+        scene.baseFields = {&field};
+      }
+      const InferredCurve curve = inferCurve(pixels, CurveType::ShellProjection, std::nullopt,
+                                             scene, known, known, false, options);
+      EXPECT_EQ(curve.detail.find("bridged"), std::string::npos) << curve.detail;
+      const PointError e = compare(curve.points, truth);
+      const std::string what = std::string("shell_projection_far_") +
+                               (onFields ? "fields_" : "exact_") + cameraName(camera);
+      EXPECT_LE(e.worst, 1e-3 * base.diagonal) << what << ": worst " << e.worst;
+      std::printf("%-40s rms %.4f%%  worst %.4f%% of the diagonal  [%s]\n", what.c_str(),
+                  100.0 * e.rms / base.diagonal, 100.0 * e.worst / base.diagonal,
+                  curve.detail.c_str());
+      for (const double height : curve.heights) {
+        EXPECT_NEAR(height, h, 2e-3) << what;
+      }
+    }
+  }
+}
+
 // A horizontal arc around a cylinder limb at radius 0.5 + h from one silhouette generator to the
 // other (the tangent points of the rays, analytic).
 TEST(ShellInference, ShellProjectionAroundACylinder) {
