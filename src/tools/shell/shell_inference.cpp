@@ -527,6 +527,29 @@ class Context {
   }
 
  private:
+  // The base fields' reading at p (the least over the fields: a fine value in its band, else the
+  // far level's), infinite without fields. An estimate, not a bound.
+  double fieldValue(const Vec3& p) const {
+    double v = kInfinity;
+    for (const scene::DistanceField* field : scene_.baseFields) {
+      const double d = field->distance(p);
+      v = std::min(v, d < field->bandWidth() ? d : field->farDistance(p));
+    }
+    return v;
+  }
+
+  // A lower bound of the distance from p to the base from its fields (farLowerBound beyond a
+  // field's band, 0 within it: a fine value is no strict bound), 0 without fields.
+  double fieldLowerBound(const Vec3& p) const {
+    double lower = kInfinity;
+    for (const scene::DistanceField* field : scene_.baseFields) {
+      lower = std::min(lower, field->distance(p) < field->bandWidth()
+                                  ? 0.0
+                                  : std::max(field->bandWidth(), farLowerBound(*field, p)));
+    }
+    return lower < kInfinity ? lower : 0.0;
+  }
+
   // S_i of a ray that misses the base: the minimum of the distance along the ray's stretch
   // across the bounds. A scan with safe steps (the distance is 1-Lipschitz, so no point within
   // d(t) - best of t is nearer than the best so far; at most the sample spacing of
@@ -555,8 +578,25 @@ class Context {
     const double step = (hi - lo) / (samples - 1);
     double best = kInfinity;
     double bestT = lo;
+    if (!options_.offsetDistance && !scene_.baseFields.empty()) {
+      // The fields first (no exact query): the exact distance at the sample where they read
+      // least starts `best` near the minimum, so that the scan below skips the samples whose
+      // lower bound shows them farther (the whole approach to it).
+      double least = kInfinity;
+      for (int k = 0; k < samples; ++k) {
+        const double t = lo + step * k;
+        const double v = fieldValue(r.at(t));
+        if (v < least) {
+          least = v;
+          bestT = t;
+        }
+      }
+      if (least < kInfinity) {
+        best = at(bestT);
+      }
+    }
     for (double t = lo;;) {
-      const double lower = boxDistance(bounds_, r.at(t));
+      const double lower = std::max(boxDistance(bounds_, r.at(t)), fieldLowerBound(r.at(t)));
       double skip = lower - best;  // no point within it is nearer than the best
       if (!(skip > step)) {
         const double d = at(t);

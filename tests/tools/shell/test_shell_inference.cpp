@@ -438,6 +438,62 @@ TEST(ShellInference, ShellProjectionFarBeyondTheBandIsOnTheOffsetSphere) {
   }
 }
 
+// Unknown ends far beyond the band: a stroke from one point of the silhouette of the sphere of
+// radius 1.8 to another, bowed inwards. S_1 and S_n are the silhouette points and
+// max(d_1, d_n) = 0.8 (analytic); found on the base's fields (the far level first, then exact
+// queries where its bound allows a nearer point) as on the exact distance, the same curve both
+// ways, on that sphere within 1 % RMS with its ends at the tangent points. (Its worst points,
+// beside the ends, are 2.7-2.9 % off: rays that graze the offset sphere are ill-conditioned, the
+// distance is flat along them; on both paths alike, and so before the march's probes.)
+TEST(ShellInference, ShellProjectionFromTheFarSilhouetteTakesItsHeight) {
+  const Base base = sphereBase();
+  const mesh::TriangleMesh sphere = mesh::sphere({1.0, Vec3::Zero(), 160});
+  const scene::DistanceField field(sphere);
+  const double rho = 1.8;
+  for (const view::Camera& camera : bothCameras()) {
+    const Vec3 t1 = sphereSilhouette(camera, Vec3::Zero(), rho, kPi + 0.4);
+    const Vec3 t2 = sphereSilhouette(camera, Vec3::Zero(), rho, -0.3);
+    const Vec2 a = camera.project(t1).head<2>();
+    const Vec2 b = camera.project(t2).head<2>();
+    const Vec2 inwards = (camera.project(Vec3::Zero()).head<2>() - 0.5 * (a + b)).normalized();
+    Polyline2 pixels;
+    Polyline3 truth;
+    for (int i = 0; i <= 60; ++i) {
+      const double u = i / 60.0;
+      pixels.push_back((1.0 - u) * a + u * b + 40.0 * std::sin(kPi * u) * inwards);
+      if (i == 0 || i == 60) {
+        truth.push_back(i == 0 ? t1 : t2);
+        continue;
+      }
+      const auto p = raySphere(camera.rayThroughPixel(pixels.back()), Vec3::Zero(), rho);
+      ASSERT_TRUE(p.has_value());
+      truth.push_back(*p);
+    }
+    std::vector<InferredCurve> curves;
+    for (const bool onFields : {true, false}) {
+      ShellScene scene = base.scene(camera);
+      if (onFields) {
+        scene.baseFields = {&field};
+      }
+      const InferredCurve curve =
+          inferCurve(pixels, CurveType::ShellProjection, std::nullopt, scene, {}, {}, false);
+      const std::string what = std::string("shell_projection_far_ends_") +
+                               (onFields ? "fields_" : "exact_") + cameraName(camera);
+      EXPECT_NEAR(curve.height, rho - 1.0, 1e-3) << what;
+      EXPECT_LE((curve.points.front() - t1).norm(), 0.01 * base.diagonal) << what;
+      EXPECT_LE((curve.points.back() - t2).norm(), 0.01 * base.diagonal) << what;
+      const PointError e = compare(curve.points, truth);
+      EXPECT_LE(e.rms, 0.01 * base.diagonal) << what;
+      std::printf("%-40s rms %.4f%%  worst %.4f%% of the diagonal  [%s]\n", what.c_str(),
+                  100.0 * e.rms / base.diagonal, 100.0 * e.worst / base.diagonal,
+                  curve.detail.c_str());
+      curves.push_back(curve);
+    }
+    // The two paths find the same curve (the fields only skip queries, never decide a point).
+    EXPECT_LE(compare(curves[0].points, curves[1].points).worst, 1e-3 * base.diagonal);
+  }
+}
+
 // A horizontal arc around a cylinder limb at radius 0.5 + h from one silhouette generator to the
 // other (the tangent points of the rays, analytic).
 TEST(ShellInference, ShellProjectionAroundACylinder) {
