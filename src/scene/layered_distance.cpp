@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <optional>
 
 namespace skein::scene {
 
@@ -78,6 +79,42 @@ Vec3 layeredGradient(const std::vector<const DistanceField*>& fields, const RayS
     }
   }
   return Vec3::Zero();
+}
+
+DistanceAndGradient layeredDistanceAndGradient(const std::vector<const DistanceField*>& fields,
+                                               const RayScene* exact, const Vec3& p) {
+  const Layered l = layered(fields, p);
+  std::optional<ClosestPoint> closest;
+  bool queried = false;
+  const auto closestPoint = [&]() -> const std::optional<ClosestPoint>& {
+    if (!queried && exact != nullptr) {
+      closest = exact->closestPoint(p);
+    }
+    queried = true;
+    return closest;
+  };
+  DistanceAndGradient out;
+  // The distance, as layeredDistance.
+  if (l.value <= l.lower && l.value < kNone) {
+    out.distance = l.value;
+  } else {
+    const double lower = std::min(l.value, l.lower);
+    const auto& hit = closestPoint();
+    out.distance = hit ? hit->distance : lower;
+  }
+  // The gradient, as layeredGradient.
+  if (l.field != nullptr && l.value <= l.lower) {
+    const Vec3 g = l.fine ? l.field->gradient(p) : l.field->farGradient(p);
+    const double n = g.norm();
+    if (n > 1e-12) {
+      out.gradient = g / n;
+      return out;
+    }
+  }
+  if (const auto& hit = closestPoint(); hit && hit->distance > 1e-12) {
+    out.gradient = (p - hit->point) / hit->distance;
+  }
+  return out;
 }
 
 }  // namespace skein::scene

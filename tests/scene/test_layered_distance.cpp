@@ -87,6 +87,13 @@ TEST(LayeredDistance, FineThenFarThenExactAgreeWithTwoSpheres) {
       const Vec3 away = ((p - c).norm() > 1.0 ? 1.0 : -1.0) * (p - c).normalized();
       EXPECT_GT(layeredGradient(fields, &rays, p).dot(away), 0.98) << p.transpose();
     }
+    // The fused query answers the same two values, with and without the exact scene.
+    for (const RayScene* scene :
+         {static_cast<const RayScene*>(&rays), static_cast<const RayScene*>(nullptr)}) {
+      const DistanceAndGradient both = layeredDistanceAndGradient(fields, scene, p);
+      EXPECT_EQ(both.distance, layeredDistance(fields, scene, p)) << p.transpose();
+      EXPECT_EQ(both.gradient, layeredGradient(fields, scene, p)) << p.transpose();
+    }
   }
   EXPECT_GT(far, 20);  // each level was exercised
   EXPECT_GT(exact, 20);

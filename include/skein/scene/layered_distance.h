@@ -29,4 +29,13 @@ double layeredDistance(const std::vector<const DistanceField*>& fields, const Ra
 Vec3 layeredGradient(const std::vector<const DistanceField*>& fields, const RayScene* exact,
                      const Vec3& p);
 
+// layeredDistance (without maxDistance) and layeredGradient at p, from one reading of the
+// fields and at most one exact query: the same two values as the two calls.
+struct DistanceAndGradient {
+  double distance = 0.0;
+  Vec3 gradient = Vec3::Zero();
+};
+DistanceAndGradient layeredDistanceAndGradient(const std::vector<const DistanceField*>& fields,
+                                               const RayScene* exact, const Vec3& p);
+
 }  // namespace skein::scene

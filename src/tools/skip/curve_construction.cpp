@@ -88,8 +88,8 @@ void forEachVertex(std::size_t m, const Body& body) {
                     });
 }
 
-// The distance at each vertex and (when `gradients` is given) its gradient: the scene's
-// gradient function, or forward differences of step h.
+// The distance at each vertex and (when `gradients` is given) its gradient: both from the
+// scene's function in one query, or the distance and forward differences of step h.
 void sampleDistance(const Polyline3& v, const scene::DistanceFunction& distance,
                     const GradientFunction& gradientFn, double h, std::vector<double>& values,
                     std::vector<Vec3>* gradients) {
@@ -98,13 +98,18 @@ void sampleDistance(const Polyline3& v, const scene::DistanceFunction& distance,
     gradients->resize(v.size());
   }
   forEachVertex(v.size(), [&](std::size_t i) {
+    if (gradients != nullptr && gradientFn) {
+      const scene::DistanceAndGradient both = gradientFn(v[i]);
+      values[i] = both.distance;
+      (*gradients)[i] = both.gradient;
+      return;
+    }
     const double d = distance(v[i]);
     values[i] = d;
     if (gradients != nullptr) {
-      (*gradients)[i] = gradientFn ? gradientFn(v[i])
-                                   : Vec3((distance(v[i] + Vec3(h, 0, 0)) - d) / h,
-                                          (distance(v[i] + Vec3(0, h, 0)) - d) / h,
-                                          (distance(v[i] + Vec3(0, 0, h)) - d) / h);
+      (*gradients)[i] =
+          Vec3((distance(v[i] + Vec3(h, 0, 0)) - d) / h, (distance(v[i] + Vec3(0, h, 0)) - d) / h,
+               (distance(v[i] + Vec3(0, 0, h)) - d) / h);
     }
   });
 }

@@ -43,6 +43,10 @@ Vec3 SkipScene::gradient(const Vec3& p) const {
   return scene::layeredGradient(fields, rays, p);
 }
 
+scene::DistanceAndGradient SkipScene::distanceAndGradient(const Vec3& p) const {
+  return scene::layeredDistanceAndGradient(fields, rays, p);
+}
+
 std::function<double(const Vec3&)> SkipScene::distanceFunction() const {
   return [this](const Vec3& p) { return distance(p); };
 }

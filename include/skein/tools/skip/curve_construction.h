@@ -6,6 +6,7 @@
 // Pure functions on plain data: 3D points, the pixels they were sketched at, heights, a camera
 // and a distance function.
 
+#include "skein/scene/layered_distance.h"
 #include "skein/scene/level_set_ray.h"
 #include "skein/types.h"
 #include "skein/view/camera.h"
@@ -16,9 +17,9 @@
 
 namespace skein::tools::skip {
 
-// The unit gradient of a distance function at a point (away from the geometry); zero when
-// undefined.
-using GradientFunction = std::function<Vec3(const Vec3&)>;
+// The distance function's value at a point and its unit gradient (away from the geometry; zero
+// where undefined), from one query: the pair the height term needs at each vertex.
+using GradientFunction = std::function<scene::DistanceAndGradient(const Vec3&)>;
 
 // How the smoothing integrates the paper's gradient descent on its energy.
 enum class SmoothingSolver {

@@ -4,6 +4,7 @@
 
 #include "skein/geometry/bounding_box.h"
 #include "skein/scene/distance_field.h"
+#include "skein/scene/layered_distance.h"
 #include "skein/scene/ray_scene.h"
 #include "skein/types.h"
 
@@ -40,6 +41,8 @@ struct SkipScene {
   double farReach() const;
   // The unit gradient of distance() at p (away from the nearest surface); zero when undefined.
   Vec3 gradient(const Vec3& p) const;
+  // distance(p) and gradient(p) from one query (scene::layeredDistanceAndGradient).
+  scene::DistanceAndGradient distanceAndGradient(const Vec3& p) const;
   // distance() as a scene::DistanceFunction (for scene::levelCrossings); borrows *this.
   std::function<double(const Vec3&)> distanceFunction() const;
 };
