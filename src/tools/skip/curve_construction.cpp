@@ -5,6 +5,7 @@
 #include "skein/geometry/banded_cholesky.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <string>
 
@@ -435,12 +436,12 @@ double solveCurve(ConstructedCurve& curve, const CurveConstructionInput& input,
       if (!closed && (i == 0 || i + 1 == m)) {
         continue;
       }
-      const std::size_t idx[3] = {prev(i), i, next(i)};
-      const double coef[3] = {1.0, -2.0, 1.0};
+      const std::array<std::size_t, 3> idx = {prev(i), i, next(i)};
+      constexpr std::array<double, 3> coef = {1.0, -2.0, 1.0};
       const Vec3 second = v[idx[0]] - 2.0 * v[i] + v[idx[2]];
-      for (int a = 0; a < 3; ++a) {
+      for (std::size_t a = 0; a < 3; ++a) {
         addGradient(idx[a], options.beta * coef[a] * second);
-        for (int b = 0; b < 3; ++b) {
+        for (std::size_t b = 0; b < 3; ++b) {
           // A multiple of the identity: its diagonal only.
           if (held[idx[a]] != 0 || held[idx[b]] != 0 || place[idx[a]] < place[idx[b]]) {
             continue;
