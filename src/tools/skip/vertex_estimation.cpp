@@ -75,7 +75,9 @@ std::pair<double, double> rayDistance(const geometry::Ray& ray, double tMax,
                                       double tolerance) {
   // Branch and bound on the 1-Lipschitz f(t) = distance(ray.at(t)): on [a, b] the minimum is at
   // least (f(a) + f(b) - (b - a)) / 2. Refine the interval of lowest bound until no interval can
-  // beat the best value by more than the tolerance (relative far from the geometry).
+  // beat the best value by more than the tolerance, or 2 % of it far from the geometry (an off
+  // sequence's height: 2 % of a curve's clearance is not visible, and it saves a fifth of the
+  // lookups).
   struct Interval {
     double a, b, fa, fb;
     double bound() const { return 0.5 * (fa + fb - (b - a)); }
@@ -105,7 +107,7 @@ std::pair<double, double> rayDistance(const geometry::Ray& ray, double tMax,
   }
   for (int iteration = 0; iteration < 4096 && !heap.empty(); ++iteration) {
     const Interval top = heap.top();
-    const double tol = std::max(tolerance, 5e-3 * best);
+    const double tol = std::max(tolerance, 2e-2 * best);
     if (top.bound() >= best - tol) {
       break;
     }
