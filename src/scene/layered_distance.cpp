@@ -82,13 +82,18 @@ Vec3 layeredGradient(const std::vector<const DistanceField*>& fields, const RayS
 }
 
 DistanceAndGradient layeredDistanceAndGradient(const std::vector<const DistanceField*>& fields,
-                                               const RayScene* exact, const Vec3& p) {
+                                               const RayScene* exact, const Vec3& p, double reach) {
   const Layered l = layered(fields, p);
   std::optional<ClosestPoint> closest;
   bool queried = false;
   const auto closestPoint = [&]() -> const std::optional<ClosestPoint>& {
     if (!queried && exact != nullptr) {
-      closest = exact->closestPoint(p);
+      if (reach < std::numeric_limits<double>::infinity()) {
+        closest = exact->closestPoint(p, reach);
+      }
+      if (!closest) {
+        closest = exact->closestPoint(p);
+      }
     }
     queried = true;
     return closest;

@@ -93,6 +93,12 @@ TEST(LayeredDistance, FineThenFarThenExactAgreeWithTwoSpheres) {
       const DistanceAndGradient both = layeredDistanceAndGradient(fields, scene, p);
       EXPECT_EQ(both.distance, layeredDistance(fields, scene, p)) << p.transpose();
       EXPECT_EQ(both.gradient, layeredGradient(fields, scene, p)) << p.transpose();
+      // A guessed reach (right, or far too small) changes nothing but the search.
+      for (const double reach : {1.5 * truth + 0.01, 1e-3}) {
+        const DistanceAndGradient guessed = layeredDistanceAndGradient(fields, scene, p, reach);
+        EXPECT_EQ(guessed.distance, both.distance) << p.transpose() << " " << reach;
+        EXPECT_EQ(guessed.gradient, both.gradient) << p.transpose() << " " << reach;
+      }
     }
   }
   EXPECT_GT(far, 20);  // each level was exercised

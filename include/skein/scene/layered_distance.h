@@ -30,12 +30,16 @@ Vec3 layeredGradient(const std::vector<const DistanceField*>& fields, const RayS
                      const Vec3& p);
 
 // layeredDistance (without maxDistance) and layeredGradient at p, from one reading of the
-// fields and at most one exact query: the same two values as the two calls.
+// fields and at most one exact query: the same two values as the two calls. `reach`, when
+// finite, is a guess of an upper bound of the distance (e.g. a nearby point's distance plus the
+// step from it): the exact query searches within it first, and unbounded only when it finds
+// nothing there (so a wrong guess costs time, never accuracy).
 struct DistanceAndGradient {
   double distance = 0.0;
   Vec3 gradient = Vec3::Zero();
 };
-DistanceAndGradient layeredDistanceAndGradient(const std::vector<const DistanceField*>& fields,
-                                               const RayScene* exact, const Vec3& p);
+DistanceAndGradient layeredDistanceAndGradient(
+    const std::vector<const DistanceField*>& fields, const RayScene* exact, const Vec3& p,
+    double reach = std::numeric_limits<double>::infinity());
 
 }  // namespace skein::scene

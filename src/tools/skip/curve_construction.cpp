@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include <tbb/blocked_range.h>
@@ -89,18 +90,22 @@ void forEachVertex(std::size_t m, const Body& body) {
                     });
 }
 
+constexpr double kUnbounded = std::numeric_limits<double>::infinity();
+
 // The distance at each vertex and (when `gradients` is given) its gradient: both from the
-// scene's function in one query, or the distance and forward differences of step h.
+// scene's function in one query (given `reach`, a likely upper bound of each vertex's
+// distance), or the distance and forward differences of step h.
 void sampleDistance(const Polyline3& v, const scene::DistanceFunction& distance,
                     const GradientFunction& gradientFn, double h, std::vector<double>& values,
-                    std::vector<Vec3>* gradients) {
+                    std::vector<Vec3>* gradients, const std::vector<double>* reach = nullptr) {
   values.resize(v.size());
   if (gradients != nullptr) {
     gradients->resize(v.size());
   }
   forEachVertex(v.size(), [&](std::size_t i) {
     if (gradients != nullptr && gradientFn) {
-      const scene::DistanceAndGradient both = gradientFn(v[i]);
+      const scene::DistanceAndGradient both =
+          gradientFn(v[i], reach != nullptr ? (*reach)[i] : kUnbounded);
       values[i] = both.distance;
       (*gradients)[i] = both.gradient;
       return;
@@ -384,6 +389,7 @@ double solveCurve(ConstructedCurve& curve, const CurveConstructionInput& input,
   curve.settled = false;
   std::vector<double> trialDist;
   std::vector<Vec3> trialGrad;
+  std::vector<double> reach;
   Polyline3 trial(m);
   while (curve.iterations < startIterations + iterations) {
     const Polyline3& v = curve.points;
@@ -498,7 +504,13 @@ double solveCurve(ConstructedCurve& curve, const CurveConstructionInput& input,
       break;
     }
     if (useHeight) {
-      sampleDistance(trial, distance, gradientFn, h, trialDist, &trialGrad);
+      // The distance is 1-Lipschitz: a vertex's new distance is at most its old one plus its
+      // move (the old one from the fields is off by a little: 1 % and a hair of slack).
+      reach.resize(m);
+      for (std::size_t i = 0; i < m; ++i) {
+        reach[i] = 1.01 * (dist[i] + (trial[i] - v[i]).norm()) + 1e-9;
+      }
+      sampleDistance(trial, distance, gradientFn, h, trialDist, &trialGrad, &reach);
     }
     const double trialEnergy = energyOf(trial, frame, trialDist, options, closed);
     const bool worse = !(trialEnergy <= energy);  // NaN (a failed distance) is worse too

@@ -43,8 +43,8 @@ Vec3 SkipScene::gradient(const Vec3& p) const {
   return scene::layeredGradient(fields, rays, p);
 }
 
-scene::DistanceAndGradient SkipScene::distanceAndGradient(const Vec3& p) const {
-  return scene::layeredDistanceAndGradient(fields, rays, p);
+scene::DistanceAndGradient SkipScene::distanceAndGradient(const Vec3& p, double reach) const {
+  return scene::layeredDistanceAndGradient(fields, rays, p, reach);
 }
 
 std::function<double(const Vec3&)> SkipScene::distanceFunction() const {

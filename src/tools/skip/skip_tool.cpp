@@ -475,10 +475,11 @@ SkipInference inferCurve(const SkipScene& scene, const view::Camera& camera,
   const scene::DistanceFunction distance =
       scene.workspace.empty() ? scene::DistanceFunction{} : scene.distanceFunction();
   // The scene's distance and gradient in one query a vertex (not four distance queries).
-  const GradientFunction gradient =
-      scene.workspace.empty()
-          ? GradientFunction{}
-          : GradientFunction([&scene](const Vec3& p) { return scene.distanceAndGradient(p); });
+  const GradientFunction gradient = scene.workspace.empty()
+                                        ? GradientFunction{}
+                                        : GradientFunction([&scene](const Vec3& p, double reach) {
+                                            return scene.distanceAndGradient(p, reach);
+                                          });
   out.curve = constructCurve(input, camera, distance, smoothingOptions(options, scene.unitScale()),
                              drawing, gradient);
   if (stages != nullptr) {

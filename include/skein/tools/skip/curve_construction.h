@@ -18,8 +18,10 @@
 namespace skein::tools::skip {
 
 // The distance function's value at a point and its unit gradient (away from the geometry; zero
-// where undefined), from one query: the pair the height term needs at each vertex.
-using GradientFunction = std::function<scene::DistanceAndGradient(const Vec3&)>;
+// where undefined), from one query: the pair the height term needs at each vertex. The second
+// argument is a likely upper bound of the distance (infinity when unknown) that an exact query
+// may search within first (scene::layeredDistanceAndGradient's `reach`).
+using GradientFunction = std::function<scene::DistanceAndGradient(const Vec3&, double)>;
 
 // How the smoothing integrates the paper's gradient descent on its energy.
 enum class SmoothingSolver {

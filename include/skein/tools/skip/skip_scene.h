@@ -9,6 +9,7 @@
 #include "skein/types.h"
 
 #include <functional>
+#include <limits>
 #include <vector>
 
 namespace skein::tools {
@@ -41,8 +42,10 @@ struct SkipScene {
   double farReach() const;
   // The unit gradient of distance() at p (away from the nearest surface); zero when undefined.
   Vec3 gradient(const Vec3& p) const;
-  // distance(p) and gradient(p) from one query (scene::layeredDistanceAndGradient).
-  scene::DistanceAndGradient distanceAndGradient(const Vec3& p) const;
+  // distance(p) and gradient(p) from one query (scene::layeredDistanceAndGradient, whose
+  // `reach` is a likely upper bound of the distance).
+  scene::DistanceAndGradient distanceAndGradient(
+      const Vec3& p, double reach = std::numeric_limits<double>::infinity()) const;
   // distance() as a scene::DistanceFunction (for scene::levelCrossings); borrows *this.
   std::function<double(const Vec3&)> distanceFunction() const;
 };
