@@ -104,8 +104,11 @@ void sampleDistance(const Polyline3& v, const scene::DistanceFunction& distance,
   }
   forEachVertex(v.size(), [&](std::size_t i) {
     if (gradients != nullptr && gradientFn) {
-      const scene::DistanceAndGradient both =
-          gradientFn(v[i], reach != nullptr ? (*reach)[i] : kUnbounded);
+      double bound = kUnbounded;
+      if (reach != nullptr) {
+        bound = (*reach)[i];
+      }
+      const scene::DistanceAndGradient both = gradientFn(v[i], bound);
       values[i] = both.distance;
       (*gradients)[i] = both.gradient;
       return;
