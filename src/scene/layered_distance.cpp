@@ -65,20 +65,8 @@ double layeredDistance(const std::vector<const DistanceField*>& fields, const Ra
 
 Vec3 layeredGradient(const std::vector<const DistanceField*>& fields, const RayScene* exact,
                      const Vec3& p) {
-  const Layered l = layered(fields, p);
-  if (l.field != nullptr && l.value <= l.lower) {
-    const Vec3 g = l.fine ? l.field->gradient(p) : l.field->farGradient(p);
-    const double n = g.norm();
-    if (n > 1e-12) {
-      return g / n;
-    }
-  }
-  if (exact != nullptr) {
-    if (const auto closest = exact->closestPoint(p); closest && closest->distance > 1e-12) {
-      return (p - closest->point) / closest->distance;
-    }
-  }
-  return Vec3::Zero();
+  // The fused query makes an exact query only where the gradient alone would need one.
+  return layeredDistanceAndGradient(fields, exact, p).gradient;
 }
 
 DistanceAndGradient layeredDistanceAndGradient(const std::vector<const DistanceField*>& fields,
