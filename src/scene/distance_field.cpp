@@ -11,6 +11,7 @@
 #include <atomic>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <mutex>
 #include <optional>
 #include <string>
@@ -111,6 +112,71 @@ double sampleGrid(const openvdb::FloatGrid::ConstUnsafeAccessor& accessor, doubl
   const double d = static_cast<float>(lerp(x0, x1, w.x()));
   // The background (outside the band) is the band width in single precision.
   return d >= static_cast<float>(band) * (1.0 - 1e-6) ? band : d;
+}
+
+// The central differences over one voxel of sampleGrid at p (what six calls of it at p +- voxel
+// along the axes give, up to rounding), from the 32 voxels those lookups read: the 2 x 2 x 2
+// cell of p and the four beyond each of its faces. All seven points share p's cell weights, so
+// each axis needs four bilinear slices across it. Read from one leaf's buffer when the stencil
+// fits in it (5 in 8 per axis), else through the accessor. Each lookup is capped at `cap` (as
+// farDistance caps the coarse level's).
+Vec3 gridGradient(const openvdb::FloatGrid::ConstUnsafeAccessor& accessor, double voxel,
+                  double band, double cap, const Vec3& p) {
+  const Vec3 index = p / voxel;
+  const Vec3 base = index.array().floor();
+  const Vec3 w = index - base;
+  const openvdb::Coord c(static_cast<openvdb::Int32>(base.x()),
+                         static_cast<openvdb::Int32>(base.y()),
+                         static_cast<openvdb::Int32>(base.z()));
+  using Leaf = openvdb::FloatTree::LeafNodeType;
+  constexpr openvdb::Int32 kMask = Leaf::DIM - 1;
+  constexpr auto kDim = static_cast<openvdb::Int32>(Leaf::DIM);
+  // The voxel at c + (dx, dy, dz), each offset in [-1, 2].
+  const Leaf* leaf = nullptr;
+  openvdb::Int32 origin = 0;  // the buffer offset of c in `leaf`
+  const auto inside = [&](openvdb::Int32 x) { return (x & kMask) >= 1 && (x & kMask) <= kDim - 3; };
+  if (inside(c.x()) && inside(c.y()) && inside(c.z())) {
+    leaf = accessor.probeConstLeaf(c);
+    if (leaf == nullptr) {
+      return Vec3::Zero();  // one tile or the background holds the whole stencil: constant
+    }
+    origin = static_cast<openvdb::Int32>(Leaf::coordToOffset(c));
+  }
+  const auto at = [&](openvdb::Int32 dx, openvdb::Int32 dy, openvdb::Int32 dz) -> double {
+    if (leaf != nullptr) {
+      return leaf->buffer().data()[origin + dx * kDim * kDim + dy * kDim + dz];
+    }
+    return accessor.getValue(c.offsetBy(dx, dy, dz));
+  };
+  const auto lerp = [](double a, double b, double t) { return a + t * (b - a); };
+  // A trilinear value as sampleGrid returns it (in single precision, the band beyond it), capped.
+  const auto clamp = [band, cap](double d) {
+    const auto f = static_cast<double>(static_cast<float>(d));
+    return std::min(f >= static_cast<float>(band) * (1.0 - 1e-6) ? band : f, cap);
+  };
+  // The central difference along axis `axis`: slices at -1, 0, 1, 2 across it, each the bilinear
+  // value of its 2 x 2 voxels at the other two axes' weights.
+  const auto along = [&](int axis) {
+    std::array<double, 4> slice{};
+    const int u = (axis + 1) % 3;
+    const int v = (axis + 2) % 3;
+    for (int k = 0; k < 4; ++k) {
+      std::array<double, 4> corner{};
+      for (int q = 0; q < 4; ++q) {
+        std::array<openvdb::Int32, 3> o{};
+        o[static_cast<std::size_t>(axis)] = k - 1;
+        o[static_cast<std::size_t>(u)] = (q >> 1) & 1;
+        o[static_cast<std::size_t>(v)] = q & 1;
+        corner[static_cast<std::size_t>(q)] = at(o[0], o[1], o[2]);
+      }
+      slice[static_cast<std::size_t>(k)] =
+          lerp(lerp(corner[0], corner[1], w[v]), lerp(corner[2], corner[3], w[v]), w[u]);
+    }
+    const double plus = clamp(lerp(slice[2], slice[3], w[axis]));
+    const double minus = clamp(lerp(slice[0], slice[1], w[axis]));
+    return (plus - minus) / (2.0 * voxel);
+  };
+  return {along(0), along(1), along(2)};
 }
 
 // The mesh with its vertices clustered on a grid of `cell` (each vertex moves to the mean of its
@@ -240,18 +306,8 @@ double DistanceField::distance(const Vec3& p) const {
 }
 
 Vec3 DistanceField::gradient(const Vec3& p) const {
-  const double h = impl_->voxel;
-  const openvdb::FloatGrid::ConstUnsafeAccessor& accessor =
-      threadAccessor(*impl_->grid, impl_->gridSerial);
-  Vec3 g;
-  for (int k = 0; k < 3; ++k) {
-    Vec3 e = Vec3::Zero();
-    e[k] = h;
-    g[k] = (sampleGrid(accessor, h, impl_->band, p + e) -
-            sampleGrid(accessor, h, impl_->band, p - e)) /
-           (2.0 * h);
-  }
-  return g;
+  return gridGradient(threadAccessor(*impl_->grid, impl_->gridSerial), impl_->voxel, impl_->band,
+                      std::numeric_limits<double>::infinity(), p);
 }
 
 double DistanceField::farDistance(const Vec3& p) const {
@@ -264,14 +320,11 @@ double DistanceField::farDistance(const Vec3& p) const {
 }
 
 Vec3 DistanceField::farGradient(const Vec3& p) const {
-  const double h = impl_->farVoxel;
-  Vec3 g;
-  for (int k = 0; k < 3; ++k) {
-    Vec3 e = Vec3::Zero();
-    e[k] = h;
-    g[k] = (farDistance(p + e) - farDistance(p - e)) / (2.0 * h);
+  if (!impl_->far) {
+    return gradient(p);  // farDistance is distance (and the coarse voxel the fine one)
   }
-  return g;
+  return gridGradient(threadAccessor(*impl_->far, impl_->gridSerial + 1), impl_->farVoxel,
+                      impl_->farBand + 2.0 * impl_->farVoxel, impl_->farBand, p);
 }
 
 double DistanceField::farVoxelSize() const {

@@ -37,6 +37,44 @@ TEST(DistanceField, ASpheresFieldIsTheDistanceToTheSphere) {
   EXPECT_GT(field.memoryBytes(), 0U);
 }
 
+TEST(DistanceField, GradientsAreCentralDifferencesOfTheLookupsOverOneVoxel) {
+  // The stencil gradient against its definition: six distance lookups at p +- one voxel. Points
+  // everywhere: inside and outside the sphere, at leaf borders (any cell), across the band's edge
+  // (clamped values), and beyond it (a zero gradient); both levels.
+  const mesh::TriangleMesh sphere = mesh::sphere({1.0, Vec3::Zero(), 48});
+  const DistanceField field(
+      sphere, {.voxelSize = 0.05, .bandWidth = 0.3, .farVoxelSize = 0.2, .farBandWidth = 1.2});
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> coordinate(-1.6, 1.6);
+  int nonZero = 0;
+  int farNonZero = 0;
+  for (int i = 0; i < 4000; ++i) {
+    const Vec3 p(coordinate(rng), coordinate(rng), coordinate(rng));
+    const double h = field.voxelSize();
+    Vec3 expected;
+    for (int k = 0; k < 3; ++k) {
+      Vec3 e = Vec3::Zero();
+      e[k] = h;
+      expected[k] = (field.distance(p + e) - field.distance(p - e)) / (2.0 * h);
+    }
+    const Vec3 g = field.gradient(p);
+    EXPECT_LT((g - expected).norm(), 1e-4) << p.transpose();
+    nonZero += g.norm() > 0.5 ? 1 : 0;
+    const double H = field.farVoxelSize();
+    for (int k = 0; k < 3; ++k) {
+      Vec3 e = Vec3::Zero();
+      e[k] = H;
+      expected[k] = (field.farDistance(p + e) - field.farDistance(p - e)) / (2.0 * H);
+    }
+    const Vec3 farG = field.farGradient(p);
+    EXPECT_LT((farG - expected).norm(), 1e-4) << p.transpose();
+    farNonZero += farG.norm() > 0.5 ? 1 : 0;
+  }
+  EXPECT_GT(nonZero, 600);  // the test met the band (not only constant background)
+  EXPECT_GT(farNonZero, 3000);
+  EXPECT_EQ(field.gradient({0, 0, 3}), Vec3::Zero());
+}
+
 TEST(DistanceField, DefaultsFollowTheMeshSize) {
   const mesh::TriangleMesh box = mesh::box({Vec3(2, 2, 2), Vec3::Zero(), 1});
   const DistanceField field(box);
