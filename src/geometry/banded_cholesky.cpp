@@ -26,23 +26,28 @@ double BandedCholesky::at(std::size_t row, std::size_t col) const {
 }
 
 bool BandedCholesky::factorize() {
-  for (std::size_t i = 0; i < n_; ++i) {
-    const std::size_t first = i > b_ ? i - b_ : 0;
-    for (std::size_t j = first; j <= i; ++j) {
-      // L(i, j) = (A(i, j) - sum_k L(i, k) L(j, k)) / L(j, j), k over both rows' bands.
-      const std::size_t from = std::max(first, j > b_ ? j - b_ : 0);
-      double sum = lower(i, j);
-      for (std::size_t k = from; k < j; ++k) {
-        sum -= lower(i, k) * lower(j, k);
-      }
-      if (j == i) {
-        if (!(sum > 0.0) || !std::isfinite(sum)) {
-          return false;
-        }
-        lower(i, i) = std::sqrt(sum);
-        inverseDiag_[i] = 1.0 / lower(i, i);
-      } else {
-        lower(i, j) = sum * inverseDiag_[j];
+  // Right-looking: column j of L, then its outer product off the band below it. Each entry
+  // receives the same subtractions, in the same order (k ascending), as the dot-product form
+  // L(i, j) = (A(i, j) - sum_k L(i, k) L(j, k)) / L(j, j), but the updates of one column are
+  // independent of each other, so they pipeline instead of waiting on one running sum.
+  for (std::size_t j = 0; j < n_; ++j) {
+    const double pivot = lower(j, j);
+    if (!(pivot > 0.0) || !std::isfinite(pivot)) {
+      return false;
+    }
+    const double diagonal = std::sqrt(pivot);
+    lower(j, j) = diagonal;
+    const double inverse = 1.0 / diagonal;
+    inverseDiag_[j] = inverse;
+    const std::size_t last = std::min(n_ - 1, j + b_);
+    for (std::size_t i = j + 1; i <= last; ++i) {
+      lower(i, j) *= inverse;
+    }
+    for (std::size_t i = j + 1; i <= last; ++i) {
+      const double lij = lower(i, j);
+      double* row = &lower(i, j);  // row i from column j on: row[k - j] is L(i, k)
+      for (std::size_t k = j + 1; k <= i; ++k) {
+        row[k - j] -= lij * lower(k, j);
       }
     }
   }
