@@ -94,6 +94,9 @@ DistanceAndGradient layeredDistanceAndGradient(const std::vector<const DistanceF
     const double lower = std::min(l.value, l.lower);
     const auto& hit = closestPoint();
     out.distance = hit ? hit->distance : lower;
+    if (hit) {
+      out.closest = hit->point;
+    }
   }
   // The gradient, as layeredGradient.
   if (l.field != nullptr && l.value <= l.lower) {

@@ -93,6 +93,17 @@ TEST(LayeredDistance, FineThenFarThenExactAgreeWithTwoSpheres) {
       const DistanceAndGradient both = layeredDistanceAndGradient(fields, scene, p);
       EXPECT_EQ(both.distance, layeredDistance(fields, scene, p)) << p.transpose();
       EXPECT_EQ(both.gradient, layeredGradient(fields, scene, p)) << p.transpose();
+      // An exact query's closest point comes along: on a sphere, at p - distance * gradient.
+      EXPECT_EQ(both.closest.has_value(), scene != nullptr && truth >= 1.0) << p.transpose();
+      if (both.closest) {
+        const double onSphere = std::min(sphereDistance(*both.closest, c0, 1.0),
+                                         sphereDistance(*both.closest, c1, 1.0));
+        EXPECT_LT(onSphere, 1e-3) << p.transpose();
+        EXPECT_LT((p - both.distance * both.gradient - *both.closest).norm(), 1e-9);
+        // The distance from a nearby point to it bounds that point's distance (the reach guess).
+        const Vec3 q = p + Vec3(0.05, -0.03, 0.02);
+        EXPECT_GE((q - *both.closest).norm(), layeredDistance(fields, scene, q) - 1e-9);
+      }
       // A guessed reach (right, or far too small) changes nothing but the search.
       for (const double reach : {1.5 * truth + 0.01, 1e-3}) {
         const DistanceAndGradient guessed = layeredDistanceAndGradient(fields, scene, p, reach);

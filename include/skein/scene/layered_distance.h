@@ -9,6 +9,7 @@
 #include "skein/types.h"
 
 #include <limits>
+#include <optional>
 #include <vector>
 
 namespace skein::scene {
@@ -33,10 +34,12 @@ Vec3 layeredGradient(const std::vector<const DistanceField*>& fields, const RayS
 // fields and at most one exact query: the same two values as the two calls. `reach`, when
 // finite, is a guess of an upper bound of the distance (e.g. a nearby point's distance plus the
 // step from it): the exact query searches within it first, and unbounded only when it finds
-// nothing there (so a wrong guess costs time, never accuracy).
+// nothing there (so a wrong guess costs time, never accuracy). The distance from a point near p
+// to `closest`, when there is one, is such a guess for it.
 struct DistanceAndGradient {
   double distance = 0.0;
   Vec3 gradient = Vec3::Zero();
+  std::optional<Vec3> closest;  // the exact closest point, when the distance is an exact query's
 };
 DistanceAndGradient layeredDistanceAndGradient(
     const std::vector<const DistanceField*>& fields, const RayScene* exact, const Vec3& p,

@@ -8,6 +8,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <string>
 
 #include <tbb/blocked_range.h>
@@ -94,13 +95,18 @@ constexpr double kUnbounded = std::numeric_limits<double>::infinity();
 
 // The distance at each vertex and (when `gradients` is given) its gradient: both from the
 // scene's function in one query (given `reach`, a likely upper bound of each vertex's
-// distance), or the distance and forward differences of step h.
+// distance), or the distance and forward differences of step h. `closest`, when given, gets each
+// vertex's exact closest point where the query made one.
 void sampleDistance(const Polyline3& v, const scene::DistanceFunction& distance,
                     const GradientFunction& gradientFn, double h, std::vector<double>& values,
-                    std::vector<Vec3>* gradients, const std::vector<double>* reach = nullptr) {
+                    std::vector<Vec3>* gradients, const std::vector<double>* reach = nullptr,
+                    std::vector<std::optional<Vec3>>* closest = nullptr) {
   values.resize(v.size());
   if (gradients != nullptr) {
     gradients->resize(v.size());
+  }
+  if (closest != nullptr) {
+    closest->assign(v.size(), std::nullopt);
   }
   forEachVertex(v.size(), [&](std::size_t i) {
     if (gradients != nullptr && gradientFn) {
@@ -111,6 +117,9 @@ void sampleDistance(const Polyline3& v, const scene::DistanceFunction& distance,
       const scene::DistanceAndGradient both = gradientFn(v[i], bound);
       values[i] = both.distance;
       (*gradients)[i] = both.gradient;
+      if (closest != nullptr) {
+        (*closest)[i] = both.closest;
+      }
       return;
     }
     const double d = distance(v[i]);
@@ -364,8 +373,9 @@ double solveCurve(ConstructedCurve& curve, const CurveConstructionInput& input,
 
   std::vector<double> dist;
   std::vector<Vec3> grad;
+  std::vector<std::optional<Vec3>> closest;  // each vertex's exact closest point, if queried
   if (useHeight) {
-    sampleDistance(curve.points, distance, gradientFn, h, dist, &grad);
+    sampleDistance(curve.points, distance, gradientFn, h, dist, &grad, nullptr, &closest);
   }
   double energy = energyOf(curve.points, frame, dist, options, closed);
 
@@ -392,6 +402,7 @@ double solveCurve(ConstructedCurve& curve, const CurveConstructionInput& input,
   curve.settled = false;
   std::vector<double> trialDist;
   std::vector<Vec3> trialGrad;
+  std::vector<std::optional<Vec3>> trialClosest;
   std::vector<double> reach;
   Polyline3 trial(m);
   while (curve.iterations < startIterations + iterations) {
@@ -507,13 +518,16 @@ double solveCurve(ConstructedCurve& curve, const CurveConstructionInput& input,
       break;
     }
     if (useHeight) {
-      // The distance is 1-Lipschitz: a vertex's new distance is at most its old one plus its
-      // move (the old one from the fields is off by a little: 1 % and a hair of slack).
+      // A vertex's new distance is at most its distance to its old closest point, when that was
+      // queried (an exact bound, but for rounding); else at most its old distance plus its move
+      // (1-Lipschitz; the old one from the fields is off by a little: 1 % and a hair of slack).
+      // The tighter the bound, the fewer triangles the exact query visits.
       reach.resize(m);
       for (std::size_t i = 0; i < m; ++i) {
-        reach[i] = 1.01 * (dist[i] + (trial[i] - v[i]).norm()) + 1e-9;
+        reach[i] = closest[i] ? (trial[i] - *closest[i]).norm() * (1.0 + 1e-9) + 1e-12
+                              : 1.01 * (dist[i] + (trial[i] - v[i]).norm()) + 1e-9;
       }
-      sampleDistance(trial, distance, gradientFn, h, trialDist, &trialGrad, &reach);
+      sampleDistance(trial, distance, gradientFn, h, trialDist, &trialGrad, &reach, &trialClosest);
     }
     const double trialEnergy = energyOf(trial, frame, trialDist, options, closed);
     const bool worse = !(trialEnergy <= energy);  // NaN (a failed distance) is worse too
@@ -532,6 +546,7 @@ double solveCurve(ConstructedCurve& curve, const CurveConstructionInput& input,
     curve.points.swap(trial);
     dist.swap(trialDist);
     grad.swap(trialGrad);
+    closest.swap(trialClosest);
     energy = trialEnergy;
     retries = 0;
     lastMove = move;
