@@ -10,7 +10,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <queue>
 #include <string>
 #include <tuple>
 #include <utility>
@@ -27,6 +26,41 @@ double farT(const SkipScene& scene, const geometry::Ray& ray) {
     return 0.0;
   }
   return (scene.workspace.center() - ray.origin).norm() + scene.workspace.diagonal();
+}
+
+// The part of [0, tFar] of the ray within `grow` of the box (of every object): where its points'
+// distances can be below `grow` (an upper bound of the ray's minimum distance). The box grown by
+// grow and a margin for the fields' error (5 % of grow, and 2 % of the box's diagonal, over two
+// voxels of any object's field at the default resolution), by slabs; all of [0, tFar] when that
+// part is empty.
+std::pair<double, double> rayNear(const geometry::BoundingBox& box, const geometry::Ray& ray,
+                                  double grow, double tFar) {
+  const double margin = 0.05 * grow + 0.02 * box.diagonal();
+  const Vec3 lo = box.min - Vec3::Constant(grow + margin);
+  const Vec3 hi = box.max + Vec3::Constant(grow + margin);
+  double t0 = 0.0;
+  double t1 = tFar;
+  for (int k = 0; k < 3; ++k) {
+    const double o = ray.origin[k];
+    const double d = ray.direction[k];
+    if (std::abs(d) < 1e-300) {
+      if (o < lo[k] || o > hi[k]) {
+        return {0.0, tFar};
+      }
+      continue;
+    }
+    double a = (lo[k] - o) / d;
+    double b = (hi[k] - o) / d;
+    if (a > b) {
+      std::swap(a, b);
+    }
+    t0 = std::max(t0, a);
+    t1 = std::min(t1, b);
+  }
+  if (!std::isfinite(grow) || !(t0 <= t1)) {
+    return {0.0, tFar};
+  }
+  return {t0, t1};
 }
 
 // Heights below this use the exact hits instead of the isosurface march (the unsigned field is
@@ -70,7 +104,7 @@ std::vector<Vec2> resampleStroke(const std::vector<Vec2>& pixels, double spacing
   return out;
 }
 
-std::pair<double, double> rayDistance(const geometry::Ray& ray, double tMax,
+std::pair<double, double> rayDistance(const geometry::Ray& ray, double tMin, double tMax,
                                       const std::function<double(const Vec3&)>& distance,
                                       double tolerance) {
   // Branch and bound on the 1-Lipschitz f(t) = distance(ray.at(t)): on [a, b] the minimum is at
@@ -79,47 +113,56 @@ std::pair<double, double> rayDistance(const geometry::Ray& ray, double tMax,
   // sequence's height: 2 % of a curve's clearance is not visible, and it saves a fifth of the
   // lookups).
   struct Interval {
-    double a, b, fa, fb;
-    double bound() const { return 0.5 * (fa + fb - (b - a)); }
-    bool operator<(const Interval& o) const { return bound() > o.bound(); }  // min-heap
+    double a, b, fa, fb, bound;  // bound: at least the minimum over [a, b]
   };
+  const auto make = [](double a, double b, double fa, double fb) {
+    return Interval{a, b, fa, fb, 0.5 * (fa + fb - (b - a))};
+  };
+  const auto lowest = [](const Interval& x, const Interval& y) { return x.bound > y.bound; };
   auto f = [&](double t) { return distance(ray.at(t)); };
-  tMax = std::max(tMax, 0.0);
-  double best = f(0.0);
-  double bestT = 0.0;
-  if (tMax == 0.0) {
+  tMin = std::max(tMin, 0.0);
+  tMax = std::max(tMax, tMin);
+  double best = f(tMin);
+  double bestT = tMin;
+  if (tMax == tMin) {
     return {best, bestT};
   }
-  std::priority_queue<Interval> heap;
+  // A min-heap by bound, on this thread's scratch vector (no allocation a ray once it has grown).
+  thread_local std::vector<Interval> heap;
+  heap.clear();
   constexpr int kInitial = 16;
-  double prevT = 0.0;
+  double prevT = tMin;
   double prevF = best;
   for (int k = 1; k <= kInitial; ++k) {
-    const double t = tMax * k / kInitial;
+    const double t = tMin + (tMax - tMin) * k / kInitial;
     const double ft = f(t);
     if (ft < best) {
       best = ft;
       bestT = t;
     }
-    heap.push({prevT, t, prevF, ft});
+    heap.push_back(make(prevT, t, prevF, ft));
     prevT = t;
     prevF = ft;
   }
+  std::make_heap(heap.begin(), heap.end(), lowest);
   for (int iteration = 0; iteration < 4096 && !heap.empty(); ++iteration) {
-    const Interval top = heap.top();
+    const Interval top = heap.front();
     const double tol = std::max(tolerance, 2e-2 * best);
-    if (top.bound() >= best - tol) {
+    if (top.bound >= best - tol) {
       break;
     }
-    heap.pop();
+    std::pop_heap(heap.begin(), heap.end(), lowest);
+    heap.pop_back();
     const double mid = 0.5 * (top.a + top.b);
     const double fm = f(mid);
     if (fm < best) {
       best = fm;
       bestT = mid;
     }
-    heap.push({top.a, mid, top.fa, fm});
-    heap.push({mid, top.b, fm, top.fb});
+    heap.push_back(make(top.a, mid, top.fa, fm));
+    std::push_heap(heap.begin(), heap.end(), lowest);
+    heap.push_back(make(mid, top.b, fm, top.fb));
+    std::push_heap(heap.begin(), heap.end(), lowest);
   }
   return {best, bestT};
 }
@@ -151,12 +194,23 @@ RaySample castRay(const SkipScene& scene, const view::Camera& camera, const Vec2
     // bound of an interval stays a bound, and values at least the reach never win); exactly
     // only when the ray stays beyond the reach.
     const double reach = scene.farReach();
+    const double tFar = farT(scene, s.ray);
     const auto bounded = [&scene](const Vec3& p) { return scene.distance(p, 0.0); };
-    auto [d, t] = reach > 0.0 ? rayDistance(s.ray, farT(scene, s.ray), bounded, tolerance)
-                              : std::pair<double, double>(kMax, 0.0);
-    if (!(d < reach)) {
-      std::tie(d, t) = rayDistance(s.ray, farT(scene, s.ray), distance, tolerance);
+    // Where the ray comes nearest the workspace's centre: its value there bounds the minimum.
+    const double tCentre =
+        std::clamp((scene.workspace.center() - s.ray.origin).dot(s.ray.direction), 0.0, tFar);
+    std::pair<double, double> found(kMax, 0.0);
+    if (reach > 0.0) {
+      // A bounded value below the reach is exact; else the minimum, if below the reach, is too.
+      const double bound = std::min(bounded(s.ray.at(tCentre)), reach);
+      const auto [t0, t1] = rayNear(scene.workspace, s.ray, bound, tFar);
+      found = rayDistance(s.ray, t0, t1, bounded, tolerance);
     }
+    if (!(found.first < reach)) {
+      const auto [t0, t1] = rayNear(scene.workspace, s.ray, distance(s.ray.at(tCentre)), tFar);
+      found = rayDistance(s.ray, t0, t1, distance, tolerance);
+    }
+    auto [d, t] = found;
     s.rayDistance = d;
     s.closestT = t;
   }

@@ -86,6 +86,47 @@ TEST(SkipVertexEstimation, OffHeightIsTheLargestRayDistance) {
   }
 }
 
+TEST(SkipVertexEstimation, RayDistancesOverTheWholeViewMatchTheLinesDistances) {
+  // Ground truth: two balls far apart in a wide view; each ray's distance is its line's distance
+  // to the nearer centre minus that radius (both balls lie ahead of the camera). Rays through
+  // every part of the image: past the workspace's corners (where the nearest point of a ray
+  // lies outside the box), between the balls, and far beyond both far bands (exact queries).
+  const std::vector<Ball> balls = {Ball{{-3.0, 0.0, 0.0}, 0.5}, Ball{{3.0, 1.0, -2.0}, 0.8}};
+  const TestScene scene(balls);
+  const view::Camera cam =
+      view::Camera::lookAt({0.0, 0.0, 12.0}, Vec3::Zero(), Vec3::UnitY(), 70.0, 800, 800);
+  std::vector<Vec2> pixels;
+  for (double y = 10.0; y < 800.0; y += 40.0) {
+    for (double x = 10.0; x < 800.0; x += 40.0) {
+      pixels.emplace_back(x, y);
+    }
+  }
+  const std::vector<RaySample> samples = castRays(scene.view(), cam, pixels, SkipOptions{});
+  ASSERT_EQ(samples.size(), pixels.size());
+  int missed = 0;
+  double largest = 0.0;
+  for (const RaySample& s : samples) {
+    if (!s.hitT.empty()) {
+      continue;
+    }
+    ++missed;
+    double d = std::numeric_limits<double>::max();
+    for (const Ball& b : balls) {
+      d = std::min(d, test::lineDistance(s.ray, b.center) - b.radius);
+    }
+    largest = std::max(largest, d);
+    // The search's tolerance (2 % of the value, 10^-3 of the workspace) and the fields' error.
+    EXPECT_NEAR(s.rayDistance, d, 0.01 + 0.025 * d) << s.pixel.transpose();
+    double atClosest = std::numeric_limits<double>::max();  // the distance where it was found
+    for (const Ball& b : balls) {
+      atClosest = std::min(atClosest, (s.ray.at(s.closestT) - b.center).norm() - b.radius);
+    }
+    EXPECT_NEAR(atClosest, s.rayDistance, 0.01 + 0.025 * d);
+  }
+  EXPECT_GT(missed, 300);
+  EXPECT_GT(largest, 3.0);  // far beyond the far bands (half a ball's box diagonal)
+}
+
 TEST(SkipVertexEstimation, CandidatesLieOnTheOffsetSphere) {
   const TestScene scene(std::vector<Ball>{Ball{}});
   const view::Camera cam = test::orthoCamera();

@@ -77,9 +77,9 @@ std::vector<Vec2> resampleStroke(const std::vector<Vec2>& pixels, double spacing
 std::vector<RaySample> castRays(const SkipScene& scene, const view::Camera& camera,
                                 const std::vector<Vec2>& pixels, const SkipOptions& options);
 
-// The min over t in [0, tMax] of distance(ray.at(t)) to within `tolerance` (world units), and its
-// t. distance must be 1-Lipschitz.
-std::pair<double, double> rayDistance(const geometry::Ray& ray, double tMax,
+// The min over t in [tMin, tMax] of distance(ray.at(t)) to within `tolerance` (world units), and
+// its t. distance must be 1-Lipschitz.
+std::pair<double, double> rayDistance(const geometry::Ray& ray, double tMin, double tMax,
                                       const std::function<double(const Vec3&)>& distance,
                                       double tolerance);
 
