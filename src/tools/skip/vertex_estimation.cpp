@@ -326,8 +326,12 @@ std::vector<CandidateVertex> candidatesOf(const SkipScene& scene, const RaySampl
     if (from < tMax) {
       outside.emplace_back(from, tMax);
     }
+    // Crossings of the level lie within h of the workspace: march only that part of the ray.
+    const auto [near0, near1] = rayNear(scene.workspace, sample.ray, h, tMax);
     std::vector<scene::LevelCrossing> crossings;
-    for (const auto& [a, b] : outside) {
+    for (auto [a, b] : outside) {
+      a = std::max(a, near0);
+      b = std::min(b, near1);
       if (b <= a) {
         continue;
       }
