@@ -21,6 +21,7 @@
 #include <imgui_impl_glfw.h>
 #include <imgui_impl_opengl3.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdlib>
 #include <deque>
@@ -508,16 +509,33 @@ void drawSkipPanel(InputController& input, double clockMs) {
     ImGui::TextUnformatted(item.label.c_str());
     ImGui::PopID();
   }
-  static std::array<char, 32> curve{};
+  // The curve to turn into a tube: picked from the document's curves, the newest until another
+  // is picked (or when the picked one is gone).
+  const std::vector<InputController::CurveItem> curves = input.curves();
+  static document::Id picked;
+  const auto isPicked = [&](const InputController::CurveItem& c) { return c.id == picked; };
+  if (!curves.empty() && std::none_of(curves.begin(), curves.end(), isPicked)) {
+    picked = curves.back().id;
+  }
+  const auto current = std::find_if(curves.begin(), curves.end(), isPicked);
+  ImGui::SetNextItemWidth(120);
+  if (ImGui::BeginCombo("curve",
+                        current == curves.end() ? "(no curves)" : current->label.c_str())) {
+    for (const InputController::CurveItem& c : curves) {
+      if (ImGui::Selectable(c.label.c_str(), c.id == picked)) {
+        picked = c.id;
+      }
+    }
+    ImGui::EndCombo();
+  }
   static float radius = 0.0F;
-  ImGui::SetNextItemWidth(60);
-  ImGui::InputText("curve", curve.data(), curve.size());
-  ImGui::SameLine();
   ImGui::SetNextItemWidth(80);
   ImGui::InputFloat("radius (0: auto)", &radius, 0.0F, 0.0F, "%.3f");
-  if (ImGui::Button("Tube from curve") && curve[0] != 0) {
-    input.tubeFromCurve(curve.data(), radius, clockMs);
+  ImGui::BeginDisabled(current == curves.end());
+  if (ImGui::Button("Tube from curve") && current != curves.end()) {
+    input.tubeFromCurve(current->id, radius, clockMs);
   }
+  ImGui::EndDisabled();
 }
 
 void drawPanel(DocumentController& doc, InputController& input, std::array<char, 512>& saveAs,

@@ -468,6 +468,16 @@ std::vector<InputController::ScaffoldItem> InputController::scaffolds() const {
   return out;
 }
 
+std::vector<InputController::CurveItem> InputController::curves() const {
+  std::vector<CurveItem> out;
+  for (const document::Layer& layer : document_.session().document().layers) {
+    for (const document::Curve& c : layer.curves) {
+      out.push_back({c.id, c.id + "  " + c.tool});
+    }
+  }
+  return out;
+}
+
 bool InputController::removeScaffold(const document::Id& id, double inputMs) {
   return document_.submit(
       session::CommandEvent{"remove_transient", {{"id", id}}, document_.sessionTime(inputMs)});

@@ -133,6 +133,13 @@ class InputController {
   // The panel's remove button: submits remove_transient {"id": id} at `inputMs` (app clock, ms).
   // False when the session refused it (the status line says why).
   bool removeScaffold(const document::Id& id, double inputMs);
+  // The document's curves for the panel's "Tube from curve" list, as "c4  skip" (id, then the
+  // tool that made it), in layer then curve order (the newest last).
+  struct CurveItem {
+    document::Id id;
+    std::string label;
+  };
+  std::vector<CurveItem> curves() const;
   // The panel's "Tube from curve": submits curve_to_geometry {"curve": curve, "radius": radius}
   // (radius <= 0 leaves it out: 1 % of the scene's size). False when refused.
   bool tubeFromCurve(const document::Id& curve, double radius, double inputMs);

@@ -278,6 +278,11 @@ TEST_F(SkipAppLogic, ThePanelListsScaffoldsRemovesThemAndMakesATubeFromACurve) {
   input_->handle(event(InputEvent::Kind::MouseUp, pixels.back()));
   ASSERT_EQ(session().document().curveCount(), 1U);
   const document::Curve curve = lastCurve(session());
+  // The panel's list of curves to pick from: this one, named with its tool.
+  const std::vector<InputController::CurveItem> curves = input_->curves();
+  ASSERT_EQ(curves.size(), 1U);
+  EXPECT_EQ(curves[0].id, curve.id);
+  EXPECT_EQ(curves[0].label, curve.id + "  skip");
 
   const double radius = 0.05;
   ASSERT_TRUE(input_->tubeFromCurve(curve.id, radius, clock_ += 8.0)) << doc_->status();
