@@ -1,6 +1,7 @@
 #include "skein/view/epipolar_geometry.h"
 
 #include "skein/error.h"
+#include "skein/geometry/slab_clip.h"
 
 #include <algorithm>
 #include <cmath>
@@ -88,32 +89,15 @@ ImageLine imageOfLine(const Camera& camera, const geometry::Ray& ray) {
 }
 
 std::optional<std::array<Vec2, 2>> clipToViewport(const ImageLine& line, int width, int height) {
-  double t0 = -std::numeric_limits<double>::infinity();
-  double t1 = std::numeric_limits<double>::infinity();
-  const std::array<double, 2> lo{0.0, 0.0};
-  const std::array<double, 2> hi{static_cast<double>(width), static_cast<double>(height)};
-  for (int k = 0; k < 2; ++k) {
-    const double p = line.point[k];
-    const double d = line.direction[k];
-    const auto kk = static_cast<std::size_t>(k);
-    if (std::abs(d) < 1e-15) {
-      if (p < lo[kk] || p > hi[kk]) {
-        return std::nullopt;
-      }
-      continue;
-    }
-    double a = (lo[kk] - p) / d;
-    double b = (hi[kk] - p) / d;
-    if (a > b) {
-      std::swap(a, b);
-    }
-    t0 = std::max(t0, a);
-    t1 = std::min(t1, b);
-  }
-  if (!(t0 <= t1)) {
+  const auto inside = geometry::clipLineToBox<2>(
+      line.point, line.direction, Vec2::Zero(),
+      Vec2(static_cast<double>(width), static_cast<double>(height)),
+      -std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity());
+  if (!inside) {
     return std::nullopt;
   }
-  return std::array<Vec2, 2>{line.point + t0 * line.direction, line.point + t1 * line.direction};
+  return std::array<Vec2, 2>{line.point + inside->first * line.direction,
+                             line.point + inside->second * line.direction};
 }
 
 }  // namespace skein::view

@@ -2,6 +2,7 @@
 
 #include "skein/error.h"
 #include "skein/geometry/arc_length.h"
+#include "skein/geometry/slab_clip.h"
 #include "skein/scene/level_set_ray.h"
 
 #include <tbb/blocked_range.h>
@@ -38,29 +39,10 @@ std::pair<double, double> rayNear(const geometry::BoundingBox& box, const geomet
   const double margin = 0.05 * grow + 0.02 * box.diagonal();
   const Vec3 lo = box.min - Vec3::Constant(grow + margin);
   const Vec3 hi = box.max + Vec3::Constant(grow + margin);
-  double t0 = 0.0;
-  double t1 = tFar;
-  for (int k = 0; k < 3; ++k) {
-    const double o = ray.origin[k];
-    const double d = ray.direction[k];
-    if (std::abs(d) < 1e-300) {
-      if (o < lo[k] || o > hi[k]) {
-        return {0.0, tFar};
-      }
-      continue;
-    }
-    double a = (lo[k] - o) / d;
-    double b = (hi[k] - o) / d;
-    if (a > b) {
-      std::swap(a, b);
-    }
-    t0 = std::max(t0, a);
-    t1 = std::min(t1, b);
-  }
-  if (!std::isfinite(grow) || !(t0 <= t1)) {
-    return {0.0, tFar};
-  }
-  return {t0, t1};
+  const auto near = std::isfinite(grow)
+                        ? geometry::clipLineToBox<3>(ray.origin, ray.direction, lo, hi, 0.0, tFar)
+                        : std::nullopt;
+  return near.value_or(std::pair<double, double>(0.0, tFar));
 }
 
 // Heights below this use the exact hits instead of the isosurface march (the unsigned field is
