@@ -73,6 +73,21 @@ const openvdb::FloatGrid::ConstUnsafeAccessor& threadAccessor(const openvdb::Flo
   return *slot.accessor;
 }
 
+// The voxel cell of a world point on voxels of `voxel` (index space is p / voxel): its lowest
+// corner, and the point's weights in it, each in [0, 1).
+struct Cell {
+  openvdb::Coord corner;
+  Vec3 weight;
+};
+Cell cellOf(const Vec3& p, double voxel) {
+  const Vec3 index = p / voxel;
+  const Vec3 base = index.array().floor();
+  return {
+      openvdb::Coord(static_cast<openvdb::Int32>(base.x()), static_cast<openvdb::Int32>(base.y()),
+                     static_cast<openvdb::Int32>(base.z())),
+      index - base};
+}
+
 // The trilinear value of `grid` at world point p, `band` where it is at the background (beyond
 // the band). The grid's transform is a uniform scale by `voxel` (buildGrid's), so index space is
 // p / voxel. A 2 x 2 x 2 stencil inside one leaf (7 in 8 per axis) is read from the leaf's
@@ -80,12 +95,9 @@ const openvdb::FloatGrid::ConstUnsafeAccessor& threadAccessor(const openvdb::Flo
 // An unsafe (unregistered) accessor: the grid is never modified after the build.
 double sampleGrid(const openvdb::FloatGrid::ConstUnsafeAccessor& accessor, double voxel,
                   double band, const Vec3& p) {
-  const Vec3 index = p / voxel;
-  const Vec3 base = index.array().floor();
-  const Vec3 w = index - base;
-  const openvdb::Coord c(static_cast<openvdb::Int32>(base.x()),
-                         static_cast<openvdb::Int32>(base.y()),
-                         static_cast<openvdb::Int32>(base.z()));
+  const Cell cell = cellOf(p, voxel);
+  const openvdb::Coord c = cell.corner;
+  const Vec3 w = cell.weight;
   std::array<float, 8> v{};  // corner (dx, dy, dz) at 4 dx + 2 dy + dz
   constexpr openvdb::Int32 kLast = openvdb::FloatTree::LeafNodeType::DIM - 1;
   if ((c.x() & kLast) != kLast && (c.y() & kLast) != kLast && (c.z() & kLast) != kLast) {
@@ -122,12 +134,9 @@ double sampleGrid(const openvdb::FloatGrid::ConstUnsafeAccessor& accessor, doubl
 // farDistance caps the coarse level's).
 Vec3 gridGradient(const openvdb::FloatGrid::ConstUnsafeAccessor& accessor, double voxel,
                   double band, double cap, const Vec3& p) {
-  const Vec3 index = p / voxel;
-  const Vec3 base = index.array().floor();
-  const Vec3 w = index - base;
-  const openvdb::Coord c(static_cast<openvdb::Int32>(base.x()),
-                         static_cast<openvdb::Int32>(base.y()),
-                         static_cast<openvdb::Int32>(base.z()));
+  const Cell cell = cellOf(p, voxel);
+  const openvdb::Coord c = cell.corner;
+  const Vec3 w = cell.weight;
   using Leaf = openvdb::FloatTree::LeafNodeType;
   constexpr openvdb::Int32 kMask = Leaf::DIM - 1;
   constexpr auto kDim = static_cast<openvdb::Int32>(Leaf::DIM);

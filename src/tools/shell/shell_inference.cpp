@@ -3,6 +3,7 @@
 #include "skein/error.h"
 #include "skein/geometry/min_skew_plane.h"
 #include "skein/geometry/plane.h"
+#include "skein/geometry/slab_clip.h"
 #include "skein/scene/level_set_ray.h"
 
 #include <algorithm>
@@ -37,31 +38,9 @@ Vec3 viewDirection(const view::Camera& camera, const Vec3& p) {
 std::optional<std::pair<double, double>> boxInterval(const Ray& ray,
                                                      const geometry::BoundingBox& box,
                                                      double margin) {
-  double enter = 0.0;
-  double exit = kInfinity;
-  for (int axis = 0; axis < 3; ++axis) {
-    const double lo = box.min[axis] - margin;
-    const double hi = box.max[axis] + margin;
-    const double o = ray.origin[axis];
-    const double d = ray.direction[axis];
-    if (std::abs(d) < 1e-300) {
-      if (o < lo || o > hi) {
-        return std::nullopt;
-      }
-      continue;
-    }
-    double t0 = (lo - o) / d;
-    double t1 = (hi - o) / d;
-    if (t0 > t1) {
-      std::swap(t0, t1);
-    }
-    enter = std::max(enter, t0);
-    exit = std::min(exit, t1);
-  }
-  if (!(enter <= exit)) {
-    return std::nullopt;
-  }
-  return std::make_pair(enter, exit);
+  const Vec3 grow = Vec3::Constant(margin);
+  return geometry::clipLineToBox<3>(ray.origin, ray.direction, box.min - grow, box.max + grow, 0.0,
+                                    kInfinity);
 }
 
 // The outward normal of a hit, turned to face the eye along the ray.
