@@ -15,6 +15,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -109,10 +110,42 @@ TEST(AppCrash, KilledAtRandomPointsTheJournalRecoversEveryJournalledEvent) {
 
   const Xvfb x;
   ASSERT_FALSE(x.display().empty()) << "Xvfb did not start";
-  std::mt19937 random(20261214);  // fixed: the same kill times on every run
-  std::uniform_int_distribution<int> delayMs(300, 2000);
+  // How long this build takes to journal its first stroke (a sanitized build starts several
+  // times slower): a calibration run, polled until the journal holds its header and an event.
+  int firstEventMs = 0;
+  {
+    const fs::path dir = root / "calibration";
+    fs::create_directories(dir);
+    std::ofstream(dir / "doc.json") << session;
+    const auto start = std::chrono::steady_clock::now();
+    const pid_t pid = startApp(dir, script, x.display());
+    ASSERT_GT(pid, 0);
+    const fs::path journal = dir / "doc.json.journal.jsonl";
+    for (;;) {
+      firstEventMs = static_cast<int>(std::chrono::duration_cast<std::chrono::milliseconds>(
+                                          std::chrono::steady_clock::now() - start)
+                                          .count());
+      // The header line, then the first event's.
+      std::ifstream in(journal);
+      std::string header;
+      std::string event;
+      if ((in && std::getline(in, header) && std::getline(in, event) && !in.eof()) ||
+          firstEventMs > 60'000) {
+        break;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    ::kill(pid, SIGKILL);
+    ::waitpid(pid, nullptr, 0);
+    ASSERT_LT(firstEventMs, 60'000) << "the app journalled nothing in a minute";
+  }
+  // Kills from a little before the first stroke is journalled to 2.7 s after it.
+  std::mt19937 random(20261214);  // fixed: the same kill offsets on every run
+  std::uniform_int_distribution<int> delayMs(std::max(100, firstEventMs - 300),
+                                             firstEventMs + 2700);
   constexpr int kRuns = 20;
   std::size_t recovered = 0;
+  int withEvents = 0;  // kills that left journalled events
   int cutShort = 0;
   for (int run = 0; run < kRuns; ++run) {
     SCOPED_TRACE("run " + std::to_string(run));
@@ -160,10 +193,14 @@ TEST(AppCrash, KilledAtRandomPointsTheJournalRecoversEveryJournalledEvent) {
     EXPECT_TRUE(reopened.dirty());
     EXPECT_EQ(reopened.documentPath(), dir / "doc.json");
     recovered += f.events.size();
+    ++withEvents;
   }
   std::cout << "recovered " << recovered << " journalled events over " << kRuns << " kills ("
-            << cutShort << " cut-short last lines)\n";
-  EXPECT_GT(recovered, static_cast<std::size_t>(kRuns));  // the kills came while drawing
+            << withEvents << " with events, " << cutShort
+            << " cut-short last lines; the first event journalled after " << firstEventMs
+            << " ms)\n";
+  // The kills came while drawing: most of them after the first stroke was journalled.
+  EXPECT_GE(withEvents, kRuns / 2);
 }
 
 }  // namespace
