@@ -88,6 +88,13 @@ Cell cellOf(const Vec3& p, double voxel) {
       index - base};
 }
 
+// A trilinear value as a lookup returns it: in single precision (the grid's), and `band` where it
+// reads the background (outside the band, the band width in single precision).
+double asStored(double trilinear, double band) {
+  const double d = static_cast<float>(trilinear);
+  return d >= static_cast<float>(band) * (1.0 - 1e-6) ? band : d;
+}
+
 // The trilinear value of `grid` at world point p, `band` where it is at the background (beyond
 // the band). The grid's transform is a uniform scale by `voxel` (buildGrid's), so index space is
 // p / voxel. A 2 x 2 x 2 stencil inside one leaf (7 in 8 per axis) is read from the leaf's
@@ -121,9 +128,7 @@ double sampleGrid(const openvdb::FloatGrid::ConstUnsafeAccessor& accessor, doubl
   const auto lerp = [](double a, double b, double t) { return a + t * (b - a); };
   const double x0 = lerp(lerp(v[0], v[1], w.z()), lerp(v[2], v[3], w.z()), w.y());
   const double x1 = lerp(lerp(v[4], v[5], w.z()), lerp(v[6], v[7], w.z()), w.y());
-  const double d = static_cast<float>(lerp(x0, x1, w.x()));
-  // The background (outside the band) is the band width in single precision.
-  return d >= static_cast<float>(band) * (1.0 - 1e-6) ? band : d;
+  return asStored(lerp(x0, x1, w.x()), band);
 }
 
 // The central differences over one voxel of sampleGrid at p (what six calls of it at p +- voxel
@@ -140,7 +145,6 @@ Vec3 gridGradient(const openvdb::FloatGrid::ConstUnsafeAccessor& accessor, doubl
   using Leaf = openvdb::FloatTree::LeafNodeType;
   constexpr openvdb::Int32 kMask = Leaf::DIM - 1;
   constexpr auto kDim = static_cast<openvdb::Int32>(Leaf::DIM);
-  // The voxel at c + (dx, dy, dz), each offset in [-1, 2].
   const Leaf* leaf = nullptr;
   openvdb::Int32 origin = 0;  // the buffer offset of c in `leaf`
   const auto inside = [&](openvdb::Int32 x) { return (x & kMask) >= 1 && (x & kMask) <= kDim - 3; };
@@ -151,6 +155,7 @@ Vec3 gridGradient(const openvdb::FloatGrid::ConstUnsafeAccessor& accessor, doubl
     }
     origin = static_cast<openvdb::Int32>(Leaf::coordToOffset(c));
   }
+  // The voxel at c + (dx, dy, dz), each offset in [-1, 2].
   const auto at = [&](openvdb::Int32 dx, openvdb::Int32 dy, openvdb::Int32 dz) -> double {
     if (leaf != nullptr) {
       return leaf->buffer().data()[origin + dx * kDim * kDim + dy * kDim + dz];
@@ -158,11 +163,8 @@ Vec3 gridGradient(const openvdb::FloatGrid::ConstUnsafeAccessor& accessor, doubl
     return accessor.getValue(c.offsetBy(dx, dy, dz));
   };
   const auto lerp = [](double a, double b, double t) { return a + t * (b - a); };
-  // A trilinear value as sampleGrid returns it (in single precision, the band beyond it), capped.
-  const auto clamp = [band, cap](double d) {
-    const auto f = static_cast<double>(static_cast<float>(d));
-    return std::min(f >= static_cast<float>(band) * (1.0 - 1e-6) ? band : f, cap);
-  };
+  // A trilinear value as sampleGrid returns it, capped.
+  const auto clamp = [band, cap](double d) { return std::min(asStored(d, band), cap); };
   // The central difference along axis `axis`: slices at -1, 0, 1, 2 across it, each the bilinear
   // value of its 2 x 2 voxels at the other two axes' weights.
   const auto along = [&](int axis) {

@@ -46,28 +46,27 @@ TEST(DistanceField, GradientsAreCentralDifferencesOfTheLookupsOverOneVoxel) {
       sphere, {.voxelSize = 0.05, .bandWidth = 0.3, .farVoxelSize = 0.2, .farBandWidth = 1.2});
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> coordinate(-1.6, 1.6);
+  // The central differences of a lookup at p over step h.
+  const auto differences = [](const auto& lookup, const Vec3& p, double h) {
+    Vec3 out;
+    for (int k = 0; k < 3; ++k) {
+      Vec3 e = Vec3::Zero();
+      e[k] = h;
+      out[k] = (lookup(p + e) - lookup(p - e)) / (2.0 * h);
+    }
+    return out;
+  };
+  const auto fine = [&field](const Vec3& q) { return field.distance(q); };
+  const auto coarse = [&field](const Vec3& q) { return field.farDistance(q); };
   int nonZero = 0;
   int farNonZero = 0;
   for (int i = 0; i < 4000; ++i) {
     const Vec3 p(coordinate(rng), coordinate(rng), coordinate(rng));
-    const double h = field.voxelSize();
-    Vec3 expected;
-    for (int k = 0; k < 3; ++k) {
-      Vec3 e = Vec3::Zero();
-      e[k] = h;
-      expected[k] = (field.distance(p + e) - field.distance(p - e)) / (2.0 * h);
-    }
     const Vec3 g = field.gradient(p);
-    EXPECT_LT((g - expected).norm(), 1e-4) << p.transpose();
+    EXPECT_LT((g - differences(fine, p, field.voxelSize())).norm(), 1e-4) << p.transpose();
     nonZero += g.norm() > 0.5 ? 1 : 0;
-    const double H = field.farVoxelSize();
-    for (int k = 0; k < 3; ++k) {
-      Vec3 e = Vec3::Zero();
-      e[k] = H;
-      expected[k] = (field.farDistance(p + e) - field.farDistance(p - e)) / (2.0 * H);
-    }
     const Vec3 farG = field.farGradient(p);
-    EXPECT_LT((farG - expected).norm(), 1e-4) << p.transpose();
+    EXPECT_LT((farG - differences(coarse, p, field.farVoxelSize())).norm(), 1e-4) << p.transpose();
     farNonZero += farG.norm() > 0.5 ? 1 : 0;
   }
   EXPECT_GT(nonZero, 600);  // the test met the band (not only constant background)

@@ -12,7 +12,6 @@
 #include <cmath>
 #include <limits>
 #include <string>
-#include <tuple>
 #include <utility>
 
 namespace skein::tools::skip {
@@ -192,9 +191,8 @@ RaySample castRay(const SkipScene& scene, const view::Camera& camera, const Vec2
       const auto [t0, t1] = rayNear(scene.workspace, s.ray, distance(s.ray.at(tCentre)), tFar);
       found = rayDistance(s.ray, t0, t1, distance, tolerance);
     }
-    auto [d, t] = found;
-    s.rayDistance = d;
-    s.closestT = t;
+    s.rayDistance = found.first;
+    s.closestT = found.second;
   }
   return s;
 }
