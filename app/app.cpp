@@ -509,14 +509,17 @@ void drawSkipPanel(InputController& input, double clockMs) {
     ImGui::TextUnformatted(item.label.c_str());
     ImGui::PopID();
   }
-  // The curve to turn into a tube: picked from the document's curves, the newest until another
-  // is picked (or when the picked one is gone).
+  // The curve to turn into a tube: picked from the document's curves; a newly drawn curve (or
+  // the newest, when the picked one is gone) is picked until another is.
   const std::vector<InputController::CurveItem> curves = input.curves();
   static document::Id picked;
+  static document::Id newest;  // the newest curve at the last frame: a new one is picked
   const auto isPicked = [&](const InputController::CurveItem& c) { return c.id == picked; };
-  if (!curves.empty() && std::none_of(curves.begin(), curves.end(), isPicked)) {
+  if (!curves.empty() &&
+      (curves.back().id != newest || std::none_of(curves.begin(), curves.end(), isPicked))) {
     picked = curves.back().id;
   }
+  newest = curves.empty() ? document::Id{} : curves.back().id;
   const auto current = std::find_if(curves.begin(), curves.end(), isPicked);
   ImGui::SetNextItemWidth(120);
   if (ImGui::BeginCombo("curve",
