@@ -1,11 +1,12 @@
+# The app's logic, without a window.
 skein_add_test(test_app SOURCES test_input_controller.cpp test_document_controller.cpp
-  test_paper_mode.cpp test_axis_widget_view.cpp
-  test_app_window.cpp test_app_methods3d.cpp test_app_shell.cpp test_patch_command.cpp
-  test_app_loop.cpp test_app_skip.cpp LIBS skein_app LABELS app)
-target_compile_definitions(test_app PRIVATE SKEIN_EXE="$<TARGET_FILE:skein>")
-add_dependencies(test_app skein)
+  test_paper_mode.cpp test_axis_widget_view.cpp test_patch_command.cpp
+  LIBS skein_app LABELS app)
 skein_add_test(test_input_script SOURCES test_input_script.cpp LIBS skein_app LABELS app)
+# The real app in a window: each run on an Xvfb server of its own (support/xvfb.h), so these run
+# in parallel with each other and with the rest. Label app_display: ctest -L and -LE take
+# regular expressions, so -L app selects them with the app's logic, -LE display leaves them out.
+skein_add_test(test_app_window SOURCES test_app_window.cpp test_app_methods3d.cpp
+  test_app_shell.cpp test_app_loop.cpp test_app_skip.cpp LIBS skein_app LABELS app_display EXE)
 # The real app killed at random points of a scripted session (about 25 s): ctest -R AppCrash.
-skein_add_test(test_app_crash SOURCES test_app_crash.cpp LIBS skein_app LABELS app)
-target_compile_definitions(test_app_crash PRIVATE SKEIN_EXE="$<TARGET_FILE:skein>")
-add_dependencies(test_app_crash skein)
+skein_add_test(test_app_crash SOURCES test_app_crash.cpp LIBS skein_app LABELS app_display EXE)

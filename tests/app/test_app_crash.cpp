@@ -6,6 +6,7 @@
 #include "skein/io/session_json.h"
 
 #include "support/test_output.h"
+#include "support/xvfb.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -28,49 +29,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// An Xvfb server for the test's lifetime, on a display number it picks itself (-displayfd).
-class Xvfb {
- public:
-  Xvfb() {
-    int fds[2];
-    if (::pipe(fds) != 0) {
-      return;
-    }
-    pid_ = ::fork();
-    if (pid_ == 0) {
-      ::close(fds[0]);
-      const int null = ::open("/dev/null", O_WRONLY);
-      ::dup2(null, 1);
-      ::dup2(null, 2);
-      const std::string fd = std::to_string(fds[1]);
-      ::execlp("Xvfb", "Xvfb", "-displayfd", fd.c_str(), "-screen", "0", "1600x1000x24",
-               "-nolisten", "tcp", static_cast<char*>(nullptr));
-      ::_exit(127);
-    }
-    ::close(fds[1]);
-    char c = 0;
-    while (::read(fds[0], &c, 1) == 1 && c != '\n') {
-      display_ += c;
-    }
-    ::close(fds[0]);
-    if (!display_.empty()) {
-      display_ = ":" + display_;
-    }
-  }
-  ~Xvfb() {
-    if (pid_ > 0) {
-      ::kill(pid_, SIGTERM);
-      ::waitpid(pid_, nullptr, 0);
-    }
-  }
-  Xvfb(const Xvfb&) = delete;
-  Xvfb& operator=(const Xvfb&) = delete;
-  const std::string& display() const { return display_; }
-
- private:
-  pid_t pid_ = -1;
-  std::string display_;
-};
+using skein::testing::Xvfb;
 
 // Starts `skein doc.json --input-script script` in `dir` on `display`; returns its pid.
 pid_t startApp(const fs::path& dir, const fs::path& script, const std::string& display) {
@@ -83,7 +42,7 @@ pid_t startApp(const fs::path& dir, const fs::path& script, const std::string& d
     const int log = ::open("log.txt", O_WRONLY | O_CREAT | O_TRUNC, 0644);
     ::dup2(log, 1);
     ::dup2(log, 2);
-    ::execl(SKEIN_EXE, "skein", "doc.json", "--input-script", script.c_str(),
+    ::execl(skein::testing::skeinExe(), "skein", "doc.json", "--input-script", script.c_str(),
             static_cast<char*>(nullptr));
     ::_exit(127);
   }

@@ -11,6 +11,7 @@
 #include "skein/io/model_json.h"
 #include "skein/io/session_replay.h"
 #include "support/test_output.h"
+#include "support/xvfb.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -30,12 +31,9 @@ namespace fs = std::filesystem;
 using skein::Vec2;
 using skein::Vec3;
 
+// Runs the real app in `dir` on an Xvfb server of its own; its output goes to dir/log.txt.
 int runApp(const fs::path& dir, const std::string& args) {
-  const std::string command = "cd " + dir.string() +
-                              " && xvfb-run -a -s '-screen 0 1600x1000x24' " + SKEIN_EXE + " " +
-                              args + " > " + (dir / "log.txt").string() + " 2>&1";
-  const int status = std::system(command.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return skein::testing::runAppIn(dir, args).exitCode;
 }
 
 std::string logOf(const fs::path& dir) {

@@ -9,6 +9,7 @@
 #include "skein/tools/methods3d/crossing_snap.h"
 #include "skein/view/camera.h"
 #include "support/test_output.h"
+#include "support/xvfb.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -30,23 +31,8 @@ using skein::Vec2;
 using skein::Vec3;
 using Curve3 = std::function<Vec3(double)>;
 
-struct AppRun {
-  int exitCode = -1;
-  std::string log;
-};
-
-// Runs the real app in `dir` under Xvfb with `args`; stdout and stderr go to the log.
-AppRun runAppIn(const fs::path& dir, const std::string& args) {
-  const std::string command = "cd " + dir.string() +
-                              " && xvfb-run -a -s '-screen 0 1600x1000x24' " + SKEIN_EXE + " " +
-                              args + " > " + (dir / "log.txt").string() + " 2>&1";
-  const int status = std::system(command.c_str());
-  std::ifstream logFile(dir / "log.txt");
-  AppRun r;
-  r.log.assign(std::istreambuf_iterator<char>(logFile), std::istreambuf_iterator<char>());
-  r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+using skein::testing::AppRun;
+using skein::testing::runAppIn;
 
 // The camera the app looks through: the session's last camera in the 1600 x 1000 window.
 skein::view::Camera appCamera(const Vec3& eye) {

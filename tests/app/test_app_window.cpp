@@ -3,6 +3,7 @@
 #include "skein/io/session_replay.h"
 
 #include "support/test_output.h"
+#include "support/xvfb.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -20,23 +21,18 @@ namespace {
 namespace fs = std::filesystem;
 
 TEST(AppWindow, DrawsFromSyntheticInputUnderXvfbAndExitsCleanly) {
-  ASSERT_EQ(std::system("command -v xvfb-run >/dev/null"), 0)
-      << "xvfb-run is missing: run scripts/install_deps.sh";
+  ASSERT_EQ(std::system("command -v Xvfb >/dev/null"), 0)
+      << "Xvfb is missing: run scripts/install_deps.sh";
   const fs::path dir = skein::testing::freshTestDir();
   const fs::path png = dir / "frame.png";
   const fs::path journal = dir / "session.journal.jsonl";
-  const std::string command =
-      "cd " + dir.string() + " && xvfb-run -a -s '-screen 0 1600x1000x24' " + SKEIN_EXE +
-      " --input-script " + (fs::path(SKEIN_TEST_DATA_DIR) / "app_draw_stroke.json").string() +
-      " --screenshot " + png.string() + " --journal " + journal.string() + " > " +
-      (dir / "log.txt").string() + " 2>&1";
-  const int status = std::system(command.c_str());
-  std::ifstream logFile(dir / "log.txt");
-  const std::string log((std::istreambuf_iterator<char>(logFile)),
-                        std::istreambuf_iterator<char>());
-  ASSERT_TRUE(WIFEXITED(status)) << log;
-  EXPECT_EQ(WEXITSTATUS(status), 0) << log;
-  ASSERT_TRUE(fs::exists(png)) << log;
+  const skein::testing::AppRun run = skein::testing::runAppIn(
+      dir, "--input-script " +
+               (fs::path(skein::testing::testDataDir()) / "app_draw_stroke.json").string() +
+               " --screenshot " + png.string() + " --journal " + journal.string());
+  ASSERT_NE(run.exitCode, -1) << run.log;
+  EXPECT_EQ(run.exitCode, 0) << run.log;
+  ASSERT_TRUE(fs::exists(png)) << run.log;
   EXPECT_GT(fs::file_size(png), 10000U);  // a real picture, not an empty frame
   const auto replayed = skein::io::replaySessionFile(journal);
   EXPECT_EQ(replayed->document().curveCount(), 2U);
@@ -45,27 +41,12 @@ TEST(AppWindow, DrawsFromSyntheticInputUnderXvfbAndExitsCleanly) {
   }
 }
 
-struct AppRun {
-  int exitCode = -1;
-  std::string log;
-};
-
-// Runs the real app in `dir` under Xvfb with `args`; stdout and stderr go to the log.
-AppRun runAppIn(const fs::path& dir, const std::string& args) {
-  const std::string command = "cd " + dir.string() +
-                              " && xvfb-run -a -s '-screen 0 1600x1000x24' " + SKEIN_EXE + " " +
-                              args + " > " + (dir / "log.txt").string() + " 2>&1";
-  const int status = std::system(command.c_str());
-  std::ifstream logFile(dir / "log.txt");
-  AppRun r;
-  r.log.assign(std::istreambuf_iterator<char>(logFile), std::istreambuf_iterator<char>());
-  r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+using skein::testing::AppRun;
+using skein::testing::runAppIn;
 
 // The bundled drawing script with Ctrl+S at the end.
 fs::path drawAndSaveScript(const fs::path& dir) {
-  std::ifstream in(fs::path(SKEIN_TEST_DATA_DIR) / "app_draw_stroke.json");
+  std::ifstream in(fs::path(skein::testing::testDataDir()) / "app_draw_stroke.json");
   nlohmann::json script = nlohmann::json::parse(in);
   script["events"].push_back({{"type", "key"}, {"key", "s"}, {"mods", {"ctrl"}}});
   const fs::path path = dir / "draw_and_save.json";
@@ -87,9 +68,9 @@ TEST(AppWindow, ARelativeDocumentPathSavesWithCtrlS) {
 TEST(AppWindow, QuittingAnUntitledDocumentWithOnQuitSaveNeverReplacesAnEarlierSketch) {
   const fs::path dir = skein::testing::freshTestDir();
   std::ofstream(dir / "untitled.skein.json") << "an earlier sketch\n";
-  const AppRun r =
-      runAppIn(dir, "--on-quit save --input-script " +
-                        (fs::path(SKEIN_TEST_DATA_DIR) / "app_draw_stroke.json").string());
+  const AppRun r = runAppIn(
+      dir, "--on-quit save --input-script " +
+               (fs::path(skein::testing::testDataDir()) / "app_draw_stroke.json").string());
   ASSERT_EQ(r.exitCode, 0) << r.log;
   std::ifstream earlier(dir / "untitled.skein.json");
   EXPECT_EQ(
@@ -105,9 +86,9 @@ TEST(AppWindow, UnsavedWorkLeftInTheJournalIsRecoveredOnReopening) {
   std::ofstream(dir / "doc.json")
       << R"({"skein_session": 1, "layers": [{"name": "base", "meshes": [{"source": "builtin:sphere"}]}], "events": []})";
   // Quit without saving (the default under a script keeps the journal), as a crash would.
-  const AppRun drawn =
-      runAppIn(dir, "doc.json --input-script " +
-                        (fs::path(SKEIN_TEST_DATA_DIR) / "app_draw_stroke.json").string());
+  const AppRun drawn = runAppIn(
+      dir, "doc.json --input-script " +
+               (fs::path(skein::testing::testDataDir()) / "app_draw_stroke.json").string());
   ASSERT_EQ(drawn.exitCode, 0) << drawn.log;
   EXPECT_EQ(skein::io::replaySessionFile(dir / "doc.json")->document().curveCount(), 0U);
   // Reopened with the prompt answered in advance, then saved on quit.
@@ -125,10 +106,11 @@ TEST(AppWindow, UnsavedWorkLeftInTheJournalIsRecoveredOnReopening) {
 TEST(AppWindow, ThreeStrokesAlongOneArcAndATapMakeOneDryCurve) {
   const fs::path dir = skein::testing::freshTestDir();
   const AppRun run = runAppIn(
-      dir, "--input-script " +
-               (fs::path(SKEIN_TEST_DATA_DIR) / "app_ink_three_strokes_tap.json").string() +
-               " --screenshot " + (dir / "dry.png").string() + " --journal " +
-               (dir / "ink.journal.jsonl").string());
+      dir,
+      "--input-script " +
+          (fs::path(skein::testing::testDataDir()) / "app_ink_three_strokes_tap.json").string() +
+          " --screenshot " + (dir / "dry.png").string() + " --journal " +
+          (dir / "ink.journal.jsonl").string());
   ASSERT_EQ(run.exitCode, 0) << run.log;
   EXPECT_GT(fs::file_size(dir / "dry.png"), 10000U);
   const auto replayed = skein::io::replaySessionFile(dir / "ink.journal.jsonl");
@@ -143,7 +125,8 @@ TEST(AppWindow, PaperModeTurnsPagesAndTheJournalReplaysThem) {
   // to page 1, then a tear dragged from the top-right corner and held (not released).
   const fs::path dir = skein::testing::freshTestDir();
   const AppRun run = runAppIn(
-      dir, "--input-script " + (fs::path(SKEIN_TEST_DATA_DIR) / "app_paper_pages.json").string() +
+      dir, "--input-script " +
+               (fs::path(skein::testing::testDataDir()) / "app_paper_pages.json").string() +
                " --screenshot " + (dir / "paper.png").string() + " --journal " +
                (dir / "paper.journal.jsonl").string());
   ASSERT_EQ(run.exitCode, 0) << run.log;
@@ -167,13 +150,13 @@ TEST(AppWindow, PaperModeTurnsPagesAndTheJournalReplaysThem) {
 // script and of app_sketchability_low.json (auto-tumble off) are in docs/methods3d.md.
 TEST(AppWindow, PickingASketchSurfaceTumblesTheViewAndTheJournalHoldsThePath) {
   const fs::path dir = skein::testing::freshTestDir();
-  fs::copy_file(fs::path(SKEIN_TEST_DATA_DIR) / "sessions" / "two_spheres_edge_on.json",
+  fs::copy_file(fs::path(skein::testing::testDataDir()) / "sessions" / "two_spheres_edge_on.json",
                 dir / "spheres.json");
-  const AppRun run =
-      runAppIn(dir, "spheres.json --input-script " +
-                        (fs::path(SKEIN_TEST_DATA_DIR) / "app_auto_tumble.json").string() +
-                        " --screenshot " + (dir / "tumbled.png").string() + " --journal " +
-                        (dir / "tumble.journal.jsonl").string());
+  const AppRun run = runAppIn(
+      dir, "spheres.json --input-script " +
+               (fs::path(skein::testing::testDataDir()) / "app_auto_tumble.json").string() +
+               " --screenshot " + (dir / "tumbled.png").string() + " --journal " +
+               (dir / "tumble.journal.jsonl").string());
   ASSERT_EQ(run.exitCode, 0) << run.log;
   EXPECT_GT(fs::file_size(dir / "tumbled.png"), 10000U);
   const auto replayed = skein::io::replaySessionFile(dir / "tumble.journal.jsonl");
@@ -196,11 +179,11 @@ TEST(AppWindow, PickingASketchSurfaceTumblesTheViewAndTheJournalHoldsThePath) {
 // is in docs/ink.md).
 TEST(AppWindow, AStrokeOverADryCurveOversketchesIt) {
   const fs::path dir = skein::testing::freshTestDir();
-  const AppRun run =
-      runAppIn(dir, "--input-script " +
-                        (fs::path(SKEIN_TEST_DATA_DIR) / "app_ink_oversketch.json").string() +
-                        " --screenshot " + (dir / "oversketch.png").string() + " --journal " +
-                        (dir / "ink.journal.jsonl").string());
+  const AppRun run = runAppIn(
+      dir, "--input-script " +
+               (fs::path(skein::testing::testDataDir()) / "app_ink_oversketch.json").string() +
+               " --screenshot " + (dir / "oversketch.png").string() + " --journal " +
+               (dir / "ink.journal.jsonl").string());
   ASSERT_EQ(run.exitCode, 0) << run.log;
   const auto replayed = skein::io::replaySessionFile(dir / "ink.journal.jsonl");
   ASSERT_EQ(replayed->document().curveCount(), 1U);
@@ -216,7 +199,8 @@ TEST(AppWindow, AStrokeOverADryCurveOversketchesIt) {
 TEST(AppWindow, ACurveStartingAtACurvesEndConnectsWhenItDries) {
   const fs::path dir = skein::testing::freshTestDir();
   const AppRun run = runAppIn(
-      dir, "--input-script " + (fs::path(SKEIN_TEST_DATA_DIR) / "app_ink_connect.json").string() +
+      dir, "--input-script " +
+               (fs::path(skein::testing::testDataDir()) / "app_ink_connect.json").string() +
                " --screenshot " + (dir / "connect.png").string() + " --journal " +
                (dir / "ink.journal.jsonl").string());
   ASSERT_EQ(run.exitCode, 0) << run.log;

@@ -9,6 +9,7 @@
 #include "skein/io/text_file.h"
 
 #include "support/test_output.h"
+#include "support/test_paths.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -22,7 +23,7 @@ namespace skein::app {
 namespace {
 
 namespace fs = std::filesystem;
-const fs::path kSessions = fs::path(SKEIN_TEST_DATA_DIR) / "sessions";
+const fs::path kSessions = fs::path(skein::testing::testDataDir()) / "sessions";
 
 session::CommandEvent undo() {
   return session::CommandEvent{"undo", nlohmann::json::object()};
@@ -162,7 +163,7 @@ TEST(DocumentController, SaveAsRefusesToReplaceAFileTheDocumentDidNotOpenOrSave)
   EXPECT_TRUE(doc.save()) << doc.status();
   EXPECT_TRUE(doc.saveAs(a)) << doc.status();
   // save() refuses too, when the document's own name is a file it never wrote.
-  DocumentController mesh(fs::path(SKEIN_TEST_DATA_DIR) / "meshes" / "pyramid.obj",
+  DocumentController mesh(fs::path(skein::testing::testDataDir()) / "meshes" / "pyramid.obj",
                           findDefaultScene(), dir / "mesh.journal.jsonl");
   EXPECT_FALSE(mesh.saveAs(a));
   EXPECT_EQ(io::readSessionFile(a).events.size(), doc.session().events().size());
@@ -311,7 +312,7 @@ TEST(DocumentController, DiscardingOnQuitKeepsTheJournalAsABackupWithoutAPrompt)
 TEST(DocumentController, SavingElsewhereKeepsRelativeMeshPathsWorking) {
   const fs::path dir = skein::testing::freshTestDir();
   fs::create_directories(dir / "elsewhere");
-  const fs::path sessions = fs::path(SKEIN_TEST_DATA_DIR) / "sessions";
+  const fs::path sessions = fs::path(skein::testing::testDataDir()) / "sessions";
   DocumentController doc(sessions / "plane_basic.json", findDefaultScene(), dir / "j.jsonl");
   ASSERT_TRUE(doc.saveAs(dir / "elsewhere" / "copy.json")) << doc.status();
   const auto replayed = io::replaySessionFile(dir / "elsewhere" / "copy.json");
@@ -324,7 +325,7 @@ TEST(DocumentController, SavingElsewhereKeepsRelativeMeshPathsWorking) {
 
 TEST(DocumentController, OpeningKeepsAJournalWithUnsavedWork) {
   const fs::path dir = skein::testing::freshTestDir();
-  const fs::path sessions = fs::path(SKEIN_TEST_DATA_DIR) / "sessions";
+  const fs::path sessions = fs::path(skein::testing::testDataDir()) / "sessions";
   const fs::path doc = dir / "doc.json";
   {
     DocumentController first(sessions / "plane_basic.json", findDefaultScene(),
@@ -366,7 +367,8 @@ TEST(DocumentController, OpeningKeepsAJournalWithUnsavedWork) {
 
 TEST(DocumentController, OpensAMeshAsTheBaseLayerOfANewDocument) {
   const fs::path dir = skein::testing::freshTestDir();
-  fs::copy_file(fs::path(SKEIN_TEST_DATA_DIR) / "meshes" / "pyramid.obj", dir / "pyramid.obj");
+  fs::copy_file(fs::path(skein::testing::testDataDir()) / "meshes" / "pyramid.obj",
+                dir / "pyramid.obj");
   DocumentController doc(dir / "pyramid.obj", findDefaultScene());
   EXPECT_EQ(doc.documentPath(), dir / "pyramid.skein.json");
   EXPECT_EQ(doc.journalPath(), dir / "pyramid.skein.json.journal.jsonl");

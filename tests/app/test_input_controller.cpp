@@ -10,6 +10,7 @@
 #include "skein/view/navigation.h"
 
 #include "support/test_output.h"
+#include "support/test_paths.h"
 
 #include <gtest/gtest.h>
 
@@ -391,7 +392,7 @@ TEST_F(AppLogic, PrincipalPlaneToolsShowTheirPlaneAsAGrid) {
 }
 
 TEST_F(AppLogic, ScriptedInputDrawsUndoesAndRedoes) {
-  feed(readInputScript(fs::path(SKEIN_TEST_DATA_DIR) / "app_draw_stroke.json"));
+  feed(readInputScript(fs::path(skein::testing::testDataDir()) / "app_draw_stroke.json"));
   const session::Session& s = doc_->session();
   ASSERT_EQ(s.document().curveCount(), 2U);
   EXPECT_EQ(input_->choice().label, "YZ plane");
@@ -405,7 +406,7 @@ TEST_F(AppLogic, ScriptedInputDrawsUndoesAndRedoes) {
 }
 
 TEST_F(AppLogic, SaveWritesASessionThatReplaysToTheSameDocument) {
-  feed(readInputScript(fs::path(SKEIN_TEST_DATA_DIR) / "app_draw_stroke.json"));
+  feed(readInputScript(fs::path(skein::testing::testDataDir()) / "app_draw_stroke.json"));
   EXPECT_TRUE(doc_->dirty());
   ASSERT_TRUE(doc_->saveAs(dir_ / "saved.json")) << doc_->status();
   EXPECT_FALSE(doc_->dirty());

@@ -2,6 +2,7 @@
 #include "skein/io/session_json.h"
 
 #include "support/test_output.h"
+#include "support/test_paths.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -20,7 +21,7 @@
 namespace {
 
 namespace fs = std::filesystem;
-const fs::path kSessions = fs::path(SKEIN_TEST_DATA_DIR) / "sessions";
+const fs::path kSessions = fs::path(skein::testing::testDataDir()) / "sessions";
 
 struct Result {
   int code = -1;
@@ -30,7 +31,8 @@ struct Result {
 
 // Runs skein with `args`; `shell` is put before it (e.g. "ulimit -f 2; "), in /bin/sh.
 Result run(const std::string& args, const std::string& shell = "") {
-  const std::string command = shell + std::string(SKEIN_EXE) + " " + args + " 2>&1";
+  const std::string command =
+      shell + std::string(skein::testing::skeinExe()) + " " + args + " 2>&1";
   Result r;
   FILE* pipe = popen(command.c_str(), "r");
   if (pipe == nullptr) {
@@ -175,7 +177,8 @@ TEST_F(Cli, BadInputExitsWithCode2AndNamesTheProblem) {
        "nowhere.obj: mesh file not found"},
       {"broken_mesh.json",
        R"({"skein_session": 1, "layers": [{"name": "base", "meshes": [{"source": ")" +
-           (fs::path(SKEIN_TEST_DATA_DIR) / "meshes/bad_index.obj").string() + R"("}]}]})",
+           (fs::path(skein::testing::testDataDir()) / "meshes/bad_index.obj").string() +
+           R"("}]}]})",
        "bad_index.obj"},
   };
   for (const Case& c : cases) {
@@ -411,7 +414,7 @@ TEST_F(Cli, AnOutputThatIsTheInputOrAnotherOutputIsRefused) {
   const fs::path session = write("s.json", fileText(kSessions / "plane_basic.json"));
   fs::create_directories(dir_ / "sub");
   const std::string original = fileText(session);
-  const std::string mesh = (fs::path(SKEIN_TEST_DATA_DIR) / "meshes").string();
+  const std::string mesh = (fs::path(skein::testing::testDataDir()) / "meshes").string();
   struct Case {
     std::string args;
     std::string expected;

@@ -4,6 +4,7 @@
 #include "skein/io/session_replay.h"
 
 #include "support/test_output.h"
+#include "support/test_paths.h"
 
 #include <gtest/gtest.h>
 
@@ -13,7 +14,8 @@
 namespace skein::io {
 namespace {
 
-const std::filesystem::path kSessions = std::filesystem::path(SKEIN_TEST_DATA_DIR) / "sessions";
+const std::filesystem::path kSessions =
+    std::filesystem::path(skein::testing::testDataDir()) / "sessions";
 
 std::filesystem::path tempPath(const std::string& name) {
   return skein::testing::freshTestDir() / name;

@@ -2,6 +2,8 @@
 #include "skein/io/camera_json.h"
 #include "skein/io/session_json.h"
 
+#include "support/test_paths.h"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -9,7 +11,8 @@
 namespace skein::io {
 namespace {
 
-const std::filesystem::path kSessions = std::filesystem::path(SKEIN_TEST_DATA_DIR) / "sessions";
+const std::filesystem::path kSessions =
+    std::filesystem::path(skein::testing::testDataDir()) / "sessions";
 
 std::string errorOf(const nlohmann::json& session) {
   try {

@@ -3,6 +3,7 @@
 #include "skein/mesh/mesh_file_check.h"
 #include "skein/mesh/mesh_import.h"
 #include "support/test_output.h"
+#include "support/test_paths.h"
 
 #include <gtest/gtest.h>
 
@@ -14,7 +15,8 @@
 namespace skein::mesh {
 namespace {
 
-const std::filesystem::path kMeshes = std::filesystem::path(SKEIN_TEST_DATA_DIR) / "meshes";
+const std::filesystem::path kMeshes =
+    std::filesystem::path(skein::testing::testDataDir()) / "meshes";
 
 // The message of the InputError that importMesh(path) throws, or "" (a test failure).
 std::string importError(const std::filesystem::path& path) {

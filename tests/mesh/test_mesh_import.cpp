@@ -1,6 +1,8 @@
 #include "skein/error.h"
 #include "skein/mesh/mesh_import.h"
 
+#include "support/test_paths.h"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -9,7 +11,8 @@
 namespace skein::mesh {
 namespace {
 
-const std::filesystem::path kMeshes = std::filesystem::path(SKEIN_TEST_DATA_DIR) / "meshes";
+const std::filesystem::path kMeshes =
+    std::filesystem::path(skein::testing::testDataDir()) / "meshes";
 
 double signedVolume(const TriangleMesh& m) {
   double v = 0.0;

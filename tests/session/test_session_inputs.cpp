@@ -4,6 +4,7 @@
 #include "skein/session/mesh_source.h"
 #include "skein/session/session.h"
 #include "support/test_output.h"
+#include "support/test_paths.h"
 
 #include <gtest/gtest.h>
 
@@ -13,7 +14,8 @@
 namespace skein::session {
 namespace {
 
-const std::filesystem::path kMeshes = std::filesystem::path(SKEIN_TEST_DATA_DIR) / "meshes";
+const std::filesystem::path kMeshes =
+    std::filesystem::path(skein::testing::testDataDir()) / "meshes";
 
 MeshSpec sphereSpec(int resolution) {
   return {"builtin:sphere", {{"resolution", resolution}}, Mat4::Identity()};

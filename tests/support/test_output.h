@@ -1,6 +1,8 @@
 #pragma once
-// Where tests write files: a folder of their own inside the build tree (SKEIN_TEST_OUTPUT_DIR),
-// never the source tree or the system's temporary folder.
+// Where tests write files: a folder of their own inside the build tree (testOutputDir()), never
+// the source tree or the system's temporary folder.
+
+#include "support/test_paths.h"
 
 #include <gtest/gtest.h>
 
@@ -12,7 +14,7 @@ namespace skein::testing {
 
 // A fresh, empty folder `name` under the test binary's output folder in the build tree.
 inline std::filesystem::path freshOutputDir(const std::string& name) {
-  const std::filesystem::path dir = std::filesystem::path(SKEIN_TEST_OUTPUT_DIR) / name;
+  const std::filesystem::path dir = std::filesystem::path(skein::testing::testOutputDir()) / name;
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;

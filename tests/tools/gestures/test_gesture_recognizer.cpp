@@ -2,6 +2,8 @@
 
 #include "tools/gestures/gesture_corpus.h"
 
+#include "support/test_paths.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -23,7 +25,7 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 
 std::string corpusPath(const std::string& label) {
-  return std::string(SKEIN_TEST_DATA_DIR) + "/gestures/" + label + ".json";
+  return std::string(skein::testing::testDataDir()) + "/gestures/" + label + ".json";
 }
 
 std::vector<corpus::CorpusStroke> loadClass(const std::string& label) {
