@@ -1,22 +1,24 @@
 # The benchmarks behind `skein bench` (Google Benchmark), linked into the skein executable.
-add_library(skein_bench STATIC bench_runner.cpp bare_embree.cpp tool_benchmarks.cpp curve_bench.cpp
-            methods3d_bench.cpp skippy_bench.cpp shell_inference_bench.cpp shell_bench.cpp)
+# In unity batches (src/CMakeLists.txt).
+skein_unity_sources(sources skein_bench bench_runner.cpp bare_embree.cpp tool_benchmarks.cpp
+  curve_bench.cpp methods3d_bench.cpp skippy_bench.cpp shell_inference_bench.cpp shell_bench.cpp
+  ratio_gate.cpp)
+add_library(skein_bench STATIC ${sources})
 target_compile_options(skein_bench PRIVATE ${SKEIN_WARNINGS})
 target_include_directories(skein_bench PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(skein_bench PUBLIC skein_core PRIVATE embree benchmark::benchmark Threads::Threads)
+target_link_libraries(skein_bench PUBLIC skein_core benchmark::benchmark PRIVATE embree
+                      Threads::Threads)
 
-# The curve and 3D-method benchmarks alone, without the benchmark meshes.
-add_executable(skein_curve_bench curve_bench_main.cpp curve_bench.cpp methods3d_bench.cpp
-               shell_inference_bench.cpp)
+# The curve and 3D-method benchmarks alone, without the benchmark meshes (skein_bench's objects,
+# not compiled again).
+add_executable(skein_curve_bench curve_bench_main.cpp)
 target_compile_options(skein_curve_bench PRIVATE ${SKEIN_WARNINGS})
-target_include_directories(skein_curve_bench PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(skein_curve_bench PRIVATE skein_core benchmark::benchmark Threads::Threads)
+target_link_libraries(skein_curve_bench PRIVATE skein_bench Threads::Threads)
 
 # The whole-stroke tool benchmarks alone, without the benchmark meshes.
-add_executable(skein_stroke_bench stroke_bench_main.cpp tool_benchmarks.cpp shell_bench.cpp)
+add_executable(skein_stroke_bench stroke_bench_main.cpp)
 target_compile_options(skein_stroke_bench PRIVATE ${SKEIN_WARNINGS})
-target_include_directories(skein_stroke_bench PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(skein_stroke_bench PRIVATE skein_core benchmark::benchmark Threads::Threads)
+target_link_libraries(skein_stroke_bench PRIVATE skein_bench Threads::Threads)
 
 # The exporters alone: STEP patch interpolation and curve fitting, GLB and PLY of a large mesh.
 add_executable(skein_export_bench export_bench_main.cpp)

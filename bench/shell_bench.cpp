@@ -1,5 +1,7 @@
 #include "shell_bench.h"
 
+#include "gate_case.h"
+
 #include "skein/session/session.h"
 #include "skein/tools/solid/curve_graph.h"
 
@@ -231,6 +233,18 @@ void registerShellBenchmarks() {
   // The matched contour again, as the first stroke in a new view (contours built once per view).
   registerFirstStroke("shell_contour", strokeOf(arc(kCentre, 210, -std::numbers::pi * 0.9,
                                                     -std::numbers::pi * 0.1)));
+}
+
+std::vector<GateCase> shellGateCases() {
+  const std::vector<session::Event> setUp = {
+      session::CameraEvent{kCamera}, session::CommandEvent{"add_layer", {{"layer", "shell"}}},
+      session::CommandEvent{"set_drawing_layer", {{"layer", "shell"}}}};
+  const session::StrokeEvent tangent = strokeOf(
+      arc(kCentre + Vec2(0, 700), 700, -std::numbers::pi / 2 - 0.5, -std::numbers::pi / 2 + 0.5));
+  session::StrokeEvent projection = tangent;
+  projection.stroke.modifiers = {"shift"};
+  return {{"shell/tangent_plane_100K", sphereScene(), setUp, tangent},
+          {"shell/shell_projection_100K", sphereScene(), setUp, projection}};
 }
 
 }  // namespace skein::bench

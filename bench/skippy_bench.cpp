@@ -1,5 +1,7 @@
 #include "skippy_bench.h"
 
+#include "gate_case.h"
+
 #include "skein/error.h"
 #include "skein/mesh/decimate.h"
 #include "skein/mesh/mesh_import.h"
@@ -485,6 +487,21 @@ int runSkippyBench(const SkippyBenchOptions& options) {
     return 1;
   }
   return 0;
+}
+
+std::vector<GateCase> skippyGateCases() {
+  // Curve art's quick-run stand-in: the built-in torus, framed, one wrapping stroke of 200
+  // points (as its quick run caps them).
+  const SceneCase& c = kScenes[1];
+  session::SceneSpec spec;
+  spec.layers.push_back({"base", {builtinSpec(c)}});
+  const session::Session probe(spec);
+  const geometry::BoundingBox box = probe.document().layers.front().meshes.front().mesh->bounds();
+  const view::Camera camera = view::frameBounds(box, kWidth, kHeight);
+  return {{"skip/wrapping_stroke_200",
+           spec,
+           {session::CameraEvent{camera}},
+           strokeEvent(wrappingStroke(box, camera, 0, 200))}};
 }
 
 }  // namespace skein::bench

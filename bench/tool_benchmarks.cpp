@@ -1,5 +1,7 @@
 #include "tool_benchmarks.h"
 
+#include "gate_case.h"
+
 #include "skein/session/auto_tumble_events.h"
 #include "skein/session/session.h"
 #include "skein/tools/gestures/axis_widget.h"
@@ -298,6 +300,65 @@ void registerToolBenchmarks() {
   registerOversketch(500);  // fit + find the curve it runs along + C1 splice in world
   registerStroke("ortho_plane", {{"axis", "y"}}, 500);  // fit + project onto the ground plane
   registerMethods3d();
+}
+
+std::vector<GateCase> toolGateCases() {
+  const auto atCamera = [](std::vector<session::Event> more) {
+    std::vector<session::Event> events = {session::CameraEvent{kCamera}};
+    events.insert(events.end(), more.begin(), more.end());
+    return events;
+  };
+  const nlohmann::json ground = {{"plane", {{"point", {0, 0, 0}}, {"normal", {0, 1, 0}}}}};
+  std::vector<GateCase> cases;
+  cases.push_back(
+      {"plane/stroke_500", sphereScene(), atCamera({}), wavyStroke("plane", ground, 500)});
+  cases.push_back({"ink/stroke_500", sphereScene(), atCamera({}),
+                   wavyStroke("ink", nlohmann::json::object(), 500)});
+  cases.push_back({"gestures/auto_stroke_500", sphereScene(), atCamera({}),
+                   wavyStroke("auto", nlohmann::json::object(), 500)});
+  // methods3d: the second stroke of a symmetric pair (a helix beside x = 0, then its mirror),
+  // and an orthographic extrusion along y of a 300-point arc on the ground.
+  const auto helix = [](double u) {
+    const double t = 1.5 * std::numbers::pi * u;
+    return Vec3(0.8 + 0.4 * std::cos(t), -0.5 + 0.8 * u, 0.4 * std::sin(t));
+  };
+  const auto mirror = [helix](double u) {
+    const Vec3 p = helix(u);
+    return Vec3(-p.x(), p.y(), p.z());
+  };
+  cases.push_back({"methods3d/symmetric_pair_500", sphereScene(),
+                   atCamera({strokeAlong(kCamera, "symmetric", helix, 500)}),
+                   strokeAlong(kCamera, "symmetric", mirror, 500)});
+  session::StrokeEvent generator = strokeAlong(
+      kCamera, "plane",
+      [](double u) {
+        const double a = 0.2 + 1.8 * u;
+        return Vec3(1.6 * std::cos(a), 0.0, 1.6 * std::sin(a));
+      },
+      300);
+  generator.options = ground;
+  session::StrokeEvent extrusion = strokeAlong(
+      kCamera, "ortho_extrude",
+      [](double u) {
+        const double a = 0.6 + 1.0 * u;
+        return Vec3(1.6 * std::cos(a), 0.3 + 0.4 * std::sin(1.4 * std::numbers::pi * u),
+                    1.6 * std::sin(a));
+      },
+      500);
+  extrusion.options = {{"curve", "c1"}, {"axis", "y"}};
+  cases.push_back({"methods3d/ortho_extrude_500", sphereScene(), atCamera({generator}), extrusion});
+  // solid: the 65 x 65 Coons patch of a closed 64-point circle drawn on the plane y = 0.
+  session::StrokeEvent circle = strokeAlong(
+      kCamera, "plane",
+      [](double u) {
+        const double a = 2.0 * std::numbers::pi * u;
+        return Vec3(0.6 * std::cos(a), 0.0, 0.6 * std::sin(a));
+      },
+      64);
+  circle.options = ground;
+  cases.push_back({"solid/make_patch", sphereScene(), atCamera({circle}),
+                   session::CommandEvent{"make_patch", {{"curves", {"c1"}}, {"resolution", 65}}}});
+  return cases;
 }
 
 }  // namespace skein::bench

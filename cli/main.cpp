@@ -5,6 +5,7 @@
 #include "verbs.h"
 
 #include "bench/bench_runner.h"
+#include "bench/ratio_gate.h"
 #include "bench/skippy_bench.h"
 #ifdef SKEIN_HAS_APP
 #include "app/app.h"
@@ -30,7 +31,8 @@ constexpr const char* kUsage =
     "  skein render SESSION --out FILE.png [--width W --height H]\n"
     "  skein export SESSION --out FILE.{obj,ply,glb,step,stp,iges,igs,vtu}\n"
     "  skein export SESSION --out PAGE.svg [--page N]\n"
-    "  skein bench [rays|skippy|all] [--meshes DIR] [--quick] [--json FILE] [--scene NAME]\n\n"
+    "  skein bench [rays|skippy|gate|all] [--meshes DIR] [--quick] [--json FILE] [--scene NAME]\n"
+    "              [--baseline FILE] [--write-baseline] [--only PREFIX]\n\n"
     "Each verb takes --help. Exit codes: 0 ok, 1 failure, 2 bad input.\n";
 
 // Parses a verb's arguments; returns an exit code when parsing ended the run (help, error).
@@ -102,8 +104,9 @@ int benchVerb(const std::vector<std::string>& args) {
   skein::bench::BenchOptions o;
   std::string suite = "all";
   app.add_option("SUITE", suite,
-                 "rays (import, BVH, ray queries), skippy (Skippy's Table 1) or all (default)")
-      ->check(CLI::IsMember({"rays", "skippy", "all"}));
+                 "rays (import, BVH, ray queries), skippy (Skippy's Table 1), gate (the ratios "
+                 "checked against bench/baseline.json) or all (default: the three)")
+      ->check(CLI::IsMember({"rays", "skippy", "gate", "all"}));
   app.add_option(
       "--meshes", o.meshDir,
       "folder with the benchmark meshes (fetched there by scripts/fetch_bench_meshes.sh)");
@@ -111,14 +114,20 @@ int benchVerb(const std::vector<std::string>& args) {
   app.add_option("--json", o.jsonOut, "also write Google Benchmark's JSON report to this file");
   std::string scene;
   app.add_option("--scene", scene, "skippy: only this scene of Table 1 (e.g. Tree)");
+  skein::bench::GateOptions g;
+  app.add_option("--baseline", g.baseline,
+                 "gate: the baseline ratios to check (default bench/baseline.json)");
+  app.add_flag("--write-baseline", g.write,
+               "gate: measure the ratios and write them to the baseline instead of checking");
+  app.add_option("--only", g.only, "gate: only the ratios whose names start with this");
   if (auto code = parse(app, args)) {
     return *code;
   }
   int rc = 0;
-  if (suite != "skippy") {
+  if (suite == "rays" || suite == "all") {
     rc = skein::bench::runBenchmarks(o);
   }
-  if (suite != "rays") {
+  if (suite == "skippy" || suite == "all") {
     skein::bench::SkippyBenchOptions so;
     so.meshDir = o.meshDir;
     so.quick = o.quick;
@@ -130,6 +139,10 @@ int benchVerb(const std::vector<std::string>& args) {
                                      : std::filesystem::path(o.jsonOut->string() + ".skippy.json");
     }
     rc = std::max(rc, skein::bench::runSkippyBench(so));
+  }
+  if (suite == "gate" || suite == "all") {
+    g.quick = o.quick;
+    rc = std::max(rc, skein::bench::runRatioGate(g));
   }
   return rc;
 }
