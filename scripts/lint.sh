@@ -8,13 +8,16 @@
 #   --tests         clang-tidy also checks tests/ (not in CI: about 40 % more time, and the
 #                   tests are not clean yet)
 #
-# clang-format checks every tracked .cpp and .h. clang-tidy reads build/release/
-# compile_commands.json, which `cmake --preset release` writes (scripts/test.sh does that; no
-# build is needed), and checks every tracked .cpp in src/, app/, cli/ and bench/, LINT_JOBS at a
-# time (default: the number of cores); about 12 s of CPU per file. Full output goes to
-# build/lint/; the summary lists each warning once (a header's warning is reported by every file
-# that includes it).
-# Environment: LINT_JOBS, LINT_BUILD_DIR (default build/release), CLANG_FORMAT, CLANG_TIDY.
+# clang-format checks every tracked .cpp and .h. clang-tidy reads build/lint-db/
+# compile_commands.json, which this script configures (the release preset without unity batches;
+# nothing is built), and checks every tracked .cpp in src/, app/, cli/ and bench/, LINT_JOBS at a
+# time (default: the number of cores); about 7 s of CPU per file. A file whose content, project
+# headers, compile command, .clang-tidy and clang-tidy version are all unchanged since a run
+# that checked it is not checked again: its result comes from ~/.cache/skein/clang-tidy (see
+# below). Full output goes to build/lint/; the summary lists each warning once (a header's
+# warning is reported by every file that includes it).
+# Environment: LINT_JOBS, LINT_BUILD_DIR (a configured build instead of build/lint-db),
+# LINT_CACHE=0 (check every file), LINT_CACHE_DIR, CLANG_FORMAT, CLANG_TIDY.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$(pwd)
@@ -33,7 +36,7 @@ done
 
 clang_format=${CLANG_FORMAT:-clang-format}
 clang_tidy=${CLANG_TIDY:-clang-tidy}
-build_dir=${LINT_BUILD_DIR:-build/release}
+build_dir=${LINT_BUILD_DIR:-build/lint-db}
 jobs=${LINT_JOBS:-$(nproc)}
 out=build/lint
 mkdir -p "$out"
@@ -73,9 +76,15 @@ fi
 # --- clang-tidy ----------------------------------------------------------------------------
 if [ "$do_tidy" = 1 ]; then
   need "$clang_tidy"
+  if [ -z "${LINT_BUILD_DIR:-}" ]; then
+    # The release configuration without unity batches (src/CMakeLists.txt), so that the compile
+    # database names every source itself; configuring only, nothing is built there.
+    cmake --preset release -B "$build_dir" -DSKEIN_UNITY=OFF -DSKEIN_CCACHE=OFF \
+      > "$out/configure.log" 2>&1 || { cat "$out/configure.log" >&2; exit 2; }
+  fi
   db=$build_dir/compile_commands.json
   if [ ! -f "$db" ]; then
-    echo "lint: $db not found; configure first: cmake --preset release (scripts/test.sh does)" >&2
+    echo "lint: $db not found; configure it: cmake --preset release -B $build_dir -DSKEIN_UNITY=OFF" >&2
     exit 2
   fi
   start=$SECONDS
@@ -89,18 +98,67 @@ if [ "$do_tidy" = 1 ]; then
     if printf '%s\n' "${in_db[@]}" | grep -qxF "$root/$f"; then files+=("$f"); else skipped+=("$f"); fi
   done
   if [ ${#files[@]} = 0 ]; then echo "lint: no file to check is in $db" >&2; exit 2; fi
-  rm -rf "$out/tidy"
-  mkdir -p "$out/tidy"
+  rm -rf "$out/tidy" "$out/cmds"
+  mkdir -p "$out/tidy" "$out/cmds"
+  # Each file's first compile command (a file in two targets is checked with the first, as
+  # clang-tidy does), JSON-unescaped, in $out/cmds/<file>.cmd, and its directory in .dir.
+  awk -v dest="$out/cmds" -v root="$root/" '
+    function unjson(s) { gsub(/\\"/, "\"", s); gsub(/\\\\/, "\\", s); return s }
+    /^ *"directory": / { d = $0; sub(/^ *"directory": "/, "", d); sub(/",?$/, "", d) }
+    /^ *"command": / { c = $0; sub(/^ *"command": "/, "", c); sub(/",?$/, "", c) }
+    /^ *"file": / {
+      f = $0; sub(/^ *"file": "/, "", f); sub(/",?$/, "", f)
+      if (index(f, root) != 1 || seen[f]++) next
+      rel = substr(f, length(root) + 1); gsub(/\//, "_", rel)
+      print unjson(c) > (dest "/" rel ".cmd"); close(dest "/" rel ".cmd")
+      print d > (dest "/" rel ".dir"); close(dest "/" rel ".dir")
+    }' "$db"
+  # The result cache: a file's clang-tidy output is kept under a key made of everything it
+  # depends on: the tool's version, .clang-tidy, the compile command (the checkout's path taken
+  # out, so that a clone elsewhere hits it), and the content of the file and of every project
+  # header it includes (found with the compiler's -MM). An unchanged file is not checked again.
+  # LINT_CACHE=0 checks every file (and refreshes the cache).
+  cache=${LINT_CACHE_DIR:-${XDG_CACHE_HOME:-$HOME/.cache}/skein/clang-tidy}
+  use_cache=${LINT_CACHE:-1}
+  mkdir -p "$cache"
+  tool_key=$( { "$clang_tidy" --version; cat .clang-tidy; echo "lint.sh cache v1"; } | sha256sum | cut -c1-64)
   # One clang-tidy per file, $jobs at a time; each file's output and exit code in its own log.
   # -Wno-error: a build configured with SKEIN_WERROR=ON has -Werror in its compile commands,
   # which would turn clang's own warnings (not the .clang-tidy checks) into errors here.
-  export clang_tidy build_dir out
+  export clang_tidy build_dir out root cache use_cache tool_key
   printf '%s\0' "${files[@]}" | xargs -0 -n1 -P "$jobs" bash -c '
-    log=$out/tidy/${1//\//_}.log
+    name=${1//\//_}
+    log=$out/tidy/$name.log
     t0=$EPOCHREALTIME
-    "$clang_tidy" -p "$build_dir" --quiet --warnings-as-errors="*" --extra-arg=-Wno-error "$1" \
-      > "$log" 2>&1 && rc=0 || rc=$?
-    echo "$1 $rc $(awk -v a="$t0" -v b="$EPOCHREALTIME" "BEGIN { printf \"%.1f\", b - a }")" > "$log.rc"' _
+    cmd=$(< "$out/cmds/$name.cmd")
+    dir=$(< "$out/cmds/$name.dir")
+    # The project files it reads: the compiler lists them (-MM leaves out system headers).
+    deps=$(cd "$dir" && eval "$(sed -E "s/ -o [^ ]+//; s/ -c / /" <<< "$cmd") -MM -MT _" 2> /dev/null \
+             | tr " \\\\" "\n\n" | sed "/^_:$/d; /^$/d") || deps=""
+    key=""
+    if [ -n "$deps" ]; then
+      key=$( { echo "$tool_key"; echo "${cmd//$root/@ROOT@}";
+               (cd "$dir" && realpath -e $deps) | sort -u | grep "^$root/" | while read -r d; do
+                 echo "${d#"$root"/} $(sha256sum < "$d" | cut -c1-64)"; done; } \
+             | sha256sum | cut -c1-64)
+    fi
+    hit=0
+    if [ -n "$key" ] && [ "$use_cache" = 1 ] && [ -f "$cache/$key.rc" ]; then
+      sed "s#@ROOT@#$root#g" "$cache/$key.log" > "$log" && read -r rc < "$cache/$key.rc" && hit=1
+      touch "$cache/$key.rc" "$cache/$key.log"
+    fi
+    if [ "$hit" = 0 ]; then
+      "$clang_tidy" -p "$build_dir" --quiet --warnings-as-errors="*" --extra-arg=-Wno-error "$1" \
+        > "$log" 2>&1 && rc=0 || rc=$?
+      if [ -n "$key" ]; then
+        sed "s#$root#@ROOT@#g" "$log" > "$cache/$key.log.tmp.$$" && echo "$rc" > "$cache/$key.rc.tmp.$$" &&
+          mv "$cache/$key.log.tmp.$$" "$cache/$key.log" && mv "$cache/$key.rc.tmp.$$" "$cache/$key.rc"
+      fi
+    fi
+    echo "$1 $rc $(awk -v a="$t0" -v b="$EPOCHREALTIME" "BEGIN { printf \"%.1f\", b - a }") $hit" > "$log.rc"' _
+  # Entries no run has used for 30 days go.
+  find "$cache" -type f -mtime +30 -delete 2> /dev/null || true
+  hits=$(cat "$out"/tidy/*.rc | awk '$4 == 1' | wc -l)
   cat "$out"/tidy/*.log > "$out/clang-tidy.log" 2>/dev/null || true
   # Diagnostics as path:line:col: level: message [check], paths relative to the repo, each once.
   diags=$(sed -n 's#^\(/[^:]*\):\([0-9]*\):\([0-9]*\): \(warning\|error\): \(.*\) \[\([^]]*\)\]$#\1:\2:\3: \6: \5#p' \
@@ -118,7 +176,8 @@ if [ "$do_tidy" = 1 ]; then
   done
   slowest=$(sort -k3 -n -r "$out"/tidy/*.rc | head -3 | awk '{printf "%s%s %ss", sep, $1, $3; sep=", "}')
   echo "== clang-tidy ($("$clang_tidy" --version | grep -o 'version [0-9.]*' | cut -d' ' -f2)):" \
-       "${#files[@]} files from $db, $jobs jobs ($((SECONDS - start)) s; slowest: $slowest)"
+       "${#files[@]} files from $db, $hits unchanged (results from $cache), $jobs jobs" \
+       "($((SECONDS - start)) s; slowest: $slowest)"
   if [ ${#skipped[@]} -gt 0 ]; then
     echo "   not in the compile database, not checked: ${skipped[*]}"
   fi
