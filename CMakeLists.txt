@@ -15,6 +15,14 @@ option(SKEIN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitize
 option(SKEIN_WERROR "Treat compiler warnings in Skein's own targets as errors (CI turns it on)" OFF)
 option(SKEIN_CCACHE "Compile through ccache when it is installed (cache in ~/.cache/ccache)" ON)
 
+option(SKEIN_LLD "Link with lld when it is installed (links in a fraction of ld.bfd's time)" ON)
+if(SKEIN_LLD)
+  find_program(SKEIN_LLD_PROGRAM ld.lld)
+  if(SKEIN_LLD_PROGRAM)
+    add_link_options(-fuse-ld=lld)
+  endif()
+endif()
+
 if(SKEIN_CCACHE)
   find_program(SKEIN_CCACHE_PROGRAM ccache)
   if(SKEIN_CCACHE_PROGRAM)

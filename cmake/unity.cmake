@@ -10,6 +10,11 @@ option(SKEIN_UNITY "Compile each area's sources in unity batches" ON)
 set(SKEIN_UNITY_BATCH 8 CACHE STRING "Sources in one unity batch")
 # Paths from the checkout's root.
 set(SKEIN_UNITY_ALONE
+    # The one file each that includes a heavy library's headers (docs/INTERNALS.md): they stay
+    # one translation unit of their own, so no other source sees those headers or their macros.
+    src/scene/ray_scene.cpp src/scene/distance_field.cpp src/mesh/mesh_import.cpp
+    src/io/cad_export.cpp app/app.cpp bench/bare_embree.cpp
+    # Clashes.
     src/geometry/extruded_surface.cpp src/view/two_view_reconstruction.cpp
     src/mesh/mesh_file_check.cpp src/tools/solid/loop_patch.cpp src/tools/gestures/axis_widget.cpp
     src/tools/methods3d/symmetric_tool.cpp

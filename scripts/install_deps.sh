@@ -6,6 +6,8 @@ set -euo pipefail
 packages=(
   # toolchain
   build-essential cmake ninja-build pkg-config git clang-format clang-tidy
+  # compile cache and a fast linker (CMakeLists.txt uses both when they are there)
+  ccache lld
   # core
   libeigen3-dev libembree-dev libtbb-dev nlohmann-json3-dev libcli11-dev libassimp-dev libstb-dev
   libmeshoptimizer-dev

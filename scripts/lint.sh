@@ -121,7 +121,8 @@ if [ "$do_tidy" = 1 ]; then
   cache=${LINT_CACHE_DIR:-${XDG_CACHE_HOME:-$HOME/.cache}/skein/clang-tidy}
   use_cache=${LINT_CACHE:-1}
   mkdir -p "$cache"
-  tool_key=$( { "$clang_tidy" --version; cat .clang-tidy; echo "lint.sh cache v1"; } | sha256sum | cut -c1-64)
+  tidy_args=(--quiet --warnings-as-errors="*" --extra-arg=-Wno-error)
+  tool_key=$( { "$clang_tidy" --version; cat .clang-tidy; echo "${tidy_args[*]}"; } | sha256sum | cut -c1-64)
   # One clang-tidy per file, $jobs at a time; each file's output and exit code in its own log.
   # -Wno-error: a build configured with SKEIN_WERROR=ON has -Werror in its compile commands,
   # which would turn clang's own warnings (not the .clang-tidy checks) into errors here.
@@ -150,7 +151,9 @@ if [ "$do_tidy" = 1 ]; then
     if [ "$hit" = 0 ]; then
       "$clang_tidy" -p "$build_dir" --quiet --warnings-as-errors="*" --extra-arg=-Wno-error "$1" \
         > "$log" 2>&1 && rc=0 || rc=$?
-      if [ -n "$key" ]; then
+      # Kept: a clean result, or one with diagnostics; not a run that failed without saying why
+      # (a crash, no memory), which the next run should try again.
+      if [ -n "$key" ] && { [ "$rc" = 0 ] || grep -qE ": (warning|error): " "$log"; }; then
         sed "s#$root#@ROOT@#g" "$log" > "$cache/$key.log.tmp.$$" && echo "$rc" > "$cache/$key.rc.tmp.$$" &&
           mv "$cache/$key.log.tmp.$$" "$cache/$key.log" && mv "$cache/$key.rc.tmp.$$" "$cache/$key.rc"
       fi

@@ -26,13 +26,16 @@ timed() { # NAME COMMAND...
   return $rc
 }
 report() {
+  local rc=$?
+  set +e +o pipefail  # nothing in the report may change the exit code
   echo "=== test.sh ($preset): wall time by phase"
   printf '  %s\n' "${phases[@]}"
   if [ -f "$log" ]; then
     echo "=== test.sh ($preset): the ten slowest tests"
     sed -n 's/^ *[0-9]*\/[0-9]* Test *#[0-9]*: \([^ ]*\) .* \([0-9.]*\) sec$/\2 \1/p' "$log" \
-      | sort -rn | head -10 | awk '{ printf "  %7.1f s  %s\n", $1, $2 }'
+      | sort -rn | awk 'NR <= 10 { printf "  %7.1f s  %s\n", $1, $2 }'
   fi
+  exit "$rc"
 }
 build=build/$preset
 log=$build/Testing/last_ctest.log

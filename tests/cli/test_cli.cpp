@@ -227,6 +227,36 @@ TEST_F(Cli, BenchSkippyRejectsAnUnknownScene) {
   EXPECT_NE(r.output.find("Kraken"), std::string::npos) << r.output;  // the names it knows
 }
 
+// The benchmark gate fails on a ratio above its baseline and passes below it; a missing or
+// malformed baseline is bad input that names the file. The baselines here are far from any real
+// ratio (the ray layer's is about 1 on any machine: Skein's query over bare Embree's).
+TEST_F(Cli, BenchGateFailsAboveTheBaselineAndNamesABadBaseline) {
+  const auto baseline = [this](const std::string& name, double ratio) {
+    return write(name, R"({"tolerance": 0.3, "ratios": {"ray/first_hit": )" +
+                           std::to_string(ratio) + "}}")
+        .string();
+  };
+  const Result low =
+      run("bench gate --quick --only ray/first_hit --baseline " + baseline("low.json", 1e-3));
+  EXPECT_EQ(low.code, 1) << low.output;
+  EXPECT_NE(low.output.find("REGRESSION"), std::string::npos) << low.output;
+  const Result high =
+      run("bench gate --quick --only ray/first_hit --baseline " + baseline("high.json", 1e3));
+  EXPECT_EQ(high.code, 0) << high.output;
+  EXPECT_NE(high.output.find("benchmark gate: OK"), std::string::npos) << high.output;
+
+  const Result missing = run("bench gate --baseline " + (dir_ / "none.json").string());
+  EXPECT_EQ(missing.code, 2) << missing.output;
+  EXPECT_NE(missing.output.find("none.json"), std::string::npos) << missing.output;
+  const Result broken = run("bench gate --baseline " + write("broken.json", "{").string());
+  EXPECT_EQ(broken.code, 2) << broken.output;
+  EXPECT_NE(broken.output.find("broken.json is not JSON"), std::string::npos) << broken.output;
+  const Result negative = run("bench gate --baseline " + baseline("negative.json", -1.0));
+  EXPECT_EQ(negative.code, 2) << negative.output;
+  EXPECT_NE(negative.output.find("should be a positive number"), std::string::npos)
+      << negative.output;
+}
+
 TEST_F(Cli, ExportWritesCurvesAsPolylines) {
   const fs::path obj = dir_ / "model.obj";
   const Result r =
