@@ -143,18 +143,24 @@ void registerAfter(const std::string& name, const std::function<void(session::Se
   })->Unit(benchmark::kMillisecond);
 }
 
+// The helix of the symmetric and two-view strokes, beside x = 0, at u in [0, 1].
+Vec3 helixAt(double u) {
+  const double t = 1.5 * std::numbers::pi * u;
+  return {0.8 + 0.4 * std::cos(t), -0.5 + 0.8 * u, 0.4 * std::sin(t)};
+}
+
+// Its mirror image in the plane x = 0.
+Vec3 mirroredHelixAt(double u) {
+  const Vec3 p = helixAt(u);
+  return {-p.x(), p.y(), p.z()};
+}
+
 // The issue-7 tools, 500-sample strokes: an extrusion of a 300-point generator (a curve on the
 // ground drawn with the plane tool), the second stroke of a symmetric pair (helix beside x = 0
 // and its mirror) and of a two-view pair (the second view 40 degrees round).
 void registerMethods3d() {
-  const auto helix = [](double u) {
-    const double t = 1.5 * std::numbers::pi * u;
-    return Vec3(0.8 + 0.4 * std::cos(t), -0.5 + 0.8 * u, 0.4 * std::sin(t));
-  };
-  const auto mirror = [helix](double u) {
-    const Vec3 p = helix(u);
-    return Vec3(-p.x(), p.y(), p.z());
-  };
+  const auto helix = &helixAt;
+  const auto mirror = &mirroredHelixAt;
   const auto arc = [](double u) {
     const double a = 0.2 + 1.8 * u;
     return Vec3(1.6 * std::cos(a), 0.0, 1.6 * std::sin(a));
@@ -318,14 +324,8 @@ std::vector<GateCase> toolGateCases() {
                    wavyStroke("auto", nlohmann::json::object(), 500)});
   // methods3d: the second stroke of a symmetric pair (a helix beside x = 0, then its mirror),
   // and an orthographic extrusion along y of a 300-point arc on the ground.
-  const auto helix = [](double u) {
-    const double t = 1.5 * std::numbers::pi * u;
-    return Vec3(0.8 + 0.4 * std::cos(t), -0.5 + 0.8 * u, 0.4 * std::sin(t));
-  };
-  const auto mirror = [helix](double u) {
-    const Vec3 p = helix(u);
-    return Vec3(-p.x(), p.y(), p.z());
-  };
+  const auto helix = &helixAt;
+  const auto mirror = &mirroredHelixAt;
   cases.push_back({"methods3d/symmetric_pair_500", sphereScene(),
                    atCamera({strokeAlong(kCamera, "symmetric", helix, 500)}),
                    strokeAlong(kCamera, "symmetric", mirror, 500)});
