@@ -8,6 +8,7 @@
 #include "skein/scene/ray_scene.h"
 #include "skein/view/framing.h"
 
+#include <benchmark/benchmark.h>
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -167,9 +168,7 @@ void measureRays(const GateOptions& options, int rounds, std::map<std::string, G
                                       }),
                                       rounds, 5);
   }
-  if (sink == -1.0) {
-    std::cout << "";  // keeps the queries from being optimised away
-  }
+  benchmark::DoNotOptimize(sink);  // keeps the queries from being optimised away
 }
 
 void measureCase(const GateCase& c, int rounds, std::map<std::string, GateRatio>& out) {
@@ -191,9 +190,7 @@ void measureCase(const GateCase& c, int rounds, std::map<std::string, GateRatio>
   };
   const Timer reference = timed([&sink] { sink += referenceWork(); });
   out[c.name] = measurePair(subject, reference, rounds, 5);
-  if (sink == -1.0) {
-    std::cout << "";
-  }
+  benchmark::DoNotOptimize(sink);
 }
 
 nlohmann::json readBaseline(const std::filesystem::path& path) {
