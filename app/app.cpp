@@ -636,11 +636,30 @@ void drawPanel(DocumentController& doc, InputController& input, std::array<char,
 
 }  // namespace
 
+// Samples per pixel of the window: 4, or SKEIN_GL_SAMPLES (0 to 16) from the environment. The
+// test suite sets 0: Mesa's software renderer (llvmpipe, under Xvfb) draws 4 samples at about
+// three times the CPU of one, and no window test looks at the anti-aliasing.
+int windowSamples() {
+  const char* text = std::getenv("SKEIN_GL_SAMPLES");
+  if (text == nullptr || *text == '\0') {
+    return 4;
+  }
+  char* end = nullptr;
+  const long samples = std::strtol(text, &end, 10);
+  if (*end != '\0' || samples < 0 || samples > 16) {
+    throw InputError(
+        std::string("SKEIN_GL_SAMPLES must be a whole number of samples from 0 to 16, not '") +
+        text + "'");
+  }
+  return static_cast<int>(samples);
+}
+
 int runApp(const AppOptions& options) {
   std::vector<ScriptFrame> script;
   if (options.inputScript) {
     script = readInputScript(*options.inputScript);
   }
+  const int samples = windowSamples();
   // The window system first: without one, no document (and no journal) is opened.
   if (glfwInit() == GLFW_FALSE) {
     const char* display = std::getenv("DISPLAY");
@@ -663,7 +682,7 @@ int runApp(const AppOptions& options) {
   glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
   glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
   glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
-  glfwWindowHint(GLFW_SAMPLES, 4);
+  glfwWindowHint(GLFW_SAMPLES, samples);
   const std::string title = "Skein - " + doc.documentPath().filename().string();
   GLFWwindow* window = glfwCreateWindow(1600, 1000, title.c_str(), nullptr, nullptr);
   if (window == nullptr) {

@@ -1,12 +1,14 @@
 # Tests mirror the source tree: tests/<area>/test_<thing>.cpp.
 include(GoogleTest)
 
-# skein_add_test(<name> SOURCES <files...> [LIBS <libs...>] [LABELS <label>] [EXE])
+# skein_add_test(<name> SOURCES <files...> [LIBS <libs...>] [LABELS <label>] [EXE]
+#                [ENVIRONMENT <VAR=value...>])
 # EXE: the test runs the skein executable (skein::testing::skeinExe()), which is built first.
+# ENVIRONMENT: set for each of its tests (ctest's ENVIRONMENT property).
 # The absolute paths of support/test_paths.h go into one generated file per executable, never
 # into the flags of the test sources, so that ccache hits them from a clone in another folder.
 function(skein_add_test name)
-  cmake_parse_arguments(ARG "EXE" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "EXE" "" "SOURCES;LIBS;LABELS;ENVIRONMENT" ${ARGN})
   set(paths ${CMAKE_CURRENT_BINARY_DIR}/${name}_paths.cpp)
   set(exe "")
   if(ARG_EXE)
@@ -31,7 +33,11 @@ ${exe}}  // namespace skein::testing
     add_dependencies(${name} skein)
   endif()
   # One label: gtest_discover_tests splits a list of them into separate properties.
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${ARG_LABELS}")
+  set(environment "")
+  if(ARG_ENVIRONMENT)
+    set(environment ENVIRONMENT "${ARG_ENVIRONMENT}")
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${ARG_LABELS}" ${environment})
 endfunction()
 
 add_subdirectory(geometry)

@@ -26,10 +26,13 @@ TEST(AppWindow, DrawsFromSyntheticInputUnderXvfbAndExitsCleanly) {
   const fs::path dir = skein::testing::freshTestDir();
   const fs::path png = dir / "frame.png";
   const fs::path journal = dir / "session.journal.jsonl";
+  // A user's window: 4 samples a pixel (the other window tests draw one, SKEIN_GL_SAMPLES=0).
   const skein::testing::AppRun run = skein::testing::runAppIn(
-      dir, "--input-script " +
-               (fs::path(skein::testing::testDataDir()) / "app_draw_stroke.json").string() +
-               " --screenshot " + png.string() + " --journal " + journal.string());
+      dir,
+      "--input-script " +
+          (fs::path(skein::testing::testDataDir()) / "app_draw_stroke.json").string() +
+          " --screenshot " + png.string() + " --journal " + journal.string(),
+      "SKEIN_GL_SAMPLES=4");
   ASSERT_NE(run.exitCode, -1) << run.log;
   EXPECT_EQ(run.exitCode, 0) << run.log;
   ASSERT_TRUE(fs::exists(png)) << run.log;
@@ -43,6 +46,18 @@ TEST(AppWindow, DrawsFromSyntheticInputUnderXvfbAndExitsCleanly) {
 
 using skein::testing::AppRun;
 using skein::testing::runAppIn;
+
+TEST(AppWindow, ABadSampleCountInTheEnvironmentIsNamedAndOpensNoDocument) {
+  const fs::path dir = skein::testing::freshTestDir();
+  for (const char* bad : {"lots", "-1", "17", "4x"}) {
+    const AppRun run = runAppIn(dir, "sketch.skein.json", std::string("SKEIN_GL_SAMPLES=") + bad);
+    EXPECT_EQ(run.exitCode, 2) << bad << ": " << run.log;
+    EXPECT_NE(run.log.find("SKEIN_GL_SAMPLES"), std::string::npos) << run.log;
+    EXPECT_NE(run.log.find(std::string("'") + bad + "'"), std::string::npos) << run.log;
+    EXPECT_FALSE(fs::exists(dir / "sketch.skein.json"));
+    EXPECT_FALSE(fs::exists(dir / "sketch.skein.json.journal.jsonl"));
+  }
+}
 
 // The bundled drawing script with Ctrl+S at the end.
 fs::path drawAndSaveScript(const fs::path& dir) {

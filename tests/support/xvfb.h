@@ -71,15 +71,17 @@ struct AppRun {
   std::string log;    // its stdout and stderr
 };
 
-// Runs `skein ARGS` (a shell command line's arguments) in `dir` on an Xvfb server of its own;
-// stdout and stderr go to dir/log.txt and into the result.
-inline AppRun runAppIn(const std::filesystem::path& dir, const std::string& args) {
+// Runs `skein ARGS` (a shell command line's arguments) in `dir` on an Xvfb server of its own,
+// with `env` ("VAR=value ...", shell words) added to its environment; stdout and stderr go to
+// dir/log.txt and into the result.
+inline AppRun runAppIn(const std::filesystem::path& dir, const std::string& args,
+                       const std::string& env = "") {
   const Xvfb server;
   if (server.display().empty()) {
     return {-1, "Xvfb did not start (is it installed? scripts/install_deps.sh)"};
   }
-  const std::string command = "cd " + dir.string() + " && DISPLAY=" + server.display() + " " +
-                              skeinExe() + " " + args + " > " + (dir / "log.txt").string() +
+  const std::string command = "cd " + dir.string() + " && DISPLAY=" + server.display() + " " + env +
+                              " " + skeinExe() + " " + args + " > " + (dir / "log.txt").string() +
                               " 2>&1";
   const int status = std::system(command.c_str());
   std::ifstream logFile(dir / "log.txt");
