@@ -40,6 +40,7 @@ ${exe}}  // namespace skein::testing
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${ARG_LABELS}" ${environment})
 endfunction()
 
+add_subdirectory(support)
 add_subdirectory(geometry)
 add_subdirectory(view)
 add_subdirectory(json)

@@ -8,6 +8,7 @@
 #include "skein/io/session_replay.h"
 #include "skein/tools/methods3d/crossing_snap.h"
 #include "skein/view/camera.h"
+#include "support/polyline_distance.h"
 #include "support/test_output.h"
 #include "support/xvfb.h"
 
@@ -75,28 +76,13 @@ fs::path writeJson(const fs::path& path, const nlohmann::json& j) {
   return path;
 }
 
-// Distance from p to the polyline.
-double distanceTo(const Vec3& p, const Polyline3& poly) {
-  double best = 1e300;
-  for (std::size_t i = 0; i + 1 < poly.size(); ++i) {
-    const Vec3 ab = poly[i + 1] - poly[i];
-    const double f = std::clamp((p - poly[i]).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
-    best = std::min(best, (p - (poly[i] + f * ab)).norm());
-  }
-  return best;
-}
-
 // RMS distance of the points from the true curve (densely sampled).
 double rmsTo(const Polyline3& points, const Curve3& truth) {
   Polyline3 dense;
   for (int i = 0; i <= 3000; ++i) {
     dense.push_back(truth(i / 3000.0));
   }
-  double sum = 0.0;
-  for (const Vec3& p : points) {
-    sum += std::pow(distanceTo(p, dense), 2);
-  }
-  return std::sqrt(sum / static_cast<double>(points.size()));
+  return skein::testing::rmsFrom<3>(points, dense);
 }
 
 // The saved document and the journal replay to the same model.

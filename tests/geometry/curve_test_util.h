@@ -1,6 +1,6 @@
 #pragma once
 // Ground truth for the curve tests, built without the code under test: analytic curves sampled
-// densely, seeded Gaussian noise, and brute-force distances to polylines.
+// densely, seeded Gaussian noise, and exact distances to polylines.
 
 #include "skein/geometry/bspline.h"
 #include "support/polyline_distance.h"
@@ -69,10 +69,11 @@ struct Deviation {
 };
 template <int Dim>
 Deviation deviation(const BSpline<Dim>& curve, const PolylineN<Dim>& truth, int n = 800) {
+  const skein::testing::PolylineDistance<Dim> toTruth(truth);
   Deviation d;
   double sum = 0;
   for (const VecN<Dim>& p : curve.sample(n)) {
-    const double e = distanceTo(p, truth);
+    const double e = toTruth.to(p);
     sum += e * e;
     d.max = std::max(d.max, e);
   }
@@ -84,10 +85,10 @@ Deviation deviation(const BSpline<Dim>& curve, const PolylineN<Dim>& truth, int 
 // covers all of the polyline when it is small.
 template <int Dim>
 double coverageGap(const BSpline<Dim>& curve, const PolylineN<Dim>& truth) {
-  const PolylineN<Dim> dense = curve.sample(2000);
+  const skein::testing::PolylineDistance<Dim> toCurve(curve.sample(2000));
   double worst = 0;
   for (const VecN<Dim>& p : truth) {
-    worst = std::max(worst, distanceTo(p, dense));
+    worst = std::max(worst, toCurve.to(p));
   }
   return worst;
 }

@@ -156,9 +156,10 @@ TEST(BSpline, PolylineStaysWithinTolerance) {
     const Polyline2 p = c.polyline(tol);
     EXPECT_EQ(p.front(), c.evaluate(0));
     EXPECT_EQ(p.back(), c.evaluate(2));
+    const skein::testing::PolylineDistance<2> toPolyline(p);
     double worst = 0;
     for (const Vec2& q : c.sample(2001)) {
-      worst = std::max(worst, distanceTo(q, p));
+      worst = std::max(worst, toPolyline.to(q));
     }
     EXPECT_LE(worst, tol) << tol;
   }

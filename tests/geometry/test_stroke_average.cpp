@@ -65,9 +65,10 @@ TEST(StrokeAverage, EqualWeightsGiveTheMeanOfTheStrokes) {
   EXPECT_LE(d.max, 3.0);  // at the very ends, set by a few noisy samples of each stroke
   // Away from the ends (10 px), within a pixel.
   const Polyline2 interior(mean.begin() + 12, mean.end() - 12);
+  const skein::testing::PolylineDistance<2> toCurve(e.curve.sample(2000));
   double worst = 0;
   for (const Vec2& p : interior) {
-    worst = std::max(worst, distanceTo(p, e.curve.sample(2000)));
+    worst = std::max(worst, toCurve.to(p));
   }
   EXPECT_LE(worst, 1.0);
   EXPECT_LE(coverageGap(e.curve, mean), 1.5);

@@ -6,6 +6,7 @@
 #include "skein/geometry/bspline.h"
 #include "skein/types.h"
 #include "skein/view/camera.h"
+#include "support/polyline_distance.h"
 
 #include <algorithm>
 #include <cmath>
@@ -86,14 +87,7 @@ inline geometry::Polyline2 noisy(const geometry::Polyline2& p, double sigma, uns
 
 // Distance from p to the polyline.
 inline double distanceTo(const Vec3& p, const Polyline3& poly) {
-  double best = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i + 1 < poly.size(); ++i) {
-    const Vec3 ab = poly[i + 1] - poly[i];
-    const double len2 = ab.squaredNorm();
-    const double f = len2 > 0 ? std::clamp((p - poly[i]).dot(ab) / len2, 0.0, 1.0) : 0.0;
-    best = std::min(best, (p - (poly[i] + f * ab)).norm());
-  }
-  return best;
+  return skein::testing::distanceToPolyline<3>(p, poly);
 }
 
 // The largest and RMS distance of points from the true curve (sampled at 4000 points).
@@ -102,11 +96,11 @@ struct Error3 {
   double rms = 0;
 };
 inline Error3 errorTo(const Polyline3& points, const Curve3& truth) {
-  const Polyline3 dense = sample3(truth, 4000);
+  const skein::testing::PolylineDistance<3> toTruth(sample3(truth, 4000));
   Error3 e;
   double sum = 0;
   for (const Vec3& p : points) {
-    const double d = distanceTo(p, dense);
+    const double d = toTruth.to(p);
     e.max = std::max(e.max, d);
     sum += d * d;
   }

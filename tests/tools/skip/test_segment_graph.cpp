@@ -1,6 +1,7 @@
 #include "skein/error.h"
 #include "skein/tools/skip/segment_graph.h"
 
+#include "support/polyline_distance.h"
 #include "tools/skip/skip_test_scene.h"
 
 #include <gtest/gtest.h>
@@ -29,13 +30,7 @@ Polyline3 circle(const Vec3& e1, const Vec3& e2, double radius, std::size_t n, d
 
 // The distance from p to a densely sampled ground-truth polyline.
 double distanceTo(const Polyline3& truth, const Vec3& p) {
-  double best = std::numeric_limits<double>::max();
-  for (std::size_t k = 0; k + 1 < truth.size(); ++k) {
-    const Vec3 d = truth[k + 1] - truth[k];
-    const double u = std::clamp((p - truth[k]).dot(d) / d.squaredNorm(), 0.0, 1.0);
-    best = std::min(best, (truth[k] + u * d - p).norm());
-  }
-  return best;
+  return skein::testing::distanceToPolyline<3>(p, truth);
 }
 
 TEST(SkipCurvature, VariationOfKnownCurves) {
