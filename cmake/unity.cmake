@@ -14,19 +14,8 @@ set(SKEIN_UNITY_ALONE
     # one translation unit of their own, so no other source sees those headers or their macros.
     src/scene/ray_scene.cpp src/scene/distance_field.cpp src/mesh/mesh_import.cpp
     src/io/cad_export.cpp app/app.cpp bench/bare_embree.cpp
-    # Clashes.
-    src/geometry/extruded_surface.cpp src/view/two_view_reconstruction.cpp
-    src/mesh/mesh_file_check.cpp src/tools/solid/loop_patch.cpp src/tools/gestures/axis_widget.cpp
-    src/tools/methods3d/symmetric_tool.cpp
+    # Clashes: helpers with the same names as another bench's.
     bench/skippy_bench.cpp bench/shell_bench.cpp
-    tests/app/test_app_shell.cpp tests/app/test_app_loop.cpp tests/app/test_app_skip.cpp
-    tests/tools/gestures/test_auto_methods.cpp tests/io/test_journal.cpp
-    tests/mesh/test_mesh_import.cpp tests/mesh/test_decimate.cpp tests/mesh/test_tube.cpp
-    tests/tools/methods3d/test_crossing_snap.cpp tests/tools/methods3d/test_two_curve_ink.cpp
-    tests/tools/shell/test_shell_inference.cpp tests/tools/shell/test_shell_loops.cpp
-    tests/tools/shell/test_shell_layers.cpp tests/tools/skip/test_skip_tool.cpp
-    tests/tools/skip/test_skip_ground_truth.cpp tests/tools/skip/test_segment_pick.cpp
-    tests/tools/solid/test_solid_tool.cpp tests/tools/ink/test_curve_join.cpp
     # Not a clash: GCC 12's false -Wrestrict on std::string's operator+ (GCC bug 105329), which
     # the batch's inlining brings out.
     tests/app/test_patch_command.cpp)

@@ -17,6 +17,12 @@ using Vec3i = Eigen::Vector3i;
 using Mat3 = Eigen::Matrix3d;
 using Mat4 = Eigen::Matrix4d;
 
+// The z component of the cross product of two 2D vectors: a.x b.y - a.y b.x (positive when b
+// turns counter-clockwise from a).
+inline double cross2(const Vec2& a, const Vec2& b) {
+  return a.x() * b.y() - a.y() * b.x();
+}
+
 // A 3D polyline in world space.
 using Polyline3 = std::vector<Vec3>;
 

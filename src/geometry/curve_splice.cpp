@@ -4,6 +4,7 @@
 
 #include "bspline_basis.h"
 #include "skein/error.h"
+#include "skein/geometry/smoothstep.h"
 
 #include <Eigen/Dense>
 
@@ -15,7 +16,7 @@ namespace skein::geometry {
 
 namespace {
 
-constexpr int kDegree = 3;
+constexpr int kSplineDegree = 3;
 
 void checkOptions(const CurveSpliceOptions& o) {
   if (!(o.blendLength > 0.0) || !(o.sampleSpacing > 0.0) || !(o.spanLength > 0.0) ||
@@ -39,18 +40,13 @@ void checkKept(const KeptPart<Dim>& kept, const char* which) {
     throw InputError(std::string("curve splice: the ") + which + " has no curve");
   }
   kept.curve->validate();
-  if (kept.curve->degree != kDegree) {
+  if (kept.curve->degree != kSplineDegree) {
     throw InputError(std::string("curve splice: expected a cubic ") + which + ", found degree " +
                      std::to_string(kept.curve->degree));
   }
   if (!std::isfinite(kept.parameter)) {
     throw InputError(std::string("curve splice: the ") + which + "'s parameter is not finite");
   }
-}
-
-double smoothstep(double x) {
-  x = std::clamp(x, 0.0, 1.0);
-  return x * x * (3.0 - 2.0 * x);
 }
 
 // A polyline with the arc length at each vertex; at(s) interpolates.
@@ -114,15 +110,15 @@ BSpline<Dim> fitPart(const PolylineN<Dim>& points, const std::vector<double>& u,
                      int spans, const std::optional<JunctionEnd<Dim>>& start,
                      const std::optional<JunctionEnd<Dim>>& end) {
   BSpline<Dim> out;
-  out.degree = kDegree;
-  const int count = spans + kDegree;
-  for (int i = 0; i <= kDegree; ++i) {
+  out.degree = kSplineDegree;
+  const int count = spans + kSplineDegree;
+  for (int i = 0; i <= kSplineDegree; ++i) {
     out.knots.push_back(0.0);
   }
   for (int i = 1; i < spans; ++i) {
     out.knots.push_back(length * i / spans);
   }
-  for (int i = 0; i <= kDegree; ++i) {
+  for (int i = 0; i <= kSplineDegree; ++i) {
     out.knots.push_back(length);
   }
   const double h = length / spans;
@@ -130,13 +126,13 @@ BSpline<Dim> fitPart(const PolylineN<Dim>& points, const std::vector<double>& u,
   out.controlPoints.assign(static_cast<std::size_t>(count), VecN<Dim>::Zero());
   if (start) {
     out.controlPoints[0] = start->point;
-    out.controlPoints[1] = start->point + (h / kDegree) * start->derivative;
+    out.controlPoints[1] = start->point + (h / kSplineDegree) * start->derivative;
     fixed[0] = fixed[1] = true;
   }
   if (end) {
     const auto last = static_cast<std::size_t>(count - 1);
     out.controlPoints[last] = end->point;
-    out.controlPoints[last - 1] = end->point - (h / kDegree) * end->derivative;
+    out.controlPoints[last - 1] = end->point - (h / kSplineDegree) * end->derivative;
     fixed[last] = fixed[last - 1] = true;
   }
   std::vector<int> unknown(static_cast<std::size_t>(count), -1);
@@ -153,25 +149,25 @@ BSpline<Dim> fitPart(const PolylineN<Dim>& points, const std::vector<double>& u,
   Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(free, Dim);
   detail::BasisRows rows{};
   for (std::size_t j = 0; j < points.size(); ++j) {
-    const int span = detail::findSpan(kDegree, out.knots, count, u[j]);
-    detail::basisDerivatives(span, u[j], kDegree, out.knots, 0, rows);
+    const int span = detail::findSpan(kSplineDegree, out.knots, count, u[j]);
+    detail::basisDerivatives(span, u[j], kSplineDegree, out.knots, 0, rows);
     VecN<Dim> target = points[j];
-    for (int a = 0; a <= kDegree; ++a) {
-      const int i = span - kDegree + a;
+    for (int a = 0; a <= kSplineDegree; ++a) {
+      const int i = span - kSplineDegree + a;
       if (fixed[static_cast<std::size_t>(i)]) {
         target -=
             rows[0][static_cast<std::size_t>(a)] * out.controlPoints[static_cast<std::size_t>(i)];
       }
     }
-    for (int a = 0; a <= kDegree; ++a) {
-      const auto first = static_cast<std::size_t>(span - kDegree);
+    for (int a = 0; a <= kSplineDegree; ++a) {
+      const auto first = static_cast<std::size_t>(span - kSplineDegree);
       const int ia = unknown[first + static_cast<std::size_t>(a)];
       if (ia < 0) {
         continue;
       }
       const double na = rows[0][static_cast<std::size_t>(a)];
       rhs.row(ia) += na * target.transpose();
-      for (int b = 0; b <= kDegree; ++b) {
+      for (int b = 0; b <= kSplineDegree; ++b) {
         const int ib = unknown[first + static_cast<std::size_t>(b)];
         if (ib >= 0) {
           normal(ia, ib) += na * rows[0][static_cast<std::size_t>(b)];
@@ -216,7 +212,7 @@ template <int Dim>
 BSpline<Dim> join(const BSpline<Dim>& a, const BSpline<Dim>& b) {
   BSpline<Dim> out = a;
   out.knots.pop_back();
-  out.knots.insert(out.knots.end(), b.knots.begin() + kDegree + 1, b.knots.end());
+  out.knots.insert(out.knots.end(), b.knots.begin() + kSplineDegree + 1, b.knots.end());
   out.controlPoints.insert(out.controlPoints.end(), b.controlPoints.begin() + 1,
                            b.controlPoints.end());
   return out;
@@ -235,13 +231,14 @@ BSpline<Dim> shifted(BSpline<Dim> c, double by) {
 template <int Dim>
 BSpline<Dim> splitHead(const BSpline<Dim>& curve, double t) {
   const auto m = std::count(curve.knots.begin(), curve.knots.end(), t);
-  const BSpline<Dim> c = m < kDegree ? insertKnot(curve, t, kDegree - static_cast<int>(m)) : curve;
+  const BSpline<Dim> c =
+      m < kSplineDegree ? insertKnot(curve, t, kSplineDegree - static_cast<int>(m)) : curve;
   const auto first =
       static_cast<std::size_t>(std::find(c.knots.begin(), c.knots.end(), t) - c.knots.begin());
   BSpline<Dim> out;
-  out.degree = kDegree;
+  out.degree = kSplineDegree;
   out.knots.assign(c.knots.begin(), c.knots.begin() + static_cast<std::ptrdiff_t>(first));
-  out.knots.insert(out.knots.end(), kDegree + 1, t);
+  out.knots.insert(out.knots.end(), kSplineDegree + 1, t);
   out.controlPoints.assign(c.controlPoints.begin(),
                            c.controlPoints.begin() + static_cast<std::ptrdiff_t>(first));
   return out;
@@ -250,13 +247,15 @@ BSpline<Dim> splitHead(const BSpline<Dim>& curve, double t) {
 template <int Dim>
 BSpline<Dim> splitTail(const BSpline<Dim>& curve, double t) {
   const auto m = std::count(curve.knots.begin(), curve.knots.end(), t);
-  const BSpline<Dim> c = m < kDegree ? insertKnot(curve, t, kDegree - static_cast<int>(m)) : curve;
+  const BSpline<Dim> c =
+      m < kSplineDegree ? insertKnot(curve, t, kSplineDegree - static_cast<int>(m)) : curve;
   const auto first =
       static_cast<std::size_t>(std::find(c.knots.begin(), c.knots.end(), t) - c.knots.begin());
   BSpline<Dim> out;
-  out.degree = kDegree;
-  out.knots.assign(kDegree + 1, t);
-  out.knots.insert(out.knots.end(), c.knots.begin() + static_cast<std::ptrdiff_t>(first + kDegree),
+  out.degree = kSplineDegree;
+  out.knots.assign(kSplineDegree + 1, t);
+  out.knots.insert(out.knots.end(),
+                   c.knots.begin() + static_cast<std::ptrdiff_t>(first + kSplineDegree),
                    c.knots.end());
   out.controlPoints.assign(c.controlPoints.begin() + static_cast<std::ptrdiff_t>(first - 1),
                            c.controlPoints.end());
@@ -382,7 +381,7 @@ BSpline<Dim> spliceCurves(const std::optional<KeptPart<Dim>>& head, const Polyli
   }
   // Fit the blend, halving the spans while it is not within tolerance.
   int spans = std::clamp(static_cast<int>(std::ceil(length / options.spanLength)), 1,
-                         options.maxControlPoints - kDegree);
+                         options.maxControlPoints - kSplineDegree);
   BSpline<Dim> middle;
   for (int pass = 0;; ++pass) {
     middle = fitPart<Dim>(blended, u, partLength, spans, start, end);
@@ -390,7 +389,8 @@ BSpline<Dim> spliceCurves(const std::optional<KeptPart<Dim>>& head, const Polyli
     for (std::size_t k = 0; k < blended.size(); ++k) {
       worst = std::max(worst, (middle.evaluate(u[k]) - blended[k]).norm());
     }
-    if (worst <= options.tolerance || pass == 2 || 2 * spans + kDegree > options.maxControlPoints) {
+    if (worst <= options.tolerance || pass == 2 ||
+        2 * spans + kSplineDegree > options.maxControlPoints) {
       break;
     }
     spans *= 2;

@@ -17,10 +17,6 @@ std::pair<Vec3, Vec3> frameAround(const Vec3& d) {
   return {b1, d.cross(b1)};
 }
 
-double cross2(const Vec2& a, const Vec2& b) {
-  return a.x() * b.y() - a.y() * b.x();
-}
-
 }  // namespace
 
 ExtrudedSurface ExtrudedSurface::fromCurve(Polyline3 generator, const Vec3& direction) {

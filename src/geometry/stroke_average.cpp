@@ -3,6 +3,7 @@
 #include "skein/geometry/arc_length.h"
 
 #include "skein/error.h"
+#include "skein/geometry/smoothstep.h"
 
 #include <algorithm>
 #include <cmath>
@@ -125,11 +126,6 @@ StrokeAlignment align(const ArcPolyline<Dim>& e, ArcPolyline<Dim>& c,
     al.meanDistance = sum / (kPairs + 1);
   }
   return al;
-}
-
-double smoothstep(double x) {
-  x = std::clamp(x, 0.0, 1.0);
-  return x * x * (3.0 - 2.0 * x);
 }
 
 // The weight profile value at arc length s of a curve of the given length.

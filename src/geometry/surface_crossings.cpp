@@ -7,10 +7,6 @@
 namespace skein::geometry {
 namespace {
 
-double cross2(const Vec2& a, const Vec2& b) {
-  return a.x() * b.y() - a.y() * b.x();
-}
-
 void addCrossing(std::vector<CurveCrossing>& out, int curve, int segment, double u,
                  const Polyline3& poly) {
   const auto i = static_cast<std::size_t>(segment);

@@ -9,7 +9,7 @@
 namespace skein::view {
 namespace {
 
-constexpr double kDegree = std::numbers::pi / 180.0;
+constexpr double kDegreeInRadians = std::numbers::pi / 180.0;
 
 }  // namespace
 
@@ -64,7 +64,7 @@ PaperRotation comfortableRotation(const std::vector<Vec2>& strokePx,
   double turn = 0.0;
   if (out.sagittaRatio < options.arcSagittaRatio) {
     out.shape = StrokeShape::Line;
-    double axis = std::atan2(along.y(), along.x()) / kDegree;
+    double axis = std::atan2(along.y(), along.x()) / kDegreeInRadians;
     axis = std::fmod(axis + 360.0, 180.0);
     out.directionDeg = axis;
     // Either way along the line will do: the smaller turn, within (-90, 90].
@@ -74,12 +74,13 @@ PaperRotation comfortableRotation(const std::vector<Vec2>& strokePx,
     out.shape =
         out.chordPx < options.smallArcChordPx ? StrokeShape::SmallArc : StrokeShape::MediumArc;
     const Vec2 bulge = sagitta > 0 ? normal : Vec2(-normal);
-    out.directionDeg = std::atan2(bulge.y(), bulge.x()) / kDegree;
+    out.directionDeg = std::atan2(bulge.y(), bulge.x()) / kDegreeInRadians;
     const double comfortable =
         out.shape == StrokeShape::SmallArc ? options.smallArcBulgeDeg : options.mediumArcBulgeDeg;
-    turn = wrapAngle((mirrored(comfortable) - out.directionDeg) * kDegree) / kDegree;
+    turn =
+        wrapAngle((mirrored(comfortable) - out.directionDeg) * kDegreeInRadians) / kDegreeInRadians;
   }
-  out.radians = wrapAngle(turn * kDegree);
+  out.radians = wrapAngle(turn * kDegreeInRadians);
   out.rotate = std::abs(turn) >= options.minRotationDeg;
   return out;
 }

@@ -11,10 +11,6 @@
 namespace skein::view {
 namespace {
 
-double cross2(const Vec2& a, const Vec2& b) {
-  return a.x() * b.y() - a.y() * b.x();
-}
-
 // The homogeneous epipole in `image`: the image of `other`'s centre of projection.
 Vec3 epipole(const Camera& image, const Camera& other) {
   const Mat34 p = pixelProjection(image);

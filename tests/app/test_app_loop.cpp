@@ -26,6 +26,9 @@
 #include <numbers>
 
 namespace {
+// A namespace of its own: a unity batch (cmake/unity.cmake) compiles this file with other
+// tests whose helpers have the same names.
+namespace app_loop {
 
 namespace fs = std::filesystem;
 using skein::Vec2;
@@ -249,4 +252,5 @@ TEST(AppLoop, FourShellStrokesOverASphereMakeAPatchAndCtrlClickMakesItsVolume) {
   std::ofstream(dir / "model.json") << model.dump(1);
 }
 
+}  // namespace app_loop
 }  // namespace

@@ -23,6 +23,9 @@
 #include <numbers>
 
 namespace {
+// A namespace of its own: a unity batch (cmake/unity.cmake) compiles this file with other
+// tests whose helpers have the same names.
+namespace app_shell {
 
 namespace fs = std::filesystem;
 using skein::Vec2;
@@ -131,4 +134,5 @@ TEST(AppShell, AShellContourAShellProjectionAndANormalCurveOverASphereOnANewLaye
   std::ofstream(dir / "model.json") << skein::io::modelToJson(*replayed).dump(1);
 }
 
+}  // namespace app_shell
 }  // namespace

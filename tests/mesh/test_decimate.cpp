@@ -2,6 +2,8 @@
 #include "skein/mesh/decimate.h"
 #include "skein/mesh/primitives.h"
 
+#include "mesh/mesh_test_util.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -13,30 +15,8 @@
 namespace skein::mesh {
 namespace {
 
-// Every directed edge appears once and its reverse once: closed, manifold, consistently wound.
-bool isClosedManifold(const TriangleMesh& m) {
-  std::map<std::pair<int, int>, int> directed;
-  for (const Vec3i& t : m.triangles) {
-    for (int k = 0; k < 3; ++k) {
-      ++directed[{t[k], t[(k + 1) % 3]}];
-    }
-  }
-  for (const auto& [edge, count] : directed) {
-    const auto reverse = directed.find({edge.second, edge.first});
-    if (count != 1 || reverse == directed.end() || reverse->second != 1) {
-      return false;
-    }
-  }
-  return true;
-}
-
-double signedVolume(const TriangleMesh& m) {
-  double v = 0.0;
-  for (const Vec3i& t : m.triangles) {
-    v += m.vertices[t[0]].dot(m.vertices[t[1]].cross(m.vertices[t[2]])) / 6.0;
-  }
-  return v;
-}
+using testing::isClosedManifold;
+using testing::signedVolume;
 
 // The largest distance of a triangle's centroid or corner from the unit sphere.
 double maxSphereDeviation(const TriangleMesh& m) {

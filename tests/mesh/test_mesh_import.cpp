@@ -1,6 +1,8 @@
 #include "skein/error.h"
 #include "skein/mesh/mesh_import.h"
 
+#include "mesh/mesh_test_util.h"
+
 #include "support/test_paths.h"
 
 #include <gtest/gtest.h>
@@ -11,16 +13,10 @@
 namespace skein::mesh {
 namespace {
 
+using testing::signedVolume;
+
 const std::filesystem::path kMeshes =
     std::filesystem::path(skein::testing::testDataDir()) / "meshes";
-
-double signedVolume(const TriangleMesh& m) {
-  double v = 0.0;
-  for (const Vec3i& t : m.triangles) {
-    v += m.vertices[t[0]].dot(m.vertices[t[1]].cross(m.vertices[t[2]])) / 6.0;
-  }
-  return v;
-}
 
 // The test pyramid: base 2 x 2 at y = 0, apex at y = 1, so its volume is 4/3.
 void expectPyramid(const TriangleMesh& m, const Vec3& offset) {

@@ -1,6 +1,8 @@
 #include "skein/error.h"
 #include "skein/mesh/primitives.h"
 
+#include "mesh/mesh_test_util.h"
+
 #include <gtest/gtest.h>
 #include <Eigen/Geometry>
 
@@ -11,33 +13,10 @@
 namespace skein::mesh {
 namespace {
 
+using testing::isClosedManifold;
+using testing::signedVolume;
+
 constexpr double kPi = std::numbers::pi;
-
-// Signed volume by the divergence theorem; positive for a closed outward-facing mesh.
-double signedVolume(const TriangleMesh& m) {
-  double v = 0.0;
-  for (const Vec3i& t : m.triangles) {
-    v += m.vertices[t[0]].dot(m.vertices[t[1]].cross(m.vertices[t[2]])) / 6.0;
-  }
-  return v;
-}
-
-// Every undirected edge is shared by exactly two triangles, once in each direction.
-bool isClosedManifold(const TriangleMesh& m) {
-  std::map<std::pair<int, int>, int> directed;
-  for (const Vec3i& t : m.triangles) {
-    for (int k = 0; k < 3; ++k) {
-      ++directed[{t[k], t[(k + 1) % 3]}];
-    }
-  }
-  for (const auto& [edge, count] : directed) {
-    if (count != 1 || directed.count({edge.second, edge.first}) == 0 ||
-        directed.at({edge.second, edge.first}) != 1) {
-      return false;
-    }
-  }
-  return true;
-}
 
 TEST(Primitives, SphereIsClosedOutwardWithTheRightVolume) {
   const TriangleMesh m = sphere({2.0, {1, 2, 3}, 64});

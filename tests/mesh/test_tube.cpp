@@ -1,6 +1,8 @@
 #include "skein/error.h"
 #include "skein/mesh/tube.h"
 
+#include "mesh/mesh_test_util.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,14 +11,7 @@
 namespace skein::mesh {
 namespace {
 
-// The signed volume enclosed by a closed mesh (positive when it faces outwards).
-double signedVolume(const TriangleMesh& m) {
-  double v = 0.0;
-  for (const Vec3i& t : m.triangles) {
-    v += m.vertices[t[0]].dot(m.vertices[t[1]].cross(m.vertices[t[2]])) / 6.0;
-  }
-  return v;
-}
+using testing::signedVolume;
 
 TEST(Tube, StraightTubeIsACappedCylinder) {
   const Polyline3 line = {Vec3(0, 0, 0), Vec3(0, 0, 1), Vec3(0, 0, 2)};

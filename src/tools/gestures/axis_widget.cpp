@@ -12,7 +12,7 @@
 namespace skein::tools::gestures {
 namespace {
 
-std::string fmt(const char* format, double a, double b = 0.0, double c = 0.0) {
+std::string formatNumbers(const char* format, double a, double b = 0.0, double c = 0.0) {
   std::array<char, 160> buffer{};
   std::snprintf(buffer.data(), buffer.size(), format, a, b, c);
   return buffer.data();
@@ -126,7 +126,7 @@ WidgetChoice classifySpan(const view::Camera& camera, const AxisWidgetImage& wid
     }
   }
   c.reason = "the span crosses all three axes: the plane normal to " + geometry::axisName(c.axis) +
-             fmt(" faces the view most (sketchability %.2f)", best);
+             formatNumbers(" faces the view most (sketchability %.2f)", best);
   return c;
 }
 
@@ -144,8 +144,8 @@ WidgetChoice classifyFlick(const view::Camera& camera, const AxisWidgetImage& wi
   }
   const double reach = distanceToSegment(widget.originPx, start, end);
   if (reach > options.axisLengthPx) {
-    c.reason =
-        fmt("the flick passes %.1f px from the widget (at most %.1f)", reach, options.axisLengthPx);
+    c.reason = formatNumbers("the flick passes %.1f px from the widget (at most %.1f)", reach,
+                             options.axisLengthPx);
     return c;
   }
   const Vec2 u = chord.normalized();
@@ -165,24 +165,25 @@ WidgetChoice classifyFlick(const view::Camera& camera, const AxisWidgetImage& wi
   if (along && bestDeg <= options.flickAxisToleranceDeg) {
     c.kind = WidgetChoiceKind::OrthoExtrude;
     c.axis = *along;
-    c.reason = "the flick is along the " + geometry::axisName(*along) +
-               fmt(" axis (%.1f deg off, at most %.1f)", bestDeg, options.flickAxisToleranceDeg);
+    c.reason =
+        "the flick is along the " + geometry::axisName(*along) +
+        formatNumbers(" axis (%.1f deg off, at most %.1f)", bestDeg, options.flickAxisToleranceDeg);
     return c;
   }
   const double fromOrigin = (start - widget.originPx).norm();
   if (fromOrigin <= options.originRadiusPx) {
     c.kind = WidgetChoiceKind::ObliqueExtrude;
     c.direction = liftedDirection(camera, start, end, widget.origin);
-    c.reason =
-        fmt("the flick starts at the widget's origin (%.1f px) and is %.1f deg off the "
-            "nearest axis",
-            fromOrigin, bestDeg);
+    c.reason = formatNumbers(
+        "the flick starts at the widget's origin (%.1f px) and is %.1f deg off the "
+        "nearest axis",
+        fromOrigin, bestDeg);
     return c;
   }
-  c.reason =
-      fmt("the flick is %.1f deg off the nearest axis (at most %.1f) and starts %.1f px "
-          "from the origin",
-          bestDeg, options.flickAxisToleranceDeg, fromOrigin);
+  c.reason = formatNumbers(
+      "the flick is %.1f deg off the nearest axis (at most %.1f) and starts %.1f px "
+      "from the origin",
+      bestDeg, options.flickAxisToleranceDeg, fromOrigin);
   return c;
 }
 

@@ -12,7 +12,7 @@
 namespace skein::tools::methods3d {
 namespace {
 
-const FirstStroke* pending(const document::Document& doc) {
+const FirstStroke* epipolarFirst(const document::Document& doc) {
   return doc.toolState.get<FirstStroke>(kEpipolarFirstKey);
 }
 
@@ -85,7 +85,7 @@ OptionsPtr EpipolarTool::parseOptions(const json::JsonReader& options) const {
 }
 
 std::optional<std::string> EpipolarTool::poll(const ToolContext& context) const {
-  const FirstStroke* first = pending(context.document);
+  const FirstStroke* first = epipolarFirst(context.document);
   if (first != nullptr && first->drawn.camera == context.camera) {
     return viewUnchanged();
   }
@@ -107,7 +107,7 @@ std::vector<Polyline3> EpipolarTool::guides(const ToolContext& context,
 
 std::optional<double> EpipolarTool::sketchability(const ToolContext& context,
                                                   const ToolOptions& /*options*/) const {
-  const FirstStroke* first = pending(context.document);
+  const FirstStroke* first = epipolarFirst(context.document);
   if (first == nullptr) {
     return std::nullopt;  // no first stroke: no stroke surface to judge yet
   }
@@ -155,7 +155,7 @@ std::unique_ptr<StrokeOperation> EpipolarTool::begin(const ToolContext& context,
   }
   if (first->drawn.camera == camera) {
     return surfacePreviewOperation(*this, context, std::move(start), onViewPlane, {},
-                                   pending(context.document) != nullptr
+                                   epipolarFirst(context.document) != nullptr
                                        ? viewUnchanged()
                                        : "epipolar: first curve; refine it, or turn the "
                                          "view and draw it again");

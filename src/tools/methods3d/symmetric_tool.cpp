@@ -13,7 +13,7 @@
 namespace skein::tools::methods3d {
 namespace {
 
-const FirstStroke* pending(const document::Document& doc) {
+const FirstStroke* symmetricFirst(const document::Document& doc) {
   return doc.toolState.get<FirstStroke>(kSymmetricFirstKey);
 }
 
@@ -118,7 +118,7 @@ std::vector<Polyline3> SymmetricTool::guides(const ToolContext& context,
 
 std::optional<double> SymmetricTool::sketchability(const ToolContext& context,
                                                    const ToolOptions& options) const {
-  const FirstStroke* first = pending(context.document);
+  const FirstStroke* first = symmetricFirst(context.document);
   if (first == nullptr) {
     return std::nullopt;  // no first stroke: no stroke surface to judge yet
   }
@@ -140,7 +140,7 @@ document::Edit SymmetricTool::apply(const ToolContext& context, const ToolReques
                           toolMethod(*this, optionsAs<SymmetricOptions>(request.options).plane));
   }
   const geometry::Plane& plane = optionsAs<SymmetricOptions>(request.options).plane;
-  if (pending(context.document) == nullptr) {
+  if (symmetricFirst(context.document) == nullptr) {
     // Fails now, not at the mirror, when the view looks along the plane normal.
     const std::vector<Vec2> px = request.stroke.distinctPositions();
     view::recedingLines(context.camera, geometry::Polyline2(px.begin(), px.end()), plane);
@@ -182,7 +182,7 @@ std::unique_ptr<StrokeOperation> SymmetricTool::begin(const ToolContext& context
   std::vector<PreviewCurve> fixed;
   fixed.push_back(
       {pixelsInWorld(camera, {firstPx.begin(), firstPx.end()}, depth), PreviewRole::Construction});
-  std::string message = pending(context.document) != nullptr
+  std::string message = symmetricFirst(context.document) != nullptr
                             ? "symmetric: draw the mirror image of the first curve"
                             : "symmetric: refine the first curve, or draw its mirror image";
   try {

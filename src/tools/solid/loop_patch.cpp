@@ -23,13 +23,6 @@ const scene::RayScene& baseScene(const ToolContext& context, const std::string& 
   return context.cache.layerScene(doc, spec);
 }
 
-Footprint closestPointOn(const scene::RayScene& base) {
-  return [&base](const Vec3& p) {
-    const auto hit = base.closestPoint(p);
-    return hit ? hit->point : Vec3::Constant(std::numeric_limits<double>::quiet_NaN());
-  };
-}
-
 // Where the loop's two shell contour curves are, when there are exactly two and they are not
 // neighbours (an enveloping loop), else nullopt.
 std::optional<std::array<std::size_t, 2>> envelopeContours(
@@ -70,7 +63,7 @@ document::Edit makeEnvelope(const ToolContext& context, const std::vector<LoopPa
       curves[contours[1]].points, chain(curves, contours[1] + 1, contours[0] + n)};
   const scene::RayScene& base = baseScene(context, layer);
   const std::optional<Footprint> closest =
-      base.objectCount() > 0 ? std::optional<Footprint>(closestPointOn(base)) : std::nullopt;
+      base.objectCount() > 0 ? std::optional<Footprint>(footprintOn(base)) : std::nullopt;
   const BackLoop back = backLoop(front, closest);
   const geometry::PatchMesh band = envelopeBand(front, back, options.resolution);
   document::Edit edit;

@@ -44,13 +44,6 @@ geometry::PatchResolution parseResolution(const json::JsonReader& args) {
   return res;
 }
 
-Footprint closestPointOn(const scene::RayScene& base) {
-  return [&base](const Vec3& p) {
-    const auto hit = base.closestPoint(p);
-    return hit ? hit->point : Vec3::Constant(std::numeric_limits<double>::quiet_NaN());
-  };
-}
-
 document::Edit makePatch(const ToolContext& context, const json::JsonReader& args) {
   const document::Document& doc = context.document;
   if (!args.has("curves")) {
@@ -119,7 +112,7 @@ document::Edit makeVolume(const ToolContext& context, const json::JsonReader& ar
     throw InputError(args.path() + ".surface: surface '" + id + "' on layer '" + layer +
                      "' has no base geometry below it to make a volume with");
   }
-  const SweptVolume swept = sweptVolume(*surface, closestPointOn(base), options);
+  const SweptVolume swept = sweptVolume(*surface, footprintOn(base), options);
   document::Volume v;
   v.vertices = swept.boundary.vertices;
   v.triangles = swept.boundary.triangles;

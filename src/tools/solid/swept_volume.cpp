@@ -3,10 +3,12 @@
 #include "skein/error.h"
 #include "skein/geometry/arc_length.h"
 #include "skein/mesh/weld.h"
+#include "skein/scene/ray_scene.h"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <set>
 #include <string>
@@ -14,6 +16,13 @@
 #include <vector>
 
 namespace skein::tools::solid {
+
+Footprint footprintOn(const scene::RayScene& base) {
+  return [&base](const Vec3& p) {
+    const auto hit = base.closestPoint(p);
+    return hit ? hit->point : Vec3::Constant(std::numeric_limits<double>::quiet_NaN());
+  };
+}
 namespace {
 
 // How many columns (level 0 to level k of each welded vertex) point to the other side of the

@@ -18,14 +18,15 @@
 
 namespace skein::tools::gestures {
 namespace {
+// A namespace of its own: a unity batch (cmake/unity.cmake) compiles this file with other
+// tests whose helpers have the same names.
+namespace auto_methods {
 
 using geometry::Axis;
 using methods3d::testing::expectClean;
 using methods3d::testing::expectLiveEqualsReplay;
 using methods3d::testing::sessionWithCamera;
 using view::testing::Curve3;
-
-constexpr double kPi = std::numbers::pi;
 
 const view::Camera kCamera =
     view::Camera::lookAt({3, 2.5, 6}, {0, 0, 0}, {0, 1, 0}, 40.0, 1600, 1000);
@@ -34,7 +35,8 @@ const view::Camera kCamera =
 // p's depth (focal length h / (2 tan(fov / 2)) px), projected.
 Vec2 tipPx(const view::Camera& camera, const Vec3& p, Axis axis) {
   const Vec3 forward = (camera.target - camera.eye).normalized();
-  const double focal = camera.height / (2.0 * std::tan(0.5 * camera.fovYDeg * kPi / 180.0));
+  const double focal =
+      camera.height / (2.0 * std::tan(0.5 * camera.fovYDeg * std::numbers::pi / 180.0));
   const double world = 80.0 * forward.dot(p - camera.eye) / focal;
   return camera.project(p + world * geometry::axisVector(axis)).head<2>();
 }
@@ -121,7 +123,7 @@ const document::Curve& newestCurve(const session::Session& s) {
 
 // A 2-unit arc in the plane z = 0, bowing up in y.
 const Curve3 kArcZ0 = [](double u) -> Vec3 {
-  return Vec3(-1.0 + 2.0 * u, 0.5 * std::sin(kPi * u), 0.0);
+  return Vec3(-1.0 + 2.0 * u, 0.5 * std::sin(std::numbers::pi * u), 0.0);
 };
 
 // The phrase so far: a span on the global x and y axes (the plane z = 0 through the origin), the
@@ -185,7 +187,7 @@ TEST(AutoMethods, LassoSpanStrokeReplaysFromPlainAutoStrokes) {
     }
     // A known curve in that plane, drawn as its projection, comes back on it.
     const Curve3 truth = [p](double u) -> Vec3 {
-      return Vec3(p.x(), p.y() + 0.2 + 0.6 * std::sin(kPi * u), p.z() - 1.0 + 2.0 * u);
+      return Vec3(p.x(), p.y() + 0.2 + 0.6 * std::sin(std::numbers::pi * u), p.z() - 1.0 + 2.0 * u);
     };
     s.apply(curveEvent(kCamera, truth));
     const document::Curve& c = newestCurve(s);
@@ -207,7 +209,7 @@ TEST(AutoMethods, LassoSpanStrokeReplaysFromPlainAutoStrokes) {
   live.apply(autoEvent(spanAcross(kCamera, p, Axis::Y, Axis::Z)));
   replayed.apply(autoEvent(spanAcross(kCamera, p, Axis::Y, Axis::Z)));
   const Curve3 truth = [p = p](double u) -> Vec3 {
-    return Vec3(p.x(), p.y() + 0.1 + 0.5 * std::sin(kPi * u), p.z() - 0.8 + 1.6 * u);
+    return Vec3(p.x(), p.y() + 0.1 + 0.5 * std::sin(std::numbers::pi * u), p.z() - 0.8 + 1.6 * u);
   };
   expectLiveEqualsReplay(live, replayed, curveEvent(kCamera, truth));
   EXPECT_EQ(newestCurve(live).tool, "ortho_plane");
@@ -232,7 +234,7 @@ TEST(AutoMethods, LassoAxisFlickStrokeGoesOntoTheOrthographicExtrusion) {
   // z, on its right half, which the view crosses steeply.
   const Curve3 truth = [](double u) -> Vec3 {
     const double a = 0.55 + 0.4 * u;
-    return kArcZ0(a) + Vec3(0, 0, 0.5 + 0.6 * u + 0.25 * std::sin(2.0 * kPi * u));
+    return kArcZ0(a) + Vec3(0, 0, 0.5 + 0.6 * u + 0.25 * std::sin(2.0 * std::numbers::pi * u));
   };
   s.apply(curveEvent(kCamera, truth));
   const document::Curve& c = newestCurve(s);
@@ -253,7 +255,8 @@ TEST(AutoMethods, AFlickFromTheWidgetOriginPicksTheObliqueExtrusion) {
   const Vec2 d = Vec2(1.0, 2.0).normalized();
   for (const Axis a : {Axis::X, Axis::Y, Axis::Z}) {
     const Vec2 ad = (tipPx(kCamera, p, a) - o).normalized();
-    ASSERT_LT(std::abs(ad.dot(d)), std::cos(20.0 * kPi / 180.0)) << geometry::axisName(a);
+    ASSERT_LT(std::abs(ad.dot(d)), std::cos(20.0 * std::numbers::pi / 180.0))
+        << geometry::axisName(a);
   }
   s.apply(autoEvent(lineStroke(o, o + 60.0 * d, true)));
   ASSERT_EQ(lastOutcome(s).gesture, "flick");
@@ -271,7 +274,7 @@ TEST(AutoMethods, AFlickFromTheWidgetOriginPicksTheObliqueExtrusion) {
   s.apply(session::CameraEvent{side});
   const Curve3 truth = [dir](double u) -> Vec3 {
     const double a = 0.2 + 0.6 * u;
-    return kArcZ0(a) + (0.3 * std::sin(kPi * u) - 0.4) * dir;
+    return kArcZ0(a) + (0.3 * std::sin(std::numbers::pi * u) - 0.4) * dir;
   };
   s.apply(curveEvent(side, truth));
   const document::Curve& c = newestCurve(s);
@@ -294,7 +297,7 @@ TEST(AutoMethods, AScratchOutOverTheWidgetGoesBackToTheDefault) {
   EXPECT_NE(lastOutcome(s).detail.find("back to the default method"), std::string::npos);
   // The next design stroke is inked as without a method (on the view plane).
   const Curve3 f = [](double u) -> Vec3 {
-    return Vec3(-0.8 + 1.6 * u, -0.6, 0.4 * std::sin(kPi * u));
+    return Vec3(-0.8 + 1.6 * u, -0.6, 0.4 * std::sin(std::numbers::pi * u));
   };
   s.apply(curveEvent(kCamera, f));
   EXPECT_NE(newestCurve(s).tool, "ortho_plane");
@@ -326,7 +329,7 @@ view::Camera grazing(double a) {
 
 TEST(AutoMethods, AfterAViewChangeAMethodBelowSketchability02FallsBack) {
   const Curve3 f = [](double u) -> Vec3 {
-    return Vec3(0.5 * std::sin(kPi * u), -1.0 + 2.0 * u, 0.0);
+    return Vec3(0.5 * std::sin(std::numbers::pi * u), -1.0 + 2.0 * u, 0.0);
   };
   for (const double delta : {1e-9, -1e-9}) {
     session::Session s = sessionWithCamera(kCamera);
@@ -396,10 +399,10 @@ TEST(AutoMethods, ALassoOverCrossingCurvesTightensThemToOnePoint) {
   session::Session s = sessionWithCamera(kCamera);
   // Two curves on parallel planes (z = 0 and z = 0.1) whose images cross.
   const Curve3 a = [](double u) -> Vec3 {
-    return Vec3(-1.0 + 2.0 * u, 0.3 * std::sin(kPi * u), 0.0);
+    return Vec3(-1.0 + 2.0 * u, 0.3 * std::sin(std::numbers::pi * u), 0.0);
   };
   const Curve3 b = [](double u) -> Vec3 {
-    return Vec3(0.1 + 0.2 * std::sin(kPi * u), -0.8 + 1.6 * u, 0.1);
+    return Vec3(0.1 + 0.2 * std::sin(std::numbers::pi * u), -0.8 + 1.6 * u, 0.1);
   };
   s.apply(methods3d::testing::strokeEvent(kCamera, a, 200, "ortho_plane", {{"axis", "z"}}));
   s.apply(methods3d::testing::strokeEvent(kCamera, b, 200, "ortho_plane",
@@ -445,7 +448,8 @@ TEST(AutoMethods, ALassoOverCrossingCurvesTightensThemToOnePoint) {
     for (std::size_t i = 1; i + 1 < p.size(); ++i) {
       const Vec3 d0 = (p[i] - p[i - 1]).normalized();
       const Vec3 d1 = (p[i + 1] - p[i]).normalized();
-      worst = std::max(worst, std::acos(std::clamp(d0.dot(d1), -1.0, 1.0)) * 180.0 / kPi);
+      worst =
+          std::max(worst, std::acos(std::clamp(d0.dot(d1), -1.0, 1.0)) * 180.0 / std::numbers::pi);
     }
     return worst;
   };
@@ -487,5 +491,6 @@ TEST(AutoMethods, ALassoOverCrossingCurvesTightensThemToOnePoint) {
   EXPECT_EQ(methodOf(s)->options["point"], nlohmann::json({t.x(), t.y(), t.z()}));
 }
 
+}  // namespace auto_methods
 }  // namespace
 }  // namespace skein::tools::gestures

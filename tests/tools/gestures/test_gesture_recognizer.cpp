@@ -22,8 +22,6 @@
 namespace skein::tools::gestures {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-
 std::string corpusPath(const std::string& label) {
   return std::string(skein::testing::testDataDir()) + "/gestures/" + label + ".json";
 }
@@ -49,7 +47,7 @@ document::Stroke strokeOf(const std::vector<Vec2>& pts, double dtMs = 8.0) {
 std::vector<Vec2> arc(const Vec2& c, double r, double fromDeg, double toDeg, int n) {
   std::vector<Vec2> pts;
   for (int i = 0; i <= n; ++i) {
-    const double a = (fromDeg + (toDeg - fromDeg) * i / n) * kPi / 180.0;
+    const double a = (fromDeg + (toDeg - fromDeg) * i / n) * std::numbers::pi / 180.0;
     pts.push_back(c + r * Vec2(std::cos(a), std::sin(a)));
   }
   return pts;
@@ -421,7 +419,7 @@ std::vector<Vec2> pigtail(const Vec2& at, bool clockwise) {
   // A circle tangent to the x axis at `at`, centre below (clockwise) or above it.
   const Vec2 c = at + Vec2(0.0, sign * 20.0);
   for (int i = 1; i <= 40; ++i) {
-    const double a = -kPi / 2.0 + (2.0 * kPi + 0.5) * i / 40.0;
+    const double a = -std::numbers::pi / 2.0 + (2.0 * std::numbers::pi + 0.5) * i / 40.0;
     pts.push_back(c + 20.0 * Vec2(std::cos(a), sign * std::sin(a)));
   }
   const Vec2 dir = (pts.back() - pts[pts.size() - 2]).normalized();

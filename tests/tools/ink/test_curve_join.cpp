@@ -24,19 +24,21 @@
 
 namespace skein::tools::ink {
 namespace {
+// A namespace of its own: a unity batch (cmake/unity.cmake) compiles this file with other
+// tests whose helpers have the same names.
+namespace curve_join {
 
 using skein::testing::farthestFrom;
 using skein::testing::projectAll;
 using skein::testing::rmsFrom;
 
-constexpr double kPi = std::numbers::pi;
 const view::Camera kCamera = view::Camera::lookAt({0, 4, 5}, {0, 0, 0}, {0, 1, 0}, 40, 1280, 800);
 
 // The world point of the true circle (radius 1.2, on the view plane through the origin) at arc
 // parameter s (s in [0, 1] is the arc the tests draw; beyond it the circle goes on), pushed
 // `offset` towards the centre.
 Vec3 onCircle(double s, double offset = 0.0) {
-  const double a = 0.2 * kPi + 0.6 * kPi * s;
+  const double a = 0.2 * std::numbers::pi + 0.6 * std::numbers::pi * s;
   const double r = 1.2 - offset;
   return r * std::cos(a) * kCamera.right() + (0.6 - r * std::sin(a)) * kCamera.trueUp();
 }
@@ -136,7 +138,9 @@ TEST(Oversketch, ReplacesThePartDrawnOverWithC1Blends) {
   const document::Curve before = s.document().layers[0].curves[0];
   // Long after (dry): a stroke over the middle half that pushes it 0.15 (26 px) towards the centre.
   const auto bump = [](double x) {
-    return x > 0.35 && x < 0.65 ? 0.15 * std::pow(std::sin(kPi * (x - 0.35) / 0.3), 2.0) : 0.0;
+    return x > 0.35 && x < 0.65
+               ? 0.15 * std::pow(std::sin(std::numbers::pi * (x - 0.35) / 0.3), 2.0)
+               : 0.0;
   };
   const std::vector<Vec3> drawn = arc(0.25, 0.75, bump);
   s.apply(inkStrokeEvent(drawn, 0.5, 2, 9000.0));
@@ -171,7 +175,8 @@ TEST(Oversketch, ReplacesThePartDrawnOverWithC1Blends) {
   EXPECT_LT(g.speed, 1e-5);
   // No hook: curvature within 1.5 x the bumped truth's (the bump's sin^2 bends most) or the
   // blend's (the arc's plus ~1 px of offset over 40 px, 6 / 40^2 per px).
-  const double bumpCurvature = 0.15 * 2.0 * kPi * kPi / std::pow(0.3 * 0.6 * kPi * 1.2, 2.0);
+  const double bumpCurvature = 0.15 * 2.0 * std::numbers::pi * std::numbers::pi /
+                               std::pow(0.3 * 0.6 * std::numbers::pi * 1.2, 2.0);
   const double blend = 1.0 / 1.2 + 6.0 / (40.0 * 40.0) / pixel();
   EXPECT_LT(maxCurvature(spline), 1.5 * std::max(bumpCurvature + 1.0 / 1.2, blend));
   // On the view plane.
@@ -730,5 +735,6 @@ TEST(CurveJoin, DecisionsInPixels) {
   EXPECT_FALSE(findStrokeJoin(straight({200, 405}, {500, 405}), {SeenCurve{}}));
 }
 
+}  // namespace curve_join
 }  // namespace
 }  // namespace skein::tools::ink

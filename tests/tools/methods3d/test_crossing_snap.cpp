@@ -13,6 +13,9 @@
 
 namespace skein::tools::methods3d {
 namespace {
+// A namespace of its own: a unity batch (cmake/unity.cmake) compiles this file with other
+// tests whose helpers have the same names.
+namespace crossing_snap {
 
 using namespace testing;
 using view::testing::distanceTo;
@@ -306,5 +309,6 @@ TEST(CrossingSnap, CurvesOnTheSurfaceHaveNoCrossings) {
   EXPECT_EQ(found[0].curve, s.document().layers[0].curves[0].id);
 }
 
+}  // namespace crossing_snap
 }  // namespace
 }  // namespace skein::tools::methods3d

@@ -30,8 +30,6 @@ namespace {
 
 using geometry::Polyline2;
 
-constexpr double kPi = std::numbers::pi;
-
 view::Camera perspectiveCamera() {
   return view::Camera::lookAt({1.5, 1.2, 4.5}, Vec3::Zero(), Vec3::UnitY(), 40.0, 1280, 800);
 }
@@ -283,7 +281,7 @@ TEST(ShellInference, ShellProjectionAcrossTheSphereAtTheEndsHeight) {
   const double h = 0.15;
   const double rho = 1.0 + h;
   for (const view::Camera& camera : bothCameras()) {
-    const Vec3 t1 = sphereSilhouette(camera, Vec3::Zero(), rho, kPi + 0.3);
+    const Vec3 t1 = sphereSilhouette(camera, Vec3::Zero(), rho, std::numbers::pi + 0.3);
     const Vec3 t2 = sphereSilhouette(camera, Vec3::Zero(), rho, -0.2);
     const Vec3 toEye = -camera.forward();
     const Vec3 front = rho * (toEye + 0.35 * camera.trueUp()).normalized();
@@ -294,11 +292,11 @@ TEST(ShellInference, ShellProjectionAcrossTheSphereAtTheEndsHeight) {
     const Vec3 e2 = normal.cross(e1);
     auto angle = [&](const Vec3& p) {
       double a = std::atan2((p - centre).dot(e2), (p - centre).dot(e1));
-      return a < 0.0 ? a + 2.0 * kPi : a;
+      return a < 0.0 ? a + 2.0 * std::numbers::pi : a;
     };
     double end = angle(t2);
     if (angle(front) > end) {
-      end -= 2.0 * kPi;
+      end -= 2.0 * std::numbers::pi;
     }
     Polyline3 truth;
     for (int i = 0; i <= 100; ++i) {
@@ -324,7 +322,7 @@ TEST(ShellInference, ShellProjectionInterpolatesKnownEndHeights) {
     Polyline2 pixels;
     for (int i = 0; i <= 60; ++i) {
       const double u = i / 60.0;
-      const Vec2 bow = 40.0 * std::sin(kPi * u) * Vec2(0.3, 1.0);
+      const Vec2 bow = 40.0 * std::sin(std::numbers::pi * u) * Vec2(0.3, 1.0);
       pixels.push_back((1.0 - u) * a + u * b + bow);
     }
     std::vector<double> length(pixels.size(), 0.0);
@@ -371,7 +369,8 @@ TEST(ShellInference, ShellProjectionOnADistanceField) {
     const double h = 0.12;
     for (int i = 0; i <= 60; ++i) {
       const double u = i / 60.0;
-      pixels.push_back((1.0 - u) * a + u * b + 30.0 * std::sin(kPi * u) * Vec2(0.2, 1.0));
+      pixels.push_back((1.0 - u) * a + u * b +
+                       30.0 * std::sin(std::numbers::pi * u) * Vec2(0.2, 1.0));
       const auto p = raySphere(camera.rayThroughPixel(pixels.back()), Vec3::Zero(), 1.0 + h);
       ASSERT_TRUE(p.has_value());
       truth.push_back(*p);
@@ -401,14 +400,16 @@ TEST(ShellInference, ShellProjectionFarBeyondTheBandIsOnTheOffsetSphere) {
   const double rho = 1.0 + h;
   for (const view::Camera& camera : bothCameras()) {
     const Vec2 centre = camera.project(Vec3::Zero()).head<2>();
-    const Vec2 a = camera.project(sphereSilhouette(camera, Vec3::Zero(), rho, kPi + 0.1)).head<2>();
+    const Vec2 a =
+        camera.project(sphereSilhouette(camera, Vec3::Zero(), rho, std::numbers::pi + 0.1))
+            .head<2>();
     const Vec2 b = camera.project(sphereSilhouette(camera, Vec3::Zero(), rho, 0.1)).head<2>();
     Polyline2 pixels;
     Polyline3 truth;
     for (int i = 0; i <= 80; ++i) {
       const double u = i / 80.0;
       pixels.push_back(centre + 0.97 * ((1.0 - u) * a + u * b - centre) +
-                       25.0 * std::sin(kPi * u) * Vec2(0.0, 1.0));
+                       25.0 * std::sin(std::numbers::pi * u) * Vec2(0.0, 1.0));
       const auto p = raySphere(camera.rayThroughPixel(pixels.back()), Vec3::Zero(), rho);
       ASSERT_TRUE(p.has_value());
       truth.push_back(*p);
@@ -452,7 +453,7 @@ TEST(ShellInference, ShellProjectionFromTheFarSilhouetteTakesItsHeight) {
   const scene::DistanceField field(sphere);
   const double rho = 1.8;
   for (const view::Camera& camera : bothCameras()) {
-    const Vec3 t1 = sphereSilhouette(camera, Vec3::Zero(), rho, kPi + 0.4);
+    const Vec3 t1 = sphereSilhouette(camera, Vec3::Zero(), rho, std::numbers::pi + 0.4);
     const Vec3 t2 = sphereSilhouette(camera, Vec3::Zero(), rho, -0.3);
     const Vec2 a = camera.project(t1).head<2>();
     const Vec2 b = camera.project(t2).head<2>();
@@ -461,7 +462,7 @@ TEST(ShellInference, ShellProjectionFromTheFarSilhouetteTakesItsHeight) {
     Polyline3 truth;
     for (int i = 0; i <= 60; ++i) {
       const double u = i / 60.0;
-      pixels.push_back((1.0 - u) * a + u * b + 40.0 * std::sin(kPi * u) * inwards);
+      pixels.push_back((1.0 - u) * a + u * b + 40.0 * std::sin(std::numbers::pi * u) * inwards);
       if (i == 0 || i == 60) {
         truth.push_back(i == 0 ? t1 : t2);
         continue;
@@ -503,7 +504,7 @@ TEST(ShellInference, ShellProjectionAroundACylinder) {
   const double radius = 0.5 + h;
   for (const view::Camera& camera : bothCameras()) {
     double centreAngle = 0.0;
-    double half = kPi / 2.0;
+    double half = std::numbers::pi / 2.0;
     if (camera.projection == view::Projection::Perspective) {
       centreAngle = std::atan2(camera.eye.z(), camera.eye.x());
       half = std::acos(radius / std::hypot(camera.eye.x(), camera.eye.z()));
@@ -530,7 +531,7 @@ double turningDegrees(const Polyline3& p, std::size_t k) {
   const Vec3 a = p[k] - p[k - 1];
   const Vec3 b = p[k + 1] - p[k];
   const double c = std::clamp(a.dot(b) / (a.norm() * b.norm()), -1.0, 1.0);
-  return std::acos(c) * 180.0 / kPi;
+  return std::acos(c) * 180.0 / std::numbers::pi;
 }
 
 // A shell projection whose middle runs off the offset surface: a stroke over the sphere (known
@@ -555,15 +556,15 @@ TEST(ShellInference, ShellProjectionBridgeMeetsTheOffsetSurfaceWithoutAKink) {
     const Vec2 centre = camera.project(Vec3::Zero()).head<2>();
     double silhouette = 0.0;  // the offset sphere's mean silhouette radius, px
     for (int k = 0; k < 16; ++k) {
-      const Vec3 q = sphereSilhouette(camera, Vec3::Zero(), rho, 2.0 * kPi * k / 16.0);
+      const Vec3 q = sphereSilhouette(camera, Vec3::Zero(), rho, 2.0 * std::numbers::pi * k / 16.0);
       silhouette += (camera.project(q).head<2>() - centre).norm() / 16.0;
     }
     Polyline2 pixels;
     constexpr int kSamples = 120;
     for (int i = 0; i < kSamples; ++i) {
       const double u = static_cast<double>(i) / (kSamples - 1);
-      const double angle = -0.9 * kPi + 0.5 * kPi * u;
-      const double r = silhouette * (0.7 + 0.5 * std::sin(kPi * u));
+      const double angle = -0.9 * std::numbers::pi + 0.5 * std::numbers::pi * u;
+      const double r = silhouette * (0.7 + 0.5 * std::sin(std::numbers::pi * u));
       pixels.push_back(centre + r * Vec2(std::cos(angle), std::sin(angle)));
     }
     // The analytic on/off pattern: on at both ends, one run off in the middle.
@@ -724,7 +725,7 @@ TEST(ShellInference, TangentPlaneWithKnownEndsFallsBackToTheirPlanes) {
     Polyline3 truth;
     for (int i = 0; i <= 50; ++i) {
       const double u = i / 50.0;
-      truth.push_back((1.0 - u) * a + u * b + 0.3 * std::sin(kPi * u) * bulge);
+      truth.push_back((1.0 - u) * a + u * b + 0.3 * std::sin(std::numbers::pi * u) * bulge);
     }
     EndConstraint start;
     start.point = a;
@@ -739,7 +740,7 @@ TEST(ShellInference, TangentPlaneWithKnownEndsFallsBackToTheirPlanes) {
     Polyline3 flat;
     for (int i = 0; i <= 50; ++i) {
       const double u = i / 50.0;
-      flat.push_back(a + Vec3(1.2 * u, 0.4 * std::sin(kPi * u), 0.0));
+      flat.push_back(a + Vec3(1.2 * u, 0.4 * std::sin(std::numbers::pi * u), 0.0));
     }
     const InferredCurve one = inferCurve(project(camera, flat), CurveType::TangentPlane,
                                          std::nullopt, base.scene(camera), start, {}, false);
@@ -794,7 +795,7 @@ TEST(ShellInference, NormalHandleWithBothEndsOnTheSphere) {
     Polyline3 truth;
     for (int i = 0; i <= 60; ++i) {
       const double u = i / 60.0;
-      const double radius = 1.0 + 0.35 * std::sin(kPi * u);
+      const double radius = 1.0 + 0.35 * std::sin(std::numbers::pi * u);
       truth.push_back(radius * (std::cos(u * end) * e1 + std::sin(u * end) * e2));
     }
     const InferredCurve curve = inferCurve(project(camera, truth), CurveType::NormalPlane,
@@ -874,7 +875,7 @@ TEST(ShellInference, ForcedPlanarThroughTwoKnownEnds) {
   Polyline3 truth;
   for (int i = 0; i <= 40; ++i) {
     const double u = i / 40.0;
-    truth.push_back((1.0 - u) * a + u * b + 0.4 * std::sin(kPi * u) * bulge);
+    truth.push_back((1.0 - u) * a + u * b + 0.4 * std::sin(std::numbers::pi * u) * bulge);
   }
   EndConstraint start;
   start.point = a;

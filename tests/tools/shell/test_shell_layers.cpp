@@ -20,6 +20,9 @@
 
 namespace skein::tools::shell {
 namespace {
+// A namespace of its own: a unity batch (cmake/unity.cmake) compiles this file with other
+// tests whose helpers have the same names.
+namespace shell_layers {
 
 // The unit sphere's silhouette is a circle of about 111 px around the centre of the view.
 const view::Camera kCamera = view::Camera::lookAt({0, 0, 6}, {0, 0, 0}, {0, 1, 0}, 40, 640, 480);
@@ -242,5 +245,6 @@ TEST(ShellLayers, AContourStrokeMatchesTheSilhouetteOfASketchedVolumeBelow) {
   }
 }
 
+}  // namespace shell_layers
 }  // namespace
 }  // namespace skein::tools::shell

@@ -17,6 +17,9 @@
 
 namespace skein::tools::shell {
 namespace {
+// A namespace of its own: a unity batch (cmake/unity.cmake) compiles this file with other
+// tests whose helpers have the same names.
+namespace shell_loops {
 
 using session::CameraEvent;
 using session::CommandEvent;
@@ -307,5 +310,6 @@ TEST(ShellLoops, PatchFalseMakesNoPatchAndBadValuesAreErrors) {
   }
 }
 
+}  // namespace shell_loops
 }  // namespace
 }  // namespace skein::tools::shell

@@ -28,8 +28,6 @@ namespace {
 
 using namespace testing;
 
-constexpr double kPi = std::numbers::pi;
-
 struct Labelled {
   std::string name;
   Polyline2 pixels;
@@ -40,7 +38,7 @@ struct Labelled {
 // Pixel curves for the generators.
 std::function<Vec2(double)> loopAt(const Vec2& c, double r) {
   return [c, r](double t) -> Vec2 {
-    return c + r * Vec2(std::cos(2 * kPi * t), std::sin(2 * kPi * t));
+    return c + r * Vec2(std::cos(2 * std::numbers::pi * t), std::sin(2 * std::numbers::pi * t));
   };
 }
 std::function<Vec2(double)> waveBetween(const Vec2& a, const Vec2& b, double amplitude,
@@ -48,12 +46,12 @@ std::function<Vec2(double)> waveBetween(const Vec2& a, const Vec2& b, double amp
   return [a, b, amplitude, periods](double t) -> Vec2 {
     const Vec2 d = b - a;
     const Vec2 n(-d.y() / d.norm(), d.x() / d.norm());
-    return a + t * d + amplitude * std::sin(2 * kPi * periods * t) * n;
+    return a + t * d + amplitude * std::sin(2 * std::numbers::pi * periods * t) * n;
   };
 }
 std::function<Vec2(double)> arcAt(const Vec2& c, double r, double fromDeg, double toDeg) {
   return [c, r, fromDeg, toDeg](double t) -> Vec2 {
-    const double a = (fromDeg + t * (toDeg - fromDeg)) * kPi / 180.0;
+    const double a = (fromDeg + t * (toDeg - fromDeg)) * std::numbers::pi / 180.0;
     return c + r * Vec2(std::cos(a), std::sin(a));
   };
 }
@@ -233,7 +231,7 @@ struct TwoLayer {
     document::Curve beltCurve;
     beltCurve.id = doc.allocateId(document::ItemKind::Curve);
     for (int i = 0; i <= 720; ++i) {
-      beltCurve.points.push_back(belt(2 * kPi * i / 720.0, beltHeight));
+      beltCurve.points.push_back(belt(2 * std::numbers::pi * i / 720.0, beltHeight));
     }
     beltCurve.closed = true;
     beltCurve.data.set("shell.height", document::makeData("shell.height", beltHeight));
@@ -266,7 +264,7 @@ std::vector<Labelled> twoLayerStrokes(const TwoLayer& t, Jitter& rng) {
   double front = 0.0;
   double best = -1e9;
   for (int i = 0; i < 360; ++i) {
-    const double a = 2 * kPi * i / 360.0;
+    const double a = 2 * std::numbers::pi * i / 360.0;
     if (t.belt(a, 0).dot(cam.eye) > best) {
       best = t.belt(a, 0).dot(cam.eye);
       front = a;
@@ -429,7 +427,7 @@ Polyline2 straightPixels(const Vec2& a, const Vec2& b, double spacing = 2.5) {
 
 Polyline2 rotatedAboutMiddle(const Polyline2& s, double degrees) {
   const Vec2 mid = s[s.size() / 2];
-  const double a = degrees * kPi / 180.0;
+  const double a = degrees * std::numbers::pi / 180.0;
   Polyline2 out;
   for (const Vec2& p : s) {
     const Vec2 d = p - mid;
@@ -492,7 +490,8 @@ TEST(StrokeClassifier, ShapeMatchingThresholds) {
   const std::vector<double> arc = geometry::cumulativeArcLength(wiggly);
   for (std::size_t i = 1; i + 1 < wiggly.size(); ++i) {
     const Vec2 d = (near[i + 1] - near[i - 1]).normalized();
-    wiggly[i] += 20.0 * std::sin(2 * kPi * 3 * arc[i] / arc.back()) * Vec2(-d.y(), d.x());
+    wiggly[i] +=
+        20.0 * std::sin(2 * std::numbers::pi * 3 * arc[i] / arc.back()) * Vec2(-d.y(), d.x());
   }
   for (const StrokePiece& p : classifyStroke(wiggly, m->shell).pieces) {
     EXPECT_FALSE(p.match.has_value());
@@ -582,7 +581,7 @@ TEST(StrokeClassifier, NormalPlaneNeedsTheTangentAlongTheProjectedNormal) {
   const Vec2 start = pixelOf(m->camera, s->point);
   const Vec2 n2 = (pixelOf(m->camera, s->point + 0.01 * s->normal) - start).normalized();
   const auto rotated = [](const Vec2& v, double deg) {
-    const double a = deg * kPi / 180.0;
+    const double a = deg * std::numbers::pi / 180.0;
     return Vec2(std::cos(a) * v.x() - std::sin(a) * v.y(),
                 std::sin(a) * v.x() + std::cos(a) * v.y());
   };
@@ -615,7 +614,7 @@ TEST(StrokeClassifier, StraightnessThresholdIsAMeanRadiusOf40Pixels) {
   const auto arc = [&c](double r) {
     Polyline2 out;
     for (int i = 0; i <= 200; ++i) {
-      const double a = kPi * i / 200.0;
+      const double a = std::numbers::pi * i / 200.0;
       out.push_back(c + r * Vec2(std::cos(a), -std::sin(a)));
     }
     return out;
@@ -787,7 +786,8 @@ TEST(ShellScene, AClosedContourSeenAcrossItsSeamIsOneRun) {
       view::Camera::lookAt(Vec3(0, 0, 5), Vec3::Zero(), Vec3::UnitY(), 40.0, 1280, 800);
   Polyline3 circle;
   for (int i = 0; i <= 64; ++i) {
-    circle.push_back(Vec3(std::cos(2 * kPi * i / 64), std::sin(2 * kPi * i / 64), 0));
+    circle.push_back(
+        Vec3(std::cos(2 * std::numbers::pi * i / 64), std::sin(2 * std::numbers::pi * i / 64), 0));
   }
   circle.back() = circle.front();
   scene::RayScene blocker;

@@ -2,9 +2,11 @@
 // Scenes for the Skippy tests: analytic spheres as ray scene + one distance field each, and
 // cameras that look at them.
 
+#include "skein/document/document.h"
 #include "skein/mesh/primitives.h"
 #include "skein/scene/distance_field.h"
 #include "skein/scene/ray_scene.h"
+#include "skein/session/session.h"
 #include "skein/tools/skip/skip_scene.h"
 #include "skein/view/camera.h"
 
@@ -77,6 +79,11 @@ inline std::vector<Vec2> projectAll(const view::Camera& camera, const Polyline3&
 // Distance of a line (origin + t dir, unit dir) to a point.
 inline double lineDistance(const geometry::Ray& ray, const Vec3& p) {
   return (p - ray.origin).cross(ray.direction).norm();
+}
+
+// The newest curve of the session's top layer (precondition: it has one).
+inline const document::Curve& lastCurve(const session::Session& s) {
+  return s.document().layers.back().curves.back();
 }
 
 }  // namespace skein::tools::skip::test

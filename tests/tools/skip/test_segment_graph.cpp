@@ -16,10 +16,8 @@ namespace {
 using test::Ball;
 using test::TestScene;
 
-constexpr double kPi = std::numbers::pi;
-
 Polyline3 circle(const Vec3& e1, const Vec3& e2, double radius, std::size_t n, double from = 0.0,
-                 double to = 2.0 * kPi) {
+                 double to = 2.0 * std::numbers::pi) {
   Polyline3 out;
   for (std::size_t k = 0; k <= n; ++k) {
     const double a = from + (to - from) * static_cast<double>(k) / static_cast<double>(n);
@@ -45,7 +43,7 @@ TEST(SkipCurvature, VariationOfKnownCurves) {
   // about 2 in total (up by 1, down by 1).
   Polyline3 bend = {{-3.0, 0.0, 0.0}, {-2.0, 0.0, 0.0}, {-1.0, 0.0, 0.0}};
   for (int k = 0; k <= 64; ++k) {
-    const double a = 0.5 * kPi * k / 64.0;
+    const double a = 0.5 * std::numbers::pi * k / 64.0;
     bend.emplace_back(std::sin(a), 1.0 - std::cos(a), 0.0);
   }
   bend.emplace_back(1.0, 2.0, 0.0);
@@ -69,15 +67,16 @@ struct TiltedCircle {
   TestScene scene{std::vector<Ball>{Ball{}}};
   view::Camera camera = test::orthoCamera();
   Vec3 e1 = Vec3::UnitX();
-  Vec3 e2 = Vec3(0.0, std::cos(kPi / 3.0), std::sin(kPi / 3.0));
-  Polyline3 truth = circle(e1, e2, 1.3, 2000, -0.5 * kPi, 1.5 * kPi);
+  Vec3 e2 = Vec3(0.0, std::cos(std::numbers::pi / 3.0), std::sin(std::numbers::pi / 3.0));
+  Polyline3 truth = circle(e1, e2, 1.3, 2000, -0.5 * std::numbers::pi, 1.5 * std::numbers::pi);
   VertexEstimate estimate;
   SegmentGraph graph;
 
   // Drawn once round from theta = 0 (off the sphere, right of it on the screen, where the ray
   // passes 0.3 from it): a closed stroke. `open` draws from -20 to 380 degrees instead.
   explicit TiltedCircle(bool open = false) {
-    const Polyline3 drawn = open ? circle(e1, e2, 1.3, 400, -kPi / 9.0, 2.0 * kPi + kPi / 9.0)
+    const Polyline3 drawn = open ? circle(e1, e2, 1.3, 400, -std::numbers::pi / 9.0,
+                                          2.0 * std::numbers::pi + std::numbers::pi / 9.0)
                                  : circle(e1, e2, 1.3, 360);
     estimate = estimateVertices(scene.view(), camera, test::projectAll(camera, drawn), {});
     graph = buildSegmentGraph(scene.view(), camera, estimate, {});

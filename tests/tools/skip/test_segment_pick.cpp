@@ -21,9 +21,8 @@ namespace {
 
 using skein::testing::projectAll;
 using skein::testing::strokeThrough;
+using test::lastCurve;
 using test::orthoCamera;  // on +z, orthographic, 800 x 800 px over 4 world units
-
-constexpr double kPi = std::numbers::pi;
 
 session::Session unitSphere(const view::Camera& camera) {
   session::SceneSpec scene;
@@ -38,20 +37,16 @@ session::Session unitSphere(const view::Camera& camera) {
 // degrees; its upper pass (around theta = 90 degrees) and its lower pass (270) cross the sphere.
 Vec3 tilted(double theta) {
   const Vec3 e1 = Vec3::UnitX();
-  const Vec3 e2(0.0, std::cos(kPi / 3.0), std::sin(kPi / 3.0));
+  const Vec3 e2(0.0, std::cos(std::numbers::pi / 3.0), std::sin(std::numbers::pi / 3.0));
   return 1.3 * (std::cos(theta) * e1 + std::sin(theta) * e2);
 }
 
 std::vector<Vec2> tiltedStroke(const view::Camera& camera) {
   Polyline3 pts;
   for (int i = 0; i < 300; ++i) {
-    pts.push_back(tilted((-20.0 + 390.0 * i / 299.0) / 180.0 * kPi));
+    pts.push_back(tilted((-20.0 + 390.0 * i / 299.0) / 180.0 * std::numbers::pi));
   }
   return projectAll(camera, pts);
-}
-
-const document::Curve& lastCurve(const session::Session& s) {
-  return s.document().layers.back().curves.back();
 }
 
 // The sum of z over the curve's vertices with screen y above (upper) or below the sphere's middle.
@@ -70,8 +65,8 @@ TEST(SegmentPick, FindsTheSegmentUnderAPixelInFrontOrBehind) {
   const document::Curve& curve = lastCurve(s);
   // The stroke draws the upper pass first: on segment 0; the lower pass is segment 1. One of
   // them is behind the sphere: a click on the sphere over it picks it all the same.
-  const Vec2 upper = camera.project(tilted(kPi / 2.0)).head<2>();
-  const Vec2 lower = camera.project(tilted(1.5 * kPi)).head<2>();
+  const Vec2 upper = camera.project(tilted(std::numbers::pi / 2.0)).head<2>();
+  const Vec2 lower = camera.project(tilted(1.5 * std::numbers::pi)).head<2>();
   const std::optional<SegmentPick> a = pickSegment(s.document(), camera, upper + Vec2(0.0, 4.0));
   const std::optional<SegmentPick> b = pickSegment(s.document(), camera, lower + Vec2(3.0, 0.0));
   ASSERT_TRUE(a && b);

@@ -20,19 +20,22 @@ namespace {
 using skein::testing::distanceToPolyline;
 using skein::testing::projectAll;
 using skein::testing::strokeThrough;
+using test::lastCurve;
 using test::orthoCamera;  // on +z, orthographic, 800 x 800 px over 4 world units
 
 // Two spheres of radius 0.5 side by side on the x axis, 0.4 apart (centres at x = -0.7 and 0.7),
 // seen orthographically from +z (800 x 800 px over 4 world units).
-constexpr double kRadius = 0.5;
+constexpr double kSphereRadius = 0.5;
 constexpr double kHeight = 0.2;  // half the gap: the largest distance of a ray between them
-constexpr double kCentre = kRadius + kHeight;
-constexpr double kOffset = kRadius + kHeight;  // the offset spheres the curve lies on
+constexpr double kCentre = kSphereRadius + kHeight;
+constexpr double kOffset = kSphereRadius + kHeight;  // the offset spheres the curve lies on
 
 session::Session twoSpheres(const view::Camera& camera) {
   session::SceneSpec scene;
-  nlohmann::json left = {{"radius", kRadius}, {"center", {-kCentre, 0.0, 0.0}}, {"resolution", 96}};
-  nlohmann::json right = {{"radius", kRadius}, {"center", {kCentre, 0.0, 0.0}}, {"resolution", 96}};
+  nlohmann::json left = {
+      {"radius", kSphereRadius}, {"center", {-kCentre, 0.0, 0.0}}, {"resolution", 96}};
+  nlohmann::json right = {
+      {"radius", kSphereRadius}, {"center", {kCentre, 0.0, 0.0}}, {"resolution", 96}};
   scene.layers.push_back(
       {"base",
        {{"builtin:sphere", left, Mat4::Identity()}, {"builtin:sphere", right, Mat4::Identity()}}});
@@ -75,10 +78,6 @@ std::vector<Vec2> strokeAlong(const view::Camera& camera, double x0, double x1) 
     line.emplace_back(x0 + (x1 - x0) * i / (n - 1), 0.0, 0.0);
   }
   return projectAll(camera, line);
-}
-
-const document::Curve& lastCurve(const session::Session& s) {
-  return s.document().layers.back().curves.back();
 }
 
 // The largest distance of the vertices of `curve` with x in [lo, hi] from `truth`.
@@ -144,8 +143,8 @@ TEST(SkipGroundTruth, ACurveInFrontOfOneSphereAndBehindTheOther) {
   EXPECT_LT(middleError, 0.05);
   RecordProperty("middle_error", std::to_string(middleError));
   for (const Vec3& p : curve.points) {
-    EXPECT_GT((p - Vec3(-kCentre, 0.0, 0.0)).norm(), kRadius);
-    EXPECT_GT((p - Vec3(kCentre, 0.0, 0.0)).norm(), kRadius);
+    EXPECT_GT((p - Vec3(-kCentre, 0.0, 0.0)).norm(), kSphereRadius);
+    EXPECT_GT((p - Vec3(kCentre, 0.0, 0.0)).norm(), kSphereRadius);
   }
 }
 
@@ -162,7 +161,7 @@ TEST(SkipGroundTruth, AStrokeStartingOnASphereStartsInFrontAndWrapsBehindTheNext
   for (const Vec3& p : curve.points) {
     if (p.x() < -0.3) {
       EXPECT_GT(p.z(), 0.0) << "in front of the left sphere at x " << p.x();
-      EXPECT_GT((p - Vec3(-kCentre, 0.0, 0.0)).norm(), kRadius - 0.01);
+      EXPECT_GT((p - Vec3(-kCentre, 0.0, 0.0)).norm(), kSphereRadius - 0.01);
       EXPECT_LT((p - Vec3(-kCentre, 0.0, 0.0)).norm(), kOffset + 0.01);
     }
     if (p.x() > 0.3) {

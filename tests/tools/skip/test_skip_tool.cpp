@@ -21,9 +21,8 @@ namespace {
 
 using skein::testing::distanceToPolyline;
 using skein::testing::strokeThrough;
+using test::lastCurve;
 using test::orthoCamera;  // on +z, orthographic, 800 x 800 px over 4 world units
-
-constexpr double kPi = std::numbers::pi;
 
 session::SceneSpec sphereScene(double radius = 1.0, const Vec3& center = Vec3::Zero()) {
   session::SceneSpec scene;
@@ -59,25 +58,22 @@ double farthest(const Polyline3& curve, const Polyline3& truth) {
   return worst;
 }
 
-const document::Curve& lastCurve(const session::Session& s) {
-  return s.document().layers.back().curves.back();
-}
-
 // The tilted circle of the segment graph's test: a great circle of the offset sphere |p| = 1.3
 // about the unit sphere, tilted 60 degrees out of the image plane; it passes over the sphere once
 // in front (theta in 47.5..132.5 degrees) and once behind (227.5..312.5). Drawn from -40 to 330
 // degrees: it starts and ends off the sphere, and does not close.
-struct TiltedCircle {
+struct TiltedCircleStroke {
   Vec3 e1 = Vec3::UnitX();
-  Vec3 e2 = Vec3(0.0, std::cos(kPi / 3.0), std::sin(kPi / 3.0));
-  Polyline3 truth = circle(e1, e2, 1.3, 4000, -0.5 * kPi, 2.5 * kPi);
-  Polyline3 drawn = circle(e1, e2, 1.3, 300, -20.0 / 180.0 * kPi, 370.0 / 180.0 * kPi);
+  Vec3 e2 = Vec3(0.0, std::cos(std::numbers::pi / 3.0), std::sin(std::numbers::pi / 3.0));
+  Polyline3 truth = circle(e1, e2, 1.3, 4000, -0.5 * std::numbers::pi, 2.5 * std::numbers::pi);
+  Polyline3 drawn =
+      circle(e1, e2, 1.3, 300, -20.0 / 180.0 * std::numbers::pi, 370.0 / 180.0 * std::numbers::pi);
 };
 
 TEST(SkipTool, TiltedCircleAboutASphereWrapsBehindIt) {
   const view::Camera camera = orthoCamera();
   session::Session s = sessionOn(sphereScene(), camera);
-  const TiltedCircle c;
+  const TiltedCircleStroke c;
   s.apply(
       strokeThrough(skein::testing::projectAll(camera, c.drawn), "skip", nlohmann::json::object()));
   s.document().validate();
@@ -87,7 +83,8 @@ TEST(SkipTool, TiltedCircleAboutASphereWrapsBehindIt) {
   // from 30 degrees on to 330 (the stroke's ends, off the sphere, are extrapolated).
   Polyline3 interior;
   for (const Vec3& p : curve.points) {
-    if (std::abs(std::atan2(p.y() / std::cos(kPi / 3.0), p.x())) >= kPi / 6.0) {
+    if (std::abs(std::atan2(p.y() / std::cos(std::numbers::pi / 3.0), p.x())) >=
+        std::numbers::pi / 6.0) {
       interior.push_back(p);
     }
   }
@@ -126,8 +123,8 @@ TEST(SkipTool, HelixAroundACylinderAlternatesInFrontAndBehind) {
     Polyline3 out;
     for (int i = 0; i < n; ++i) {
       const double t = t0 + (t1 - t0) * i / (n - 1);  // turns
-      out.emplace_back(0.7 * std::cos(2.0 * kPi * t), -1.5 + 3.0 * t / 2.5,
-                       0.7 * std::sin(2.0 * kPi * t));
+      out.emplace_back(0.7 * std::cos(2.0 * std::numbers::pi * t), -1.5 + 3.0 * t / 2.5,
+                       0.7 * std::sin(2.0 * std::numbers::pi * t));
     }
     return out;
   };
@@ -144,7 +141,7 @@ TEST(SkipTool, HelixAroundACylinderAlternatesInFrontAndBehind) {
   for (const Vec3& p : curve.points) {
     const double t = (p.y() + 1.5) / 3.0 * 2.5;
     if (std::abs(p.x()) < 0.3) {
-      EXPECT_GT(p.z() * std::sin(2.0 * kPi * t), 0.0) << "t " << t;
+      EXPECT_GT(p.z() * std::sin(2.0 * std::numbers::pi * t), 0.0) << "t " << t;
       ++passes;
     }
   }
@@ -167,7 +164,7 @@ TEST(SkipTool, HelixAroundACylinderAlternatesInFrontAndBehind) {
 TEST(SkipTool, SkipDepthMovesASegmentToTheOtherSideAndBack) {
   const view::Camera camera = orthoCamera();
   session::Session s = sessionOn(sphereScene(), camera);
-  const TiltedCircle c;
+  const TiltedCircleStroke c;
   s.apply(
       strokeThrough(skein::testing::projectAll(camera, c.drawn), "skip", nlohmann::json::object()));
   const document::Curve before = lastCurve(s);
@@ -212,7 +209,7 @@ TEST(SkipTool, SkipDepthMovesASegmentToTheOtherSideAndBack) {
 
 TEST(SkipTool, TheLiveOperationGivesTheEditOfReplay) {
   const view::Camera camera = orthoCamera();
-  const TiltedCircle c;
+  const TiltedCircleStroke c;
   for (const nlohmann::json& options :
        {nlohmann::json::object(), nlohmann::json{{"depth_steps", {{100, 1}}}}}) {
     session::Session live = sessionOn(sphereScene(), camera);
@@ -242,7 +239,7 @@ TEST(SkipTool, TheLiveOperationGivesTheEditOfReplay) {
 
 TEST(SkipTool, ADepthStepWhileDrawingMovesTheLastSegment) {
   const view::Camera camera = orthoCamera();
-  const TiltedCircle c;
+  const TiltedCircleStroke c;
   session::Session plain = sessionOn(sphereScene(), camera);
   session::Session stepped = sessionOn(sphereScene(), camera);
   const std::vector<Vec2> pixels = skein::testing::projectAll(camera, c.drawn);
@@ -261,13 +258,14 @@ TEST(SkipTool, ADepthStepWhileDrawingMovesTheLastSegment) {
 TEST(SkipTool, RedrawReplacesThePartItCoversWithEndsOnTheCurve) {
   const view::Camera camera = orthoCamera();
   session::Session s = sessionOn(sphereScene(), camera);
-  const TiltedCircle c;
+  const TiltedCircleStroke c;
   s.apply(
       strokeThrough(skein::testing::projectAll(camera, c.drawn), "skip", nlohmann::json::object()));
   const document::Curve before = lastCurve(s);
   // Redraw the part from theta = 150 to 210 degrees (off the sphere, on the left) 0.15 farther
   // out.
-  const Polyline3 redraw = circle(c.e1, c.e2, 1.45, 60, 150.0 / 180.0 * kPi, 210.0 / 180.0 * kPi);
+  const Polyline3 redraw = circle(c.e1, c.e2, 1.45, 60, 150.0 / 180.0 * std::numbers::pi,
+                                  210.0 / 180.0 * std::numbers::pi);
   s.apply(
       strokeThrough(skein::testing::projectAll(camera, redraw), "skip", {{"redraw", before.id}}));
   s.document().validate();
@@ -331,7 +329,7 @@ TEST(SkipTool, ATransientInAnEmptySceneSitsAtTheOrigin) {
 TEST(SkipTool, CurveToGeometryMakesATubeThatCanBeRemoved) {
   const view::Camera camera = orthoCamera();
   session::Session s = sessionOn(sphereScene(), camera);
-  const TiltedCircle c;
+  const TiltedCircleStroke c;
   s.apply(
       strokeThrough(skein::testing::projectAll(camera, c.drawn), "skip", nlohmann::json::object()));
   const document::Id id = lastCurve(s).id;
@@ -351,7 +349,7 @@ TEST(SkipTool, CurveToGeometryMakesATubeThatCanBeRemoved) {
 TEST(SkipTool, BadInput) {
   const view::Camera camera = orthoCamera();
   session::Session s = sessionOn(sphereScene(), camera);
-  const TiltedCircle c;
+  const TiltedCircleStroke c;
   const std::vector<Vec2> pixels = skein::testing::projectAll(camera, c.drawn);
   EXPECT_THROW(s.apply(strokeThrough(pixels, "skip", {{"spacing", -1.0}})), InputError);
   EXPECT_THROW(s.apply(strokeThrough(pixels, "skip", {{"depth_steps", {{3}}}})), InputError);

@@ -19,12 +19,13 @@
 
 namespace skein::tools::solid {
 namespace {
+// A namespace of its own: a unity batch (cmake/unity.cmake) compiles this file with other
+// tests whose helpers have the same names.
+namespace solid_tool {
 
 using testing::addCurve;
 using testing::circleArc;
 using testing::line;
-
-constexpr double kPi = std::numbers::pi;
 
 // A unit sphere (finely tessellated) on "base" and an empty layer "shell" above it.
 session::SceneSpec sphereScene(int resolution = 128) {
@@ -89,7 +90,7 @@ double hexVolume(const document::HexMesh& hex, const std::array<std::uint32_t, 8
 TEST(SolidTool, PatchOfACircleIsAFlatCoonsGridBoundedByIt) {
   session::Session s(sphereScene(32));
   document::Document doc = s.document();
-  addCurve(doc, "shell", circleArc(0.6, 1.2, 0.0, 2.0 * kPi, 96));
+  addCurve(doc, "shell", circleArc(0.6, 1.2, 0.0, 2.0 * std::numbers::pi, 96));
   const document::Id id = run(s, doc, "make_patch", {{"curves", {"c1"}}, {"resolution", {9, 11}}});
   const document::Surface& patch = *doc.findSurface(id);
   EXPECT_EQ(doc.layerOf(id)->name, "shell");
@@ -103,7 +104,7 @@ TEST(SolidTool, PatchOfACircleIsAFlatCoonsGridBoundedByIt) {
     EXPECT_LE(std::hypot(p.x(), p.z()), 0.6 + 1e-12);
   }
   // The boundary samples lie on the circle's polyline (within its chord sag).
-  const double sag = 0.6 * (1.0 - std::cos(kPi / 96));
+  const double sag = 0.6 * (1.0 - std::cos(std::numbers::pi / 96));
   for (int j = 0; j < 11; ++j) {
     EXPECT_NEAR(std::hypot(patch.vertices[j].x(), patch.vertices[j].z()), 0.6, sag + 1e-12);
   }
@@ -116,12 +117,14 @@ TEST(SolidTool, VolumeOfACapOverASphereMatchesTheAnalyticVolume) {
   const double r = 0.6;
   const double y0 = 1.2;
   const double cosTheta = y0 / std::hypot(r, y0);
-  const double analytic = kPi * r * r * y0 / 3.0 - 2.0 * kPi * (1.0 - cosTheta) / 3.0;
+  const double analytic =
+      std::numbers::pi * r * r * y0 / 3.0 - 2.0 * std::numbers::pi * (1.0 - cosTheta) / 3.0;
   session::Session s(sphereScene());
   document::Document doc = s.document();
   // Four arcs of the circle, as four curves.
   for (int q = 0; q < 4; ++q) {
-    addCurve(doc, "shell", circleArc(r, y0, q * kPi / 2, (q + 1) * kPi / 2, 24));
+    addCurve(doc, "shell",
+             circleArc(r, y0, q * std::numbers::pi / 2, (q + 1) * std::numbers::pi / 2, 24));
   }
   const document::Id surface =
       run(s, doc, "make_patch", {{"curves", {"c1", "c2", "c3", "c4"}}, {"resolution", 33}});
@@ -158,8 +161,8 @@ TEST(SolidTool, VolumeOfACapOverASphereMatchesTheAnalyticVolume) {
 TEST(SolidTool, SurfaceAtAPixelIsTheNearestOneHit) {
   session::Session s(sphereScene(16));
   document::Document doc = s.document();
-  addCurve(doc, "shell", circleArc(0.6, 1.2, 0.0, 2.0 * kPi, 32));
-  addCurve(doc, "shell", circleArc(0.6, 1.8, 0.0, 2.0 * kPi, 32));
+  addCurve(doc, "shell", circleArc(0.6, 1.2, 0.0, 2.0 * std::numbers::pi, 32));
+  addCurve(doc, "shell", circleArc(0.6, 1.8, 0.0, 2.0 * std::numbers::pi, 32));
   const document::Id low = run(s, doc, "make_patch", {{"curves", {"c1"}}});
   const document::Id high = run(s, doc, "make_patch", {{"curves", {"c2"}}});
   const view::Camera above = view::Camera::lookAt({0, 5, 0.5}, {0, 0, 0}, {0, 1, 0}, 40, 640, 480);
@@ -187,7 +190,8 @@ TEST(SolidTool, ThreeSidedAndFiveSidedLoopsMakeClosedOutwardVolumes) {
   doc.addLayer("top");
   std::vector<Vec3> pent;
   for (int k = 0; k < 5; ++k) {
-    pent.emplace_back(0.5 * std::cos(2 * kPi * k / 5), 1.9, 0.5 * std::sin(2 * kPi * k / 5));
+    pent.emplace_back(0.5 * std::cos(2 * std::numbers::pi * k / 5), 1.9,
+                      0.5 * std::sin(2 * std::numbers::pi * k / 5));
   }
   std::vector<document::Id> ids;
   for (int k = 0; k < 5; ++k) {
@@ -227,7 +231,7 @@ TEST(SolidTool, BadCommandsSayWhatIsWrong) {
   // A patch on the bottom layer of a document without meshes has nothing below it.
   session::Session empty(session::SceneSpec{{{"paper", {}}}});
   document::Document flat = empty.document();
-  addCurve(flat, "paper", circleArc(1.0, 0.0, 0.0, 2.0 * kPi, 32));
+  addCurve(flat, "paper", circleArc(1.0, 0.0, 0.0, 2.0 * std::numbers::pi, 32));
   const document::Id patch = run(empty, flat, "make_patch", {{"curves", {"c1"}}});
   EXPECT_NE(messageOf([&] {
               run(empty, flat, "make_volume", {{"surface", patch}});
@@ -254,7 +258,7 @@ TEST(SolidTool, EnvelopmentMakesAClosedBandAroundACylinder) {
   const auto halfCircle = [shell](double x, double sign) {
     Polyline3 out;
     for (int k = 0; k <= 48; ++k) {
-      const double a = kPi * k / 48;
+      const double a = std::numbers::pi * k / 48;
       out.emplace_back(x, sign * shell * std::cos(a), shell * std::sin(a));  // z >= 0: front
     }
     return out;
@@ -298,9 +302,10 @@ TEST(SolidTool, EnvelopmentMakesAClosedBandAroundACylinder) {
   for (std::uint32_t i = 0; i + 1 < band.grid.rows; ++i) {
     const Vec3& a = band.vertices[i * 33 + 16];
     const Vec3& b = band.vertices[(i + 1) * 33 + 16];
-    winding += std::remainder(std::atan2(b.z(), b.y()) - std::atan2(a.z(), a.y()), 2.0 * kPi);
+    winding +=
+        std::remainder(std::atan2(b.z(), b.y()) - std::atan2(a.z(), a.y()), 2.0 * std::numbers::pi);
   }
-  EXPECT_NEAR(std::abs(winding), 2.0 * kPi, 1e-9);
+  EXPECT_NEAR(std::abs(winding), 2.0 * std::numbers::pi, 1e-9);
   // Welded, the band is an oriented manifold tube: its only boundary is the two end rings.
   std::map<std::tuple<double, double, double>, int> weld;
   mesh::TriangleMesh welded;
@@ -324,7 +329,7 @@ TEST(SolidTool, EnvelopmentMakesAClosedBandAroundACylinder) {
   const document::Id ring = run(s, doc, "make_volume", {{"surface", id}});
   const document::Volume& v = *doc.findVolume(ring);
   EXPECT_TRUE(v.closed);
-  const double analytic = kPi * (shell * shell - radius * radius) * 1.6;
+  const double analytic = std::numbers::pi * (shell * shell - radius * radius) * 1.6;
   const double volume = mesh::meshTopology({v.vertices, v.triangles}).signedVolume;
   EXPECT_NEAR(volume / analytic, 1.0, 0.02) << volume << " vs " << analytic;
   std::cout << "armband: volume " << volume << ", analytic " << analytic << "\n";
@@ -339,7 +344,7 @@ std::vector<session::Event> circleEvents() {
   const view::Camera cam = view::Camera::lookAt({0, 4, 3}, {0, 1.2, 0}, {0, 1, 0}, 40, 640, 480);
   std::vector<session::Event> events;
   events.emplace_back(session::CameraEvent{cam});
-  const Polyline3 circle = circleArc(0.6, 1.2, 0.0, 2.0 * kPi, 64);
+  const Polyline3 circle = circleArc(0.6, 1.2, 0.0, 2.0 * std::numbers::pi, 64);
   events.emplace_back(
       skein::testing::strokeThrough(skein::testing::projectAll(cam, circle), "plane",
                                     skein::testing::planeOptions({0, 1.2, 0}, {0, 1, 0})));
@@ -388,5 +393,6 @@ TEST(SolidTool, CommandsThroughTheSessionReplayUndoAndCascade) {
   EXPECT_EQ(s.events().size(), events);
 }
 
+}  // namespace solid_tool
 }  // namespace
 }  // namespace skein::tools::solid

@@ -12,10 +12,18 @@
 #include <cstddef>
 #include <functional>
 
+namespace skein::scene {
+class RayScene;
+}
+
 namespace skein::tools::solid {
 
 // Where a world point lands on the base geometry (a closest point), world space.
 using Footprint = std::function<Vec3(const Vec3&)>;
+
+// The footprint on `base` (which must outlive it): each point's closest point on the scene, NaN
+// where the scene has none.
+Footprint footprintOn(const scene::RayScene& base);
 
 struct SweptVolumeOptions {
   int layers = 4;  // segments through the thickness, on the sides and in the hexahedra (>= 1)
