@@ -91,11 +91,14 @@ if [ "$do_tidy" = 1 ]; then
   mapfile -t all < <(git ls-files "${dirs[@]/%//*.cpp}")
   # Only files the build compiles (app/ is absent when configured with SKEIN_BUILD_APP=OFF):
   # clang-tidy's fallback flags for a file outside the database would only give bogus errors.
-  mapfile -t in_db < <(sed -n 's/^ *"file": "\(.*\)",\{0,1\}$/\1/p' "$db" | sort -u)
+  # A set, not a pipe into grep -q: under pipefail, grep leaving early can kill the writer with
+  # SIGPIPE, and the file would be skipped though it is there (it happened).
+  declare -A in_db=()
+  while IFS= read -r f; do in_db["$f"]=1; done < <(sed -n 's/^ *"file": "\(.*\)",\{0,1\}$/\1/p' "$db")
   files=()
   skipped=()
   for f in "${all[@]}"; do
-    if printf '%s\n' "${in_db[@]}" | grep -qxF "$root/$f"; then files+=("$f"); else skipped+=("$f"); fi
+    if [ -n "${in_db["$root/$f"]:-}" ]; then files+=("$f"); else skipped+=("$f"); fi
   done
   if [ ${#files[@]} = 0 ]; then echo "lint: no file to check is in $db" >&2; exit 2; fi
   rm -rf "$out/tidy" "$out/cmds"
@@ -177,7 +180,7 @@ if [ "$do_tidy" = 1 ]; then
     if grep -q 'clang-diagnostic-error' "$log"; then unparsable+=("$f");
     elif [ "$code" != 0 ] && ! grep -qE ': (warning|error): ' "$log"; then crashed+=("$f"); fi
   done
-  slowest=$(sort -k3 -n -r "$out"/tidy/*.rc | head -3 | awk '{printf "%s%s %ss", sep, $1, $3; sep=", "}')
+  slowest=$(sort -k3 -n -r "$out"/tidy/*.rc | awk 'NR <= 3 {printf "%s%s %ss", sep, $1, $3; sep=", "}')
   echo "== clang-tidy ($("$clang_tidy" --version | grep -o 'version [0-9.]*' | cut -d' ' -f2)):" \
        "${#files[@]} files from $db, $hits unchanged (results from $cache), $jobs jobs" \
        "($((SECONDS - start)) s; slowest: $slowest)"
