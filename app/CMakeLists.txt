@@ -2,7 +2,7 @@
 # input_script hold no GL and are unit-tested without a window.
 # In unity batches (src/CMakeLists.txt), but document_controller.cpp, which has a define of its own.
 skein_unity_sources(sources skein_app app.cpp axis_widget_view.cpp input_controller.cpp
-  input_script.cpp paper_mode.cpp patch_command.cpp sketch_surface_view.cpp)
+  input_script.cpp paper_mode.cpp patch_command.cpp sketch_surface_view.cpp x11_event_times.cpp)
 add_library(skein_app STATIC ${sources} document_controller.cpp)
 target_compile_options(skein_app PRIVATE ${SKEIN_WARNINGS})
 target_include_directories(skein_app PUBLIC ${PROJECT_SOURCE_DIR})
@@ -10,4 +10,7 @@ target_include_directories(skein_app PUBLIC ${PROJECT_SOURCE_DIR})
 # hitting them in a clone in another folder.
 set_property(SOURCE document_controller.cpp APPEND PROPERTY COMPILE_DEFINITIONS
              SKEIN_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
-target_link_libraries(skein_app PUBLIC skein_core skein_render PRIVATE skein_imgui glfw PkgConfig::EPOXY)
+# Xlib: each pointer event's own position and time (x11_event_times.cpp, the one file that
+# includes it).
+target_link_libraries(skein_app PUBLIC skein_core skein_render PRIVATE skein_imgui glfw PkgConfig::EPOXY
+                      X11::X11)

@@ -7,6 +7,7 @@
 #include "input_controller.h"
 #include "input_script.h"
 #include "patch_command.h"
+#include "x11_event_times.h"
 
 #include "skein/error.h"
 #include "skein/io/model_export.h"
@@ -20,16 +21,20 @@
 #include <imgui.h>
 #include <imgui_impl_glfw.h>
 #include <imgui_impl_opengl3.h>
+#include <imgui_internal.h>
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cstdlib>
 #include <deque>
 #include <filesystem>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
+#include <thread>
 #include <utility>
 
 namespace skein::app {
@@ -41,6 +46,12 @@ struct WindowState {
   DocumentController* document = nullptr;
   UnsavedOnQuit unsavedOnQuit = UnsavedOnQuit::Ask;
   bool askingToQuit = false;  // the quit prompt is up: the window stays open until it is answered
+  // Each pointer event's own position and time, from the X server (x11_event_times.h); null
+  // without X11, where the events' times are those of the poll.
+  X11EventTimes* eventTimes = nullptr;
+  // Where the last pointer event put the cursor (window coordinates).
+  std::optional<Vec2> cursor;
+  double lastPointerMs = -std::numeric_limits<double>::infinity();
 };
 
 // The modal prompts: at most one is open at a time.
@@ -49,18 +60,30 @@ struct Prompts {
   bool quitAfterSave = false;                    // the replace prompt came from the quit prompt
 };
 
-// Cursor position in framebuffer pixels (they differ from window units on HiDPI screens).
-Vec2 cursorPixels(GLFWwindow* window) {
-  double x = 0;
-  double y = 0;
-  glfwGetCursorPos(window, &x, &y);
+// A position in window coordinates in framebuffer pixels (they differ on HiDPI screens).
+Vec2 framebufferPixels(GLFWwindow* window, const Vec2& at) {
   int ww = 1;
   int wh = 1;
   int fw = 1;
   int fh = 1;
   glfwGetWindowSize(window, &ww, &wh);
   glfwGetFramebufferSize(window, &fw, &fh);
-  return {x * fw / std::max(ww, 1), y * fh / std::max(wh, 1)};
+  return {at.x() * fw / std::max(ww, 1), at.y() * fh / std::max(wh, 1)};
+}
+
+// True when `at` (window coordinates) is over one of the panels or prompts the last frame drew,
+// or a modal prompt is up: the pointer's events there are the panel's, not the sketch's. Decided
+// by the event's own position, not by where the pointer was at the last frame.
+bool overPanel(const Vec2& at) {
+  if (ImGui::IsPopupOpen(nullptr, ImGuiPopupFlags_AnyPopupId | ImGuiPopupFlags_AnyPopupLevel)) {
+    return true;
+  }
+  const ImGuiContext& g = *ImGui::GetCurrentContext();
+  const ImVec2 p(static_cast<float>(at.x()), static_cast<float>(at.y()));
+  return std::any_of(g.Windows.begin(), g.Windows.end(), [&p](const ImGuiWindow* w) {
+    return w->WasActive && !w->Hidden && (w->Flags & ImGuiWindowFlags_NoInputs) == 0 &&
+           w->Rect().Contains(p);
+  });
 }
 
 Modifiers modifiersOf(int mods) {
@@ -84,39 +107,89 @@ WindowState& stateOf(GLFWwindow* w) {
   return *static_cast<WindowState*>(glfwGetWindowUserPointer(w));
 }
 
+// A pointer event as the X server recorded it (its own position and time), or nullopt.
+std::optional<PointerEventTime> recorded(GLFWwindow* w, PointerEventTime::Kind kind, int button,
+                                         double x = 0.0, double y = 0.0) {
+  X11EventTimes* times = stateOf(w).eventTimes;
+  return times != nullptr ? times->next(kind, button, x, y) : std::nullopt;
+}
+
+// The time of a pointer event: the server's, or now (the poll's) when it has none; never before
+// the pointer event before.
+double pointerTime(GLFWwindow* w, const std::optional<PointerEventTime>& event) {
+  WindowState& s = stateOf(w);
+  s.lastPointerMs = std::max(s.lastPointerMs, event ? event->timeMs : nowMs());
+  return s.lastPointerMs;
+}
+
+// Where a button or wheel event happened: its own position when recorded, else the last motion's
+// (asked of the window system only before the first).
+Vec2 eventPosition(GLFWwindow* w, const std::optional<PointerEventTime>& event) {
+  WindowState& s = stateOf(w);
+  if (event) {
+    s.cursor = Vec2(event->x, event->y);
+  } else if (!s.cursor) {
+    double x = 0;
+    double y = 0;
+    glfwGetCursorPos(w, &x, &y);
+    s.cursor = Vec2(x, y);
+  }
+  return *s.cursor;
+}
+
+// GLFW's pointer callbacks run when the frame polls; each is given its event's own position and
+// the server's time of it (recorded()), so a slow frame delays a sample but never moves it or
+// restamps it. A press over a panel, by its own position, is the panel's.
 void onMouseButton(GLFWwindow* w, int button, int action, int mods) {
   InputEvent e;
   e.kind = action == GLFW_PRESS ? InputEvent::Kind::MouseDown : InputEvent::Kind::MouseUp;
-  if (e.kind == InputEvent::Kind::MouseDown && ImGui::GetIO().WantCaptureMouse) {
+  const int xButton = button == GLFW_MOUSE_BUTTON_RIGHT    ? 3
+                      : button == GLFW_MOUSE_BUTTON_MIDDLE ? 2
+                                                           : 1;
+  const auto event = recorded(
+      w, action == GLFW_PRESS ? PointerEventTime::Kind::Press : PointerEventTime::Kind::Release,
+      xButton);
+  const Vec2 at = eventPosition(w, event);
+  const double t = pointerTime(w, event);
+  if (e.kind == InputEvent::Kind::MouseDown && overPanel(at)) {
     return;
   }
   e.button = button == GLFW_MOUSE_BUTTON_RIGHT    ? MouseButton::Right
              : button == GLFW_MOUSE_BUTTON_MIDDLE ? MouseButton::Middle
                                                   : MouseButton::Left;
-  e.position = cursorPixels(w);
+  e.position = framebufferPixels(w, at);
   e.modifiers = modifiersOf(mods);
   e.modifiers.space = glfwGetKey(w, GLFW_KEY_SPACE) == GLFW_PRESS;
-  e.timeMs = nowMs();
+  e.timeMs = t;
   stateOf(w).input->handle(e);
 }
 
-void onCursor(GLFWwindow* w, double /*x*/, double /*y*/) {
+void onCursor(GLFWwindow* w, double x, double y) {
+  WindowState& s = stateOf(w);
+  s.cursor = Vec2(x, y);
   InputEvent e;
   e.kind = InputEvent::Kind::MouseMove;
-  e.position = cursorPixels(w);
+  e.position = framebufferPixels(w, *s.cursor);
   e.modifiers = currentModifiers(w);
-  e.timeMs = nowMs();
-  stateOf(w).input->handle(e);
+  e.timeMs = pointerTime(w, recorded(w, PointerEventTime::Kind::Motion, 0, x, y));
+  s.input->handle(e);
 }
 
 void onScroll(GLFWwindow* w, double /*dx*/, double dy) {
-  if (ImGui::GetIO().WantCaptureMouse) {
-    return;
+  if (dy == 0.0) {
+    return;  // sideways
+  }
+  const auto event = recorded(w, PointerEventTime::Kind::Wheel, dy > 0.0 ? 4 : 5);
+  const Vec2 at = eventPosition(w, event);
+  const double t = pointerTime(w, event);
+  if (overPanel(at)) {
+    return;  // the panel scrolls
   }
   InputEvent e;
   e.kind = InputEvent::Kind::Scroll;
   e.scroll = dy;
-  e.timeMs = nowMs();
+  e.position = framebufferPixels(w, at);
+  e.timeMs = t;
   stateOf(w).input->handle(e);
 }
 
@@ -541,8 +614,53 @@ void drawSkipPanel(InputController& input, double clockMs) {
   ImGui::EndDisabled();
 }
 
+// How long frames take and how late the ink is, for the overlay (the panel's checkbox).
+struct FrameTimes {
+  bool show = false;
+  bool scripted = false;  // input from a script: its times are the script's, no latency to show
+  double frameMs = 0.0;   // the last frame's, buffer swap to buffer swap
+  double inkMs =
+      0.0;  // the last frame that drew new stroke samples: its swap less the newest's time
+  double lastSwapMs = 0.0;
+  std::size_t strokeSamples = 0;  // the stroke being drawn, at the last frame
+
+  // After a frame's buffer swap at `swapMs` (app clock), which drew `samples` samples of the
+  // stroke being drawn, the newest from `newestInputMs`.
+  void swapped(double swapMs, std::size_t samples, double newestInputMs) {
+    if (lastSwapMs > 0.0) {
+      frameMs = swapMs - lastSwapMs;
+    }
+    lastSwapMs = swapMs;
+    if (samples > strokeSamples) {
+      inkMs = swapMs - newestInputMs;
+    }
+    strokeSamples = samples;
+  }
+};
+
+// The frame-time overlay, in the bottom-right corner.
+void drawFrameTimes(const FrameTimes& times) {
+  if (!times.show) {
+    return;
+  }
+  const ImVec2 size = ImGui::GetIO().DisplaySize;
+  ImGui::SetNextWindowPos({size.x - 12.0f, size.y - 12.0f}, ImGuiCond_Always, {1.0f, 1.0f});
+  ImGui::SetNextWindowBgAlpha(0.6f);
+  ImGui::Begin("##frame times", nullptr,
+               ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |
+                   ImGuiWindowFlags_NoInputs | ImGuiWindowFlags_NoFocusOnAppearing |
+                   ImGuiWindowFlags_NoNav);
+  if (times.scripted) {
+    ImGui::Text("frame %.1f ms   input to ink: - (scripted input)", times.frameMs);
+  } else {
+    ImGui::Text("frame %.1f ms   input to ink %.1f ms", times.frameMs, times.inkMs);
+  }
+  ImGui::End();
+}
+
 void drawPanel(DocumentController& doc, InputController& input, std::array<char, 512>& saveAs,
-               std::array<char, 512>& exportAs, double clockMs, std::optional<bool>& placedFor) {
+               std::array<char, 512>& exportAs, double clockMs, std::optional<bool>& placedFor,
+               FrameTimes& times) {
   const session::Session& s = doc.session();
   if (placedFor != input.paperMode()) {
     placedFor = input.paperMode();
@@ -588,6 +706,7 @@ void drawPanel(DocumentController& doc, InputController& input, std::array<char,
   if (ImGui::Checkbox("Auto-tumble to a sketchable view  [A]", &tumble)) {
     input.setAutoTumble(tumble);
   }
+  ImGui::Checkbox("Frame time and input-to-ink latency", &times.show);
   if (input.choice().tool == "auto") {
     // The auto tool's strokes that are not gestures: ink, or epipolar pairs (symmetric about
     // x = 0 in one view, two-view after a view change), sent as the stroke's "method" option.
@@ -701,6 +820,14 @@ int runApp(const AppOptions& options) {
                       options.unsavedOnQuit.value_or(options.inputScript ? UnsavedOnQuit::Keep
                                                                          : UnsavedOnQuit::Ask)};
     glfwSetWindowUserPointer(window, &state);
+    std::string noTimes;
+    const std::unique_ptr<X11EventTimes> eventTimes = X11EventTimes::open(window, &noTimes);
+    state.eventTimes = eventTimes.get();
+    std::cout << "pointer: each event's own position, "
+              << (eventTimes ? "and the X server's time of it"
+                             : "and the time it is handled (" + noTimes + ")")
+              << '\n'
+              << std::flush;  // tests wait for this line
     // Ours first: ImGui's GLFW backend chains to callbacks installed before it.
     glfwSetMouseButtonCallback(window, onMouseButton);
     glfwSetCursorPosCallback(window, onCursor);
@@ -724,11 +851,16 @@ int runApp(const AppOptions& options) {
       std::array<char, 512> saveAs{};
       std::array<char, 512> exportAs{};
       std::optional<bool> panelPlacedFor;
+      FrameTimes frameTimes;
+      frameTimes.scripted = options.inputScript.has_value();
       Prompts prompts;
       std::filesystem::path titled = doc.documentPath();
       std::deque<ScriptFrame> pending(script.begin(), script.end());
       int framesAfterScript = 0;
       for (int frame = 1; glfwWindowShouldClose(window) == GLFW_FALSE; ++frame) {
+        if (eventTimes) {
+          eventTimes->scan();  // the pointer events GLFW is about to report, with their times
+        }
         if (options.inputScript) {
           glfwPollEvents();
           if (!pending.empty()) {
@@ -762,7 +894,8 @@ int runApp(const AppOptions& options) {
         if (autoTool) {  // the axis widget and the global axes
           drawPaperOverlay(axisWidgetOverlay(doc.session().document(), input->viewCamera()), fw);
         }
-        drawPanel(doc, *input, saveAs, exportAs, clock, panelPlacedFor);
+        drawPanel(doc, *input, saveAs, exportAs, clock, panelPlacedFor, frameTimes);
+        drawFrameTimes(frameTimes);
         if (drawPrompts(doc, state, prompts)) {
           // A recovered document: look at it through its own camera, with the same tool.
           const std::size_t choice = input->choiceIndex();
@@ -837,8 +970,12 @@ int runApp(const AppOptions& options) {
           render::writePng(render::readFramebuffer(fw, fh), *options.screenshot);
         }
         glfwSwapBuffers(window);
+        frameTimes.swapped(nowMs(), input->strokePixels().size(), input->latestInputMs());
         if (last) {
           break;
+        }
+        if (options.frameDelayMs > 0) {  // a slow machine on purpose (--frame-delay-ms)
+          std::this_thread::sleep_for(std::chrono::milliseconds(options.frameDelayMs));
         }
       }
     }

@@ -24,7 +24,8 @@ struct AppOptions {
   std::optional<std::filesystem::path> screenshot;  // PNG of the last frame, written before exit
   std::optional<std::filesystem::path> journal;     // default: <document>.journal.jsonl
   int maxFrames = 0;                                // exit after this many frames; 0 = until closed
-  std::optional<UnsavedOnQuit> unsavedOnQuit;       // default: Ask, or Keep under an input script
+  int frameDelayMs = 0;  // added to every frame (a slow machine on purpose, for tests); >= 0
+  std::optional<UnsavedOnQuit> unsavedOnQuit;  // default: Ask, or Keep under an input script
   std::optional<RecoveryChoice> recovery;  // answers the recovery prompt in advance; default: ask
 };
 

@@ -389,7 +389,7 @@ void InputController::appendLift(const InputEvent& e) {
   if (e.position == last.position && t - last.timeMs < kLiftWithMotionMs) {
     return;
   }
-  const document::StrokePoint lift{e.position, std::max(t, last.timeMs), 1.0};
+  const document::StrokePoint lift{e.position, std::max(t, last.timeMs), e.pressure};
   live_->extend(std::span(&lift, 1));
 }
 
@@ -508,6 +508,27 @@ bool InputController::skipWheelOverTransient(const Vec2& pixel, double scroll, d
       "scale_transient", {{"id", *id}, {"factor", std::pow(1.1, scroll)}}, at});
 }
 
+void InputController::handle(std::span<const InputEvent> events) {
+  std::vector<document::StrokePoint> run;
+  std::size_t i = 0;
+  while (i < events.size()) {
+    if (drag_ != Drag::Stroke || !live_ || events[i].kind != InputEvent::Kind::MouseMove) {
+      handle(events[i]);
+      ++i;
+      continue;
+    }
+    // The same as handle() of each MouseMove while drawing, with one extend() for them all.
+    run.clear();
+    for (; i < events.size() && events[i].kind == InputEvent::Kind::MouseMove; ++i) {
+      const InputEvent& e = events[i];
+      lastInputMs_ = std::max(lastInputMs_, e.timeMs);
+      last_ = e.position;
+      run.push_back({e.position, std::max(0.0, e.timeMs - strokeStartMs_), e.pressure});
+    }
+    live_->extend(run);
+  }
+}
+
 void InputController::handle(const InputEvent& e) {
   using Kind = InputEvent::Kind;
   lastInputMs_ = std::max(lastInputMs_, e.timeMs);
@@ -554,7 +575,7 @@ void InputController::handle(const InputEvent& e) {
           drag_ = Drag::None;  // the tool cannot start here; the status line says why
           break;
         }
-        const document::StrokePoint first{e.position, 0.0, 1.0};
+        const document::StrokePoint first{e.position, 0.0, e.pressure};
         live_->extend(std::span(&first, 1));
       } else if (e.button == MouseButton::Middle ||
                  (e.button == MouseButton::Right && e.modifiers.shift)) {
@@ -570,7 +591,8 @@ void InputController::handle(const InputEvent& e) {
       const Vec2 delta = e.position - last_;
       last_ = e.position;
       if (drag_ == Drag::Stroke && live_) {
-        const document::StrokePoint p{e.position, std::max(0.0, e.timeMs - strokeStartMs_), 1.0};
+        const document::StrokePoint p{e.position, std::max(0.0, e.timeMs - strokeStartMs_),
+                                      e.pressure};
         live_->extend(std::span(&p, 1));
       } else if (drag_ == Drag::Tumble) {
         camera_ = view::trackball(camera_, from, e.position);

@@ -33,6 +33,7 @@
 #include <deque>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -55,6 +56,9 @@ class InputController {
   // The viewport in pixels (the framebuffer size).
   void setViewport(int width, int height);
   void handle(const InputEvent& event);
+  // The events in order, as handle() of each would; the motion samples of a stroke that come one
+  // after another reach its tool together (one extend() for the run, not one for each).
+  void handle(std::span<const InputEvent> events);
 
   // Every tool of the registry with each of its presets, in registry order.
   std::vector<ToolChoice> toolChoices() const;

@@ -23,7 +23,8 @@ struct InputEvent {
   double scroll = 0.0;  // Scroll: steps, positive = away from the user (zoom in)
   char key = 0;         // Key: a lower-case letter or digit
   Modifiers modifiers;
-  double timeMs = 0.0;  // a monotonic clock in milliseconds
+  double timeMs = 0.0;    // a monotonic clock in milliseconds
+  double pressure = 1.0;  // MouseDown/Up/Move: the pen's, in [0, 1]; 1 for a mouse
 };
 
 }  // namespace skein::app

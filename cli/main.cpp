@@ -158,6 +158,10 @@ int appMode(const std::vector<std::string>& args) {
   app.add_option("--screenshot", o.screenshot, "save the last frame to this PNG before exiting");
   app.add_option("--frames", o.maxFrames, "exit after this many frames (0: run until closed)");
   app.add_option("--journal", o.journal, "journal file (default: beside the document)");
+  app.add_option("--frame-delay-ms", o.frameDelayMs,
+                 "add this many milliseconds to every frame: a slow machine on purpose, to test "
+                 "that input stays true at any frame rate")
+      ->check(CLI::Range(0, 10'000));
   const std::map<std::string, skein::app::UnsavedOnQuit> onQuit{
       {"ask", skein::app::UnsavedOnQuit::Ask},
       {"save", skein::app::UnsavedOnQuit::Save},

@@ -13,7 +13,8 @@ set(SKEIN_UNITY_ALONE
     # The one file each that includes a heavy library's headers (docs/INTERNALS.md): they stay
     # one translation unit of their own, so no other source sees those headers or their macros.
     src/scene/ray_scene.cpp src/scene/distance_field.cpp src/mesh/mesh_import.cpp
-    src/io/cad_export.cpp app/app.cpp bench/bare_embree.cpp
+    src/io/cad_export.cpp app/app.cpp app/x11_event_times.cpp bench/bare_embree.cpp
+    tests/app/test_app_pointer.cpp
     # Clashes: helpers with the same names as another bench's.
     bench/skippy_bench.cpp bench/shell_bench.cpp
     # Not a clash: GCC 12's false -Wrestrict on std::string's operator+ (GCC bug 105329), which

@@ -18,8 +18,11 @@ packages=(
   # render and app
   libglfw3-dev libimgui-dev libepoxy-dev libegl-dev libgl-dev libgles-dev libegl-mesa0
   libgl1-mesa-dri mesa-utils
-  # tests and benchmarks
-  libgtest-dev libgmock-dev libbenchmark-dev xvfb xauth
+  # the app's pointer events' own times, from the X server (GLFW's native X11 header includes
+  # Xrandr's)
+  libx11-dev libxrandr-dev
+  # tests and benchmarks (XTest: the pointer tests move the real pointer)
+  libgtest-dev libgmock-dev libbenchmark-dev xvfb xauth libxtst-dev
   # fetching benchmark meshes at benchmark time (npm itself comes with the machine's Node.js;
   # Debian's npm conflicts with it, so scripts/fetch_bench_meshes.sh only checks that npm exists)
   ca-certificates

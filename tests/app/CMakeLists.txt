@@ -11,6 +11,9 @@ skein_add_test(test_input_script SOURCES test_input_script.cpp LIBS skein_app LA
 skein_add_test(test_app_window SOURCES test_app_window.cpp test_app_methods3d.cpp
   test_app_shell.cpp test_app_loop.cpp test_app_skip.cpp LIBS skein_app LABELS app_display EXE
   ENVIRONMENT SKEIN_GL_SAMPLES=0)
+# The real app drawn on through the window system (XTest), its frames slowed on purpose.
+skein_add_test(test_app_pointer SOURCES test_app_pointer.cpp LIBS X11::X11 X11::Xtst
+  LABELS app_display EXE ENVIRONMENT SKEIN_GL_SAMPLES=0)
 # The real app killed at random points of a scripted session (about 25 s): ctest -R AppCrash.
 skein_add_test(test_app_crash SOURCES test_app_crash.cpp LIBS skein_app LABELS app_display EXE
   ENVIRONMENT SKEIN_GL_SAMPLES=0)

@@ -88,6 +88,45 @@ TEST_F(AppLogic, ALeftDragBecomesACurveOnTheViewPlaneThroughTheSceneCentre) {
   EXPECT_EQ(replayed->document().layers[0].curves[0], c);
 }
 
+// The events of a frame handed over together (the app does) give what they give one at a time:
+// the same stroke, sample for sample, with each sample's own time and pressure, and the same
+// camera events around it.
+TEST_F(AppLogic, AFramesEventsTogetherGiveTheSameStrokeAsOneAtATime) {
+  std::vector<InputEvent> frame;
+  frame.push_back(mouse(InputEvent::Kind::MouseDown, {700, 600}, 1000));
+  frame.back().pressure = 0.25;
+  for (int i = 1; i <= 12; ++i) {
+    frame.push_back(
+        mouse(InputEvent::Kind::MouseMove, {700.0 + 15 * i, 600.0 - 4 * i}, 1000 + 9.0 * i));
+    frame.back().pressure = 0.25 + 0.05 * i;
+  }
+  frame.push_back(mouse(InputEvent::Kind::MouseUp, {880, 552}, 1120));  // still moving
+  // A tumble after it, in the same frame.
+  frame.push_back(mouse(InputEvent::Kind::MouseDown, {500, 500}, 1300, MouseButton::Right));
+  frame.push_back(mouse(InputEvent::Kind::MouseMove, {540, 510}, 1316));
+  frame.push_back(mouse(InputEvent::Kind::MouseUp, {540, 510}, 1332, MouseButton::Right));
+
+  input_->handle(frame);
+  const std::vector<session::Event> together = doc_->session().events();
+  const fs::path otherJournal = dir_ / "one_at_a_time.journal.jsonl";
+  DocumentController other(std::nullopt, findDefaultScene(), otherJournal);
+  InputController oneAtATime(other);
+  oneAtATime.setViewport(1600, 1000);
+  for (const InputEvent& e : frame) {
+    oneAtATime.handle(e);
+  }
+  EXPECT_EQ(together, other.session().events());
+  ASSERT_GE(together.size(), 2U);
+  const auto* stroke = std::get_if<session::StrokeEvent>(&together[together.size() - 2]);
+  ASSERT_NE(stroke, nullptr);
+  ASSERT_EQ(stroke->stroke.points.size(), 13U);
+  for (int i = 0; i <= 12; ++i) {
+    EXPECT_EQ(stroke->stroke.points[i].timeMs, 9.0 * i) << i;
+    EXPECT_DOUBLE_EQ(stroke->stroke.points[i].pressure, 0.25 + 0.05 * i) << i;
+  }
+  EXPECT_TRUE(std::holds_alternative<session::CameraEvent>(together.back()));
+}
+
 // The release ends the stroke where and when the pen lifted: a rest before it (longer than
 // kLiftWithMotionMs) is a last sample at the same place; a release within a frame of the last
 // motion (a flick leaving the paper moving) adds nothing; a release elsewhere is a last move.

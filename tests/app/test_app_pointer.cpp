@@ -1,0 +1,300 @@
+// The real app on an Xvfb of its own, drawn on through the window system (XTest moves the X
+// server's pointer, as a mouse would) while every frame takes 200 ms longer than it needs
+// (--frame-delay-ms): the stroke in the journal has every sample where and when the pointer was,
+// in order, none lost, none merged, none stamped with the frame's time. The X headers are
+// included last and in this file alone (cmake/unity.cmake).
+#include "skein/io/session_json.h"
+#include "skein/session/event.h"
+#include "skein/tools/gestures/gesture_recognizer.h"
+#include "skein/types.h"
+
+#include "support/test_output.h"
+#include "support/xvfb.h"
+
+#include <gtest/gtest.h>
+
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <optional>
+#include <string>
+#include <thread>
+#include <variant>
+#include <vector>
+
+#include <X11/Xlib.h>
+#include <X11/extensions/XTest.h>
+
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+double msSince(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+std::string fileText(const fs::path& path) {
+  std::ifstream f(path);
+  return {std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>()};
+}
+
+// Starts `skein ARGS...` in `dir` on `display`, its output in dir/log.txt; returns its pid.
+pid_t startApp(const fs::path& dir, const std::string& display, std::vector<std::string> args) {
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    if (::chdir(dir.c_str()) != 0) {
+      ::_exit(126);
+    }
+    ::setenv("DISPLAY", display.c_str(), 1);
+    const int log = ::open("log.txt", O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    ::dup2(log, 1);
+    ::dup2(log, 2);
+    std::vector<char*> argv{const_cast<char*>("skein")};
+    for (std::string& a : args) {
+      argv.push_back(a.data());
+    }
+    argv.push_back(nullptr);
+    ::execv(skein::testing::skeinExe(), argv.data());
+    ::_exit(127);
+  }
+  return pid;
+}
+
+// The app's window: a viewable child of the root window of the app's size.
+std::optional<Window> appWindow(Display* display) {
+  Window root = 0;
+  Window parent = 0;
+  Window* children = nullptr;
+  unsigned count = 0;
+  std::optional<Window> found;
+  if (XQueryTree(display, DefaultRootWindow(display), &root, &parent, &children, &count) != 0) {
+    for (unsigned i = 0; i < count; ++i) {
+      XWindowAttributes a;
+      if (XGetWindowAttributes(display, children[i], &a) != 0 && a.map_state == IsViewable &&
+          a.width == 1600 && a.height == 1000) {
+        found = children[i];
+      }
+    }
+  }
+  if (children != nullptr) {
+    XFree(children);
+  }
+  return found;
+}
+
+// One pointer event sent through XTest: where (window coordinates) and when (ms after the press).
+struct Sent {
+  double x = 0;
+  double y = 0;
+  double ms = 0;
+};
+
+// The journal's events once it has `strokes` strokes and `cameras` camera events after the last
+// of them (polled), or what it has after `timeoutMs`.
+std::vector<skein::session::Event> journalled(const fs::path& journal, std::size_t strokes,
+                                              std::size_t cameras, double timeoutMs) {
+  const auto t0 = Clock::now();
+  std::vector<skein::session::Event> out;
+  while (msSince(t0) < timeoutMs) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    if (!fs::exists(journal)) {
+      continue;
+    }
+    try {
+      out = skein::io::readSessionFile(journal).events;
+    } catch (const std::exception&) {
+      continue;  // a line being written: read again
+    }
+    std::size_t s = 0;
+    std::size_t c = 0;
+    for (const skein::session::Event& e : out) {
+      s += std::holds_alternative<skein::session::StrokeEvent>(e) ? 1 : 0;
+      c = std::holds_alternative<skein::session::StrokeEvent>(e)   ? 0
+          : std::holds_alternative<skein::session::CameraEvent>(e) ? c + 1
+                                                                   : c;
+    }
+    if (s >= strokes && c >= cameras) {
+      break;
+    }
+  }
+  return out;
+}
+
+TEST(AppPointer, AStrokeDrawnThroughTheWindowSystemKeepsEverySampleAtASlowFrameRate) {
+  ASSERT_EQ(std::system("command -v Xvfb >/dev/null"), 0) << "Xvfb is missing";
+  const fs::path dir = skein::testing::freshTestDir();
+  std::ofstream(dir / "doc.json")
+      << R"({"skein_session": 1, "layers": [{"name": "base", "meshes": [{"source": "builtin:sphere"}]}], "events": []})";
+  const skein::testing::Xvfb x;
+  ASSERT_FALSE(x.display().empty()) << "Xvfb did not start";
+  const pid_t app =
+      startApp(dir, x.display(), {"doc.json", "--frame-delay-ms", "200", "--on-quit", "keep"});
+  ASSERT_GT(app, 0);
+  struct Killer {
+    pid_t pid;
+    ~Killer() {
+      ::kill(pid, SIGKILL);
+      ::waitpid(pid, nullptr, 0);
+    }
+  } killer{app};
+
+  Display* display = XOpenDisplay(x.display().c_str());
+  ASSERT_NE(display, nullptr);
+  struct Closer {
+    Display* d;
+    ~Closer() { XCloseDisplay(d); }
+  } closer{display};
+  int event = 0;
+  int error = 0;
+  int major = 0;
+  int minor = 0;
+  ASSERT_TRUE(XTestQueryExtension(display, &event, &error, &major, &minor)) << "no XTest";
+
+  // The window, and the app listening to its pointer (it says so in its log).
+  std::optional<Window> window;
+  const auto t0 = Clock::now();
+  while (msSince(t0) < 60'000 &&
+         (!(window = appWindow(display)) ||
+          fileText(dir / "log.txt").find("pointer: ") == std::string::npos)) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  ASSERT_TRUE(window) << "no app window in a minute: " << fileText(dir / "log.txt");
+  ASSERT_NE(fileText(dir / "log.txt").find("and the X server's time of it"), std::string::npos)
+      << fileText(dir / "log.txt");
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  int originX = 0;
+  int originY = 0;
+  Window child = 0;
+  XTranslateCoordinates(display, *window, DefaultRootWindow(display), 0, 0, &originX, &originY,
+                        &child);
+
+  // An arc of 120 distinct pixels over 1.2 s, right of the panel: a move every 10 ms (100 Hz;
+  // 20 of them in each 200 ms frame).
+  std::vector<Sent> sent;
+  const auto move = [&](double wx, double wy) {
+    XTestFakeMotionEvent(display, -1, originX + static_cast<int>(wx),
+                         originY + static_cast<int>(wy), 0);
+    XFlush(display);
+  };
+  const auto arcAt = [](int i) {
+    const double a = std::numbers::pi * (0.15 + 0.7 * i / 119.0);
+    return Sent{std::round(950 - 450 * std::cos(a)), std::round(620 - 420 * std::sin(a)), 0};
+  };
+  move(arcAt(0).x, arcAt(0).y);
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  const auto press = Clock::now();
+  XTestFakeButtonEvent(display, 1, True, 0);
+  XFlush(display);
+  sent.push_back(arcAt(0));
+  for (int i = 1; i < 120; ++i) {
+    std::this_thread::sleep_until(press + std::chrono::milliseconds(10 * i));
+    Sent s = arcAt(i);
+    move(s.x, s.y);
+    s.ms = msSince(press);
+    sent.push_back(s);
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  XTestFakeButtonEvent(display, 1, False, 0);
+  XFlush(display);
+  // Then from over the panel (long enough for frames to see the pointer there) straight out of
+  // it, pressing at once: a stroke, though the last frame saw the pointer over the panel.
+  std::this_thread::sleep_for(std::chrono::milliseconds(600));
+  move(150, 100);
+  std::this_thread::sleep_for(std::chrono::milliseconds(700));
+  move(700, 700);
+  XTestFakeButtonEvent(display, 1, True, 0);
+  XFlush(display);
+  for (int i = 1; i <= 20; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    move(700 + 10 * i, 700 + 3 * i);
+  }
+  XTestFakeButtonEvent(display, 1, False, 0);
+  XFlush(display);
+  // A flick: 150 px straight in 48 ms, released still moving (a move every 8 ms, 125 Hz).
+  std::this_thread::sleep_for(std::chrono::milliseconds(600));
+  move(900, 800);
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  XTestFakeButtonEvent(display, 1, True, 0);
+  XFlush(display);
+  const auto flickStart = Clock::now();
+  for (int i = 1; i <= 6; ++i) {
+    std::this_thread::sleep_until(flickStart + std::chrono::milliseconds(8 * i));
+    move(900 + 25 * i, 800 - 5 * i);
+  }
+  XTestFakeButtonEvent(display, 1, False, 0);
+  XFlush(display);
+  // The wheel over the panel, just after the pointer got there, scrolls the panel only; right of
+  // it, a step dollies the view (one camera event).
+  std::this_thread::sleep_for(std::chrono::milliseconds(600));
+  const auto wheel = [&](double wx, double wy) {
+    move(wx, wy);
+    XTestFakeButtonEvent(display, 4, True, 0);
+    XTestFakeButtonEvent(display, 4, False, 0);
+    XFlush(display);
+  };
+  for (int i = 0; i < 3; ++i) {
+    wheel(150, 100 + i);
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(800));
+  wheel(1200, 800);
+
+  const std::vector<skein::session::Event> events =
+      journalled(dir / "doc.json.journal.jsonl", 3, 1, 60'000);
+  std::vector<skein::session::StrokeEvent> drawn;
+  std::size_t camerasAfter = 0;  // after the last stroke
+  for (const skein::session::Event& e : events) {
+    if (const auto* s = std::get_if<skein::session::StrokeEvent>(&e)) {
+      drawn.push_back(*s);
+      camerasAfter = 0;
+    }
+    camerasAfter += std::holds_alternative<skein::session::CameraEvent>(e) ? 1 : 0;
+  }
+  EXPECT_EQ(camerasAfter, 1U) << "the wheel over the panel dollied the view";
+  ASSERT_EQ(drawn.size(), 3U) << "strokes in the journal after a minute: " << drawn.size() << "\n"
+                              << fileText(dir / "log.txt");
+  EXPECT_EQ(drawn[1].stroke.points.size(), 21U);
+  EXPECT_EQ(drawn[1].stroke.points.front().position, skein::Vec2(700, 700));
+  // The flick has its 7 samples over its 48 ms, and reads as one (after a lasso, where the
+  // phrase allows it).
+  const skein::document::Stroke& flick = drawn[2].stroke;
+  EXPECT_EQ(flick.points.size(), 7U);
+  EXPECT_NEAR(flick.points.back().timeMs, 48.0, 12.0);
+  skein::tools::gestures::GestureContext afterLasso;
+  afterLasso.afterLasso = true;
+  const skein::tools::gestures::Gesture g =
+      skein::tools::gestures::recognizeGesture(flick, afterLasso);
+  EXPECT_EQ(g.kind, skein::tools::gestures::GestureKind::Flick) << g.reason;
+  const std::vector<skein::document::StrokePoint>& got = drawn[0].stroke.points;
+  // Every sample, in order, where the pointer was (a release with no motion adds none).
+  ASSERT_EQ(got.size(), sent.size()) << fileText(dir / "log.txt");
+  double worstPx = 0.0;
+  for (std::size_t i = 0; i < sent.size(); ++i) {
+    worstPx = std::max({worstPx, std::abs(got[i].position.x() - sent[i].x),
+                        std::abs(got[i].position.y() - sent[i].y)});
+  }
+  EXPECT_LE(worstPx, 0.5);
+  // And when it was: the server's times, not the frames'. A frame's time would bunch 6 or 7
+  // samples at one time, then jump 200 ms; the X server stamps each as it arrives.
+  std::vector<double> timeErrors;
+  double longestGap = 0.0;
+  for (std::size_t i = 1; i < sent.size(); ++i) {
+    timeErrors.push_back(std::abs(got[i].timeMs - sent[i].ms));
+    longestGap = std::max(longestGap, got[i].timeMs - got[i - 1].timeMs);
+    EXPECT_GE(got[i].timeMs, got[i - 1].timeMs) << i;
+  }
+  std::nth_element(timeErrors.begin(), timeErrors.begin() + timeErrors.size() / 2,
+                   timeErrors.end());
+  EXPECT_LE(timeErrors[timeErrors.size() / 2], 5.0) << "median time error, ms";
+  EXPECT_LT(longestGap, 80.0) << "ms between two samples sent 10 ms apart";
+  EXPECT_NEAR(got.back().timeMs, sent.back().ms, 40.0);
+}
+
+}  // namespace
