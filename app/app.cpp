@@ -26,6 +26,8 @@
 #include <algorithm>
 #include <array>
 #include <chrono>
+#include <csignal>
+#include <cstdio>
 #include <cstdlib>
 #include <deque>
 #include <filesystem>
@@ -36,6 +38,7 @@
 #include <string>
 #include <thread>
 #include <utility>
+#include <vector>
 
 namespace skein::app {
 namespace {
@@ -622,19 +625,52 @@ struct FrameTimes {
   double inkMs =
       0.0;  // the last frame that drew new stroke samples: its swap less the newest's time
   double lastSwapMs = 0.0;
-  std::size_t strokeSamples = 0;  // the stroke being drawn, at the last frame
+  std::size_t strokeSamples = 0;         // the stroke being drawn, at the last frame
+  std::vector<double> drawingFrames;     // frame times while a stroke was drawn, ms
+  std::vector<double> navigatingFrames;  // while the view moved (navigation, auto-tumble)
+  std::vector<double> otherFrames;       // and the rest
+  std::vector<double> inkLatencies;      // inkMs of every frame that drew new stroke samples
 
   // After a frame's buffer swap at `swapMs` (app clock), which drew `samples` samples of the
-  // stroke being drawn, the newest from `newestInputMs`.
-  void swapped(double swapMs, std::size_t samples, double newestInputMs) {
+  // stroke being drawn, the newest from `newestInputMs`, while the view moved or not.
+  void swapped(double swapMs, std::size_t samples, double newestInputMs, bool navigating) {
     if (lastSwapMs > 0.0) {
       frameMs = swapMs - lastSwapMs;
+      (samples > 0  ? drawingFrames
+       : navigating ? navigatingFrames
+                    : otherFrames)
+          .push_back(frameMs);
     }
     lastSwapMs = swapMs;
     if (samples > strokeSamples) {
       inkMs = swapMs - newestInputMs;
+      if (!scripted) {
+        inkLatencies.push_back(inkMs);
+      }
     }
     strokeSamples = samples;
+  }
+
+  // "median M ms, p95 P ms (N)" of `v`, or "none".
+  static std::string summary(std::vector<double> v) {
+    if (v.empty()) {
+      return "none";
+    }
+    std::sort(v.begin(), v.end());
+    const auto at = [&v](double q) {
+      return v[std::min(v.size() - 1, static_cast<std::size_t>(q * static_cast<double>(v.size())))];
+    };
+    std::array<char, 96> text{};
+    std::snprintf(text.data(), text.size(), "median %.1f ms, p95 %.1f ms (%zu)", at(0.5), at(0.95),
+                  v.size());
+    return text.data();
+  }
+  // The log's lines about them, at exit.
+  void report(std::ostream& out) const {
+    out << "frame time while drawing: " << summary(drawingFrames)
+        << "\nframe time while navigating: " << summary(navigatingFrames)
+        << "\nframe time otherwise: " << summary(otherFrames)
+        << "\ninput to ink: " << (scripted ? "- (scripted input)" : summary(inkLatencies)) << '\n';
   }
 };
 
@@ -773,6 +809,12 @@ int windowSamples() {
   return static_cast<int>(samples);
 }
 
+// SIGTERM or SIGINT: the window closes at the next frame, keeping unsaved work in the journal.
+volatile std::sig_atomic_t gQuitSignal = 0;
+extern "C" void onQuitSignal(int /*signal*/) {
+  gQuitSignal = 1;
+}
+
 int runApp(const AppOptions& options) {
   std::vector<ScriptFrame> script;
   if (options.inputScript) {
@@ -820,6 +862,8 @@ int runApp(const AppOptions& options) {
                       options.unsavedOnQuit.value_or(options.inputScript ? UnsavedOnQuit::Keep
                                                                          : UnsavedOnQuit::Ask)};
     glfwSetWindowUserPointer(window, &state);
+    std::signal(SIGTERM, onQuitSignal);
+    std::signal(SIGINT, onQuitSignal);
     std::string noTimes;
     const std::unique_ptr<X11EventTimes> eventTimes = X11EventTimes::open(window, &noTimes);
     state.eventTimes = eventTimes.get();
@@ -858,6 +902,11 @@ int runApp(const AppOptions& options) {
       std::deque<ScriptFrame> pending(script.begin(), script.end());
       int framesAfterScript = 0;
       for (int frame = 1; glfwWindowShouldClose(window) == GLFW_FALSE; ++frame) {
+        if (gQuitSignal != 0) {  // killed politely: close, the journal keeps unsaved work
+          state.unsavedOnQuit = options.unsavedOnQuit.value_or(UnsavedOnQuit::Keep);
+          glfwSetWindowShouldClose(window, GLFW_TRUE);
+          break;
+        }
         if (eventTimes) {
           eventTimes->scan();  // the pointer events GLFW is about to report, with their times
         }
@@ -970,7 +1019,8 @@ int runApp(const AppOptions& options) {
           render::writePng(render::readFramebuffer(fw, fh), *options.screenshot);
         }
         glfwSwapBuffers(window);
-        frameTimes.swapped(nowMs(), input->strokePixels().size(), input->latestInputMs());
+        frameTimes.swapped(nowMs(), input->strokePixels().size(), input->latestInputMs(),
+                           input->navigating());
         if (last) {
           break;
         }
@@ -978,6 +1028,7 @@ int runApp(const AppOptions& options) {
           std::this_thread::sleep_for(std::chrono::milliseconds(options.frameDelayMs));
         }
       }
+      frameTimes.report(std::cout);
     }
     if (doc.dirty()) {  // closed without a prompt, or at --frames N
       if (state.unsavedOnQuit == UnsavedOnQuit::Save) {

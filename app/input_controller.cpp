@@ -508,6 +508,10 @@ bool InputController::skipWheelOverTransient(const Vec2& pixel, double scroll, d
       "scale_transient", {{"id", *id}, {"factor", std::pow(1.1, scroll)}}, at});
 }
 
+bool InputController::navigating() const {
+  return tumbling() || drag_ == Drag::Tumble || drag_ == Drag::DollyZoom || drag_ == Drag::Pan;
+}
+
 void InputController::handle(std::span<const InputEvent> events) {
   std::vector<document::StrokePoint> run;
   std::size_t i = 0;

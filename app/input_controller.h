@@ -98,6 +98,8 @@ class InputController {
   std::size_t startAutoTumble(const std::string& tool, const nlohmann::json& options);
   // True while an auto-tumble is animating.
   bool tumbling() const { return !tumblePath_.empty(); }
+  // True during a navigation drag (tumble, dolly-zoom or pan), or an auto-tumble.
+  bool navigating() const;
 
   // The current tool's markers for its options (where curves cross the sketch surface).
   std::vector<Vec3> sketchMarkers() const;
