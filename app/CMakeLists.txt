@@ -10,7 +10,7 @@ target_include_directories(skein_app PUBLIC ${PROJECT_SOURCE_DIR})
 # hitting them in a clone in another folder.
 set_property(SOURCE document_controller.cpp APPEND PROPERTY COMPILE_DEFINITIONS
              SKEIN_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
-# Xlib: each pointer event's own position and time (x11_event_times.cpp, the one file that
-# includes it).
+# Xlib and XInput 2: each pointer event's own position and time, and a pen's pressure
+# (x11_event_times.cpp, the one file that includes them).
 target_link_libraries(skein_app PUBLIC skein_core skein_render PRIVATE skein_imgui glfw PkgConfig::EPOXY
-                      X11::X11)
+                      X11::X11 X11::Xi Threads::Threads)

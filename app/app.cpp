@@ -164,6 +164,7 @@ void onMouseButton(GLFWwindow* w, int button, int action, int mods) {
   e.modifiers = modifiersOf(mods);
   e.modifiers.space = glfwGetKey(w, GLFW_KEY_SPACE) == GLFW_PRESS;
   e.timeMs = t;
+  e.pressure = event ? event->pressure : 1.0;
   stateOf(w).input->handle(e);
 }
 
@@ -174,7 +175,9 @@ void onCursor(GLFWwindow* w, double x, double y) {
   e.kind = InputEvent::Kind::MouseMove;
   e.position = framebufferPixels(w, *s.cursor);
   e.modifiers = currentModifiers(w);
-  e.timeMs = pointerTime(w, recorded(w, PointerEventTime::Kind::Motion, 0, x, y));
+  const auto event = recorded(w, PointerEventTime::Kind::Motion, 0, x, y);
+  e.timeMs = pointerTime(w, event);
+  e.pressure = event ? event->pressure : 1.0;
   s.input->handle(e);
 }
 
@@ -868,7 +871,8 @@ int runApp(const AppOptions& options) {
     const std::unique_ptr<X11EventTimes> eventTimes = X11EventTimes::open(window, &noTimes);
     state.eventTimes = eventTimes.get();
     std::cout << "pointer: each event's own position, "
-              << (eventTimes ? "and the X server's time of it"
+              << (eventTimes ? "and the X server's time of it; pen pressure: " +
+                                   eventTimes->pressureSource()
                              : "and the time it is handled (" + noTimes + ")")
               << '\n'
               << std::flush;  // tests wait for this line

@@ -5,16 +5,180 @@
 #include <GLFW/glfw3.h>
 #include <GLFW/glfw3native.h>
 #include <X11/Xlib.h>
+#include <X11/extensions/XInput2.h>
+#include <poll.h>
+#include <unistd.h>
+
+#include "pressure_track.h"
 
 #include <algorithm>
+#include <array>
+#include <cerrno>
 #include <deque>
 #include <limits>
+#include <map>
+#include <mutex>
+#include <string>
+#include <thread>
 #include <utility>
 #include <vector>
 
 namespace skein::app {
 
+namespace {
+
+// The pressure valuator of one source device: its number and range.
+struct PressureAxis {
+  int number = -1;  // -1: the device reports no pressure
+  double min = 0.0;
+  double max = 1.0;
+};
+
+// XInput 2's raw events of every device, on a connection and a thread of their own: the pen's
+// pressure by server time. Raw events go to the root window of whoever selects them, and take no
+// event from any other client (GLFW's core events stay GLFW's).
+class RawPressure {
+ public:
+  // Starts listening on `displayName`; on failure, running() is false and source() says why.
+  explicit RawPressure(const char* displayName) {
+    display_ = XOpenDisplay(displayName);
+    if (display_ == nullptr) {
+      why_ = "no second connection to the display";
+      return;
+    }
+    int event = 0;
+    int error = 0;
+    int major = 2;
+    int minor = 2;
+    if (XQueryExtension(display_, "XInputExtension", &opcode_, &event, &error) == 0 ||
+        XIQueryVersion(display_, &major, &minor) != Success) {
+      why_ = "no XInput 2 on the X server";
+      return;
+    }
+    pressureLabel_ = XInternAtom(display_, "Abs Pressure", False);
+    std::array<unsigned char, XIMaskLen(XI_LASTEVENT)> bits{};
+    XISetMask(bits.data(), XI_RawMotion);
+    XISetMask(bits.data(), XI_RawButtonPress);
+    XISetMask(bits.data(), XI_RawButtonRelease);
+    XIEventMask mask{XIAllMasterDevices, static_cast<int>(bits.size()), bits.data()};
+    XISelectEvents(display_, DefaultRootWindow(display_), &mask, 1);
+    XSync(display_, False);
+    if (::pipe(wake_.data()) != 0) {
+      why_ = "no pipe";
+      return;
+    }
+    source_ = "XInput " + std::to_string(major) + "." + std::to_string(minor) + " raw events";
+    thread_ = std::thread([this] { run(); });
+  }
+  ~RawPressure() {
+    if (thread_.joinable()) {
+      const char stop = 1;
+      [[maybe_unused]] const ssize_t n = ::write(wake_[1], &stop, 1);
+      thread_.join();
+    }
+    for (const int fd : wake_) {
+      if (fd >= 0) {
+        ::close(fd);
+      }
+    }
+    if (display_ != nullptr) {
+      XCloseDisplay(display_);
+    }
+  }
+  RawPressure(const RawPressure&) = delete;
+  RawPressure& operator=(const RawPressure&) = delete;
+  RawPressure(RawPressure&&) = delete;
+  RawPressure& operator=(RawPressure&&) = delete;
+
+  bool running() const { return thread_.joinable(); }
+  const std::string& source() const { return running() ? source_ : why_; }
+  // The pressure at server time `serverMs` (PressureTrack::at).
+  double at(double serverMs) {
+    const std::lock_guard lock(mutex_);
+    return track_.at(serverMs);
+  }
+
+ private:
+  PressureAxis axisOf(int device) {
+    if (const auto known = axes_.find(device); known != axes_.end()) {
+      return known->second;
+    }
+    PressureAxis axis;
+    int count = 0;
+    XIDeviceInfo* info = XIQueryDevice(display_, device, &count);
+    for (int d = 0; d < count; ++d) {
+      for (int c = 0; c < info[d].num_classes; ++c) {
+        if (info[d].classes[c]->type != XIValuatorClass) {
+          continue;
+        }
+        const auto* v = reinterpret_cast<const XIValuatorClassInfo*>(info[d].classes[c]);
+        if (v->label == pressureLabel_ && v->max > v->min) {
+          axis = {v->number, v->min, v->max};
+        }
+      }
+    }
+    if (info != nullptr) {
+      XIFreeDeviceInfo(info);
+    }
+    axes_[device] = axis;
+    return axis;
+  }
+
+  void handle(XEvent& event) {
+    if (event.type != GenericEvent || event.xcookie.extension != opcode_ ||
+        XGetEventData(display_, &event.xcookie) == 0) {
+      return;
+    }
+    const auto& raw = *static_cast<const XIRawEvent*>(event.xcookie.data);
+    const PressureAxis axis = axisOf(raw.sourceid);
+    if (axis.number >= 0 && axis.number < raw.valuators.mask_len * 8 &&
+        XIMaskIsSet(raw.valuators.mask, axis.number) != 0) {
+      int index = 0;  // the values are packed: one for each set bit below the axis
+      for (int k = 0; k < axis.number; ++k) {
+        index += XIMaskIsSet(raw.valuators.mask, k) != 0 ? 1 : 0;
+      }
+      const double p = (raw.raw_values[index] - axis.min) / (axis.max - axis.min);
+      const std::lock_guard lock(mutex_);
+      track_.add(static_cast<double>(raw.time), p);
+    }
+    XFreeEventData(display_, &event.xcookie);
+  }
+
+  void run() {
+    std::array<pollfd, 2> fds{};
+    fds[0] = {ConnectionNumber(display_), POLLIN, 0};
+    fds[1] = {wake_[0], POLLIN, 0};
+    while (true) {
+      while (XPending(display_) > 0) {
+        XEvent event;
+        XNextEvent(display_, &event);
+        handle(event);
+      }
+      if (::poll(fds.data(), fds.size(), -1) < 0 && errno != EINTR) {
+        return;
+      }
+      if ((fds[1].revents & POLLIN) != 0 || (fds[0].revents & (POLLHUP | POLLERR)) != 0) {
+        return;  // asked to stop, or the server went away
+      }
+    }
+  }
+
+  Display* display_ = nullptr;
+  int opcode_ = 0;
+  Atom pressureLabel_ = 0;
+  std::array<int, 2> wake_{-1, -1};  // a byte in the pipe stops the thread
+  std::thread thread_;
+  std::string source_;
+  std::string why_;
+  std::map<int, PressureAxis> axes_;  // by source device; the thread's alone
+  std::mutex mutex_;
+  PressureTrack track_;  // guarded by mutex_
+};
+
+}  // namespace
+
 struct X11EventTimes::Impl {
+  std::unique_ptr<RawPressure> pressure;
   Display* display = nullptr;
   Window window = 0;
   std::deque<PointerEventTime> queue;
@@ -85,6 +249,7 @@ struct X11EventTimes::Impl {
     for (auto& [t, serverMs] : found) {
       // Never before the event before (the offset's floor may drop between two scans).
       t.timeMs = std::max(lastMs, serverMs + offsetMs);
+      t.pressure = pressure->running() ? pressure->at(serverMs) : 1.0;
       lastMs = t.timeMs;
       queue.push_back(t);
     }
@@ -115,12 +280,17 @@ std::unique_ptr<X11EventTimes> X11EventTimes::open(GLFWwindow* window, std::stri
   auto impl = std::make_unique<Impl>();
   impl->display = display;
   impl->window = glfwGetX11Window(window);
+  impl->pressure = std::make_unique<RawPressure>(DisplayString(display));
   return std::unique_ptr<X11EventTimes>(new X11EventTimes(std::move(impl)));
 }
 
 X11EventTimes::X11EventTimes(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 
 X11EventTimes::~X11EventTimes() = default;
+
+const std::string& X11EventTimes::pressureSource() const {
+  return impl_->pressure->source();
+}
 
 void X11EventTimes::scan() {
   impl_->scanMs = glfwGetTime() * 1000.0;

@@ -4,7 +4,9 @@
 // where the pointer is now and stamp the frame's time, so a slow frame bent every stroke. This
 // reads the window's queued pointer events from GLFW's own connection just before GLFW takes
 // them (leaving them in its queue), so that each callback can be given its event's position and
-// the server's time of it. Xlib stays in x11_event_times.cpp.
+// the server's time of it, and the pen's pressure: a thread of its own, on a connection of its
+// own, reads XInput 2's raw events (which carry a tablet's valuators and leave every other
+// client's events alone) into a PressureTrack. Xlib stays in x11_event_times.cpp.
 
 #include <deque>
 #include <memory>
@@ -24,6 +26,7 @@ struct PointerEventTime {
   double x = 0.0;
   double y = 0.0;
   double timeMs = 0.0;
+  double pressure = 1.0;  // [0, 1]: the pen's, from XInput 2's raw events; 1 for a mouse
 };
 
 class X11EventTimes {
@@ -44,6 +47,8 @@ class X11EventTimes {
   // cursor already is). nullopt when none was recorded (it came after the scan).
   std::optional<PointerEventTime> next(PointerEventTime::Kind kind, int button, double x = 0.0,
                                        double y = 0.0);
+  // Where the pressure comes from, or why there is none ("XInput 2.2 raw events", ...).
+  const std::string& pressureSource() const;
 
   struct Impl;
 

@@ -33,9 +33,9 @@ if(SKEIN_BUILD_APP)
   # libimgui.a uses stb_truetype and stb_rect_pack from libstb (as its pkg-config file says).
   target_link_libraries(skein_imgui INTERFACE ${IMGUI_LIBRARY} ${STB_LIBRARY} glfw PkgConfig::EPOXY
                         ${CMAKE_DL_LIBS})
-  # Xlib for the app's pointer events' own times (app/x11_event_times.cpp); XTest for the tests
-  # that move the real pointer.
-  find_package(X11 REQUIRED COMPONENTS Xtst)
+  # Xlib and XInput 2 for the app's pointer events' own times and a pen's pressure
+  # (app/x11_event_times.cpp); XTest for the tests that move the real pointer.
+  find_package(X11 REQUIRED COMPONENTS Xi Xtst)
 endif()
 if(SKEIN_BUILD_TESTS)
   find_package(GTest REQUIRED)

@@ -19,8 +19,8 @@ packages=(
   libglfw3-dev libimgui-dev libepoxy-dev libegl-dev libgl-dev libgles-dev libegl-mesa0
   libgl1-mesa-dri mesa-utils
   # the app's pointer events' own times, from the X server (GLFW's native X11 header includes
-  # Xrandr's)
-  libx11-dev libxrandr-dev
+  # Xrandr's), and a pen's pressure (XInput 2)
+  libx11-dev libxrandr-dev libxi-dev
   # tests and benchmarks (XTest: the pointer tests move the real pointer)
   libgtest-dev libgmock-dev libbenchmark-dev xvfb xauth libxtst-dev
   # fetching benchmark meshes at benchmark time (npm itself comes with the machine's Node.js;

@@ -169,6 +169,9 @@ TEST(AppPointer, AStrokeDrawnThroughTheWindowSystemKeepsEverySampleAtASlowFrameR
   ASSERT_TRUE(window) << "no app window in a minute: " << fileText(dir / "log.txt");
   ASSERT_NE(fileText(dir / "log.txt").find("and the X server's time of it"), std::string::npos)
       << fileText(dir / "log.txt");
+  // The pen's pressure is listened for (XTest's pointer has none: every sample gets 1).
+  EXPECT_NE(fileText(dir / "log.txt").find("pen pressure: XInput 2."), std::string::npos)
+      << fileText(dir / "log.txt");
   std::this_thread::sleep_for(std::chrono::milliseconds(500));
   int originX = 0;
   int originY = 0;
@@ -281,6 +284,7 @@ TEST(AppPointer, AStrokeDrawnThroughTheWindowSystemKeepsEverySampleAtASlowFrameR
                         std::abs(got[i].position.y() - sent[i].y)});
   }
   EXPECT_LE(worstPx, 0.5);
+  EXPECT_TRUE(std::all_of(got.begin(), got.end(), [](const auto& p) { return p.pressure == 1.0; }));
   // And when it was: the server's times, not the frames'. A frame's time would bunch 6 or 7
   // samples at one time, then jump 200 ms; the X server stamps each as it arrives.
   std::vector<double> timeErrors;
