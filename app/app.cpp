@@ -780,6 +780,13 @@ void drawPanel(DocumentController& doc, InputController& input, std::array<char,
   drawSkipPanel(input, clockMs);
 
   ImGui::Separator();
+  if (const std::vector<document::Id> building = doc.fieldsInProgress(); !building.empty()) {
+    std::string names;
+    for (const document::Id& id : building) {
+      names += (names.empty() ? "" : ", ") + id;
+    }
+    ImGui::TextWrapped("building the distance fields of %s (in the background)...", names.c_str());
+  }
   ImGui::TextWrapped("%s", doc.status().c_str());
   ImGui::Separator();
   ImGui::TextDisabled("left drag: draw   right drag / alt+left: tumble");

@@ -269,6 +269,9 @@ bool DocumentController::submit(const session::Event& event, session::LiveStroke
     status_ = std::string("warning: the event was applied but not journalled: ") + e.what();
     return true;
   }
+  if (fieldsWanted_) {
+    session_->cache().prefetchDistanceFields(session_->document());  // a mesh it added
+  }
   if (std::holds_alternative<session::StrokeEvent>(event)) {
     const auto& t = session_->timings().back();
     std::array<char, 96> text{};
@@ -276,6 +279,15 @@ bool DocumentController::submit(const session::Event& event, session::LiveStroke
     status_ = text.data();
   }
   return true;
+}
+
+void DocumentController::prefetchDistanceFields() {
+  fieldsWanted_ = true;
+  session_->cache().prefetchDistanceFields(session_->document());
+}
+
+std::vector<document::Id> DocumentController::fieldsInProgress() const {
+  return session_->cache().fieldsInProgress();
 }
 
 bool DocumentController::owns(const std::filesystem::path& path) const {
@@ -402,6 +414,9 @@ bool DocumentController::resolveRecovery(RecoveryChoice choice) {
         recovered->events());
     session_ = std::move(recovered);
     journal_ = std::move(journal);
+    if (fieldsWanted_) {
+      session_->cache().prefetchDistanceFields(session_->document());
+    }
     status_ = "recovered " + std::to_string(session_->events().size()) + " events from " +
               backup.string() + "; not saved yet";
     for (const std::string& w : f.warnings) {

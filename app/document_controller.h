@@ -44,6 +44,12 @@ class DocumentController {
   // Applies an event and journals it. A bad event is not applied: status() says why; returns
   // false. `live` is the app's operation for this stroke event (see Session::apply).
   bool submit(const session::Event& event, session::LiveStroke* live = nullptr);
+  // Starts building the distance fields of the scene's meshes off the drawing thread (the shell
+  // and skip tools need them; the input controller asks when one is picked), and from then on
+  // those of meshes added later. The first stroke that needs one waits for its build under way.
+  void prefetchDistanceFields();
+  // The scene meshes whose distance field is still being built.
+  std::vector<document::Id> fieldsInProgress() const;
   // Begins a live stroke into `live` (Session::beginStroke); on InputError, status() says why
   // and it returns false.
   bool beginStroke(const session::StrokeEvent& header, const view::Camera& camera,
@@ -101,6 +107,7 @@ class DocumentController {
   void moveJournalBesideDocument();
 
   std::unique_ptr<session::Session> session_;
+  bool fieldsWanted_ = false;  // prefetchDistanceFields() was called
   std::unique_ptr<io::JournalWriter> journal_;
   std::filesystem::path documentPath_;
   std::vector<std::filesystem::path> owned_;  // the files this document opened or saved

@@ -3,7 +3,10 @@
 #include "skein/error.h"
 #include "skein/scene/silhouette.h"
 
+#include <chrono>
+#include <memory>
 #include <stdexcept>
+#include <utility>
 
 namespace skein::cache {
 namespace {
@@ -150,14 +153,69 @@ const scene::DistanceField& DerivedCache::distanceField(const document::Document
   if (found == nullptr) {
     throw InputError("distance field: no scene mesh with id '" + meshId + "'");
   }
+  const std::string key = "cache.distance_field:" + meshId;
+  const Dependencies deps{{}, false, false, {meshId}};
+  if (const auto p = pending_.find(key); p != pending_.end() && !entries_.contains(key)) {
+    // Built in the background: waited for, and kept as it is (a copy of this cache may share it).
+    std::shared_ptr<const void> built = p->second.field.get();
+    pending_.erase(p);
+    entries_.insert_or_assign(
+        key, Entry{std::move(built), std::type_index(typeid(scene::DistanceField)), deps});
+    ++stats_.computed;
+    ++stats_.prefetched;
+  }
   const std::function<scene::DistanceField()> build = [found] {
     return scene::DistanceField(*found->mesh);
   };
-  return require<scene::DistanceField>("cache.distance_field:" + meshId,
-                                       Dependencies{{}, false, false, {meshId}}, build);
+  return require<scene::DistanceField>(key, deps, build);
+}
+
+std::size_t DerivedCache::prefetchDistanceFields(const document::Document& doc) {
+  std::erase_if(retired_, [](const PendingField& f) {
+    return f.wait_for(std::chrono::seconds(0)) == std::future_status::ready;
+  });
+  std::size_t started = 0;
+  for (const document::Layer& l : doc.layers) {
+    for (const document::SceneMesh& m : l.meshes) {
+      const std::string key = "cache.distance_field:" + m.id;
+      if (!m.mesh || entries_.contains(key) || pending_.contains(key)) {
+        continue;
+      }
+      // The thread holds the mesh (immutable, shared) and nothing else of the document.
+      std::shared_ptr<const mesh::TriangleMesh> mesh = m.mesh;
+      pending_[key] = {std::async(std::launch::async,
+                                  [mesh] { return std::make_shared<scene::DistanceField>(*mesh); })
+                           .share(),
+                       m.id};
+      ++started;
+    }
+  }
+  return started;
+}
+
+std::vector<document::Id> DerivedCache::fieldsInProgress() const {
+  std::vector<document::Id> out;
+  for (const auto& [key, p] : pending_) {
+    if (p.field.wait_for(std::chrono::seconds(0)) != std::future_status::ready) {
+      out.push_back(p.meshId);
+    }
+  }
+  return out;
+}
+
+void DerivedCache::retire(PendingField field) {
+  retired_.push_back(std::move(field));
 }
 
 void DerivedCache::invalidate(const DocumentChange& change) {
+  for (auto it = pending_.begin(); it != pending_.end();) {
+    if (change.items.contains(it->second.meshId)) {
+      retire(std::move(it->second.field));
+      it = pending_.erase(it);
+    } else {
+      ++it;
+    }
+  }
   for (auto it = entries_.begin(); it != entries_.end();) {
     const Dependencies& deps = it->second.deps;
     bool drop = change.layerList && !deps.layers.empty();
@@ -191,6 +249,10 @@ void DerivedCache::invalidateCamera() {
 void DerivedCache::clear() {
   stats_.invalidated += entries_.size();
   entries_.clear();
+  for (auto& [key, p] : pending_) {
+    retire(std::move(p.field));
+  }
+  pending_.clear();
 }
 
 }  // namespace skein::cache

@@ -127,6 +127,31 @@ TEST_F(AppLogic, AFramesEventsTogetherGiveTheSameStrokeAsOneAtATime) {
   EXPECT_TRUE(std::holds_alternative<session::CameraEvent>(together.back()));
 }
 
+// Picking a tool that reads the scene's distance fields starts building them in the background;
+// its first stroke takes them from there. Other tools start nothing.
+TEST_F(AppLogic, PickingTheShellToolBuildsTheDistanceFieldsBeforeItsFirstStroke) {
+  const std::vector<ToolChoice> choices = input_->toolChoices();
+  const auto shell = std::find_if(choices.begin(), choices.end(),
+                                  [](const ToolChoice& c) { return c.tool == "shell"; });
+  const auto plane = std::find_if(choices.begin(), choices.end(),
+                                  [](const ToolChoice& c) { return c.tool == "view_plane"; });
+  ASSERT_NE(shell, choices.end());
+  ASSERT_NE(plane, choices.end());
+  input_->setChoice(static_cast<std::size_t>(plane - choices.begin()), false);
+  EXPECT_TRUE(doc_->fieldsInProgress().empty());
+  input_->setChoice(static_cast<std::size_t>(shell - choices.begin()), false);
+  const cache::DerivedCache& cache = doc_->session().cache();
+  EXPECT_EQ(cache.stats().prefetched, 0U);
+  // A shell stroke over the capsule of the default scene.
+  input_->handle(mouse(InputEvent::Kind::MouseDown, {760, 330}, 1000));
+  for (int i = 1; i <= 12; ++i) {
+    input_->handle(
+        mouse(InputEvent::Kind::MouseMove, {760.0 + 8 * i, 330.0 + 12 * i}, 1000 + 16.0 * i));
+  }
+  input_->handle(mouse(InputEvent::Kind::MouseUp, {856, 474}, 1200));
+  EXPECT_GE(cache.stats().prefetched, 1U) << doc_->status();
+}
+
 // The release ends the stroke where and when the pen lifted: a rest before it (longer than
 // kLiftWithMotionMs) is a last sample at the same place; a release within a frame of the last
 // motion (a flick leaving the paper moving) adds nothing; a release elsewhere is a last move.

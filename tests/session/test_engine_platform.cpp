@@ -539,6 +539,41 @@ TEST(DerivedCache, LayerScenesAreReusedUntilAnEditTouchesTheirLayers) {
   EXPECT_FALSE(cache.contains("cache.layer_scene:all:base"));
 }
 
+// Distance fields built in the background (prefetchDistanceFields) are the ones distanceField()
+// would build, taken when first needed and built once; a mesh an edit removes drops its build.
+TEST(DerivedCache, PrefetchedDistanceFieldsAreTheOnesBuiltOnDemand) {
+  SceneSpec scene = sphereScene();
+  scene.layers.push_back({"top", {{"builtin:box", {{"center", {5, 0, 0}}}, Mat4::Identity()}}});
+  Session s(scene, {}, registryWithProbe());
+  Session direct(scene, {}, registryWithProbe());
+  cache::DerivedCache& cache = s.cache();
+  EXPECT_EQ(cache.prefetchDistanceFields(s.document()), 2U);  // the sphere and the box
+  EXPECT_EQ(cache.prefetchDistanceFields(s.document()), 0U);  // under way already
+  const std::size_t computed = cache.stats().computed;
+  for (const char* id : {"m1", "m2"}) {
+    const scene::DistanceField& field = cache.distanceField(s.document(), id);
+    const scene::DistanceField& built = direct.cache().distanceField(direct.document(), id);
+    EXPECT_EQ(field.voxelSize(), built.voxelSize()) << id;
+    for (const Vec3& p : {Vec3(0, 0, 1.2), Vec3(4.6, 0.1, -0.2), Vec3(0.3, -0.9, 0.1)}) {
+      EXPECT_EQ(field.distance(p), built.distance(p)) << id;
+    }
+  }
+  EXPECT_EQ(cache.stats().computed, computed + 2);
+  EXPECT_EQ(cache.stats().prefetched, 2U);  // the background builds, not builds of its own
+  EXPECT_TRUE(cache.fieldsInProgress().empty());
+  EXPECT_EQ(cache.prefetchDistanceFields(s.document()), 0U);  // built
+  cache.distanceField(s.document(), "m1");
+  EXPECT_EQ(cache.stats().computed, computed + 2);  // reused
+  // A build under way for a mesh that goes: dropped, and a new one starts for the mesh that
+  // comes back (undo).
+  Session edited(scene, {}, registryWithProbe());
+  ASSERT_EQ(edited.cache().prefetchDistanceFields(edited.document()), 2U);
+  cache::DocumentChange removed;
+  removed.items.insert("m2");
+  edited.cache().invalidate(removed);
+  EXPECT_EQ(edited.cache().prefetchDistanceFields(edited.document()), 1U);
+}
+
 TEST(DerivedCache, SketchedSurfacesOfLowerLayersAreRayQueryable) {
   document::Document doc;
   doc.addLayer("base");

@@ -6,8 +6,9 @@
 // Ready-made entries: ray queries restricted to the layers up to a base layer (scene meshes plus,
 // optionally, the sketched surfaces and volumes there, as ray-queryable triangles), ray queries on
 // the visible layers above a base layer, the occluding contours of the meshes, surfaces and
-// volumes up to a base layer per camera, and a distance field per scene mesh. Engines add
-// their own with require(), naming what the value depends on.
+// volumes up to a base layer per camera, and a distance field per scene mesh (which can be built
+// in the background ahead of need: prefetchDistanceFields). Engines add their own with require(),
+// naming what the value depends on.
 
 #include "skein/document/document.h"
 #include "skein/scene/distance_field.h"
@@ -16,6 +17,7 @@
 
 #include <cstddef>
 #include <functional>
+#include <future>
 #include <map>
 #include <memory>
 #include <set>
@@ -55,6 +57,7 @@ struct CacheStats {
   std::size_t computed = 0;     // values computed
   std::size_t reused = 0;       // require() calls answered from the cache
   std::size_t invalidated = 0;  // values dropped by edits and camera events
+  std::size_t prefetched = 0;   // of the computed, those taken from a background build
 };
 
 class DerivedCache {
@@ -90,9 +93,17 @@ class DerivedCache {
                                                   const view::Camera& camera);
 
   // The distance field of one scene mesh (by its id), built once; see scene::DistanceField.
-  // Throws InputError when there is no such mesh.
+  // A build started by prefetchDistanceFields() is waited for, not started again. Throws
+  // InputError when there is no such mesh.
   const scene::DistanceField& distanceField(const document::Document& doc,
                                             const document::Id& meshId);
+  // Starts building the distance field of every scene mesh of `doc` that has none and none under
+  // way, each on a thread of its own, so that the first stroke that needs one finds it built (or
+  // waits for the build under way). The fields are those distanceField() would build; only the
+  // threads touch them until distanceField() takes them. Returns how many builds it started.
+  std::size_t prefetchDistanceFields(const document::Document& doc);
+  // The scene meshes whose distance field is being built in the background and is not ready.
+  std::vector<document::Id> fieldsInProgress() const;
 
   // Drops the values that depend on what the change touched.
   void invalidate(const DocumentChange& change);
@@ -113,7 +124,18 @@ class DerivedCache {
   };
   static void checkType(const std::string& key, std::type_index stored, std::type_index wanted);
 
+  using PendingField = std::shared_future<std::shared_ptr<scene::DistanceField>>;
+  struct Pending {
+    PendingField field;
+    document::Id meshId;
+  };
+  // Drops a pending build (an edit removed its mesh): kept in retired_ until it ends (a future of
+  // std::async waits for its thread when destroyed), then forgotten.
+  void retire(PendingField field);
+
   std::map<std::string, Entry> entries_;
+  std::map<std::string, Pending> pending_;  // background builds, by the key of their entry
+  std::vector<PendingField> retired_;
   std::map<std::string, view::Camera> contourCamera_;  // the camera of each contour entry
   CacheStats stats_;
 };
