@@ -20,6 +20,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstddef>
 #include <filesystem>
 #include <fstream>
 #include <numbers>
@@ -285,20 +286,30 @@ TEST(AppPointer, AStrokeDrawnThroughTheWindowSystemKeepsEverySampleAtASlowFrameR
   }
   EXPECT_LE(worstPx, 0.5);
   EXPECT_TRUE(std::all_of(got.begin(), got.end(), [](const auto& p) { return p.pressure == 1.0; }));
-  // And when it was: the server's times, not the frames'. A frame's time would bunch 6 or 7
-  // samples at one time, then jump 200 ms; the X server stamps each as it arrives.
-  std::vector<double> timeErrors;
+  // And when it was: the server's times, not the frames'. A frame's time would bunch 20
+  // samples at one time, then jump 200 ms; the X server stamps each as it arrives. Against the
+  // times they were sent, the samples' times are off by about one constant (how late the press
+  // reached the server, on a loaded machine a few ms), and scatter around it by little.
+  std::vector<double> offsets;
   double longestGap = 0.0;
   for (std::size_t i = 1; i < sent.size(); ++i) {
-    timeErrors.push_back(std::abs(got[i].timeMs - sent[i].ms));
+    offsets.push_back(got[i].timeMs - sent[i].ms);
     longestGap = std::max(longestGap, got[i].timeMs - got[i - 1].timeMs);
     EXPECT_GE(got[i].timeMs, got[i - 1].timeMs) << i;
   }
-  std::nth_element(timeErrors.begin(), timeErrors.begin() + timeErrors.size() / 2,
-                   timeErrors.end());
-  EXPECT_LE(timeErrors[timeErrors.size() / 2], 5.0) << "median time error, ms";
+  const auto median = [](std::vector<double> v) {
+    std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
+    return v[v.size() / 2];
+  };
+  const double offset = median(offsets);
+  std::vector<double> scatter;
+  for (const double d : offsets) {
+    scatter.push_back(std::abs(d - offset));
+  }
+  EXPECT_LE(std::abs(offset), 30.0) << "ms from the press's time to the samples' times";
+  EXPECT_LE(median(scatter), 3.0) << "median scatter of the samples' times, ms";
   EXPECT_LT(longestGap, 80.0) << "ms between two samples sent 10 ms apart";
-  EXPECT_NEAR(got.back().timeMs, sent.back().ms, 40.0);
+  EXPECT_NEAR(got.back().timeMs, sent.back().ms + offset, 40.0);
 }
 
 }  // namespace
