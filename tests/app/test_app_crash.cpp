@@ -33,20 +33,7 @@ using skein::testing::Xvfb;
 
 // Starts `skein doc.json --input-script script` in `dir` on `display`; returns its pid.
 pid_t startApp(const fs::path& dir, const fs::path& script, const std::string& display) {
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    if (::chdir(dir.c_str()) != 0) {
-      ::_exit(126);
-    }
-    ::setenv("DISPLAY", display.c_str(), 1);
-    const int log = ::open("log.txt", O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    ::dup2(log, 1);
-    ::dup2(log, 2);
-    ::execl(skein::testing::skeinExe(), "skein", "doc.json", "--input-script", script.c_str(),
-            static_cast<char*>(nullptr));
-    ::_exit(127);
-  }
-  return pid;
+  return skein::testing::startAppIn(dir, display, {"doc.json", "--input-script", script.string()});
 }
 
 TEST(AppCrash, KilledAtRandomPointsTheJournalRecoversEveryJournalledEvent) {

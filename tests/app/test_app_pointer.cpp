@@ -47,28 +47,6 @@ std::string fileText(const fs::path& path) {
   return {std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>()};
 }
 
-// Starts `skein ARGS...` in `dir` on `display`, its output in dir/log.txt; returns its pid.
-pid_t startApp(const fs::path& dir, const std::string& display, std::vector<std::string> args) {
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    if (::chdir(dir.c_str()) != 0) {
-      ::_exit(126);
-    }
-    ::setenv("DISPLAY", display.c_str(), 1);
-    const int log = ::open("log.txt", O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    ::dup2(log, 1);
-    ::dup2(log, 2);
-    std::vector<char*> argv{const_cast<char*>("skein")};
-    for (std::string& a : args) {
-      argv.push_back(a.data());
-    }
-    argv.push_back(nullptr);
-    ::execv(skein::testing::skeinExe(), argv.data());
-    ::_exit(127);
-  }
-  return pid;
-}
-
 // The app's window: a viewable child of the root window of the app's size.
 std::optional<Window> appWindow(Display* display) {
   Window root = 0;
@@ -136,8 +114,8 @@ TEST(AppPointer, AStrokeDrawnThroughTheWindowSystemKeepsEverySampleAtASlowFrameR
       << R"({"skein_session": 1, "layers": [{"name": "base", "meshes": [{"source": "builtin:sphere"}]}], "events": []})";
   const skein::testing::Xvfb x;
   ASSERT_FALSE(x.display().empty()) << "Xvfb did not start";
-  const pid_t app =
-      startApp(dir, x.display(), {"doc.json", "--frame-delay-ms", "200", "--on-quit", "keep"});
+  const pid_t app = skein::testing::startAppIn(
+      dir, x.display(), {"doc.json", "--frame-delay-ms", "200", "--on-quit", "keep"});
   ASSERT_GT(app, 0);
   struct Killer {
     pid_t pid;

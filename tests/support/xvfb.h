@@ -15,6 +15,7 @@
 #include <fstream>
 #include <iterator>
 #include <string>
+#include <vector>
 
 namespace skein::testing {
 
@@ -70,6 +71,30 @@ struct AppRun {
   int exitCode = -1;  // -1: did not exit normally (or no X server)
   std::string log;    // its stdout and stderr
 };
+
+// Starts `skein ARGS...` in `dir` on `display` without waiting for it; its stdout and stderr go
+// to dir/log.txt. Returns its pid (-1 when it could not fork).
+inline pid_t startAppIn(const std::filesystem::path& dir, const std::string& display,
+                        std::vector<std::string> args) {
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    if (::chdir(dir.c_str()) != 0) {
+      ::_exit(126);
+    }
+    ::setenv("DISPLAY", display.c_str(), 1);
+    const int log = ::open("log.txt", O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    ::dup2(log, 1);
+    ::dup2(log, 2);
+    std::vector<char*> argv{const_cast<char*>("skein")};
+    for (std::string& a : args) {
+      argv.push_back(a.data());
+    }
+    argv.push_back(nullptr);
+    ::execv(skeinExe(), argv.data());
+    ::_exit(127);
+  }
+  return pid;
+}
 
 // Runs `skein ARGS` (a shell command line's arguments) in `dir` on an Xvfb server of its own,
 // with `env` ("VAR=value ...", shell words) added to its environment; stdout and stderr go to
