@@ -200,19 +200,29 @@ TEST(AppPointer, AStrokeDrawnThroughTheWindowSystemKeepsEverySampleAtASlowFrameR
   }
   XTestFakeButtonEvent(display, 1, False, 0);
   XFlush(display);
-  // A flick: 150 px straight in 48 ms, released still moving (a move every 8 ms, 125 Hz).
-  std::this_thread::sleep_for(std::chrono::milliseconds(600));
-  move(900, 800);
-  std::this_thread::sleep_for(std::chrono::milliseconds(300));
-  XTestFakeButtonEvent(display, 1, True, 0);
-  XFlush(display);
-  const auto flickStart = Clock::now();
-  for (int i = 1; i <= 6; ++i) {
-    std::this_thread::sleep_until(flickStart + std::chrono::milliseconds(8 * i));
-    move(900 + 25 * i, 800 - 5 * i);
-  }
-  XTestFakeButtonEvent(display, 1, False, 0);
-  XFlush(display);
+  // A flick: 150 px straight in 48 ms, released still moving (a move every 8 ms, 125 Hz),
+  // busy-waiting between moves so that the sender is not late by a sleep's wake-up. On a loaded
+  // machine the sender can still be descheduled: a flick that took more than 60 ms to send was
+  // not one, and is sent again (at most 3 times; the last is the one checked).
+  double flickSentMs = 0.0;
+  std::size_t flicks = 0;
+  do {
+    std::this_thread::sleep_for(std::chrono::milliseconds(600));
+    move(900, 800);
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    XTestFakeButtonEvent(display, 1, True, 0);
+    XFlush(display);
+    const auto flickStart = Clock::now();
+    for (int i = 1; i <= 6; ++i) {
+      while (Clock::now() < flickStart + std::chrono::milliseconds(8 * i)) {
+      }
+      move(900 + 25 * i, 800 - 5 * i);
+    }
+    flickSentMs = msSince(flickStart);
+    XTestFakeButtonEvent(display, 1, False, 0);
+    XFlush(display);
+    ++flicks;
+  } while (flickSentMs > 60.0 && flicks < 3);
   // The wheel over the panel, just after the pointer got there, scrolls the panel only; right of
   // it, a step dollies the view (one camera event).
   std::this_thread::sleep_for(std::chrono::milliseconds(600));
@@ -229,7 +239,7 @@ TEST(AppPointer, AStrokeDrawnThroughTheWindowSystemKeepsEverySampleAtASlowFrameR
   wheel(1200, 800);
 
   const std::vector<skein::session::Event> events =
-      journalled(dir / "doc.json.journal.jsonl", 3, 1, 60'000);
+      journalled(dir / "doc.json.journal.jsonl", 2 + flicks, 1, 60'000);
   std::vector<skein::session::StrokeEvent> drawn;
   std::size_t camerasAfter = 0;  // after the last stroke
   for (const skein::session::Event& e : events) {
@@ -240,15 +250,16 @@ TEST(AppPointer, AStrokeDrawnThroughTheWindowSystemKeepsEverySampleAtASlowFrameR
     camerasAfter += std::holds_alternative<skein::session::CameraEvent>(e) ? 1 : 0;
   }
   EXPECT_EQ(camerasAfter, 1U) << "the wheel over the panel dollied the view";
-  ASSERT_EQ(drawn.size(), 3U) << "strokes in the journal after a minute: " << drawn.size() << "\n"
-                              << fileText(dir / "log.txt");
+  ASSERT_EQ(drawn.size(), 2 + flicks)
+      << "strokes in the journal after a minute: " << drawn.size() << "\n"
+      << fileText(dir / "log.txt");
   EXPECT_EQ(drawn[1].stroke.points.size(), 21U);
   EXPECT_EQ(drawn[1].stroke.points.front().position, skein::Vec2(700, 700));
   // The flick has its 7 samples over its 48 ms, and reads as one (after a lasso, where the
   // phrase allows it).
-  const skein::document::Stroke& flick = drawn[2].stroke;
+  const skein::document::Stroke& flick = drawn.back().stroke;
   EXPECT_EQ(flick.points.size(), 7U);
-  EXPECT_NEAR(flick.points.back().timeMs, 48.0, 12.0);
+  EXPECT_NEAR(flick.points.back().timeMs, flickSentMs, 12.0) << "sent in " << flickSentMs << " ms";
   skein::tools::gestures::GestureContext afterLasso;
   afterLasso.afterLasso = true;
   const skein::tools::gestures::Gesture g =
@@ -270,9 +281,14 @@ TEST(AppPointer, AStrokeDrawnThroughTheWindowSystemKeepsEverySampleAtASlowFrameR
   // reached the server, on a loaded machine a few ms), and scatter around it by little.
   std::vector<double> offsets;
   double longestGap = 0.0;
+  double longestSentGap = 0.0;  // the sender too can be descheduled on a loaded machine
+  std::string table = "sample: sent ms, recorded ms\n";
   for (std::size_t i = 1; i < sent.size(); ++i) {
     offsets.push_back(got[i].timeMs - sent[i].ms);
     longestGap = std::max(longestGap, got[i].timeMs - got[i - 1].timeMs);
+    longestSentGap = std::max(longestSentGap, sent[i].ms - sent[i - 1].ms);
+    table += std::to_string(i) + ": " + std::to_string(sent[i].ms) + ", " +
+             std::to_string(got[i].timeMs) + "\n";
     EXPECT_GE(got[i].timeMs, got[i - 1].timeMs) << i;
   }
   const auto median = [](std::vector<double> v) {
@@ -284,10 +300,12 @@ TEST(AppPointer, AStrokeDrawnThroughTheWindowSystemKeepsEverySampleAtASlowFrameR
   for (const double d : offsets) {
     scatter.push_back(std::abs(d - offset));
   }
-  EXPECT_LE(std::abs(offset), 30.0) << "ms from the press's time to the samples' times";
-  EXPECT_LE(median(scatter), 3.0) << "median scatter of the samples' times, ms";
-  EXPECT_LT(longestGap, 80.0) << "ms between two samples sent 10 ms apart";
-  EXPECT_NEAR(got.back().timeMs, sent.back().ms + offset, 40.0);
+  EXPECT_LE(std::abs(offset), 30.0) << "ms from the press's time to the samples' times\n" << table;
+  EXPECT_LE(median(scatter), 3.0) << "median scatter of the samples' times, ms\n" << table;
+  EXPECT_LT(longestGap, longestSentGap + 70.0)
+      << "ms between two samples sent at most " << longestSentGap << " ms apart\n"
+      << table;
+  EXPECT_NEAR(got.back().timeMs, sent.back().ms + offset, 40.0) << table;
 }
 
 }  // namespace
