@@ -2,7 +2,8 @@
 # input_script hold no GL and are unit-tested without a window.
 # In unity batches (src/CMakeLists.txt), but document_controller.cpp, which has a define of its own.
 skein_unity_sources(sources skein_app app.cpp axis_widget_view.cpp input_controller.cpp
-  input_script.cpp paper_mode.cpp patch_command.cpp sketch_surface_view.cpp x11_event_times.cpp)
+  input_script.cpp paper_mode.cpp patch_command.cpp sketch_surface_view.cpp worker.cpp
+  x11_event_times.cpp)
 add_library(skein_app STATIC ${sources} document_controller.cpp)
 target_compile_options(skein_app PRIVATE ${SKEIN_WARNINGS})
 target_include_directories(skein_app PUBLIC ${PROJECT_SOURCE_DIR})

@@ -55,6 +55,10 @@ struct WindowState {
   // Where the last pointer event put the cursor (window coordinates).
   std::optional<Vec2> cursor;
   double lastPointerMs = -std::numeric_limits<double>::infinity();
+  // The input events the callbacks took, in order, for the frame loop to hand to the input
+  // controller (not handled inside the callbacks: the document may be busy then).
+  std::vector<InputEvent> queue;
+  bool closeWhenIdle = false;  // the close button while the document was busy
 };
 
 // The modal prompts: at most one is open at a time.
@@ -142,7 +146,8 @@ Vec2 eventPosition(GLFWwindow* w, const std::optional<PointerEventTime>& event) 
 
 // GLFW's pointer callbacks run when the frame polls; each is given its event's own position and
 // the server's time of it (recorded()), so a slow frame delays a sample but never moves it or
-// restamps it. A press over a panel, by its own position, is the panel's.
+// restamps it. A press over a panel, by its own position, is the panel's. The events are queued
+// (WindowState::queue) and handed over by the frame loop, in order.
 void onMouseButton(GLFWwindow* w, int button, int action, int mods) {
   InputEvent e;
   e.kind = action == GLFW_PRESS ? InputEvent::Kind::MouseDown : InputEvent::Kind::MouseUp;
@@ -165,7 +170,7 @@ void onMouseButton(GLFWwindow* w, int button, int action, int mods) {
   e.modifiers.space = glfwGetKey(w, GLFW_KEY_SPACE) == GLFW_PRESS;
   e.timeMs = t;
   e.pressure = event ? event->pressure : 1.0;
-  stateOf(w).input->handle(e);
+  stateOf(w).queue.push_back(e);
 }
 
 void onCursor(GLFWwindow* w, double x, double y) {
@@ -178,7 +183,7 @@ void onCursor(GLFWwindow* w, double x, double y) {
   const auto event = recorded(w, PointerEventTime::Kind::Motion, 0, x, y);
   e.timeMs = pointerTime(w, event);
   e.pressure = event ? event->pressure : 1.0;
-  s.input->handle(e);
+  s.queue.push_back(e);
 }
 
 void onScroll(GLFWwindow* w, double /*dx*/, double dy) {
@@ -196,7 +201,7 @@ void onScroll(GLFWwindow* w, double /*dx*/, double dy) {
   e.scroll = dy;
   e.position = framebufferPixels(w, at);
   e.timeMs = t;
-  stateOf(w).input->handle(e);
+  stateOf(w).queue.push_back(e);
 }
 
 void onKey(GLFWwindow* w, int key, int /*scancode*/, int action, int mods) {
@@ -219,7 +224,7 @@ void onKey(GLFWwindow* w, int key, int /*scancode*/, int action, int mods) {
   e.key = c;
   e.modifiers = modifiersOf(mods);
   e.timeMs = nowMs();
-  stateOf(w).input->handle(e);
+  stateOf(w).queue.push_back(e);
 }
 
 // Closing the window (the close button, or the end of an input script): a document with unsaved
@@ -236,6 +241,12 @@ void requestClose(GLFWwindow* w) {
 }
 
 void onClose(GLFWwindow* w) {
+  WindowState& s = stateOf(w);
+  if (s.document->busy()) {  // asked again once the work is done (the document cannot be read)
+    glfwSetWindowShouldClose(w, GLFW_FALSE);
+    s.closeWhenIdle = true;
+    return;
+  }
   requestClose(w);
 }
 
@@ -825,6 +836,132 @@ extern "C" void onQuitSignal(int /*signal*/) {
   gQuitSignal = 1;
 }
 
+namespace {
+
+// The strokes in `queue` (left drags, pressed outside the panels), in viewport pixels: what the
+// pen drew while the document was busy.
+std::vector<std::vector<Vec2>> queuedStrokes(const std::vector<InputEvent>& queue) {
+  std::vector<std::vector<Vec2>> out;
+  bool drawing = false;
+  for (const InputEvent& e : queue) {
+    if (e.kind == InputEvent::Kind::MouseDown && e.button == MouseButton::Left &&
+        !e.modifiers.alt) {
+      out.push_back({e.position});
+      drawing = true;
+    } else if (drawing &&
+               (e.kind == InputEvent::Kind::MouseMove || e.kind == InputEvent::Kind::MouseUp)) {
+      out.back().push_back(e.position);
+      drawing = e.kind == InputEvent::Kind::MouseMove;
+    }
+  }
+  return out;
+}
+
+// The frames drawn while the document is busy: the frame kept before the work began with the
+// strokes drawn since over it, and a progress bar in an ImGui context of its own (the app's may
+// be in the middle of its frame: a panel button started the work). The document is not read.
+class BusyFrames {
+ public:
+  BusyFrames(GLFWwindow* window, WindowState& state, render::Renderer& renderer,
+             const render::RenderStyle& style, X11EventTimes* eventTimes, int frameDelayMs)
+      : window_(window),
+        state_(state),
+        renderer_(renderer),
+        style_(style),
+        eventTimes_(eventTimes),
+        frameDelayMs_(frameDelayMs),
+        app_(ImGui::GetCurrentContext()),
+        own_(ImGui::CreateContext()) {
+    ImGui::SetCurrentContext(own_);
+    ImGui::GetIO().IniFilename = nullptr;
+    ImGui::StyleColorsLight();
+    ImGui_ImplOpenGL3_Init("#version 330");
+    ImGui::SetCurrentContext(app_);
+  }
+  ~BusyFrames() {
+    ImGui::SetCurrentContext(own_);
+    ImGui_ImplOpenGL3_Shutdown();
+    ImGui::DestroyContext(own_);
+    ImGui::SetCurrentContext(app_);
+  }
+  BusyFrames(const BusyFrames&) = delete;
+  BusyFrames& operator=(const BusyFrames&) = delete;
+
+  void draw(const DocumentController::WorkProgress& progress) {
+    if (eventTimes_ != nullptr) {
+      eventTimes_->scan();
+    }
+    glfwPollEvents();  // into the queue; the app's ImGui context takes its own events
+    if (gQuitSignal != 0) {
+      return;  // the loop closes once the work is done
+    }
+    int fw = 0;
+    int fh = 0;
+    glfwGetFramebufferSize(window_, &fw, &fh);
+    if (fw <= 0 || fh <= 0) {
+      return;
+    }
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    const std::vector<std::vector<Vec2>> strokes = queuedStrokes(state_.queue);
+    if (!renderer_.drawKept(strokes, style_)) {
+      glViewport(0, 0, fw, fh);
+      glClearColor(style_.background[0], style_.background[1], style_.background[2], 1.0f);
+      glClear(GL_COLOR_BUFFER_BIT);
+    }
+    ImGui::SetCurrentContext(own_);
+    ImGuiIO& io = ImGui::GetIO();
+    io.DisplaySize = ImVec2(static_cast<float>(fw), static_cast<float>(fh));
+    const double now = nowMs();
+    io.DeltaTime = static_cast<float>(std::max(1e-3, (now - lastMs_) / 1000.0));
+    lastMs_ = now;
+    ImGui_ImplOpenGL3_NewFrame();
+    ImGui::NewFrame();
+    ImGui::SetNextWindowPos(ImVec2(0.5f * static_cast<float>(fw), static_cast<float>(fh) - 90.0f),
+                            ImGuiCond_Always, ImVec2(0.5f, 0.5f));
+    ImGui::SetNextWindowSize(ImVec2(560.0f, 0.0f), ImGuiCond_Always);
+    ImGui::Begin("##busy", nullptr,
+                 ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoInputs |
+                     ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoNav);
+    if (progress.fraction) {
+      ImGui::Text("%s: %.0f %%", progress.message.c_str(), 100.0 * *progress.fraction);
+      ImGui::ProgressBar(static_cast<float>(*progress.fraction), ImVec2(-1.0f, 0.0f), "");
+    } else {
+      ImGui::Text("%s (%.1f s)", progress.message.c_str(), progress.elapsedMs / 1000.0);
+      // No fraction known: a bar that sweeps, so the window is seen to be alive.
+      ImGui::ProgressBar(static_cast<float>(std::fmod(progress.elapsedMs / 1500.0, 1.0)),
+                         ImVec2(-1.0f, 0.0f), "");
+    }
+    if (!strokes.empty()) {
+      ImGui::Text("%zu stroke%s drawn meanwhile: applied when this is done", strokes.size(),
+                  strokes.size() == 1 ? "" : "s");
+    }
+    ImGui::End();
+    ImGui::Render();
+    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    ImGui::SetCurrentContext(app_);
+    glfwSwapBuffers(window_);
+    ++frames_;
+    if (frameDelayMs_ > 0) {  // as the app's frames (--frame-delay-ms)
+      std::this_thread::sleep_for(std::chrono::milliseconds(frameDelayMs_));
+    }
+  }
+  std::size_t frames() const { return frames_; }
+
+ private:
+  GLFWwindow* window_;
+  WindowState& state_;
+  render::Renderer& renderer_;
+  const render::RenderStyle& style_;
+  X11EventTimes* eventTimes_;
+  int frameDelayMs_;
+  ImGuiContext* app_;
+  ImGuiContext* own_;
+  double lastMs_ = nowMs();
+  std::size_t frames_ = 0;
+};
+
+}  // namespace
+
 int runApp(const AppOptions& options) {
   std::vector<ScriptFrame> script;
   if (options.inputScript) {
@@ -911,6 +1048,12 @@ int runApp(const AppOptions& options) {
       Prompts prompts;
       std::filesystem::path titled = doc.documentPath();
       std::deque<ScriptFrame> pending(script.begin(), script.end());
+      // The frames while work on the document outlasts a frame (DocumentController::submit):
+      // the window keeps drawing (the last frame, the strokes drawn meanwhile, a progress bar)
+      // and its input is queued, in order, for afterwards.
+      BusyFrames busyFrames(window, state, renderer, style, eventTimes.get(), options.frameDelayMs);
+      doc.setWhileBusy(
+          [&busyFrames](const DocumentController::WorkProgress& p) { busyFrames.draw(p); });
       int framesAfterScript = 0;
       for (int frame = 1; glfwWindowShouldClose(window) == GLFW_FALSE; ++frame) {
         if (gQuitSignal != 0) {  // killed politely: close, the journal keeps unsaved work
@@ -933,6 +1076,15 @@ int runApp(const AppOptions& options) {
           }
         } else {
           glfwWaitEventsTimeout(1.0 / 60.0);
+        }
+        // The input the callbacks queued, in order (events that arrive while this batch's work
+        // keeps the document busy are queued for the next frame).
+        if (!state.queue.empty()) {
+          const std::vector<InputEvent> batch = std::exchange(state.queue, {});
+          input->handle(batch);
+        }
+        if (std::exchange(state.closeWhenIdle, false)) {
+          requestClose(window);
         }
         int fw = 0;
         int fh = 0;
@@ -1023,6 +1175,7 @@ int runApp(const AppOptions& options) {
         glBindFramebuffer(GL_FRAMEBUFFER, 0);
         renderer.draw(doc.session().document(), input->viewCamera(),
                       input->paperMode() ? paperStyle : style, overlay);
+        renderer.keepFrame(fw, fh);  // what the frames show while the document is busy
         ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
 
         const bool last = options.maxFrames > 0 && frame >= options.maxFrames;
@@ -1040,6 +1193,7 @@ int runApp(const AppOptions& options) {
         }
       }
       frameTimes.report(std::cout);
+      doc.setWhileBusy({});  // the busy frames end with the renderer
     }
     if (doc.dirty()) {  // closed without a prompt, or at --frames N
       if (state.unsavedOnQuit == UnsavedOnQuit::Save) {

@@ -5,10 +5,12 @@
 
 #include <algorithm>
 #include <array>
+#include <cassert>
 #include <cctype>
 #include <chrono>
 #include <cstdio>
 #include <ctime>
+#include <future>
 
 namespace skein::app {
 namespace {
@@ -160,6 +162,41 @@ std::filesystem::path journalBeside(const std::filesystem::path& document) {
   return document.string() + std::string(kJournalSuffix);
 }
 
+// What the app's progress bar says while `event` is applied.
+std::string workMessage(const session::Event& event) {
+  if (const auto* stroke = std::get_if<session::StrokeEvent>(&event)) {
+    return "Applying the " + stroke->tool + " stroke";
+  }
+  if (const auto* command = std::get_if<session::CommandEvent>(&event)) {
+    return "Applying " + command->name;
+  }
+  return "Moving the camera";
+}
+
+// The name of a scene mesh for a message: "dragon871k" for "meshes/dragon871k.ply", "sphere" for
+// "builtin:sphere".
+std::string meshName(const std::string& source) {
+  if (source.starts_with("builtin:")) {
+    return source.substr(8);
+  }
+  return std::filesystem::path(source).stem().string();
+}
+
+// The progress of work named `message`: that of the slowest distance field still being built
+// when there is one (the work may be waiting for it), else the message with no fraction.
+DocumentController::WorkProgress workProgress(
+    const std::string& message, const std::vector<cache::DerivedCache::FieldBuild>& builds) {
+  DocumentController::WorkProgress out{message, std::nullopt, 0.0};
+  for (const cache::DerivedCache::FieldBuild& b : builds) {
+    const double f = b.progress->fraction();
+    if (f < 1.0 && !b.progress->cancelled() && (!out.fraction || f < *out.fraction)) {
+      out.message = "Building the distance field of " + meshName(b.source);
+      out.fraction = f;
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 DocumentController::DocumentController(const std::optional<std::filesystem::path>& fileArg,
@@ -231,6 +268,9 @@ DocumentController::DocumentController(const std::optional<std::filesystem::path
   for (const std::string& w : session_->warnings()) {
     status_ += "\nwarning: " + w;
   }
+  // The shell and skip tools read the scene meshes' distance fields: built from now on, off the
+  // drawing thread, not at their first stroke.
+  session_->cache().prefetchDistanceFields(session_->document());
 }
 
 double DocumentController::sessionTime(double clockMs) {
@@ -253,9 +293,37 @@ bool DocumentController::beginStroke(const session::StrokeEvent& header, const v
   return true;
 }
 
+const session::Session& DocumentController::session() const {
+  assert(!busy_ && "the session belongs to the worker while busy()");
+  return *session_;
+}
+
+void DocumentController::onWorker(const std::function<void()>& work, const std::string& message) {
+  assert(!busy_ && "no work is handed over from the while-busy hook");
+  // Taken before the worker starts: while it runs, only the builds' own progress is read.
+  const std::vector<cache::DerivedCache::FieldBuild> builds = session_->cache().fieldBuilds();
+  const auto start = std::chrono::steady_clock::now();
+  std::future<void> done = worker_.run(work);
+  const auto budget = std::chrono::duration<double, std::milli>(workBudgetMs_);
+  if (done.wait_for(budget) != std::future_status::ready) {
+    busy_ = true;
+    while (done.wait_for(std::chrono::milliseconds(16)) != std::future_status::ready) {
+      if (whileBusy_) {
+        WorkProgress p = workProgress(message, builds);
+        p.elapsedMs =
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+                .count();
+        whileBusy_(p);
+      }
+    }
+    busy_ = false;
+  }
+  done.get();
+}
+
 bool DocumentController::submit(const session::Event& event, session::LiveStroke* live) {
   try {
-    session_->apply(event, live);
+    onWorker([&] { session_->apply(event, live); }, workMessage(event));
   } catch (const InputError& e) {
     status_ = e.what();
     return false;
@@ -269,9 +337,7 @@ bool DocumentController::submit(const session::Event& event, session::LiveStroke
     status_ = std::string("warning: the event was applied but not journalled: ") + e.what();
     return true;
   }
-  if (fieldsWanted_) {
-    session_->cache().prefetchDistanceFields(session_->document());  // a mesh it added
-  }
+  session_->cache().prefetchDistanceFields(session_->document());  // a mesh it added
   if (std::holds_alternative<session::StrokeEvent>(event)) {
     const auto& t = session_->timings().back();
     std::array<char, 96> text{};
@@ -279,11 +345,6 @@ bool DocumentController::submit(const session::Event& event, session::LiveStroke
     status_ = text.data();
   }
   return true;
-}
-
-void DocumentController::prefetchDistanceFields() {
-  fieldsWanted_ = true;
-  session_->cache().prefetchDistanceFields(session_->document());
 }
 
 std::vector<document::Id> DocumentController::fieldsInProgress() const {
@@ -405,8 +466,13 @@ bool DocumentController::resolveRecovery(RecoveryChoice choice) {
   }
   try {
     const io::SessionFile f = io::readSessionFile(backup);
-    auto recovered = std::make_unique<session::Session>(f.scene, f.baseDir);
-    recovered->applyAll(f.events);
+    std::unique_ptr<session::Session> recovered;
+    onWorker(
+        [&] {
+          recovered = std::make_unique<session::Session>(f.scene, f.baseDir);
+          recovered->applyAll(f.events);
+        },
+        "Recovering " + std::to_string(f.events.size()) + " events");
     const std::filesystem::path journalPath = journal_->path();
     auto journal = std::make_unique<io::JournalWriter>(
         journalPath,
@@ -414,9 +480,7 @@ bool DocumentController::resolveRecovery(RecoveryChoice choice) {
         recovered->events());
     session_ = std::move(recovered);
     journal_ = std::move(journal);
-    if (fieldsWanted_) {
-      session_->cache().prefetchDistanceFields(session_->document());
-    }
+    session_->cache().prefetchDistanceFields(session_->document());
     status_ = "recovered " + std::to_string(session_->events().size()) + " events from " +
               backup.string() + "; not saved yet";
     for (const std::string& w : f.warnings) {

@@ -2,12 +2,21 @@
 // Owns the open document: its session, its file, its journal. Every change goes through submit(),
 // which applies the event and appends it to the journal. Paths are made absolute once, when the
 // document is opened or saved under a new name, so a later change of folder cannot break them.
+//
+// Events are applied on a worker thread (worker.h). submit() waits for its event as a call would,
+// but once the work has taken longer than a frame (workBudgetMs) it calls the while-busy hook about
+// every 16 ms until the work ends: the app draws a frame there (the scene as it was, a progress
+// bar, the strokes being drawn) and keeps the input events in order for afterwards. During the
+// hook the session belongs to the worker: session() must not be called (busy() says so).
+
+#include "worker.h"
 
 #include "skein/io/journal.h"
 #include "skein/io/model_export.h"
 #include "skein/session/session.h"
 
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -43,11 +52,21 @@ class DocumentController {
 
   // Applies an event and journals it. A bad event is not applied: status() says why; returns
   // false. `live` is the app's operation for this stroke event (see Session::apply).
+  // On the worker; see the top of this file.
   bool submit(const session::Event& event, session::LiveStroke* live = nullptr);
-  // Starts building the distance fields of the scene's meshes off the drawing thread (the shell
-  // and skip tools need them; the input controller asks when one is picked), and from then on
-  // those of meshes added later. The first stroke that needs one waits for its build under way.
-  void prefetchDistanceFields();
+
+  // What the worker is doing, for the app's progress bar.
+  struct WorkProgress {
+    std::string message;             // "Building the distance field of dragon871k"
+    std::optional<double> fraction;  // in [0, 1], when known
+    double elapsedMs = 0.0;          // since the work began
+  };
+  // Called on the submitting thread while an event's work outlasts the budget (see the top).
+  void setWhileBusy(std::function<void(const WorkProgress&)> hook) { whileBusy_ = std::move(hook); }
+  // How long submit() waits before it calls the hook (ms; default one 60 Hz frame).
+  void setWorkBudgetMs(double ms) { workBudgetMs_ = ms; }
+  // True while the worker holds the session, inside the while-busy hook.
+  bool busy() const { return busy_; }
   // The scene meshes whose distance field is still being built.
   std::vector<document::Id> fieldsInProgress() const;
   // Begins a live stroke into `live` (Session::beginStroke); on InputError, status() says why
@@ -95,7 +114,8 @@ class DocumentController {
   // a reopened one an hour after its last event; times never go below the last event's.
   double sessionTime(double clockMs);
 
-  const session::Session& session() const { return *session_; }
+  // The session; never while busy().
+  const session::Session& session() const;
   const std::filesystem::path& documentPath() const { return documentPath_; }
   const std::filesystem::path& journalPath() const { return journal_->path(); }
   const std::string& status() const { return status_; }
@@ -103,11 +123,17 @@ class DocumentController {
 
  private:
   bool owns(const std::filesystem::path& path) const;
+  // Runs `work` (which may touch the session) on the worker and waits for it, calling the
+  // while-busy hook once it outlasts the budget; rethrows what it threw. `message` names it.
+  void onWorker(const std::function<void()>& work, const std::string& message);
   bool writeTo(const std::filesystem::path& target, bool overwrite);
   void moveJournalBesideDocument();
 
   std::unique_ptr<session::Session> session_;
-  bool fieldsWanted_ = false;  // prefetchDistanceFields() was called
+  Worker worker_;
+  std::function<void(const WorkProgress&)> whileBusy_;
+  double workBudgetMs_ = 16.0;
+  bool busy_ = false;
   std::unique_ptr<io::JournalWriter> journal_;
   std::filesystem::path documentPath_;
   std::vector<std::filesystem::path> owned_;  // the files this document opened or saved

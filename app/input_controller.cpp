@@ -131,11 +131,6 @@ void InputController::selectChoice(std::size_t index, const std::vector<ToolChoi
   if (index < all.size()) {
     choiceTool_ = all[index].tool;
     choiceLabel_ = all[index].label;
-    // The tools that read the scene's distance fields: built from now on, off the drawing
-    // thread, not at their first stroke.
-    if (choiceTool_ == "shell" || choiceTool_ == "skip") {
-      document_.prefetchDistanceFields();
-    }
   }
 }
 

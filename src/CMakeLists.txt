@@ -3,7 +3,7 @@
 # It is made of one static library per area (skein_<area>), each compiled against a view of
 # include/ that holds only its own headers and those of the areas below it, so a wrong-way
 # include ("skein/io/..." from geometry/) fails to build. The areas, bottom up:
-#   base (error.h, types.h, file_access.h) < json < geometry < view < mesh < scene < document
+#   base (error.h, types.h, file_access.h, progress.h) < json < geometry < view < mesh < scene < document
 #   < cache < tools < session < io
 # skein_core is the whole core, with the full include/ tree, for the app, the CLI and the tests.
 
@@ -25,7 +25,7 @@ function(skein_area area)
   set(view ${SKEIN_INCLUDE_VIEWS}/${area})
   file(REMOVE_RECURSE ${view})
   file(MAKE_DIRECTORY ${view}/skein)
-  foreach(header error.h types.h file_access.h)
+  foreach(header error.h types.h file_access.h progress.h)
     file(CREATE_LINK ${PROJECT_SOURCE_DIR}/include/skein/${header} ${view}/skein/${header} SYMBOLIC)
   endforeach()
   foreach(visible IN LISTS area closure)
@@ -46,7 +46,7 @@ function(skein_area area)
   target_link_libraries(skein_${area} PUBLIC ${links} PRIVATE ${ARG_PRIVATE_LIBS})
 endfunction()
 
-skein_area(base SOURCES error.cpp file_access.cpp)
+skein_area(base SOURCES error.cpp file_access.cpp progress.cpp)
 skein_area(json SOURCES json/json_depth.cpp json/json_reader.cpp json/json_vec.cpp DEPENDS base)
 skein_area(geometry
   SOURCES geometry/plane.cpp geometry/plane_grid.cpp geometry/bspline.cpp geometry/curve_fit.cpp

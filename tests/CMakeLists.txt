@@ -41,6 +41,7 @@ ${exe}}  // namespace skein::testing
 endfunction()
 
 add_subdirectory(support)
+add_subdirectory(base)
 add_subdirectory(geometry)
 add_subdirectory(view)
 add_subdirectory(json)

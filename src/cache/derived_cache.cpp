@@ -155,6 +155,13 @@ const scene::DistanceField& DerivedCache::distanceField(const document::Document
   }
   const std::string key = "cache.distance_field:" + meshId;
   const Dependencies deps{{}, false, false, {meshId}};
+  if (!wait_ && !entries_.contains(key)) {
+    if (const auto p = pending_.find(key);
+        p != pending_.end() &&
+        p->second.field.wait_for(std::chrono::seconds(0)) != std::future_status::ready) {
+      throw NotReady("the distance field of " + found->source + " is still being built");
+    }
+  }
   if (const auto p = pending_.find(key); p != pending_.end() && !entries_.contains(key)) {
     // Built in the background: waited for, and kept as it is (a copy of this cache may share it).
     std::shared_ptr<const void> built = p->second.field.get();
@@ -181,12 +188,16 @@ std::size_t DerivedCache::prefetchDistanceFields(const document::Document& doc) 
       if (!m.mesh || entries_.contains(key) || pending_.contains(key)) {
         continue;
       }
-      // The thread holds the mesh (immutable, shared) and nothing else of the document.
+      // The thread holds the mesh (immutable, shared) and its progress, nothing of the document.
       std::shared_ptr<const mesh::TriangleMesh> mesh = m.mesh;
+      auto progress = std::make_shared<Progress>();
       pending_[key] = {std::async(std::launch::async,
-                                  [mesh] { return std::make_shared<scene::DistanceField>(*mesh); })
+                                  [mesh, progress] {
+                                    return std::make_shared<scene::DistanceField>(
+                                        *mesh, scene::DistanceFieldOptions{}, progress.get());
+                                  })
                            .share(),
-                       m.id};
+                       m.id, m.source, progress};
       ++started;
     }
   }
@@ -203,14 +214,30 @@ std::vector<document::Id> DerivedCache::fieldsInProgress() const {
   return out;
 }
 
-void DerivedCache::retire(PendingField field) {
-  retired_.push_back(std::move(field));
+std::vector<DerivedCache::FieldBuild> DerivedCache::fieldBuilds() const {
+  std::vector<FieldBuild> out;
+  for (const auto& [key, p] : pending_) {
+    out.push_back({p.meshId, p.source, p.progress});
+  }
+  return out;
+}
+
+void DerivedCache::retire(Pending pending) {
+  pending.progress->cancel();
+  retired_.push_back(std::move(pending.field));
+}
+
+DerivedCache::~DerivedCache() {
+  for (auto& [key, p] : pending_) {
+    p.progress->cancel();
+  }
+  // The futures' destructors wait for their threads, which stop at their next check.
 }
 
 void DerivedCache::invalidate(const DocumentChange& change) {
   for (auto it = pending_.begin(); it != pending_.end();) {
     if (change.items.contains(it->second.meshId)) {
-      retire(std::move(it->second.field));
+      retire(std::move(it->second));
       it = pending_.erase(it);
     } else {
       ++it;
@@ -250,7 +277,7 @@ void DerivedCache::clear() {
   stats_.invalidated += entries_.size();
   entries_.clear();
   for (auto& [key, p] : pending_) {
-    retire(std::move(p.field));
+    retire(std::move(p));
   }
   pending_.clear();
 }

@@ -259,6 +259,9 @@ class Program {
   void set(const char* name, bool b) const {
     glUniform1i(glGetUniformLocation(id_, name), b ? 1 : 0);
   }
+  void setSampler(const char* name, int unit) const {
+    glUniform1i(glGetUniformLocation(id_, name), unit);
+  }
 
  private:
   GLuint id_;
@@ -461,6 +464,22 @@ view::Camera fitDepthRange(const view::Camera& camera, const geometry::BoundingB
 
 }  // namespace
 
+// The kept frame drawn back: one triangle over the viewport, sampling the kept colour.
+constexpr const char* kImageVertexShader = R"(#version 330 core
+out vec2 uv;
+void main() {
+  vec2 corner = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2));
+  uv = corner;
+  gl_Position = vec4(corner * 2.0 - 1.0, 0.0, 1.0);
+}
+)";
+constexpr const char* kImageFragmentShader = R"(#version 330 core
+in vec2 uv;
+uniform sampler2D image;
+out vec4 fragColor;
+void main() { fragColor = texture(image, uv); }
+)";
+
 struct Renderer::Impl {
   // GPU buffers of one scene mesh, valid while the mesh is alive.
   struct CachedMesh {
@@ -472,6 +491,7 @@ struct Renderer::Impl {
 
   Program meshProgram{"mesh", kMeshVertexShader, nullptr, kMeshFragmentShader};
   Program lineProgram{"line", kLineVertexShader, kLineGeometryShader, kLineFragmentShader};
+  Program imageProgram{"image", kImageVertexShader, nullptr, kImageFragmentShader};
   GeometryBuffer frameTriangles;
   GeometryBuffer frameLines;
   std::unordered_map<const mesh::TriangleMesh*, CachedMesh> meshCache;
@@ -524,6 +544,23 @@ struct Renderer::Impl {
   void dropExpiredMeshes() {
     std::erase_if(meshCache, [](const auto& item) { return item.second.mesh.expired(); });
   }
+
+  // The kept frame (keepFrame): a single-sampled colour texture and its framebuffer.
+  GLuint keptFramebuffer = 0;
+  GLuint keptTexture = 0;
+  GLuint emptyVertexArray = 0;  // the image triangle reads no attributes
+  int keptWidth = 0;
+  int keptHeight = 0;
+  bool kept = false;
+
+  Impl() = default;
+  Impl(const Impl&) = delete;
+  Impl& operator=(const Impl&) = delete;
+  ~Impl() {
+    glDeleteFramebuffers(1, &keptFramebuffer);
+    glDeleteTextures(1, &keptTexture);
+    glDeleteVertexArrays(1, &emptyVertexArray);
+  }
 };
 
 Renderer::Renderer() {
@@ -543,6 +580,96 @@ Renderer::~Renderer() = default;
 
 std::size_t Renderer::cachedMeshCount() const {
   return impl_->meshCache.size();
+}
+
+void Renderer::keepFrame(int width, int height) {
+  Impl& impl = *impl_;
+  if (width <= 0 || height <= 0) {
+    return;
+  }
+  GLint drawn = 0;
+  GLint read = 0;
+  glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &drawn);
+  glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &read);
+  if (impl.keptFramebuffer == 0 || impl.keptWidth != width || impl.keptHeight != height) {
+    if (impl.keptTexture == 0) {
+      glGenTextures(1, &impl.keptTexture);
+      glGenFramebuffers(1, &impl.keptFramebuffer);
+    }
+    glBindTexture(GL_TEXTURE_2D, impl.keptTexture);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, impl.keptFramebuffer);
+    glFramebufferTexture2D(GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D,
+                           impl.keptTexture, 0);
+    impl.keptWidth = width;
+    impl.keptHeight = height;
+  }
+  // From the framebuffer just drawn (multisampled or not: the blit resolves it).
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, static_cast<GLuint>(drawn));
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, impl.keptFramebuffer);
+  glBlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, static_cast<GLuint>(read));
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, static_cast<GLuint>(drawn));
+  impl.kept = glGetError() == GL_NO_ERROR;
+}
+
+bool Renderer::drawKept(const std::vector<std::vector<Vec2>>& strokes, const RenderStyle& style) {
+  Impl& impl = *impl_;
+  if (!impl.kept) {
+    return false;
+  }
+  const int width = impl.keptWidth;
+  const int height = impl.keptHeight;
+  glViewport(0, 0, width, height);
+  glDisable(GL_SCISSOR_TEST);
+  glDisable(GL_DEPTH_TEST);
+  glDisable(GL_BLEND);
+  if (impl.emptyVertexArray == 0) {
+    glGenVertexArrays(1, &impl.emptyVertexArray);
+  }
+  impl.imageProgram.use();
+  glActiveTexture(GL_TEXTURE0);
+  glBindTexture(GL_TEXTURE_2D, impl.keptTexture);
+  impl.imageProgram.setSampler("image", 0);
+  glBindVertexArray(impl.emptyVertexArray);
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  glBindTexture(GL_TEXTURE_2D, 0);
+  if (!strokes.empty()) {
+    // The strokes being drawn meanwhile: pixel coordinates (y down) straight to clip space.
+    FrameGeometry frame;
+    for (const std::vector<Vec2>& stroke : strokes) {
+      frame.addLine(stroke, false, frame.strokes);
+    }
+    Eigen::Matrix4f pixelToClip = Eigen::Matrix4f::Zero();
+    pixelToClip(0, 0) = 2.0f / static_cast<float>(width);
+    pixelToClip(0, 3) = -1.0f;
+    pixelToClip(1, 1) = -2.0f / static_cast<float>(height);
+    pixelToClip(1, 3) = 1.0f;
+    pixelToClip(3, 3) = 1.0f;
+    glEnable(GL_BLEND);
+    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    const Program& lines = impl.lineProgram;
+    lines.use();
+    lines.set("view", Eigen::Matrix4f(Eigen::Matrix4f::Identity()));
+    lines.set("projection", pixelToClip);
+    lines.set("depthScale", 1.0f);
+    lines.set("depthShift", 0.0f);
+    lines.set("viewportSize", static_cast<float>(width), static_cast<float>(height));
+    lines.set("halfWidth", static_cast<float>(0.5 * style.curveWidth));
+    lines.set("dashPeriod", 0.0f);
+    lines.set("color", style.strokeColor);
+    impl.frameLines.upload(frame.lines, {}, GL_STREAM_DRAW, frame.arcs);
+    drawRuns(frame.strokes);
+    glDisable(GL_BLEND);
+    glBlendFunc(GL_ONE, GL_ZERO);
+  }
+  glBindVertexArray(0);
+  glBindBuffer(GL_ARRAY_BUFFER, 0);
+  glUseProgram(0);
+  return true;
 }
 
 void Renderer::draw(const document::Document& doc, const view::Camera& camera,

@@ -2,6 +2,7 @@
 #include "skein/scene/distance_field.h"
 
 #include "skein/error.h"
+#include "skein/progress.h"
 
 #include <openvdb/openvdb.h>
 #include <openvdb/tools/MeshToVolume.h>
@@ -38,14 +39,58 @@ struct DistanceField::Impl {
 
 namespace {
 
-// The unsigned distance field of the mesh on voxels of `voxel` out to `band` (world units).
+// OpenVDB's progress and cancellation hook, mapped onto [lo, hi] of a Progress. The voxelization
+// (OpenVDB's first 30 %) asks once per triangle, from several threads: those calls are counted
+// against the triangle count; the later stages report their own percentages.
+class ProgressInterrupter final : public openvdb::util::NullInterrupter {
+ public:
+  ProgressInterrupter(Progress* progress, double lo, double hi, std::size_t triangles)
+      : progress_(progress), lo_(lo), hi_(hi), triangles_(std::max<std::size_t>(triangles, 1)) {}
+  bool wasInterrupted(int percent) override {
+    if (progress_ == nullptr) {
+      return false;
+    }
+    double done = 0.0;
+    if (percent >= 0) {
+      done = percent / 100.0;
+    } else {
+      const std::size_t n = asked_.fetch_add(1, std::memory_order_relaxed) + 1;
+      if (n % 1024 != 0) {  // a relaxed count; the Progress itself only every 1024 triangles
+        return progress_->cancelled();
+      }
+      done = 0.3 * std::min(1.0, static_cast<double>(n) / static_cast<double>(triangles_));
+    }
+    progress_->set(lo_ + (hi_ - lo_) * done);
+    return progress_->cancelled();
+  }
+
+ private:
+  Progress* progress_;
+  double lo_;
+  double hi_;
+  std::size_t triangles_;
+  std::atomic<std::size_t> asked_{0};
+};
+
+// The unsigned distance field of the mesh on voxels of `voxel` out to `band` (world units),
+// reporting to `progress` over [lo, hi]. Throws Cancelled when the progress was cancelled.
 openvdb::FloatGrid::Ptr buildGrid(const std::vector<openvdb::Vec3s>& points,
                                   const std::vector<openvdb::Vec3I>& triangles, double voxel,
-                                  double band) {
+                                  double band, Progress* progress, double lo, double hi) {
   const openvdb::math::Transform::Ptr xform =
       openvdb::math::Transform::createLinearTransform(voxel);
-  return openvdb::tools::meshToUnsignedDistanceField<openvdb::FloatGrid>(
-      *xform, points, triangles, {}, static_cast<float>(band / voxel));
+  ProgressInterrupter interrupter(progress, lo, hi, triangles.size());
+  // Through the base class: the instantiation OpenVDB's library holds, calling ours virtually.
+  openvdb::util::NullInterrupter& base = interrupter;
+  openvdb::FloatGrid::Ptr grid = openvdb::tools::meshToUnsignedDistanceField<openvdb::FloatGrid>(
+      base, *xform, points, triangles, {}, static_cast<float>(band / voxel));
+  if (progress != nullptr && progress->cancelled()) {
+    throw Cancelled("distance field: the build was cancelled");
+  }
+  if (progress != nullptr) {
+    progress->set(hi);
+  }
+  return grid;
 }
 
 // This thread's accessor of the grid numbered `serial`, kept across queries so that its cached
@@ -237,7 +282,8 @@ void clusteredMesh(const mesh::TriangleMesh& mesh, const Vec3& origin, double ce
 
 }  // namespace
 
-DistanceField::DistanceField(const mesh::TriangleMesh& mesh, const DistanceFieldOptions& options)
+DistanceField::DistanceField(const mesh::TriangleMesh& mesh, const DistanceFieldOptions& options,
+                             Progress* progress)
     : impl_(std::make_unique<Impl>()) {
   static std::once_flag initialised;
   std::call_once(initialised, [] { openvdb::initialize(); });
@@ -264,8 +310,9 @@ DistanceField::DistanceField(const mesh::TriangleMesh& mesh, const DistanceField
                       .cross(mesh.vertices[static_cast<std::size_t>(t[2])] - a)
                       .norm();
   }
-  double estimate =
+  const double fineEstimate =
       (area / (impl_->voxel * impl_->voxel) + 1.0) * (2.0 * impl_->band / impl_->voxel + 1.0);
+  double estimate = fineEstimate;
   if (impl_->farBand > impl_->band) {
     // The coarse level fills at most the box grown by its band.
     const Vec3 side =
@@ -291,7 +338,9 @@ DistanceField::DistanceField(const mesh::TriangleMesh& mesh, const DistanceField
     triangles.emplace_back(static_cast<openvdb::Index32>(t[0]), static_cast<openvdb::Index32>(t[1]),
                            static_cast<openvdb::Index32>(t[2]));
   }
-  impl_->grid = buildGrid(points, triangles, impl_->voxel, impl_->band);
+  // The fine level's share of the work, by its share of the voxels.
+  const double fineShare = fineEstimate / estimate;
+  impl_->grid = buildGrid(points, triangles, impl_->voxel, impl_->band, progress, 0.0, fineShare);
   if (impl_->farBand > impl_->band) {
     // Two voxels beyond the reported band, so that every trilinear lookup closer than farBand
     // reads active voxels only (none of the background, which would pull the value down).
@@ -301,7 +350,7 @@ DistanceField::DistanceField(const mesh::TriangleMesh& mesh, const DistanceField
     impl_->farCell = std::min(impl_->voxel, 0.25 * impl_->farVoxel);
     clusteredMesh(mesh, box.min, impl_->farCell, proxyPoints, proxyTriangles);
     impl_->far = buildGrid(proxyPoints, proxyTriangles, impl_->farVoxel,
-                           impl_->farBand + 2.0 * impl_->farVoxel);
+                           impl_->farBand + 2.0 * impl_->farVoxel, progress, fineShare, 1.0);
   } else {
     impl_->farVoxel = impl_->voxel;
     impl_->farBand = impl_->band;

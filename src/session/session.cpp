@@ -76,13 +76,23 @@ LiveStroke::~LiveStroke() = default;
 
 void LiveStroke::extend(std::span<const document::StrokePoint> samples) {
   event_.stroke.points.insert(event_.stroke.points.end(), samples.begin(), samples.end());
-  operation_->extend(samples);
+  const cache::DerivedCache::NoWaiting noWaiting(*cache_);
+  try {
+    operation_->extend(samples);
+  } catch (const cache::NotReady&) {
+    incomplete_ = true;  // a field still building: no reading now, and the edit made afresh
+  }
 }
 
 bool LiveStroke::setOptions(const nlohmann::json& options) {
   const tools::OptionsPtr parsed = tools::parseToolOptions(*tool_, options);
-  if (!operation_->setOptions(parsed)) {
-    return false;
+  const cache::DerivedCache::NoWaiting noWaiting(*cache_);
+  try {
+    if (!operation_->setOptions(parsed)) {
+      return false;
+    }
+  } catch (const cache::NotReady&) {
+    incomplete_ = true;  // as in extend(): the event takes the options, the edit is made afresh
   }
   event_.options = options;
   event_.parsed = parsed;
@@ -185,9 +195,17 @@ std::unique_ptr<LiveStroke> Session::beginStroke(const StrokeEvent& header,
   if (const std::optional<std::string> why = tool->poll(context)) {
     throw InputError("tool '" + header.tool + "' cannot be used now: " + *why);
   }
-  live->operation_ = tool->begin(
-      context,
-      tools::StrokeStart{live->event_.parsed, live->event_.layer, header.stroke.modifiers});
+  live->cache_ = &cache_;
+  const tools::StrokeStart start{live->event_.parsed, live->event_.layer, header.stroke.modifiers};
+  try {
+    const cache::DerivedCache::NoWaiting noWaiting(cache_);
+    live->operation_ = tool->begin(context, start);
+  } catch (const cache::NotReady&) {
+    // A tool that reads a field still being built to begin at all waits for it here; its work
+    // is not reused.
+    live->incomplete_ = true;
+    live->operation_ = tool->begin(context, start);
+  }
   live->tool_ = tool;
   live->revision_ = revision_;
   return live;
@@ -225,10 +243,10 @@ void Session::applyStroke(const StrokeEvent& e, EventTiming& timing, LiveStroke*
     throw InputError("tool '" + e.tool + "' cannot be used now: " + *why);
   }
   document::Edit edit;
-  const bool reuse = live != nullptr && live->revision_ == revision_ && *live->camera_ == camera_ &&
-                     live->event_.tool == e.tool && live->event_.options == e.options &&
-                     live->event_.layer == layer && live->event_.stroke == e.stroke &&
-                     live->event_.atMs == e.atMs;
+  const bool reuse = live != nullptr && !live->incomplete_ && live->revision_ == revision_ &&
+                     *live->camera_ == camera_ && live->event_.tool == e.tool &&
+                     live->event_.options == e.options && live->event_.layer == layer &&
+                     live->event_.stroke == e.stroke && live->event_.atMs == e.atMs;
   if (reuse) {
     edit = live->operation_->finish(timing.stages);
     timing.outcome = live->operation_->outcome();

@@ -17,11 +17,13 @@
 #include <sys/wait.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <numbers>
+#include <thread>
 
 namespace skein::app {
 namespace {
@@ -58,6 +60,11 @@ class SkipAppLogic : public ::testing::Test {
     std::ofstream(dir_ / "sphere.json") << session.dump(1);
     doc_ = std::make_unique<DocumentController>(dir_ / "sphere.json", findDefaultScene(),
                                                 dir_ / "sphere.journal.jsonl");
+    // The sphere's distance field, built in the background from the opening, is ready before the
+    // first stroke (as when a user starts drawing a moment later): its live work is reused.
+    for (int i = 0; i < 6000 && !doc_->fieldsInProgress().empty(); ++i) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
     input_ = std::make_unique<InputController>(*doc_);
     input_->setViewport(1600, 1000);
     const std::vector<ToolChoice> choices = input_->toolChoices();
@@ -169,7 +176,7 @@ TEST_F(SkipAppLogic, TheSpaceBarHeldWhileDrawingMakesTheStrokeIgnoreTheGeometry)
   Modifiers space;
   space.space = true;
   draw(space);
-  ASSERT_EQ(session().document().curveCount(), 1U);
+  ASSERT_EQ(session().document().curveCount(), 1U) << doc_->status();
   const auto& ignoring = std::get<session::StrokeEvent>(session().events().back());
   EXPECT_EQ(ignoring.stroke.modifiers, (std::vector<std::string>{"no_intersect"}));
   const auto* record =

@@ -127,21 +127,22 @@ TEST_F(AppLogic, AFramesEventsTogetherGiveTheSameStrokeAsOneAtATime) {
   EXPECT_TRUE(std::holds_alternative<session::CameraEvent>(together.back()));
 }
 
-// Picking a tool that reads the scene's distance fields starts building them in the background;
-// its first stroke takes them from there. Other tools start nothing.
-TEST_F(AppLogic, PickingTheShellToolBuildsTheDistanceFieldsBeforeItsFirstStroke) {
+// Opening a document starts building its scene meshes' distance fields in the background (the
+// shell and skip tools read them); the first shell stroke takes them from there.
+TEST_F(AppLogic, OpeningADocumentBuildsTheDistanceFieldsBeforeTheFirstShellStroke) {
   const std::vector<ToolChoice> choices = input_->toolChoices();
   const auto shell = std::find_if(choices.begin(), choices.end(),
                                   [](const ToolChoice& c) { return c.tool == "shell"; });
-  const auto plane = std::find_if(choices.begin(), choices.end(),
-                                  [](const ToolChoice& c) { return c.tool == "view_plane"; });
   ASSERT_NE(shell, choices.end());
-  ASSERT_NE(plane, choices.end());
-  input_->setChoice(static_cast<std::size_t>(plane - choices.begin()), false);
-  EXPECT_TRUE(doc_->fieldsInProgress().empty());
-  input_->setChoice(static_cast<std::size_t>(shell - choices.begin()), false);
   const cache::DerivedCache& cache = doc_->session().cache();
+  std::size_t meshes = 0;
+  for (const document::Layer& l : doc_->session().document().layers) {
+    meshes += l.meshes.size();
+  }
+  ASSERT_GT(meshes, 0U);
+  EXPECT_EQ(cache.fieldBuilds().size(), meshes);  // under way or done, none taken yet
   EXPECT_EQ(cache.stats().prefetched, 0U);
+  input_->setChoice(static_cast<std::size_t>(shell - choices.begin()), false);
   // A shell stroke over the capsule of the default scene.
   input_->handle(mouse(InputEvent::Kind::MouseDown, {760, 330}, 1000));
   for (int i = 1; i <= 12; ++i) {

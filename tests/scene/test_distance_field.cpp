@@ -1,11 +1,17 @@
 #include "skein/error.h"
 #include "skein/mesh/primitives.h"
+#include "skein/progress.h"
 #include "skein/scene/distance_field.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <atomic>
+#include <chrono>
 #include <cmath>
 #include <random>
+#include <thread>
+#include <vector>
 
 namespace skein::scene {
 namespace {
@@ -87,6 +93,59 @@ TEST(DistanceField, AbsurdResolutionsAreRefusedBeforeAllocating) {
   EXPECT_THROW(DistanceField(sphere, {1e-5, 0.5}), InputError);
   EXPECT_THROW(DistanceField(sphere, {std::nan(""), 0.0}), InputError);
   EXPECT_THROW(DistanceField(sphere, {-1.0, 0.0}), InputError);
+}
+
+}  // namespace
+}  // namespace skein::scene
+
+namespace skein::scene {
+namespace {
+
+// A build reports how far it has got, from 0 to 1 and never back, while it runs (watched from
+// another thread), and the field it builds is the one built without a progress.
+TEST(DistanceFieldProgress, RisesToOneWhileTheBuildRunsAndChangesNothingInTheField) {
+  const mesh::TriangleMesh sphere = mesh::sphere({1.0, Vec3::Zero(), 256});
+  Progress progress;
+  std::vector<double> seen;
+  std::atomic<bool> done{false};
+  std::thread watcher([&] {
+    while (!done.load()) {
+      seen.push_back(progress.fraction());
+      std::this_thread::sleep_for(std::chrono::microseconds(200));
+    }
+  });
+  const DistanceField field(sphere, {}, &progress);
+  done = true;
+  watcher.join();
+  EXPECT_EQ(progress.fraction(), 1.0);
+  ASSERT_GE(seen.size(), 2U);
+  EXPECT_TRUE(std::is_sorted(seen.begin(), seen.end()));
+  // Some report strictly between the start and the end: the build was seen part-way.
+  EXPECT_TRUE(std::any_of(seen.begin(), seen.end(), [](double f) { return f > 0.0 && f < 1.0; }));
+  const DistanceField plain(sphere);
+  for (const Vec3& p : {Vec3(0.9, 0.1, 0.0), Vec3(0.0, 1.2, 0.3), Vec3(2.0, 2.0, 2.0)}) {
+    EXPECT_EQ(field.distance(p), plain.distance(p)) << p.transpose();
+    EXPECT_EQ(field.farDistance(p), plain.farDistance(p)) << p.transpose();
+  }
+}
+
+// A cancelled build stops with Cancelled: at once when cancelled before it starts, and soon when
+// cancelled while it runs.
+TEST(DistanceFieldProgress, ACancelledBuildThrowsCancelled) {
+  const mesh::TriangleMesh sphere = mesh::sphere({1.0, Vec3::Zero(), 512});
+  Progress before;
+  before.cancel();
+  EXPECT_THROW(DistanceField(sphere, {}, &before), Cancelled);
+  Progress during;
+  std::thread canceller([&] {
+    while (during.fraction() == 0.0) {
+      std::this_thread::yield();
+    }
+    during.cancel();
+  });
+  EXPECT_THROW(DistanceField(sphere, {}, &during), Cancelled);
+  canceller.join();
+  EXPECT_LT(during.fraction(), 1.0);
 }
 
 }  // namespace

@@ -11,6 +11,7 @@
 // naming what the value depends on.
 
 #include "skein/document/document.h"
+#include "skein/progress.h"
 #include "skein/scene/distance_field.h"
 #include "skein/scene/ray_scene.h"
 #include "skein/view/camera.h"
@@ -60,8 +61,24 @@ struct CacheStats {
   std::size_t prefetched = 0;   // of the computed, those taken from a background build
 };
 
+// Thrown by DerivedCache::distanceField() while waiting is off (NoWaiting) and the field is not
+// built yet: a stroke's live preview skips the reading until it is.
+class NotReady : public InputError {
+ public:
+  using InputError::InputError;
+};
+
 class DerivedCache {
  public:
+  DerivedCache() = default;
+  // Cancels the background builds still running and waits for them to stop.
+  ~DerivedCache();
+  DerivedCache(const DerivedCache&) = delete;
+  DerivedCache& operator=(const DerivedCache&) = delete;
+  // The builds move with the cache (a session returned by value); the moved-from cache is empty.
+  DerivedCache(DerivedCache&& other) noexcept = default;
+  DerivedCache& operator=(DerivedCache&&) = delete;
+
   // The value under `key`, computing it with `compute()` when absent. The key must always name
   // the same type T (std::logic_error otherwise). The reference stays valid until the value is
   // invalidated (the next edit or camera event that affects it), so do not keep it across events.
@@ -94,7 +111,9 @@ class DerivedCache {
 
   // The distance field of one scene mesh (by its id), built once; see scene::DistanceField.
   // A build started by prefetchDistanceFields() is waited for, not started again. Throws
-  // InputError when there is no such mesh.
+  // InputError when there is no such mesh. While a NoWaiting is alive, a field whose background
+  // build is under way is not waited for: NotReady is thrown (one with no build under way is
+  // built here, as without it).
   const scene::DistanceField& distanceField(const document::Document& doc,
                                             const document::Id& meshId);
   // Starts building the distance field of every scene mesh of `doc` that has none and none under
@@ -102,8 +121,32 @@ class DerivedCache {
   // waits for the build under way). The fields are those distanceField() would build; only the
   // threads touch them until distanceField() takes them. Returns how many builds it started.
   std::size_t prefetchDistanceFields(const document::Document& doc);
+  // While one is alive, distanceField() does not wait (a live preview on the drawing thread).
+  class NoWaiting {
+   public:
+    explicit NoWaiting(DerivedCache& cache) : cache_(cache), before_(cache.wait_) {
+      cache.wait_ = false;
+    }
+    ~NoWaiting() { cache_.wait_ = before_; }
+    NoWaiting(const NoWaiting&) = delete;
+    NoWaiting& operator=(const NoWaiting&) = delete;
+
+   private:
+    DerivedCache& cache_;
+    bool before_;
+  };
+
   // The scene meshes whose distance field is being built in the background and is not ready.
   std::vector<document::Id> fieldsInProgress() const;
+  // A background build of a distance field: its mesh (id and source, as in the document) and its
+  // progress, which other threads may read while the build runs (and after this cache changes).
+  struct FieldBuild {
+    document::Id meshId;
+    std::string source;
+    std::shared_ptr<const Progress> progress;
+  };
+  // The background builds not yet taken by distanceField(), ready or not, in key order.
+  std::vector<FieldBuild> fieldBuilds() const;
 
   // Drops the values that depend on what the change touched.
   void invalidate(const DocumentChange& change);
@@ -128,14 +171,17 @@ class DerivedCache {
   struct Pending {
     PendingField field;
     document::Id meshId;
+    std::string source;
+    std::shared_ptr<Progress> progress;
   };
-  // Drops a pending build (an edit removed its mesh): kept in retired_ until it ends (a future of
-  // std::async waits for its thread when destroyed), then forgotten.
-  void retire(PendingField field);
+  // Drops a pending build (an edit removed its mesh): cancelled, and kept in retired_ until it
+  // ends (a future of std::async waits for its thread when destroyed), then forgotten.
+  void retire(Pending pending);
 
   std::map<std::string, Entry> entries_;
   std::map<std::string, Pending> pending_;  // background builds, by the key of their entry
   std::vector<PendingField> retired_;
+  bool wait_ = true;  // distanceField() waits for (or builds) a field not built yet
   std::map<std::string, view::Camera> contourCamera_;  // the camera of each contour entry
   CacheStats stats_;
 };

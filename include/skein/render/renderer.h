@@ -63,6 +63,15 @@ class Renderer {
   void draw(const document::Document& doc, const view::Camera& camera, const RenderStyle& style,
             const Overlay& overlay = {});
 
+  // Keeps a copy of the colour of the bound draw framebuffer's (0, 0)-(width, height), just
+  // drawn: what drawKept() shows while the document cannot be read (it is being changed on
+  // another thread).
+  void keepFrame(int width, int height);
+  // Draws the kept frame over the viewport of its size, and `strokes` (viewport pixels, y down)
+  // over it in the stroke colour: the strokes drawn meanwhile. False, drawing nothing, when no
+  // frame was kept.
+  bool drawKept(const std::vector<std::vector<Vec2>>& strokes, const RenderStyle& style);
+
   // Number of scene meshes that currently have GPU buffers.
   std::size_t cachedMeshCount() const;
 

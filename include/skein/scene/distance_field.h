@@ -6,6 +6,7 @@
 
 #include "skein/geometry/bounding_box.h"
 #include "skein/mesh/triangle_mesh.h"
+#include "skein/progress.h"
 #include "skein/types.h"
 
 #include <cstddef>
@@ -28,8 +29,10 @@ class DistanceField {
  public:
   // Builds the field of a validated world-space mesh. Throws InputError when the options are not
   // finite and positive (0 picks the default), or when the estimated voxel count exceeds
-  // maxVoxels (naming both numbers).
-  explicit DistanceField(const mesh::TriangleMesh& mesh, const DistanceFieldOptions& options = {});
+  // maxVoxels (naming both numbers). With `progress`, reports how far the build has got (by
+  // voxels: the fine level, then the coarse one) and stops with Cancelled when it is cancelled.
+  explicit DistanceField(const mesh::TriangleMesh& mesh, const DistanceFieldOptions& options = {},
+                         Progress* progress = nullptr);
   ~DistanceField();
   DistanceField(DistanceField&& other) noexcept;
   DistanceField& operator=(DistanceField&& other) noexcept;

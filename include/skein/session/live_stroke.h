@@ -10,6 +10,10 @@
 #include <memory>
 #include <span>
 
+namespace skein::cache {
+class DerivedCache;
+}  // namespace skein::cache
+
 namespace skein::session {
 
 class Session;
@@ -20,8 +24,12 @@ class LiveStroke {
   LiveStroke& operator=(const LiveStroke&) = delete;
   ~LiveStroke();
 
-  // Appends samples (see tools::StrokeOperation::extend); never throws for bad samples.
+  // Appends samples (see tools::StrokeOperation::extend); never throws for bad samples. It never
+  // waits for a distance field still being built (cache::DerivedCache::NoWaiting): the preview
+  // then goes without that reading, and the stroke is applied afresh (incomplete()).
   void extend(std::span<const document::StrokePoint> samples);
+  // True when the operation missed data not yet built while drawing: its work is not reused.
+  bool incomplete() const { return incomplete_; }
   // The tool's current preview.
   const tools::Preview& preview() const;
   // The stroke event so far (its points are the samples fed in).
@@ -40,8 +48,10 @@ class LiveStroke {
   StrokeEvent event_;
   std::unique_ptr<view::Camera> camera_;  // stable address: the operation's context refers to it
   std::unique_ptr<tools::StrokeOperation> operation_;
-  const tools::Tool* tool_ = nullptr;  // the session's tool (lives as long as the session)
-  std::uint64_t revision_ = 0;         // the session's revision when the stroke began
+  const tools::Tool* tool_ = nullptr;     // the session's tool (lives as long as the session)
+  std::uint64_t revision_ = 0;            // the session's revision when the stroke began
+  cache::DerivedCache* cache_ = nullptr;  // the session's
+  bool incomplete_ = false;
 };
 
 }  // namespace skein::session
