@@ -26,11 +26,14 @@
 #include <algorithm>
 #include <array>
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <deque>
+#include <exception>
 #include <filesystem>
+#include <future>
 #include <iostream>
 #include <limits>
 #include <memory>
@@ -242,7 +245,7 @@ void requestClose(GLFWwindow* w) {
 
 void onClose(GLFWwindow* w) {
   WindowState& s = stateOf(w);
-  if (s.document->busy()) {  // asked again once the work is done (the document cannot be read)
+  if (s.document == nullptr || s.document->busy()) {  // asked again once the work is done
     glfwSetWindowShouldClose(w, GLFW_FALSE);
     s.closeWhenIdle = true;
     return;
@@ -888,6 +891,13 @@ class BusyFrames {
   BusyFrames& operator=(const BusyFrames&) = delete;
 
   void draw(const DocumentController::WorkProgress& progress) {
+    // How long the window went without a frame: since the last busy frame, or for the first
+    // of a wait, since the work began.
+    const double begun = nowMs();
+    const bool newWait = frames_ == 0 || progress.elapsedMs < lastElapsedMs_;
+    longestGapMs_ = std::max(longestGapMs_, newWait ? progress.elapsedMs : begun - lastFrameMs_);
+    waits_ += newWait ? 1 : 0;
+    lastElapsedMs_ = progress.elapsedMs;
     if (eventTimes_ != nullptr) {
       eventTimes_->scan();
     }
@@ -903,11 +913,7 @@ class BusyFrames {
     }
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     const std::vector<std::vector<Vec2>> strokes = queuedStrokes(state_.queue);
-    if (!renderer_.drawKept(strokes, style_)) {
-      glViewport(0, 0, fw, fh);
-      glClearColor(style_.background[0], style_.background[1], style_.background[2], 1.0f);
-      glClear(GL_COLOR_BUFFER_BIT);
-    }
+    renderer_.drawKept(strokes, style_, fw, fh);
     ImGui::SetCurrentContext(own_);
     ImGuiIO& io = ImGui::GetIO();
     io.DisplaySize = ImVec2(static_cast<float>(fw), static_cast<float>(fh));
@@ -940,12 +946,21 @@ class BusyFrames {
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
     ImGui::SetCurrentContext(app_);
     glfwSwapBuffers(window_);
+    lastFrameMs_ = nowMs();
     ++frames_;
     if (frameDelayMs_ > 0) {  // as the app's frames (--frame-delay-ms)
       std::this_thread::sleep_for(std::chrono::milliseconds(frameDelayMs_));
     }
   }
   std::size_t frames() const { return frames_; }
+  // One log line: the busy frames, the waits they filled and the longest time without a frame.
+  void report(std::ostream& out) const {
+    out << "busy frames: " << frames_ << " in " << waits_ << " waits";
+    if (frames_ > 0) {
+      out << ", longest without a frame " << static_cast<int>(std::lround(longestGapMs_)) << " ms";
+    }
+    out << '\n';
+  }
 
  private:
   GLFWwindow* window_;
@@ -957,8 +972,30 @@ class BusyFrames {
   ImGuiContext* app_;
   ImGuiContext* own_;
   double lastMs_ = nowMs();
+  double lastFrameMs_ = 0.0;
+  double lastElapsedMs_ = 0.0;
+  double longestGapMs_ = 0.0;
+  std::size_t waits_ = 0;
   std::size_t frames_ = 0;
 };
+
+// Opens the document of `options` on a thread of its own (loading its meshes and building their
+// ray scene can take seconds), drawing busy frames meanwhile; rethrows what opening threw.
+std::unique_ptr<DocumentController> openWhileDrawing(const AppOptions& options,
+                                                     BusyFrames& frames) {
+  const std::string name =
+      options.file ? options.file->filename().string() : std::string("the default scene");
+  std::future<std::unique_ptr<DocumentController>> opening =
+      std::async(std::launch::async, [&options] {
+        return std::make_unique<DocumentController>(
+            options.file, findDefaultScene("/proc/self/exe"), options.journal);
+      });
+  const double start = nowMs();
+  while (opening.wait_for(std::chrono::milliseconds(16)) != std::future_status::ready) {
+    frames.draw({"Opening " + name, std::nullopt, nowMs() - start});
+  }
+  return opening.get();
+}
 
 }  // namespace
 
@@ -977,22 +1014,13 @@ int runApp(const AppOptions& options) {
         ". Run it under a display (e.g. xvfb-run -s '-screen 0 1600x1000x24' skein), or use "
         "the headless verbs: skein render SESSION --out FILE.png");
   }
-  std::unique_ptr<DocumentController> document;
-  try {
-    document = std::make_unique<DocumentController>(
-        options.file, findDefaultScene("/proc/self/exe"), options.journal);
-  } catch (...) {
-    glfwTerminate();
-    throw;
-  }
-  DocumentController& doc = *document;
   glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
   glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
   glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
   glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
   glfwWindowHint(GLFW_SAMPLES, samples);
-  const std::string title = "Skein - " + doc.documentPath().filename().string();
-  GLFWwindow* window = glfwCreateWindow(1600, 1000, title.c_str(), nullptr, nullptr);
+  // The window first, the document opened while it draws (a big mesh takes seconds to load).
+  GLFWwindow* window = glfwCreateWindow(1600, 1000, "Skein", nullptr, nullptr);
   if (window == nullptr) {
     glfwTerminate();
     throw Error("cannot create an OpenGL 3.3 core window (is Mesa's libgl1-mesa-dri installed?)");
@@ -1000,12 +1028,9 @@ int runApp(const AppOptions& options) {
   glfwMakeContextCurrent(window);
   glfwSwapInterval(1);
 
+  std::exception_ptr failure;  // opening the document failed: rethrown once the window is gone
   {
-    if (options.recovery && doc.pendingRecovery()) {  // answered in advance: no prompt
-      doc.resolveRecovery(*options.recovery);
-    }
-    auto input = std::make_unique<InputController>(doc);
-    WindowState state{input.get(), window, &doc,
+    WindowState state{nullptr, window, nullptr,
                       options.unsavedOnQuit.value_or(options.inputScript ? UnsavedOnQuit::Keep
                                                                          : UnsavedOnQuit::Ask)};
     glfwSetWindowUserPointer(window, &state);
@@ -1035,6 +1060,7 @@ int runApp(const AppOptions& options) {
     ImGui_ImplOpenGL3_Init("#version 330");
     {
       render::Renderer renderer;
+      renderer.setOcclusionInBackground(true);  // a big scene's takes seconds: drawn open till then
       const render::RenderStyle style;
       render::RenderStyle paperStyle;  // paper mode: a whiter sheet
       paperStyle.background = {0.985f, 0.978f, 0.955f, 1.0f};
@@ -1046,161 +1072,196 @@ int runApp(const AppOptions& options) {
       FrameTimes frameTimes;
       frameTimes.scripted = options.inputScript.has_value();
       Prompts prompts;
-      std::filesystem::path titled = doc.documentPath();
       std::deque<ScriptFrame> pending(script.begin(), script.end());
+      // Stand-ins while navigating: when a frame that drew the full scene took longer than this
+      // (ms), big meshes are drawn by stand-ins of this many triangles while the view moves.
+      constexpr double kSlowSceneMs = 50.0;
+      constexpr std::size_t kStandInTriangles = 100'000;
+      double fullSceneMs = 0.0;
       // The frames while work on the document outlasts a frame (DocumentController::submit):
       // the window keeps drawing (the last frame, the strokes drawn meanwhile, a progress bar)
       // and its input is queued, in order, for afterwards.
       BusyFrames busyFrames(window, state, renderer, style, eventTimes.get(), options.frameDelayMs);
-      doc.setWhileBusy(
-          [&busyFrames](const DocumentController::WorkProgress& p) { busyFrames.draw(p); });
-      int framesAfterScript = 0;
-      for (int frame = 1; glfwWindowShouldClose(window) == GLFW_FALSE; ++frame) {
-        if (gQuitSignal != 0) {  // killed politely: close, the journal keeps unsaved work
-          state.unsavedOnQuit = options.unsavedOnQuit.value_or(UnsavedOnQuit::Keep);
-          glfwSetWindowShouldClose(window, GLFW_TRUE);
-          break;
+      std::unique_ptr<DocumentController> document;
+      try {
+        document = openWhileDrawing(options, busyFrames);
+      } catch (...) {
+        failure = std::current_exception();
+      }
+      if (document) {
+        DocumentController& doc = *document;
+        doc.setWhileBusy(
+            [&busyFrames](const DocumentController::WorkProgress& p) { busyFrames.draw(p); });
+        state.document = &doc;
+        std::filesystem::path titled = doc.documentPath();
+        glfwSetWindowTitle(window, ("Skein - " + titled.filename().string()).c_str());
+        if (options.recovery && doc.pendingRecovery()) {  // answered in advance: no prompt
+          doc.resolveRecovery(*options.recovery);
         }
-        if (eventTimes) {
-          eventTimes->scan();  // the pointer events GLFW is about to report, with their times
-        }
-        if (options.inputScript) {
-          glfwPollEvents();
-          if (!pending.empty()) {
-            for (const InputEvent& e : pending.front()) {
-              input->handle(e);
+        auto input = std::make_unique<InputController>(doc);
+        state.input = input.get();
+        int framesAfterScript = 0;
+        for (int frame = 1; glfwWindowShouldClose(window) == GLFW_FALSE; ++frame) {
+          if (gQuitSignal != 0) {  // killed politely: close, the journal keeps unsaved work
+            state.unsavedOnQuit = options.unsavedOnQuit.value_or(UnsavedOnQuit::Keep);
+            glfwSetWindowShouldClose(window, GLFW_TRUE);
+            break;
+          }
+          if (eventTimes) {
+            eventTimes->scan();  // the pointer events GLFW is about to report, with their times
+          }
+          if (options.inputScript) {
+            glfwPollEvents();
+            if (!pending.empty()) {
+              for (const InputEvent& e : pending.front()) {
+                input->handle(e);
+              }
+              pending.pop_front();
+            } else if (++framesAfterScript > 2 && !state.askingToQuit) {
+              requestClose(window);  // as the close button would; --frames N may end it first
             }
-            pending.pop_front();
-          } else if (++framesAfterScript > 2 && !state.askingToQuit) {
-            requestClose(window);  // as the close button would; --frames N may end it first
+          } else {
+            glfwWaitEventsTimeout(1.0 / 60.0);
           }
-        } else {
-          glfwWaitEventsTimeout(1.0 / 60.0);
-        }
-        // The input the callbacks queued, in order (events that arrive while this batch's work
-        // keeps the document busy are queued for the next frame).
-        if (!state.queue.empty()) {
-          const std::vector<InputEvent> batch = std::exchange(state.queue, {});
-          input->handle(batch);
-        }
-        if (std::exchange(state.closeWhenIdle, false)) {
-          requestClose(window);
-        }
-        int fw = 0;
-        int fh = 0;
-        glfwGetFramebufferSize(window, &fw, &fh);
-        if (fw <= 0 || fh <= 0) {
-          continue;  // minimised
-        }
-        input->setViewport(fw, fh);
-        // The input clock; under a script, frames advance it as its events do (16 ms a frame).
-        const double clock =
-            options.inputScript ? std::max(input->latestInputMs(), 16.0 * frame) : nowMs();
-        input->tick(clock);
-
-        ImGui_ImplOpenGL3_NewFrame();
-        ImGui_ImplGlfw_NewFrame();
-        ImGui::NewFrame();
-        drawPaperOverlay(input->paperOverlay(), fw);
-        const bool autoTool = !input->paperMode() && input->choice().tool == "auto";
-        if (autoTool) {  // the axis widget and the global axes
-          drawPaperOverlay(axisWidgetOverlay(doc.session().document(), input->viewCamera()), fw);
-        }
-        drawPanel(doc, *input, saveAs, exportAs, clock, panelPlacedFor, frameTimes);
-        drawFrameTimes(frameTimes);
-        if (drawPrompts(doc, state, prompts)) {
-          // A recovered document: look at it through its own camera, with the same tool.
-          const std::size_t choice = input->choiceIndex();
-          input = std::make_unique<InputController>(doc);
-          input->setChoice(choice, false);
+          // The input the callbacks queued, in order (events that arrive while this batch's work
+          // keeps the document busy are queued for the next frame).
+          if (!state.queue.empty()) {
+            const std::vector<InputEvent> batch = std::exchange(state.queue, {});
+            input->handle(batch);
+          }
+          if (std::exchange(state.closeWhenIdle, false)) {
+            requestClose(window);
+          }
+          int fw = 0;
+          int fh = 0;
+          glfwGetFramebufferSize(window, &fw, &fh);
+          if (fw <= 0 || fh <= 0) {
+            continue;  // minimised
+          }
           input->setViewport(fw, fh);
-          state.input = input.get();
-        }
-        if (doc.documentPath() != titled) {  // saved under a new name
-          titled = doc.documentPath();
-          glfwSetWindowTitle(window, ("Skein - " + titled.filename().string()).c_str());
-        }
-        ImGui::Render();
+          // The input clock; under a script, frames advance it as its events do (16 ms a frame).
+          const double clock =
+              options.inputScript ? std::max(input->latestInputMs(), 16.0 * frame) : nowMs();
+          input->tick(clock);
 
-        render::Overlay overlay;
-        SketchSurfaceView surface = input->sketchSurface();
-        overlay.guides = std::move(surface.guides);
-        overlay.guideOpacity = surface.opacity;
-        if (!surface.fill.vertices.empty()) {
-          overlay.fills.push_back({std::move(surface.fill), surface.fillColor});
-        }
-        overlay.hiddenItems = tools::sketchbook::hiddenItems(doc.session().document());
-        // The wet curve dries from pale violet-red to the ink colour; its strokes show faintly.
-        if (const auto wet =
-                tools::ink::wetCurveDisplay(doc.session().document(), doc.sessionTime(clock))) {
-          const auto w = static_cast<float>(wet->wetness);
-          constexpr render::Color kWetInk{0.86f, 0.44f, 0.58f, 1.0f};  // pale violet-red
-          render::Color ink = style.curveColor;
-          for (int k = 0; k < 3; ++k) {
-            ink[k] = (1.0f - w) * ink[k] + w * kWetInk[k];
+          ImGui_ImplOpenGL3_NewFrame();
+          ImGui_ImplGlfw_NewFrame();
+          ImGui::NewFrame();
+          drawPaperOverlay(input->paperOverlay(), fw);
+          const bool autoTool = !input->paperMode() && input->choice().tool == "auto";
+          if (autoTool) {  // the axis widget and the global axes
+            drawPaperOverlay(axisWidgetOverlay(doc.session().document(), input->viewCamera()), fw);
           }
-          overlay.tinted.push_back(
-              {wet->strokeCurves, {kWetInk[0], kWetInk[1], kWetInk[2], 0.3f * w}});
-          overlay.tinted.push_back({{wet->curve}, ink});
-        }
-        // Where the curves cross the sketch surface (strokes ending there snap to them).
-        constexpr render::Color kMarker{0.95f, 0.45f, 0.05f, 1.0f};  // orange
-        std::vector<Vec3> markers = input->sketchMarkers();
-        if (std::vector<Vec2> pixels = input->strokePixels(); !pixels.empty()) {
-          overlay.strokes2d.push_back(std::move(pixels));
-          const tools::Preview preview = input->strokePreview();
-          if (!preview.markers.empty()) {
-            markers = preview.markers;  // the same crossings, as the stroke's tool sees them
+          drawPanel(doc, *input, saveAs, exportAs, clock, panelPlacedFor, frameTimes);
+          drawFrameTimes(frameTimes);
+          if (drawPrompts(doc, state, prompts)) {
+            // A recovered document: look at it through its own camera, with the same tool.
+            const std::size_t choice = input->choiceIndex();
+            input = std::make_unique<InputController>(doc);
+            input->setChoice(choice, false);
+            input->setViewport(fw, fh);
+            state.input = input.get();
           }
-          overlay.previewCurves = preview.curvesOf(tools::PreviewRole::Result);
-          for (Polyline3& c : preview.curvesOf(tools::PreviewRole::Construction)) {
-            overlay.previewCurves.push_back(std::move(c));
+          if (doc.documentPath() != titled) {  // saved under a new name
+            titled = doc.documentPath();
+            glfwSetWindowTitle(window, ("Skein - " + titled.filename().string()).c_str());
           }
-          for (Polyline3& c : preview.curvesOf(tools::PreviewRole::Guide)) {
-            overlay.guides.push_back(std::move(c));
-          }
-          // The loop the stroke would close (the shell tool), over the view in the loop colour,
-          // and the patch it would make, translucent in the patch preview colour.
-          for (const geometry::Polyline2& loop : preview.loops) {
-            overlay.loops2d.emplace_back(loop.begin(), loop.end());
-          }
-          for (const tools::PreviewPatch& patch : preview.patches) {
-            overlay.fills.push_back(
-                {mesh::TriangleMesh{patch.vertices, patch.triangles}, style.patchPreviewColor});
-          }
-        }
-        if (!markers.empty()) {
-          overlay.tinted.push_back({markerDiamonds(input->viewCamera(), markers), kMarker});
-        }
-        glBindFramebuffer(GL_FRAMEBUFFER, 0);
-        renderer.draw(doc.session().document(), input->viewCamera(),
-                      input->paperMode() ? paperStyle : style, overlay);
-        renderer.keepFrame(fw, fh);  // what the frames show while the document is busy
-        ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+          ImGui::Render();
 
-        const bool last = options.maxFrames > 0 && frame >= options.maxFrames;
-        if (options.screenshot && (last || glfwWindowShouldClose(window) != GLFW_FALSE)) {
-          render::writePng(render::readFramebuffer(fw, fh), *options.screenshot);
+          render::Overlay overlay;
+          SketchSurfaceView surface = input->sketchSurface();
+          overlay.guides = std::move(surface.guides);
+          overlay.guideOpacity = surface.opacity;
+          if (!surface.fill.vertices.empty()) {
+            overlay.fills.push_back({std::move(surface.fill), surface.fillColor});
+          }
+          overlay.hiddenItems = tools::sketchbook::hiddenItems(doc.session().document());
+          // The wet curve dries from pale violet-red to the ink colour; its strokes show faintly.
+          if (const auto wet =
+                  tools::ink::wetCurveDisplay(doc.session().document(), doc.sessionTime(clock))) {
+            const auto w = static_cast<float>(wet->wetness);
+            constexpr render::Color kWetInk{0.86f, 0.44f, 0.58f, 1.0f};  // pale violet-red
+            render::Color ink = style.curveColor;
+            for (int k = 0; k < 3; ++k) {
+              ink[k] = (1.0f - w) * ink[k] + w * kWetInk[k];
+            }
+            overlay.tinted.push_back(
+                {wet->strokeCurves, {kWetInk[0], kWetInk[1], kWetInk[2], 0.3f * w}});
+            overlay.tinted.push_back({{wet->curve}, ink});
+          }
+          // Where the curves cross the sketch surface (strokes ending there snap to them).
+          constexpr render::Color kMarker{0.95f, 0.45f, 0.05f, 1.0f};  // orange
+          std::vector<Vec3> markers = input->sketchMarkers();
+          if (std::vector<Vec2> pixels = input->strokePixels(); !pixels.empty()) {
+            overlay.strokes2d.push_back(std::move(pixels));
+            const tools::Preview preview = input->strokePreview();
+            if (!preview.markers.empty()) {
+              markers = preview.markers;  // the same crossings, as the stroke's tool sees them
+            }
+            overlay.previewCurves = preview.curvesOf(tools::PreviewRole::Result);
+            for (Polyline3& c : preview.curvesOf(tools::PreviewRole::Construction)) {
+              overlay.previewCurves.push_back(std::move(c));
+            }
+            for (Polyline3& c : preview.curvesOf(tools::PreviewRole::Guide)) {
+              overlay.guides.push_back(std::move(c));
+            }
+            // The loop the stroke would close (the shell tool), over the view in the loop colour,
+            // and the patch it would make, translucent in the patch preview colour.
+            for (const geometry::Polyline2& loop : preview.loops) {
+              overlay.loops2d.emplace_back(loop.begin(), loop.end());
+            }
+            for (const tools::PreviewPatch& patch : preview.patches) {
+              overlay.fills.push_back(
+                  {mesh::TriangleMesh{patch.vertices, patch.triangles}, style.patchPreviewColor});
+            }
+          }
+          if (!markers.empty()) {
+            overlay.tinted.push_back({markerDiamonds(input->viewCamera(), markers), kMarker});
+          }
+          glBindFramebuffer(GL_FRAMEBUFFER, 0);
+          // While the view moves on a scene whose full frames are slow, big meshes are drawn by
+          // decimated stand-ins (made in the background); the full meshes once the view rests.
+          renderer.setStandIns(input->navigating() && fullSceneMs > kSlowSceneMs ? kStandInTriangles
+                                                                                 : 0);
+          const std::size_t sceneDrawsBefore = renderer.sceneDraws();
+          const bool standIns = renderer.drawsStandIns();
+          const double drawStart = nowMs();
+          // The scene is drawn again only when the document, the camera or the style changed:
+          // while a stroke is drawn over a still view, a frame is the kept scene and the overlay.
+          renderer.drawCached(doc.session().document(), doc.changes(), input->viewCamera(),
+                              input->paperMode() ? paperStyle : style, overlay);
+          renderer.keepFrame(fw, fh);  // what the frames show while the document is busy
+          ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+
+          const bool last = options.maxFrames > 0 && frame >= options.maxFrames;
+          if (options.screenshot && (last || glfwWindowShouldClose(window) != GLFW_FALSE)) {
+            render::writePng(render::readFramebuffer(fw, fh), *options.screenshot);
+          }
+          glfwSwapBuffers(window);
+          if (renderer.sceneDraws() != sceneDrawsBefore && !standIns) {
+            fullSceneMs = nowMs() - drawStart;  // a full scene, drawn and shown
+          }
+          frameTimes.swapped(nowMs(), input->strokePixels().size(), input->latestInputMs(),
+                             input->navigating());
+          if (last) {
+            break;
+          }
+          if (options.frameDelayMs > 0) {  // a slow machine on purpose (--frame-delay-ms)
+            std::this_thread::sleep_for(std::chrono::milliseconds(options.frameDelayMs));
+          }
         }
-        glfwSwapBuffers(window);
-        frameTimes.swapped(nowMs(), input->strokePixels().size(), input->latestInputMs(),
-                           input->navigating());
-        if (last) {
-          break;
+        frameTimes.report(std::cout);
+        busyFrames.report(std::cout);
+        doc.setWhileBusy({});  // the busy frames end with the renderer
+        if (doc.dirty()) {     // closed without a prompt, or at --frames N
+          if (state.unsavedOnQuit == UnsavedOnQuit::Save) {
+            doc.save();
+          } else if (state.unsavedOnQuit == UnsavedOnQuit::Discard) {
+            doc.discardUnsaved();
+          }
         }
-        if (options.frameDelayMs > 0) {  // a slow machine on purpose (--frame-delay-ms)
-          std::this_thread::sleep_for(std::chrono::milliseconds(options.frameDelayMs));
-        }
-      }
-      frameTimes.report(std::cout);
-      doc.setWhileBusy({});  // the busy frames end with the renderer
-    }
-    if (doc.dirty()) {  // closed without a prompt, or at --frames N
-      if (state.unsavedOnQuit == UnsavedOnQuit::Save) {
-        doc.save();
-      } else if (state.unsavedOnQuit == UnsavedOnQuit::Discard) {
-        doc.discardUnsaved();
-      }
+        std::cout << doc.status() << "\njournal: " << doc.journalPath().string() << '\n';
+      }  // the document
     }
     ImGui_ImplOpenGL3_Shutdown();
     ImGui_ImplGlfw_Shutdown();
@@ -1209,7 +1270,9 @@ int runApp(const AppOptions& options) {
   }
   glfwDestroyWindow(window);
   glfwTerminate();
-  std::cout << doc.status() << "\njournal: " << doc.journalPath().string() << '\n';
+  if (failure) {
+    std::rethrow_exception(failure);
+  }
   return 0;
 }
 

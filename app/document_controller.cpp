@@ -324,6 +324,7 @@ void DocumentController::onWorker(const std::function<void()>& work, const std::
 bool DocumentController::submit(const session::Event& event, session::LiveStroke* live) {
   try {
     onWorker([&] { session_->apply(event, live); }, workMessage(event));
+    ++changes_;
   } catch (const InputError& e) {
     status_ = e.what();
     return false;
@@ -480,6 +481,7 @@ bool DocumentController::resolveRecovery(RecoveryChoice choice) {
         recovered->events());
     session_ = std::move(recovered);
     journal_ = std::move(journal);
+    ++changes_;
     session_->cache().prefetchDistanceFields(session_->document());
     status_ = "recovered " + std::to_string(session_->events().size()) + " events from " +
               backup.string() + "; not saved yet";

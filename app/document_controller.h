@@ -15,6 +15,7 @@
 #include "skein/io/model_export.h"
 #include "skein/session/session.h"
 
+#include <cstdint>
 #include <filesystem>
 #include <functional>
 #include <memory>
@@ -67,6 +68,9 @@ class DocumentController {
   void setWorkBudgetMs(double ms) { workBudgetMs_ = ms; }
   // True while the worker holds the session, inside the while-busy hook.
   bool busy() const { return busy_; }
+  // Goes up whenever the document may have changed (an applied event, a recovery): a drawing of
+  // it can be kept while this stays the same.
+  std::uint64_t changes() const { return changes_; }
   // The scene meshes whose distance field is still being built.
   std::vector<document::Id> fieldsInProgress() const;
   // Begins a live stroke into `live` (Session::beginStroke); on InputError, status() says why
@@ -134,6 +138,7 @@ class DocumentController {
   std::function<void(const WorkProgress&)> whileBusy_;
   double workBudgetMs_ = 16.0;
   bool busy_ = false;
+  std::uint64_t changes_ = 0;
   std::unique_ptr<io::JournalWriter> journal_;
   std::filesystem::path documentPath_;
   std::vector<std::filesystem::path> owned_;  // the files this document opened or saved

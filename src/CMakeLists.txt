@@ -74,6 +74,7 @@ skein_area(mesh
   PRIVATE_LIBS assimp::assimp meshoptimizer::meshoptimizer)
 skein_area(scene SOURCES scene/ray_scene.cpp scene/silhouette.cpp scene/distance_field.cpp
           scene/level_set_ray.cpp scene/ambient_occlusion.cpp scene/layered_distance.cpp
+          scene/background.cpp
   DEPENDS mesh view
   PRIVATE_LIBS embree TBB::tbb OpenVDB::openvdb)
 skein_area(document SOURCES document/stroke.cpp document/document.cpp document/edit.cpp

@@ -1,6 +1,7 @@
 #include "skein/cache/derived_cache.h"
 
 #include "skein/error.h"
+#include "skein/scene/background.h"
 #include "skein/scene/silhouette.h"
 
 #include <chrono>
@@ -193,8 +194,12 @@ std::size_t DerivedCache::prefetchDistanceFields(const document::Document& doc) 
       auto progress = std::make_shared<Progress>();
       pending_[key] = {std::async(std::launch::async,
                                   [mesh, progress] {
-                                    return std::make_shared<scene::DistanceField>(
-                                        *mesh, scene::DistanceFieldOptions{}, progress.get());
+                                    std::shared_ptr<scene::DistanceField> field;
+                                    scene::runLeavingOneCore([&] {
+                                      field = std::make_shared<scene::DistanceField>(
+                                          *mesh, scene::DistanceFieldOptions{}, progress.get());
+                                    });
+                                    return field;
                                   })
                            .share(),
                        m.id, m.source, progress};

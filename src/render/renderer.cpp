@@ -26,15 +26,19 @@
 
 #include "skein/error.h"
 #include "skein/geometry/bounding_box.h"
+#include "skein/mesh/decimate.h"
 #include "skein/render/headless_context.h"
 #include "skein/scene/ambient_occlusion.h"
+#include "skein/scene/background.h"
 
 #include <epoxy/gl.h>
 
 #include <Eigen/Core>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <future>
 #include <optional>
 #include <string>
 #include <unordered_map>
@@ -496,6 +500,59 @@ struct Renderer::Impl {
   GeometryBuffer frameLines;
   std::unordered_map<const mesh::TriangleMesh*, CachedMesh> meshCache;
 
+  // Decimated stand-ins of big scene meshes (setStandIns), made in the background on first use.
+  struct StandIn {
+    std::weak_ptr<const mesh::TriangleMesh> of;
+    std::shared_future<std::shared_ptr<const mesh::TriangleMesh>> mesh;
+  };
+  std::unordered_map<const mesh::TriangleMesh*, StandIn> standIns;
+  std::size_t standInTriangles = 0;  // 0: full meshes
+
+  // How many stand-ins are ready (when stand-ins are wanted), so a kept scene drawn before one
+  // was ready is drawn again with it.
+  std::size_t readyStandIns() const {
+    if (standInTriangles == 0) {
+      return 0;
+    }
+    std::size_t n = 0;
+    for (const auto& [mesh, entry] : standIns) {
+      n += entry.mesh.valid() &&
+                   entry.mesh.wait_for(std::chrono::seconds(0)) == std::future_status::ready
+               ? 1
+               : 0;
+    }
+    return n;
+  }
+
+  // The stand-in of `mesh` when one is wanted and ready (null otherwise: the full mesh is
+  // drawn); starts making it when none is under way.
+  std::shared_ptr<const mesh::TriangleMesh> standInOf(
+      const std::shared_ptr<const mesh::TriangleMesh>& mesh) {
+    if (standInTriangles == 0 || mesh->triangles.size() <= standInTriangles) {
+      return nullptr;
+    }
+    auto [it, inserted] = standIns.try_emplace(mesh.get());
+    StandIn& entry = it->second;
+    if (inserted || entry.of.expired()) {
+      entry.of = mesh;
+      const std::size_t target = standInTriangles;
+      entry.mesh = std::async(std::launch::async,
+                              [mesh, target]() -> std::shared_ptr<const mesh::TriangleMesh> {
+                                try {
+                                  return std::make_shared<const mesh::TriangleMesh>(
+                                      mesh::decimate(*mesh, {target, 1.0, false}).mesh);
+                                } catch (const InputError&) {
+                                  return nullptr;  // one decimate refuses: drawn in full
+                                }
+                              })
+                       .share();
+    }
+    if (entry.mesh.wait_for(std::chrono::seconds(0)) != std::future_status::ready) {
+      return nullptr;
+    }
+    return entry.mesh.get();
+  }
+
   // The scene meshes whose ambient occlusion the cached buffers hold, in draw order.
   std::vector<const mesh::TriangleMesh*> occlusionScene;
 
@@ -516,7 +573,18 @@ struct Renderer::Impl {
   }
 
   // Computes the ambient occlusion of the scene meshes (each occluded by all) when they changed
-  // since the last time, and uploads it into their buffers.
+  // since the last time, and uploads it into their buffers. In the background (setOcclusion-
+  // InBackground) the meshes are drawn open until it is ready; otherwise it is waited for.
+  using Occlusion = std::vector<std::vector<float>>;
+  struct OcclusionJob {
+    std::vector<const mesh::TriangleMesh*> scene;
+    std::shared_future<Occlusion> result;
+  };
+  std::optional<OcclusionJob> occlusionJob;
+  std::vector<std::shared_future<Occlusion>> retiredOcclusion;  // replaced jobs still running
+  bool occlusionInBackground = false;
+  std::size_t occlusionUploads = 0;  // goes up with each upload (a kept scene is then redrawn)
+
   void updateOcclusion(const std::vector<std::shared_ptr<const mesh::TriangleMesh>>& sceneMeshes,
                        const std::vector<CachedMesh*>& entries) {
     std::vector<const mesh::TriangleMesh*> current;
@@ -528,21 +596,126 @@ struct Renderer::Impl {
     if (complete && current == occlusionScene) {
       return;
     }
-    std::vector<std::vector<float>> open;
-    try {
-      open = scene::sceneAmbientOcclusion(current);
-    } catch (const InputError&) {
-      open.assign(current.size(), {});  // a mesh the ray scene refuses: drawn without it
+    std::erase_if(retiredOcclusion, [](const std::shared_future<Occlusion>& f) {
+      return f.wait_for(std::chrono::seconds(0)) != std::future_status::timeout;  // or deferred
+    });
+    if (!occlusionJob || occlusionJob->scene != current) {
+      if (occlusionJob) {
+        retiredOcclusion.push_back(occlusionJob->result);
+      }
+      occlusionJob = OcclusionJob{current, {}};
+      const bool background = occlusionInBackground;
+      // The meshes held by the computation itself: a replaced job may outlive its scene.
+      const auto compute = [meshes = sceneMeshes, background]() -> Occlusion {
+        std::vector<const mesh::TriangleMesh*> all;
+        for (const auto& m : meshes) {
+          all.push_back(m.get());
+        }
+        Occlusion out(all.size());
+        try {
+          if (background) {  // a core left to the drawing thread
+            scene::runLeavingOneCore([&] { out = scene::sceneAmbientOcclusion(all); });
+          } else {
+            out = scene::sceneAmbientOcclusion(all);
+          }
+        } catch (const InputError&) {
+          // a mesh the ray scene refuses: drawn without
+        }
+        return out;
+      };
+      occlusionJob->result =
+          std::async(background ? std::launch::async : std::launch::deferred, compute).share();
     }
+    if (occlusionInBackground &&
+        occlusionJob->result.wait_for(std::chrono::seconds(0)) != std::future_status::ready) {
+      return;  // drawn open until it is ready
+    }
+    const Occlusion& open = occlusionJob->result.get();
     for (std::size_t i = 0; i < entries.size(); ++i) {
       entries[i]->buffer.uploadAttribute(open[i], GL_STATIC_DRAW);
       entries[i]->occlusion = true;
     }
     occlusionScene = current;
+    occlusionJob.reset();
+    ++occlusionUploads;
+  }
+
+  // True when an occlusion computed in the background is ready to upload.
+  bool occlusionReady() const {
+    return occlusionJob &&
+           occlusionJob->result.wait_for(std::chrono::seconds(0)) == std::future_status::ready;
   }
 
   void dropExpiredMeshes() {
     std::erase_if(meshCache, [](const auto& item) { return item.second.mesh.expired(); });
+    std::erase_if(standIns, [](const auto& item) {
+      return item.second.of.expired() &&
+             item.second.mesh.wait_for(std::chrono::seconds(0)) == std::future_status::ready;
+    });
+  }
+
+  // The scene drawCached() keeps: drawn into its own framebuffer (colour, depth and stencil, as
+  // many samples as the target) for one key and fitted camera.
+  struct SceneKey {
+    std::uint64_t revision = 0;
+    view::Camera camera;
+    RenderStyle style;
+    std::vector<document::Id> hidden;
+    GLint samples = 0;
+    std::size_t standInTriangles = 0;
+    std::size_t standInsReady = 0;  // a stand-in that became ready replaces its mesh
+    std::size_t occlusionUploads = 0;
+    bool occlusionReady = false;  // one computed in the background waits to be uploaded
+    bool operator==(const SceneKey&) const = default;
+  };
+  struct KeptScene {
+    SceneKey key;
+    view::Camera fitted;
+    geometry::BoundingBox bounds;  // of the scene's items, without the overlay
+    bool valid = false;
+    GLuint framebuffer = 0;
+    GLuint colour = 0;
+    GLuint depth = 0;
+    int width = 0;
+    int height = 0;
+    GLint samples = -1;
+  } scene;
+  std::size_t sceneDraws = 0;
+  bool sceneBroken = false;  // the kept scene cannot be copied to the target: never again
+
+  // Binds the kept scene's framebuffer for drawing, (re)made at this size and sample count;
+  // false when it cannot be made (or copied, sceneBroken).
+  bool sceneTarget(int width, int height, GLint samples) {
+    if (sceneBroken) {
+      return false;
+    }
+    KeptScene& k = scene;
+    if (k.framebuffer == 0 || k.width != width || k.height != height || k.samples != samples) {
+      if (k.framebuffer == 0) {
+        glGenFramebuffers(1, &k.framebuffer);
+        glGenRenderbuffers(1, &k.colour);
+        glGenRenderbuffers(1, &k.depth);
+      }
+      glBindRenderbuffer(GL_RENDERBUFFER, k.colour);
+      glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, width, height);
+      glBindRenderbuffer(GL_RENDERBUFFER, k.depth);
+      glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH24_STENCIL8, width,
+                                       height);
+      glBindRenderbuffer(GL_RENDERBUFFER, 0);
+      glBindFramebuffer(GL_FRAMEBUFFER, k.framebuffer);
+      glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, k.colour);
+      glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER,
+                                k.depth);
+      k.width = width;
+      k.height = height;
+      k.samples = samples;
+      if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+        sceneBroken = true;
+        return false;
+      }
+    }
+    glBindFramebuffer(GL_FRAMEBUFFER, k.framebuffer);
+    return true;
   }
 
   // The kept frame (keepFrame): a single-sampled colour texture and its framebuffer.
@@ -557,6 +730,9 @@ struct Renderer::Impl {
   Impl(const Impl&) = delete;
   Impl& operator=(const Impl&) = delete;
   ~Impl() {
+    glDeleteFramebuffers(1, &scene.framebuffer);
+    glDeleteRenderbuffers(1, &scene.colour);
+    glDeleteRenderbuffers(1, &scene.depth);
     glDeleteFramebuffers(1, &keptFramebuffer);
     glDeleteTextures(1, &keptTexture);
     glDeleteVertexArrays(1, &emptyVertexArray);
@@ -616,27 +792,29 @@ void Renderer::keepFrame(int width, int height) {
   impl.kept = glGetError() == GL_NO_ERROR;
 }
 
-bool Renderer::drawKept(const std::vector<std::vector<Vec2>>& strokes, const RenderStyle& style) {
+bool Renderer::drawKept(const std::vector<std::vector<Vec2>>& strokes, const RenderStyle& style,
+                        int width, int height) {
   Impl& impl = *impl_;
-  if (!impl.kept) {
-    return false;
-  }
-  const int width = impl.keptWidth;
-  const int height = impl.keptHeight;
+  const bool kept = impl.kept && impl.keptWidth == width && impl.keptHeight == height;
   glViewport(0, 0, width, height);
   glDisable(GL_SCISSOR_TEST);
   glDisable(GL_DEPTH_TEST);
   glDisable(GL_BLEND);
-  if (impl.emptyVertexArray == 0) {
-    glGenVertexArrays(1, &impl.emptyVertexArray);
+  if (kept) {
+    if (impl.emptyVertexArray == 0) {
+      glGenVertexArrays(1, &impl.emptyVertexArray);
+    }
+    impl.imageProgram.use();
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, impl.keptTexture);
+    impl.imageProgram.setSampler("image", 0);
+    glBindVertexArray(impl.emptyVertexArray);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glBindTexture(GL_TEXTURE_2D, 0);
+  } else {
+    glClearColor(style.background[0], style.background[1], style.background[2], 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
   }
-  impl.imageProgram.use();
-  glActiveTexture(GL_TEXTURE0);
-  glBindTexture(GL_TEXTURE_2D, impl.keptTexture);
-  impl.imageProgram.setSampler("image", 0);
-  glBindVertexArray(impl.emptyVertexArray);
-  glDrawArrays(GL_TRIANGLES, 0, 3);
-  glBindTexture(GL_TEXTURE_2D, 0);
   if (!strokes.empty()) {
     // The strokes being drawn meanwhile: pixel coordinates (y down) straight to clip space.
     FrameGeometry frame;
@@ -669,56 +847,142 @@ bool Renderer::drawKept(const std::vector<std::vector<Vec2>>& strokes, const Ren
   glBindVertexArray(0);
   glBindBuffer(GL_ARRAY_BUFFER, 0);
   glUseProgram(0);
-  return true;
+  return kept;
 }
 
-void Renderer::draw(const document::Document& doc, const view::Camera& camera,
-                    const RenderStyle& style, const Overlay& overlay) {
-  Impl& impl = *impl_;
+namespace {
+
+// The document's part of a frame: its scene meshes' cached buffers, its surfaces' and volumes'
+// triangles and its curves, for one camera.
+struct SceneGeometry {
   FrameGeometry frame;
-  frame.camera = &camera;
-  std::vector<Impl::CachedMesh*> meshes;
+  std::vector<Renderer::Impl::CachedMesh*> meshes;
+  std::vector<Renderer::Impl::CachedMesh*> standIns;  // drawn for big meshes (setStandIns)
   std::vector<std::shared_ptr<const mesh::TriangleMesh>> sceneMeshes;
-  const std::unordered_set<document::Id> hidden(overlay.hiddenItems.begin(),
-                                                overlay.hiddenItems.end());
+};
+
+// The overlay's part of a frame: its lines (tinted, guides, previews, strokes, loops) and fills.
+struct OverlayGeometry {
+  FrameGeometry frame;
+  std::vector<FillGeometry> fills;
+};
+
+// The projection of a pass: the camera with its depth range fitted to what the frame draws.
+struct PassCamera {
+  view::Camera fitted;
+  Eigen::Matrix4f view;
+  Eigen::Matrix4f projection;
+  bool orthographic = false;
+};
+
+PassCamera passCamera(const view::Camera& camera, const geometry::BoundingBox& bounds) {
+  PassCamera out{fitDepthRange(camera, bounds), {}, {}, false};
+  out.view = out.fitted.viewMatrix().cast<float>();
+  out.projection = out.fitted.projectionMatrix().cast<float>();
+  out.orthographic = camera.projection == view::Projection::Orthographic;
+  return out;
+}
+
+// The line program set up for world lines through `pass`, at the style's curve width.
+void useLines(const Program& lines, const PassCamera& pass, const view::Camera& camera,
+              const RenderStyle& style) {
+  const auto halfWidth = static_cast<float>(0.5 * style.curveWidth);
+  const double pull = depthPullPixels(halfWidth) * camera.pixelSizeAt(1.0);
+  lines.use();
+  lines.set("view", pass.view);
+  lines.set("projection", pass.projection);
+  lines.set("depthScale", static_cast<float>(pass.orthographic ? 1.0 : 1.0 - pull));
+  lines.set("depthShift", static_cast<float>(pass.orthographic ? pull : 0.0));
+  lines.set("viewportSize", static_cast<float>(camera.width), static_cast<float>(camera.height));
+  lines.set("halfWidth", halfWidth);
+  lines.set("dashPeriod", 0.0f);
+}
+
+// The GL state every pass starts from: the viewport, depth test on, blending set up (off).
+void beginPass(const view::Camera& camera) {
+  glViewport(0, 0, camera.width, camera.height);
+  glDisable(GL_SCISSOR_TEST);
+  glDisable(GL_CULL_FACE);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+}
+
+// Resets the GL state the passes use to the GL defaults.
+void endPass() {
+  glBindVertexArray(0);
+  glBindBuffer(GL_ARRAY_BUFFER, 0);
+  glUseProgram(0);
+  glDisable(GL_BLEND);
+  glBlendFunc(GL_ONE, GL_ZERO);
+  glDisable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  glDepthMask(GL_TRUE);
+  glDisable(GL_STENCIL_TEST);
+  glStencilFunc(GL_ALWAYS, 0, kAllBits);
+  glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+  glVertexAttrib1f(1, 0.0f);  // the generic attribute's default
+}
+
+// The scene of `doc` as `camera` sees it (hidden items left out).
+SceneGeometry gatherScene(Renderer::Impl& impl, const document::Document& doc,
+                          const view::Camera& camera, const RenderStyle& style,
+                          const std::vector<document::Id>& hiddenItems) {
+  SceneGeometry scene;
+  scene.frame.camera = &camera;
+  const std::unordered_set<document::Id> hidden(hiddenItems.begin(), hiddenItems.end());
   for (const document::Layer& layer : doc.layers) {
     if (!layer.visible) {
       continue;  // a hidden layer is not drawn
     }
     if (style.showMeshes) {
       for (const document::SceneMesh& sceneMesh : layer.meshes) {
-        if (sceneMesh.mesh) {
-          meshes.push_back(&impl.cached(sceneMesh.mesh));
-          sceneMeshes.push_back(sceneMesh.mesh);
-          frame.bounds.extend(meshes.back()->bounds);
+        if (!sceneMesh.mesh) {
+          continue;
         }
+        if (const auto standIn = impl.standInOf(sceneMesh.mesh)) {
+          // Kept alive by impl.standIns; no ambient occlusion of its own (drawn open).
+          scene.standIns.push_back(&impl.cached(standIn));
+          scene.frame.bounds.extend(scene.standIns.back()->bounds);
+          continue;
+        }
+        scene.meshes.push_back(&impl.cached(sceneMesh.mesh));
+        scene.sceneMeshes.push_back(sceneMesh.mesh);
+        scene.frame.bounds.extend(scene.meshes.back()->bounds);
       }
     }
     if (style.showSurfaces) {
       for (const document::Surface& s : layer.surfaces) {
-        if (hidden.contains(s.id)) {
-          continue;
+        if (!hidden.contains(s.id)) {
+          appendTriangles(s.vertices, s.triangles, scene.frame.triangles,
+                          scene.frame.triangleIndices, scene.frame.bounds);
         }
-        appendTriangles(s.vertices, s.triangles, frame.triangles, frame.triangleIndices,
-                        frame.bounds);
       }
       for (const document::Volume& v : layer.volumes) {
-        if (hidden.contains(v.id)) {
-          continue;
+        if (!hidden.contains(v.id)) {
+          appendTriangles(v.vertices, v.triangles, scene.frame.triangles,
+                          scene.frame.triangleIndices, scene.frame.bounds);
         }
-        appendTriangles(v.vertices, v.triangles, frame.triangles, frame.triangleIndices,
-                        frame.bounds);
       }
     }
     if (style.showCurves) {
       for (const document::Curve& curve : layer.curves) {
-        if (hidden.contains(curve.id)) {
-          continue;
+        if (!hidden.contains(curve.id)) {
+          scene.frame.addLine(curve.points, curve.closed, scene.frame.curves);
         }
-        frame.addLine(curve.points, curve.closed, frame.curves);
       }
     }
   }
+  if (style.ambientOcclusion > 0.0f && !scene.meshes.empty()) {
+    impl.updateOcclusion(scene.sceneMeshes, scene.meshes);
+  }
+  return scene;
+}
+
+OverlayGeometry gatherOverlay(const view::Camera& camera, const Overlay& overlay) {
+  OverlayGeometry out;
+  FrameGeometry& frame = out.frame;
+  frame.camera = &camera;
   for (const TintedCurves& group : overlay.tinted) {
     frame.tinted.emplace_back(group.color, std::vector<LineRun>{});
     for (const Polyline3& line : group.lines) {
@@ -728,13 +992,12 @@ void Renderer::draw(const document::Document& doc, const view::Camera& camera,
   for (const Polyline3& guide : overlay.guides) {
     frame.addLine(guide, false, frame.guides);
   }
-  // The fills: their own triangles, after the document's surfaces.
-  std::vector<FillGeometry> fills(overlay.fills.size());
-  for (std::size_t i = 0; i < fills.size(); ++i) {
+  out.fills.resize(overlay.fills.size());
+  for (std::size_t i = 0; i < out.fills.size(); ++i) {
     const TintedSurface& fill = overlay.fills[i];
-    fills[i].color = fill.color;
-    appendTriangles(fill.mesh.vertices, fill.mesh.triangles, fills[i].positions, fills[i].indices,
-                    frame.bounds);
+    out.fills[i].color = fill.color;
+    appendTriangles(fill.mesh.vertices, fill.mesh.triangles, out.fills[i].positions,
+                    out.fills[i].indices, frame.bounds);
   }
   for (const Polyline3& preview : overlay.previewCurves) {
     frame.addLine(preview, false, frame.previews);
@@ -745,73 +1008,53 @@ void Renderer::draw(const document::Document& doc, const view::Camera& camera,
   for (const std::vector<Vec2>& loop : overlay.loops2d) {
     frame.addLine(loop, false, frame.loops);
   }
+  return out;
+}
 
-  if (style.ambientOcclusion > 0.0f && !meshes.empty()) {
-    impl.updateOcclusion(sceneMeshes, meshes);
-  }
-  const view::Camera fitted = fitDepthRange(camera, frame.bounds);
-  const Eigen::Matrix4f viewMatrix = fitted.viewMatrix().cast<float>();
-  const Eigen::Matrix4f projectionMatrix = fitted.projectionMatrix().cast<float>();
-  const bool orthographic = camera.projection == view::Projection::Orthographic;
-  const auto halfWidth = static_cast<float>(0.5 * style.curveWidth);
-
-  glViewport(0, 0, camera.width, camera.height);
-  glDisable(GL_SCISSOR_TEST);
-  glDisable(GL_CULL_FACE);
+// Clears the bound framebuffer and draws the scene: meshes, then surfaces and volumes (blended,
+// writing no depth), then the curves' hidden parts (faint, dashed, each pixel once: stencil) and
+// their visible parts.
+void drawScenePass(Renderer::Impl& impl, const SceneGeometry& scene, const PassCamera& pass,
+                   const view::Camera& camera, const RenderStyle& style) {
+  beginPass(camera);
   glDepthMask(GL_TRUE);
   glStencilMask(kAllBits);
   glClearColor(style.background[0], style.background[1], style.background[2], style.background[3]);
   glClearDepth(1.0);
   glClearStencil(0);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
-  glEnable(GL_DEPTH_TEST);
-  glDepthFunc(GL_LESS);
-  glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
 
   impl.meshProgram.use();
-  impl.meshProgram.set("view", viewMatrix);
-  impl.meshProgram.set("projection", projectionMatrix);
-  impl.meshProgram.set("orthographic", orthographic);
+  impl.meshProgram.set("view", pass.view);
+  impl.meshProgram.set("projection", pass.projection);
+  impl.meshProgram.set("orthographic", pass.orthographic);
   impl.meshProgram.set("occlusionStrength", style.ambientOcclusion);
   glVertexAttrib1f(1, 1.0f);  // open, for what has no occlusion of its own
-  if (!meshes.empty()) {
+  if (!scene.meshes.empty() || !scene.standIns.empty()) {
     const Color& c = style.meshColor;
     impl.meshProgram.set("color", Color{c[0], c[1], c[2], 1.0f});
-    for (const Impl::CachedMesh* mesh : meshes) {
+    for (const Renderer::Impl::CachedMesh* mesh : scene.meshes) {
+      mesh->buffer.bind();
+      mesh->buffer.drawTriangles();
+    }
+    for (const Renderer::Impl::CachedMesh* mesh : scene.standIns) {
       mesh->buffer.bind();
       mesh->buffer.drawTriangles();
     }
   }
-
   glEnable(GL_BLEND);
   glDepthMask(GL_FALSE);
-  if (!frame.triangleIndices.empty()) {
+  if (!scene.frame.triangleIndices.empty()) {
     impl.meshProgram.set("color", style.surfaceColor);
-    impl.frameTriangles.upload(frame.triangles, frame.triangleIndices, GL_STREAM_DRAW);
+    impl.frameTriangles.upload(scene.frame.triangles, scene.frame.triangleIndices, GL_STREAM_DRAW);
     impl.frameTriangles.drawTriangles();
   }
-  for (const FillGeometry& fill : fills) {
-    if (!fill.indices.empty()) {
-      impl.meshProgram.set("color", fill.color);
-      impl.frameTriangles.upload(fill.positions, fill.indices, GL_STREAM_DRAW);
-      impl.frameTriangles.drawTriangles();
-    }
-  }
-
-  if (!frame.lines.empty()) {
-    const double pull = depthPullPixels(halfWidth) * camera.pixelSizeAt(1.0);
+  if (!scene.frame.lines.empty()) {
     const Program& lines = impl.lineProgram;
-    lines.use();
-    lines.set("view", viewMatrix);
-    lines.set("projection", projectionMatrix);
-    lines.set("depthScale", static_cast<float>(orthographic ? 1.0 : 1.0 - pull));
-    lines.set("depthShift", static_cast<float>(orthographic ? pull : 0.0));
-    lines.set("viewportSize", static_cast<float>(camera.width), static_cast<float>(camera.height));
-    lines.set("halfWidth", halfWidth);
-    impl.frameLines.upload(frame.lines, {}, GL_STREAM_DRAW, frame.arcs);
-    lines.set("dashPeriod", 0.0f);
-
-    if (style.hiddenCurveAlpha > 0.0f && !meshes.empty() && !frame.curves.empty()) {
+    useLines(lines, pass, camera, style);
+    impl.frameLines.upload(scene.frame.lines, {}, GL_STREAM_DRAW, scene.frame.arcs);
+    if (style.hiddenCurveAlpha > 0.0f && !(scene.meshes.empty() && scene.standIns.empty()) &&
+        !scene.frame.curves.empty()) {
       const Color& c = style.curveColor;
       lines.set("color", Color{c[0], c[1], c[2], c[3] * style.hiddenCurveAlpha});
       glDepthFunc(GL_GREATER);
@@ -819,31 +1062,61 @@ void Renderer::draw(const document::Document& doc, const view::Camera& camera,
       glStencilFunc(GL_EQUAL, 0, kAllBits);
       glStencilOp(GL_KEEP, GL_KEEP, GL_INCR);
       lines.set("dashPeriod", style.hiddenCurveDash);
-      drawRuns(frame.curves);
+      drawRuns(scene.frame.curves);
       lines.set("dashPeriod", 0.0f);
       glDisable(GL_STENCIL_TEST);
       glStencilFunc(GL_ALWAYS, 0, kAllBits);
       glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
     }
     glDepthFunc(GL_LEQUAL);
+    lines.set("color", style.curveColor);
+    drawRuns(scene.frame.curves);
+  }
+  endPass();
+}
+
+// Draws the overlay over the scene in the bound framebuffer (its depth: the scene's): fills
+// (blended, hidden behind meshes), guides and tinted curves (depth-tested), then previews,
+// strokes and loops over everything.
+void drawOverlayPass(Renderer::Impl& impl, const OverlayGeometry& overlay,
+                     std::optional<float> guideOpacity, const PassCamera& pass,
+                     const view::Camera& camera, const RenderStyle& style) {
+  beginPass(camera);
+  glEnable(GL_BLEND);
+  glDepthMask(GL_FALSE);
+  impl.meshProgram.use();
+  impl.meshProgram.set("view", pass.view);
+  impl.meshProgram.set("projection", pass.projection);
+  impl.meshProgram.set("orthographic", pass.orthographic);
+  impl.meshProgram.set("occlusionStrength", style.ambientOcclusion);
+  glVertexAttrib1f(1, 1.0f);
+  for (const FillGeometry& fill : overlay.fills) {
+    if (!fill.indices.empty()) {
+      impl.meshProgram.set("color", fill.color);
+      impl.frameTriangles.upload(fill.positions, fill.indices, GL_STREAM_DRAW);
+      impl.frameTriangles.drawTriangles();
+    }
+  }
+  const FrameGeometry& frame = overlay.frame;
+  if (!frame.lines.empty()) {
+    const Program& lines = impl.lineProgram;
+    useLines(lines, pass, camera, style);
+    impl.frameLines.upload(frame.lines, {}, GL_STREAM_DRAW, frame.arcs);
+    glDepthFunc(GL_LEQUAL);
     if (!frame.guides.empty()) {
       lines.set("halfWidth", static_cast<float>(0.5 * style.guideWidth));
       const Color& g = style.guideColor;
-      lines.set("color", Color{g[0], g[1], g[2], overlay.guideOpacity.value_or(g[3])});
+      lines.set("color", Color{g[0], g[1], g[2], guideOpacity.value_or(g[3])});
       drawRuns(frame.guides);
-      lines.set("halfWidth", halfWidth);
+      lines.set("halfWidth", static_cast<float>(0.5 * style.curveWidth));
     }
-    lines.set("color", style.curveColor);
-    drawRuns(frame.curves);
     for (const auto& [color, runs] : frame.tinted) {
       lines.set("color", color);
       drawRuns(runs);
     }
-
     glDisable(GL_DEPTH_TEST);
     lines.set("color", style.previewColor);
     drawRuns(frame.previews);
-
     // Strokes: pixel coordinates (y down) straight to clip space.
     Eigen::Matrix4f pixelToClip = Eigen::Matrix4f::Zero();
     pixelToClip(0, 0) = 2.0f / static_cast<float>(camera.width);
@@ -860,17 +1133,99 @@ void Renderer::draw(const document::Document& doc, const view::Camera& camera,
     lines.set("color", style.loopColor);
     drawRuns(frame.loops);
   }
+  endPass();
+}
 
-  glBindVertexArray(0);
-  glBindBuffer(GL_ARRAY_BUFFER, 0);
-  glUseProgram(0);
-  glDisable(GL_BLEND);
-  glBlendFunc(GL_ONE, GL_ZERO);
-  glDisable(GL_DEPTH_TEST);
-  glDepthFunc(GL_LESS);
-  glDepthMask(GL_TRUE);
-  glVertexAttrib1f(1, 0.0f);  // the generic attribute's default
+}  // namespace
+
+void Renderer::draw(const document::Document& doc, const view::Camera& camera,
+                    const RenderStyle& style, const Overlay& overlay) {
+  Impl& impl = *impl_;
+  const SceneGeometry scene = gatherScene(impl, doc, camera, style, overlay.hiddenItems);
+  const OverlayGeometry extra = gatherOverlay(camera, overlay);
+  geometry::BoundingBox bounds = scene.frame.bounds;
+  bounds.extend(extra.frame.bounds);
+  const PassCamera pass = passCamera(camera, bounds);
+  drawScenePass(impl, scene, pass, camera, style);
+  drawOverlayPass(impl, extra, overlay.guideOpacity, pass, camera, style);
   impl.dropExpiredMeshes();
+}
+
+void Renderer::drawCached(const document::Document& doc, std::uint64_t revision,
+                          const view::Camera& camera, const RenderStyle& style,
+                          const Overlay& overlay) {
+  Impl& impl = *impl_;
+  GLint target = 0;
+  glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &target);
+  GLint samples = 0;
+  glGetIntegerv(GL_SAMPLES, &samples);
+  const Impl::SceneKey key{revision,
+                           camera,
+                           style,
+                           overlay.hiddenItems,
+                           samples,
+                           impl.standInTriangles,
+                           impl.readyStandIns(),
+                           impl.occlusionUploads,
+                           impl.occlusionReady()};
+  const OverlayGeometry extra = gatherOverlay(camera, overlay);
+  std::optional<SceneGeometry> scene;
+  const bool sameScene = impl.scene.valid && impl.scene.key == key;
+  if (!sameScene) {
+    scene = gatherScene(impl, doc, camera, style, overlay.hiddenItems);
+  }
+  geometry::BoundingBox bounds = sameScene ? impl.scene.bounds : scene->frame.bounds;
+  const geometry::BoundingBox sceneBounds = bounds;
+  bounds.extend(extra.frame.bounds);
+  const PassCamera pass = passCamera(camera, bounds);
+  if (!sameScene || !(impl.scene.fitted == pass.fitted)) {
+    if (!scene) {
+      scene = gatherScene(impl, doc, camera, style, overlay.hiddenItems);
+    }
+    if (!impl.sceneTarget(camera.width, camera.height, samples)) {
+      glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(target));
+      impl.scene.valid = false;
+      draw(doc, camera, style, overlay);  // no offscreen scene here: every frame in full
+      return;
+    }
+    drawScenePass(impl, *scene, pass, camera, style);
+    impl.scene.key = key;
+    impl.scene.key.occlusionUploads = impl.occlusionUploads;  // as drawn (gatherScene uploads)
+    impl.scene.key.occlusionReady = impl.occlusionReady();
+    impl.scene.fitted = pass.fitted;
+    impl.scene.bounds = sceneBounds;
+    impl.scene.valid = true;
+    ++impl.sceneDraws;
+  }
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, impl.scene.framebuffer);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, static_cast<GLuint>(target));
+  glBlitFramebuffer(0, 0, camera.width, camera.height, 0, 0, camera.width, camera.height,
+                    GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT, GL_NEAREST);
+  glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(target));
+  if (glGetError() != GL_NO_ERROR) {  // the target's formats do not match: draw in full
+    impl.sceneBroken = true;
+    impl.scene.valid = false;
+    draw(doc, camera, style, overlay);
+    return;
+  }
+  drawOverlayPass(impl, extra, overlay.guideOpacity, pass, camera, style);
+  impl.dropExpiredMeshes();
+}
+
+std::size_t Renderer::sceneDraws() const {
+  return impl_->sceneDraws;
+}
+
+void Renderer::setOcclusionInBackground(bool on) {
+  impl_->occlusionInBackground = on;
+}
+
+void Renderer::setStandIns(std::size_t triangles) {
+  impl_->standInTriangles = triangles;
+}
+
+bool Renderer::drawsStandIns() const {
+  return impl_->standInTriangles > 0 && impl_->readyStandIns() > 0;
 }
 
 Image renderToImage(const document::Document& doc, const view::Camera& camera,

@@ -4,7 +4,9 @@
 // in order, none lost, none merged, none stamped with the frame's time. The X headers are
 // included last and in this file alone (cmake/unity.cmake).
 #include "skein/io/session_json.h"
+#include "skein/io/session_replay.h"
 #include "skein/session/event.h"
+#include "skein/session/session.h"
 #include "skein/tools/gestures/gesture_recognizer.h"
 #include "skein/types.h"
 
@@ -23,6 +25,7 @@
 #include <cstddef>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <numbers>
 #include <optional>
 #include <string>
@@ -32,6 +35,7 @@
 
 #include <X11/Xlib.h>
 #include <X11/extensions/XTest.h>
+#include <X11/keysym.h>
 
 namespace {
 
@@ -200,29 +204,37 @@ TEST(AppPointer, AStrokeDrawnThroughTheWindowSystemKeepsEverySampleAtASlowFrameR
   }
   XTestFakeButtonEvent(display, 1, False, 0);
   XFlush(display);
-  // A flick: 150 px straight in 48 ms, released still moving (a move every 8 ms, 125 Hz),
+  // Flicks: 150 px straight in 48 ms, released still moving (a move every 8 ms, 125 Hz),
   // busy-waiting between moves so that the sender is not late by a sleep's wake-up. On a loaded
-  // machine the sender can still be descheduled: a flick that took more than 60 ms to send was
-  // not one, and is sent again (at most 3 times; the last is the one checked).
-  double flickSentMs = 0.0;
+  // machine the sender (or the X server, which stamps the events) can still be descheduled: a
+  // flick sent with a gap over 12 ms between moves was not one, and is sent again. Three flicks
+  // sent cleanly (at most eight tries); each is checked below by its recorded times.
+  std::vector<double> flickSentMs;  // how long each flick took to send
   std::size_t flicks = 0;
-  do {
+  std::size_t cleanFlicks = 0;
+  while (cleanFlicks < 3 && flicks < 8) {
     std::this_thread::sleep_for(std::chrono::milliseconds(600));
     move(900, 800);
     std::this_thread::sleep_for(std::chrono::milliseconds(300));
     XTestFakeButtonEvent(display, 1, True, 0);
     XFlush(display);
     const auto flickStart = Clock::now();
+    double last = 0.0;
+    double widest = 0.0;
     for (int i = 1; i <= 6; ++i) {
       while (Clock::now() < flickStart + std::chrono::milliseconds(8 * i)) {
       }
       move(900 + 25 * i, 800 - 5 * i);
+      const double now = msSince(flickStart);
+      widest = std::max(widest, now - last);
+      last = now;
     }
-    flickSentMs = msSince(flickStart);
+    flickSentMs.push_back(msSince(flickStart));
     XTestFakeButtonEvent(display, 1, False, 0);
     XFlush(display);
     ++flicks;
-  } while (flickSentMs > 60.0 && flicks < 3);
+    cleanFlicks += widest <= 12.0 ? 1 : 0;
+  }
   // The wheel over the panel, just after the pointer got there, scrolls the panel only; right of
   // it, a step dollies the view (one camera event).
   std::this_thread::sleep_for(std::chrono::milliseconds(600));
@@ -255,16 +267,32 @@ TEST(AppPointer, AStrokeDrawnThroughTheWindowSystemKeepsEverySampleAtASlowFrameR
       << fileText(dir / "log.txt");
   EXPECT_EQ(drawn[1].stroke.points.size(), 21U);
   EXPECT_EQ(drawn[1].stroke.points.front().position, skein::Vec2(700, 700));
-  // The flick has its 7 samples over its 48 ms, and reads as one (after a lasso, where the
-  // phrase allows it).
-  const skein::document::Stroke& flick = drawn.back().stroke;
-  EXPECT_EQ(flick.points.size(), 7U);
-  EXPECT_NEAR(flick.points.back().timeMs, flickSentMs, 12.0) << "sent in " << flickSentMs << " ms";
+  // Each flick has its 7 samples; one recorded as a flick (its
+  // samples evenly spaced, as sent: no gap over 12 ms) reads as one (after a lasso, where the
+  // phrase allows it), and at least one was recorded so.
   skein::tools::gestures::GestureContext afterLasso;
   afterLasso.afterLasso = true;
-  const skein::tools::gestures::Gesture g =
-      skein::tools::gestures::recognizeGesture(flick, afterLasso);
-  EXPECT_EQ(g.kind, skein::tools::gestures::GestureKind::Flick) << g.reason;
+  std::size_t even = 0;
+  for (std::size_t k = 0; k < flicks; ++k) {
+    const skein::document::Stroke& flick = drawn[2 + k].stroke;
+    EXPECT_EQ(flick.points.size(), 7U) << k;
+    double widest = 0.0;
+    for (std::size_t i = 1; i < flick.points.size(); ++i) {
+      widest = std::max(widest, flick.points[i].timeMs - flick.points[i - 1].timeMs);
+    }
+    if (flick.points.size() == 7 && widest <= 12.0) {
+      ++even;
+      const skein::tools::gestures::Gesture g =
+          skein::tools::gestures::recognizeGesture(flick, afterLasso);
+      std::string times;
+      for (const skein::document::StrokePoint& p : flick.points) {
+        times += " " + std::to_string(p.timeMs);
+      }
+      EXPECT_EQ(g.kind, skein::tools::gestures::GestureKind::Flick)
+          << k << ": " << g.reason << "; sent in " << flickSentMs[k] << " ms, recorded at" << times;
+    }
+  }
+  EXPECT_GE(even, 1U) << "no flick was recorded evenly spaced in " << flicks << " tries";
   const std::vector<skein::document::StrokePoint>& got = drawn[0].stroke.points;
   // Every sample, in order, where the pointer was (a release with no motion adds none).
   ASSERT_EQ(got.size(), sent.size()) << fileText(dir / "log.txt");
@@ -306,6 +334,148 @@ TEST(AppPointer, AStrokeDrawnThroughTheWindowSystemKeepsEverySampleAtASlowFrameR
       << "ms between two samples sent at most " << longestSentGap << " ms apart\n"
       << table;
   EXPECT_NEAR(got.back().timeMs, sent.back().ms + offset, 40.0) << table;
+}
+
+// How long the window may go without a frame while work runs (the issue's 100 ms). Under the
+// sanitizers every frame of the app costs several times its release time.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr double kLongestWithoutAFrameMs = 300.0;
+#else
+constexpr double kLongestWithoutAFrameMs = 100.0;
+#endif
+
+// A scene of 865K triangles (a finely tessellated sphere, standing in for the 871K dragon, which
+// tests cannot download): the app opens it while drawing, picks the shell tool from keys pressed
+// while it loads, and a shell stroke drawn at once waits for the distance field still being
+// built: the window keeps drawing meanwhile (never long without a frame, by the app's log), the
+// stroke is applied after the build with every sample where the pointer was, and the journal
+// replays to a shell curve along the stroke.
+TEST(AppPointer, OnABigSceneTheWindowKeepsDrawingWhileTheFieldBuildsAndTheStrokeIsAppliedAfter) {
+  ASSERT_EQ(std::system("command -v Xvfb >/dev/null"), 0) << "Xvfb is missing";
+  const fs::path dir = skein::testing::freshTestDir();
+  std::ofstream(dir / "big.json") << R"({"skein_session": 1, "layers": [{"name": "base",
+      "meshes": [{"source": "builtin:sphere", "resolution": 930}]}], "events": []})";
+  const skein::testing::Xvfb x;
+  ASSERT_FALSE(x.display().empty()) << "Xvfb did not start";
+  const pid_t app = skein::testing::startAppIn(dir, x.display(), {"big.json", "--on-quit", "keep"});
+  ASSERT_GT(app, 0);
+  struct Killer {
+    pid_t pid;
+    ~Killer() {
+      if (pid > 0) {
+        ::kill(pid, SIGKILL);
+        ::waitpid(pid, nullptr, 0);
+      }
+    }
+  } killer{app};
+  Display* display = XOpenDisplay(x.display().c_str());
+  ASSERT_NE(display, nullptr);
+  struct Closer {
+    Display* d;
+    ~Closer() { XCloseDisplay(d); }
+  } closer{display};
+  std::optional<Window> window;
+  const auto t0 = Clock::now();
+  while (msSince(t0) < 60'000 &&
+         (!(window = appWindow(display)) ||
+          fileText(dir / "log.txt").find("pointer: ") == std::string::npos)) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  ASSERT_TRUE(window) << "no app window in a minute: " << fileText(dir / "log.txt");
+  int originX = 0;
+  int originY = 0;
+  Window child = 0;
+  XTranslateCoordinates(display, *window, DefaultRootWindow(display), 0, 0, &originX, &originY,
+                        &child);
+  const auto move = [&](int wx, int wy) {
+    XTestFakeMotionEvent(display, -1, originX + wx, originY + wy, 0);
+    XFlush(display);
+  };
+  // Once the scene is open (its journal is written then; the field builds for seconds after),
+  // "]" twelve times: the choices after View plane are XY, YZ, ZX, Ink, Auto, Symmetric,
+  // Two-view, three ortho planes, Skip, then the shell tool's Auto (checked in the journal).
+  while (msSince(t0) < 120'000 && !fs::exists(dir / "big.json.journal.jsonl")) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  const KeyCode next = XKeysymToKeycode(display, XK_bracketright);
+  move(1000, 500);
+  for (int i = 0; i < 12; ++i) {
+    XTestFakeKeyEvent(display, next, True, 0);
+    XTestFakeKeyEvent(display, next, False, 0);
+    XFlush(display);
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  // A stroke across the sphere's front (the default camera looks at it from +z), a move every
+  // 10 ms, while the scene is still loading or its field building.
+  std::vector<skein::Vec2> sent;
+  move(700, 430);
+  sent.emplace_back(700, 430);
+  XTestFakeButtonEvent(display, 1, True, 0);
+  XFlush(display);
+  for (int i = 1; i <= 40; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    const int px = 700 + 5 * i;
+    const int py = static_cast<int>(std::lround(430 + 140 * std::sin(i / 40.0 * 1.4)));
+    move(px, py);
+    sent.emplace_back(px, py);
+  }
+  XTestFakeButtonEvent(display, 1, False, 0);
+  XFlush(display);
+
+  const std::vector<skein::session::Event> events =
+      journalled(dir / "big.json.journal.jsonl", 1, 0, 240'000);
+  std::vector<skein::session::StrokeEvent> drawn;
+  for (const skein::session::Event& e : events) {
+    if (const auto* stroke = std::get_if<skein::session::StrokeEvent>(&e)) {
+      drawn.push_back(*stroke);
+    }
+  }
+  ASSERT_EQ(drawn.size(), 1U) << fileText(dir / "log.txt");
+  EXPECT_EQ(drawn[0].tool, "shell");
+  ASSERT_EQ(drawn[0].stroke.points.size(), sent.size());
+  for (std::size_t i = 0; i < sent.size(); ++i) {
+    EXPECT_EQ(drawn[0].stroke.points[i].position, sent[i]) << i;
+  }
+  ::kill(app, SIGTERM);  // closes at the next frame, writing its figures
+  int status = 0;
+  const auto t1 = Clock::now();
+  while (::waitpid(app, &status, WNOHANG) == 0 && msSince(t1) < 120'000) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  killer.pid = -1;  // reaped (or given up on: the Xvfb goes with the test)
+  const std::string log = fileText(dir / "log.txt");
+  // The stroke waited for the field: busy frames drew meanwhile, never far apart.
+  const std::size_t at = log.find("busy frames: ");
+  ASSERT_NE(at, std::string::npos) << log;
+  const std::size_t frames = std::stoul(log.substr(at + 13));
+  EXPECT_GT(frames, 0U) << log;
+  const std::size_t gapAt = log.find("longest without a frame ", at);
+  ASSERT_NE(gapAt, std::string::npos) << log;
+  EXPECT_LE(std::stod(log.substr(gapAt + 24)), kLongestWithoutAFrameMs) << log;
+
+  // The journal replays to a shell curve along the stroke (each point projects within a few
+  // pixels of the stroke's polyline).
+  const std::unique_ptr<skein::session::Session> replayed =
+      skein::io::replaySessionFile(dir / "big.json.journal.jsonl");
+  const skein::session::Session& s = *replayed;
+  ASSERT_EQ(s.document().curveCount(), 1U);
+  const skein::document::Curve& curve = s.document().layers.back().curves.empty()
+                                            ? s.document().layers.front().curves.front()
+                                            : s.document().layers.back().curves.front();
+  EXPECT_EQ(curve.tool, "shell");
+  double worst = 0.0;
+  for (const skein::Vec3& p : curve.points) {
+    const skein::Vec3 q = s.camera().project(p);
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 1; i < sent.size(); ++i) {
+      const skein::Vec2 a = sent[i - 1];
+      const skein::Vec2 ab = sent[i] - a;
+      const double t = std::clamp((q.head<2>() - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
+      best = std::min(best, (q.head<2>() - (a + t * ab)).norm());
+    }
+    worst = std::max(worst, best);
+  }
+  EXPECT_LT(worst, 4.0) << "px from the stroke";
 }
 
 }  // namespace

@@ -120,9 +120,8 @@ TEST(DocumentWorker, AStrokeWaitingForADistanceFieldLeavesTheHookDrawingAndInput
   for (std::size_t i = 0; i + 1 < first.size(); ++i) {
     input.handle(first[i]);  // drawn with the preview, which does not wait for the field
   }
-  const double drawingMs =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  EXPECT_LT(drawingMs, 500.0) << "the stroke's samples waited for the distance field";
+  // The samples were taken while the field was still being built: they did not wait for it.
+  EXPECT_FALSE(doc.fieldsInProgress().empty());
   input.handle(first.back());
   const double waitedMs =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();

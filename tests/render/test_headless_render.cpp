@@ -12,12 +12,14 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <numbers>
 #include <optional>
+#include <thread>
 
 namespace skein::render {
 namespace {
@@ -334,6 +336,50 @@ TEST(HeadlessRender, AmbientOcclusionDarkensTheFloorBesideABallNotFarFromIt) {
   EXPECT_GT(brightness(with, fx, fy), 0.97 * brightness(without, fx, fy));
 }
 
+// Occlusion in the background: the first frames draw the meshes open (as with no occlusion), a
+// later one draws the scene again once it is ready, the very picture of the waited-for draw.
+TEST(HeadlessRender, OcclusionInTheBackgroundShowsOnceReadyAsTheWaitedForDraw) {
+  document::Document doc;
+  doc.addLayer("base").meshes.push_back(
+      {"ball", "builtin:sphere",
+       std::make_shared<const mesh::TriangleMesh>(mesh::sphere({0.5, Vec3(0, 0.5, 0), 64})), 0});
+  doc.layers.front().meshes.push_back({"slab", "builtin:box",
+                                       std::make_shared<const mesh::TriangleMesh>(
+                                           mesh::box({Vec3(6, 0.2, 6), Vec3(0, -0.1, 0), 60})),
+                                       0});
+  const view::Camera camera =
+      view::Camera::lookAt({0, 3, 4}, {0, 0.2, 0}, {0, 1, 0}, kFovDeg, kWidth, kHeight);
+  RenderStyle flat;
+  flat.ambientOcclusion = 0.0f;
+  HeadlessContext context(kWidth, kHeight);
+  context.bind();
+  Renderer waiting;
+  waiting.draw(doc, camera, {});
+  const Image occluded = context.read();
+  context.bind();
+  Renderer open;
+  open.draw(doc, camera, flat);
+  const Image none = context.read();
+  context.bind();
+  ASSERT_NE(occluded.rgba, none.rgba);
+
+  Renderer background;
+  background.setOcclusionInBackground(true);
+  background.drawCached(doc, 1, camera, {});
+  const Image first = context.read();
+  context.bind();
+  // Drawn open: the meshes as without occlusion (the shader's strength does not matter when every
+  // vertex is open).
+  EXPECT_EQ(first.rgba, none.rgba);
+  for (int i = 0; i < 1000 && background.sceneDraws() < 2; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    background.drawCached(doc, 1, camera, {});
+  }
+  background.drawCached(doc, 1, camera, {});
+  EXPECT_GE(background.sceneDraws(), 2U);
+  EXPECT_EQ(context.read().rgba, occluded.rgba);
+}
+
 TEST(HeadlessRender, HiddenCurvePartsAreDashed) {
   // The hidden part of a curve behind the sphere alternates between tinted dashes and gaps of the
   // bare mesh; its visible parts are solid.
@@ -552,6 +598,125 @@ TEST(HeadlessRender, RendererCachesMeshesWhileTheyAreAlive) {
   renderer.draw(doc, camera, {});
   EXPECT_EQ(renderer.cachedMeshCount(), 0u);
   EXPECT_EQ(foreground(context.read()).count, 0u);
+}
+
+// The kept scene gives the very picture a full draw gives, with an overlay that changes every
+// frame (a stroke being drawn, its preview, a guide and a fill); the scene is drawn again only
+// when the revision, the camera or the hidden items change.
+TEST(HeadlessRender, ACachedSceneGivesTheFullDrawsPictureAndIsDrawnOnlyWhenItChanges) {
+  const view::Camera camera = frontCamera();
+  HeadlessContext context(kWidth, kHeight);
+  context.bind();
+  Renderer full;
+  Renderer cached;
+  document::Document doc = sphereDocument(Vec3::Zero());
+  addCurve(doc, "c1", {{-1.5, -0.5, 0.0}, {0.0, 1.4, 0.0}, {1.5, -0.5, 0.0}});
+  addCurve(doc, "c2", {{-1.2, 0.0, -0.8}, {1.2, 0.0, -0.8}});  // behind the sphere: dashed
+  const auto overlayAt = [](int frame) {
+    Overlay o;
+    std::vector<Vec2> stroke;
+    for (int i = 0; i <= frame; ++i) {
+      stroke.emplace_back(40.0 + 12.0 * i, 150.0 - 5.0 * i);
+    }
+    o.strokes2d.push_back(stroke);
+    o.previewCurves.push_back({{-1.0, -1.0, 0.5}, {-1.0 + 0.2 * frame, -0.8, 0.5}});
+    o.guides.push_back({{-2.0, 0.3, 0.0}, {2.0, 0.3, 0.0}});
+    o.fills.push_back(
+        {mesh::TriangleMesh{{{-2, -2, -0.2}, {2, -2, -0.2}, {0, 2, -0.2}}, {Vec3i(0, 1, 2)}},
+         {0.9f, 0.3f, 0.3f, 0.3f}});
+    return o;
+  };
+  const auto same = [](const Image& a, const Image& b) {
+    return a.width == b.width && a.height == b.height && a.rgba == b.rgba;
+  };
+  for (int frame = 0; frame < 6; ++frame) {
+    full.draw(doc, camera, {}, overlayAt(frame));
+    const Image expected = context.read();
+    context.bind();
+    cached.drawCached(doc, 1, camera, {}, overlayAt(frame));
+    const Image got = context.read();
+    context.bind();
+    EXPECT_TRUE(same(expected, got)) << "frame " << frame;
+  }
+  EXPECT_EQ(cached.sceneDraws(), 1U);  // six frames, one scene
+  // A new revision (a curve gone), a new camera, a hidden item: each a new scene, the picture
+  // still the full draw's.
+  doc.layers.front().curves.pop_back();
+  cached.drawCached(doc, 2, camera, {}, overlayAt(6));
+  Image got = context.read();
+  context.bind();
+  full.draw(doc, camera, {}, overlayAt(6));
+  EXPECT_TRUE(same(context.read(), got));
+  context.bind();
+  EXPECT_EQ(cached.sceneDraws(), 2U);
+  const view::Camera moved =
+      view::Camera::lookAt({1, 0, 5}, {0, 0, 0}, {0, 1, 0}, kFovDeg, kWidth, kHeight);
+  cached.drawCached(doc, 2, moved, {}, overlayAt(6));
+  EXPECT_EQ(cached.sceneDraws(), 3U);
+  Overlay hiding = overlayAt(6);
+  hiding.hiddenItems = {"c1"};
+  cached.drawCached(doc, 2, moved, {}, hiding);
+  got = context.read();
+  context.bind();
+  full.draw(doc, moved, {}, hiding);
+  EXPECT_TRUE(same(context.read(), got));
+  EXPECT_EQ(cached.sceneDraws(), 4U);
+}
+
+// Stand-ins: a mesh bigger than the limit is drawn in full until its decimated stand-in is ready,
+// then by it (the kept scene is drawn again for it); the stand-in covers the sphere's silhouette
+// to within a few per cent; with the limit off again, the full mesh.
+TEST(HeadlessRender, ABigMeshIsDrawnByItsDecimatedStandInOnceItIsReady) {
+  const view::Camera camera = frontCamera();
+  HeadlessContext context(kWidth, kHeight);
+  context.bind();
+  Renderer renderer;
+  const document::Document doc = sphereDocument(Vec3::Zero());  // 48 segments: 4,512 triangles
+  renderer.drawCached(doc, 1, camera, {});
+  const std::size_t full = foreground(context.read()).count;
+  context.bind();
+  renderer.setStandIns(400);
+  renderer.drawCached(doc, 1, camera, {});
+  for (int i = 0; i < 500 && !renderer.drawsStandIns(); ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  ASSERT_TRUE(renderer.drawsStandIns());
+  const std::size_t drawsBefore = renderer.sceneDraws();
+  renderer.drawCached(doc, 1, camera, {});
+  EXPECT_EQ(renderer.sceneDraws(), drawsBefore + 1);  // drawn again, with the stand-in
+  const Image standIn = context.read();
+  context.bind();
+  const std::size_t coarse = foreground(standIn).count;
+  EXPECT_NEAR(static_cast<double>(coarse), static_cast<double>(full), 0.05 * full);
+  EXPECT_LT(coarse, full);  // a decimated convex mesh lies inside the sphere
+  renderer.setStandIns(0);
+  renderer.drawCached(doc, 1, camera, {});
+  EXPECT_EQ(foreground(context.read()).count, full);
+}
+
+// The kept frame is what drawKept shows, with the strokes given over it.
+TEST(HeadlessRender, AKeptFrameIsDrawnBackWithTheStrokesOverIt) {
+  const view::Camera camera = frontCamera();
+  HeadlessContext context(kWidth, kHeight);
+  context.bind();
+  Renderer renderer;
+  EXPECT_FALSE(renderer.drawKept({}, {}, kWidth, kHeight));  // nothing kept yet: background
+  EXPECT_EQ(foreground(context.read()).count, 0U);
+  context.bind();
+  const document::Document doc = sphereDocument(Vec3::Zero());
+  renderer.draw(doc, camera, {});
+  renderer.keepFrame(kWidth, kHeight);
+  const Image drawn = context.read();
+  context.bind();
+  renderer.draw(document::Document{}, camera, {});  // something else in between
+  ASSERT_TRUE(renderer.drawKept({}, {}, kWidth, kHeight));
+  const Image back = context.read();
+  context.bind();
+  EXPECT_EQ(back.rgba, drawn.rgba);
+  ASSERT_TRUE(renderer.drawKept({{{20, 20}, {120, 20}}}, {}, kWidth, kHeight));
+  const Image stroked = context.read();
+  EXPECT_TRUE(isCurveColour(stroked, 70, 20, RenderStyle{}.strokeColor));
+  EXPECT_TRUE(isMeshShade(stroked, kWidth / 2, kHeight / 2));
 }
 
 TEST(HeadlessRender, ContextsCanLiveSideBySide) {

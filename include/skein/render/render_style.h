@@ -28,6 +28,8 @@ struct RenderStyle {
   bool showMeshes = true;    // scene meshes
   bool showCurves = true;    // sketched curves (not previews or strokes, always drawn)
   bool showSurfaces = true;  // sketched surfaces and volumes
+
+  bool operator==(const RenderStyle&) const = default;
 };
 
 }  // namespace skein::render

@@ -10,6 +10,7 @@
 #include "skein/view/camera.h"
 
 #include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -56,28 +57,52 @@ class Renderer {
   Renderer& operator=(const Renderer&) = delete;
 
   // Draws a frame into the bound framebuffer over glViewport(0, 0, camera.width, camera.height):
-  // clears it to the background, then draws meshes, surfaces and volumes, curves, previews and
-  // strokes. Scene meshes are uploaded once and kept while their TriangleMesh is alive. With the
-  // camera's default clip range, near/far are fitted to what is drawn. Resets the GL state it
-  // uses to the GL defaults afterwards (see renderer.cpp); the viewport stays set.
+  // clears it to the background, then draws the scene (meshes, surfaces and volumes, curves),
+  // then the overlay over it (fills, guides, tinted curves, previews, strokes, loops). Scene
+  // meshes are uploaded once and kept while their TriangleMesh is alive. With the camera's
+  // default clip range, near/far are fitted to what is drawn. Resets the GL state it uses to the
+  // GL defaults afterwards (see renderer.cpp); the viewport stays set.
   void draw(const document::Document& doc, const view::Camera& camera, const RenderStyle& style,
             const Overlay& overlay = {});
+  // As draw(), the same picture, but the scene is kept offscreen (colour, depth and stencil) and
+  // drawn again only when `revision` (which must change whenever `doc` does), the camera, the
+  // style, overlay.hiddenItems, the target's sample count or the fitted depth range (the overlay
+  // outgrew it) changed since the last call; otherwise it is copied into the bound framebuffer
+  // and only the overlay is drawn over it. A frame while a stroke is drawn then costs the copy
+  // and the overlay, whatever the scene's size. Falls back to draw() where the copy is refused.
+  void drawCached(const document::Document& doc, std::uint64_t revision, const view::Camera& camera,
+                  const RenderStyle& style, const Overlay& overlay = {});
+  // How many times drawCached() has drawn the scene (not copied it).
+  std::size_t sceneDraws() const;
+  // From now on, scene meshes of more than `triangles` triangles are drawn by a decimated
+  // stand-in of at most that many (mesh::decimate), made in the background on first need: the
+  // full mesh is drawn until it is ready, and while it has no ambient occlusion of its own. 0
+  // (the default) draws the full meshes. For the frames while the view moves on a big scene.
+  void setStandIns(std::size_t triangles);
+  // True when stand-ins are wanted and one is ready (the next frames draw it).
+  bool drawsStandIns() const;
 
   // Keeps a copy of the colour of the bound draw framebuffer's (0, 0)-(width, height), just
   // drawn: what drawKept() shows while the document cannot be read (it is being changed on
   // another thread).
   void keepFrame(int width, int height);
-  // Draws the kept frame over the viewport of its size, and `strokes` (viewport pixels, y down)
-  // over it in the stroke colour: the strokes drawn meanwhile. False, drawing nothing, when no
-  // frame was kept.
-  bool drawKept(const std::vector<std::vector<Vec2>>& strokes, const RenderStyle& style);
+  // Draws the kept frame over the (0, 0)-(width, height) viewport, or the style's background
+  // when none of that size was kept, and `strokes` (viewport pixels, y down) over it in the
+  // stroke colour: the strokes drawn meanwhile. True when the kept frame was drawn.
+  bool drawKept(const std::vector<std::vector<Vec2>>& strokes, const RenderStyle& style, int width,
+                int height);
+  // Ambient occlusion computed in the background (the app): the meshes are drawn without it
+  // until it is ready, and drawCached() draws the scene again then. Off by default: draw()
+  // waits for it (a picture to write).
+  void setOcclusionInBackground(bool on);
 
   // Number of scene meshes that currently have GPU buffers.
   std::size_t cachedMeshCount() const;
 
+  struct Impl;  // renderer.cpp's (GL types stay out of this header)
+
  private:
-  struct Impl;
-  std::unique_ptr<Impl> impl_;  // keeps GL types out of this header
+  std::unique_ptr<Impl> impl_;
 };
 
 // Reads the colour of the bound GL_READ_FRAMEBUFFER (0, 0)-(width, height) into an Image, top
