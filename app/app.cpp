@@ -1076,15 +1076,22 @@ int runApp(const AppOptions& options) {
       // Stand-ins while navigating: when a frame that drew the full scene took longer than this
       // (ms), big meshes are drawn by stand-ins of this many triangles while the view moves.
       constexpr double kSlowSceneMs = 50.0;
+      // The scene kept offscreen (Renderer::drawCached) when a full frame took longer than this.
+      constexpr double kKeepSceneAboveMs = 60.0;
       constexpr std::size_t kStandInTriangles = 100'000;
       double fullSceneMs = 0.0;
+      bool backgroundDone = false;  // logged once, when it is
       // The frames while work on the document outlasts a frame (DocumentController::submit):
       // the window keeps drawing (the last frame, the strokes drawn meanwhile, a progress bar)
       // and its input is queued, in order, for afterwards.
       BusyFrames busyFrames(window, state, renderer, style, eventTimes.get(), options.frameDelayMs);
       std::unique_ptr<DocumentController> document;
+      const double openingMs = nowMs();
       try {
         document = openWhileDrawing(options, busyFrames);
+        std::cout << "opened " << document->documentPath().filename().string() << " in "
+                  << std::lround(nowMs() - openingMs) << " ms\n"
+                  << std::flush;  // measure_live.py waits for this line
       } catch (...) {
         failure = std::current_exception();
       }
@@ -1101,7 +1108,9 @@ int runApp(const AppOptions& options) {
         auto input = std::make_unique<InputController>(doc);
         state.input = input.get();
         int framesAfterScript = 0;
+        int frames = 0;
         for (int frame = 1; glfwWindowShouldClose(window) == GLFW_FALSE; ++frame) {
+          frames = frame;
           if (gQuitSignal != 0) {  // killed politely: close, the journal keeps unsaved work
             state.unsavedOnQuit = options.unsavedOnQuit.value_or(UnsavedOnQuit::Keep);
             glfwSetWindowShouldClose(window, GLFW_TRUE);
@@ -1125,7 +1134,12 @@ int runApp(const AppOptions& options) {
           }
           // The input the callbacks queued, in order (events that arrive while this batch's work
           // keeps the document busy are queued for the next frame).
-          if (!state.queue.empty()) {
+          // Under an input script the script is the only input: the window system's own events
+          // (the pointer entering the window as it maps, at the server's clock) are dropped, so
+          // that a run does not depend on where the pointer happened to be.
+          if (options.inputScript) {
+            state.queue.clear();
+          } else if (!state.queue.empty()) {
             const std::vector<InputEvent> batch = std::exchange(state.queue, {});
             input->handle(batch);
           }
@@ -1219,18 +1233,25 @@ int runApp(const AppOptions& options) {
             overlay.tinted.push_back({markerDiamonds(input->viewCamera(), markers), kMarker});
           }
           glBindFramebuffer(GL_FRAMEBUFFER, 0);
-          // While the view moves on a scene whose full frames are slow, big meshes are drawn by
-          // decimated stand-ins (made in the background); the full meshes once the view rests.
-          renderer.setStandIns(input->navigating() && fullSceneMs > kSlowSceneMs ? kStandInTriangles
-                                                                                 : 0);
-          const std::size_t sceneDrawsBefore = renderer.sceneDraws();
+          // Full frames are timed with draw(); on a scene where they are slow (software GL), the
+          // frames while the view rests keep the scene offscreen and draw it again only when the
+          // document, the camera or the style changed (while a stroke is drawn over a still
+          // view, a frame is a copy of the kept scene and the overlay), and the frames while it
+          // moves draw big meshes by decimated stand-ins (made in the background). On a quick
+          // scene a full frame costs less than the copy (software GL copies every sample).
+          const bool navigating = input->navigating();
+          renderer.setStandIns(navigating && fullSceneMs > kSlowSceneMs ? kStandInTriangles : 0);
           const bool standIns = renderer.drawsStandIns();
+          const bool keepScene = !navigating && fullSceneMs > kKeepSceneAboveMs;
           const double drawStart = nowMs();
-          // The scene is drawn again only when the document, the camera or the style changed:
-          // while a stroke is drawn over a still view, a frame is the kept scene and the overlay.
-          renderer.drawCached(doc.session().document(), doc.changes(), input->viewCamera(),
-                              input->paperMode() ? paperStyle : style, overlay);
-          renderer.keepFrame(fw, fh);  // what the frames show while the document is busy
+          if (keepScene) {
+            renderer.drawCached(doc.session().document(), doc.changes(), input->viewCamera(),
+                                input->paperMode() ? paperStyle : style, overlay);
+          } else {
+            renderer.forgetKeptScene();  // the busy frames then show no stale scene
+            renderer.draw(doc.session().document(), input->viewCamera(),
+                          input->paperMode() ? paperStyle : style, overlay);
+          }
           ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
 
           const bool last = options.maxFrames > 0 && frame >= options.maxFrames;
@@ -1238,8 +1259,14 @@ int runApp(const AppOptions& options) {
             render::writePng(render::readFramebuffer(fw, fh), *options.screenshot);
           }
           glfwSwapBuffers(window);
-          if (renderer.sceneDraws() != sceneDrawsBefore && !standIns) {
-            fullSceneMs = nowMs() - drawStart;  // a full scene, drawn and shown
+          if (!keepScene && !standIns) {
+            fullSceneMs = nowMs() - drawStart;  // a full frame, drawn and shown
+          }
+          if (!backgroundDone && doc.fieldsInProgress().empty() && !renderer.occlusionPending()) {
+            backgroundDone = true;  // once: the scene's distance fields and ambient occlusion
+            std::cout << "background work (distance fields, ambient occlusion) done "
+                      << std::lround(nowMs() - openingMs) << " ms after opening began\n"
+                      << std::flush;
           }
           frameTimes.swapped(nowMs(), input->strokePixels().size(), input->latestInputMs(),
                              input->navigating());
@@ -1252,6 +1279,9 @@ int runApp(const AppOptions& options) {
         }
         frameTimes.report(std::cout);
         busyFrames.report(std::cout);
+        std::cout << "scene drawn " << renderer.sceneDraws() << " times in " << frames
+                  << " frames\n";
+
         doc.setWhileBusy({});  // the busy frames end with the renderer
         if (doc.dirty()) {     // closed without a prompt, or at --frames N
           if (state.unsavedOnQuit == UnsavedOnQuit::Save) {

@@ -2,12 +2,12 @@
 # In unity batches (src/CMakeLists.txt).
 skein_unity_sources(sources skein_bench bench_runner.cpp bare_embree.cpp tool_benchmarks.cpp
   curve_bench.cpp methods3d_bench.cpp skippy_bench.cpp shell_inference_bench.cpp shell_bench.cpp
-  ratio_gate.cpp)
+  ratio_gate.cpp frame_bench.cpp)
 add_library(skein_bench STATIC ${sources})
 target_compile_options(skein_bench PRIVATE ${SKEIN_WARNINGS})
 target_include_directories(skein_bench PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(skein_bench PUBLIC skein_core benchmark::benchmark PRIVATE embree
-                      Threads::Threads)
+                      skein_render Threads::Threads)
 
 # The curve and 3D-method benchmarks alone, without the benchmark meshes (skein_bench's objects,
 # not compiled again).

@@ -3,6 +3,7 @@
 
 #include "bare_embree.h"
 #include "curve_bench.h"
+#include "frame_bench.h"
 #include "methods3d_bench.h"
 #include "shell_bench.h"
 #include "shell_inference_bench.h"
@@ -228,6 +229,9 @@ int runBenchmarks(const BenchOptions& options) {
     }
   }
 
+  for (const MeshCase& c : cases) {
+    registerFrameBenchmarks(c.label, fixtures.at(c.label).mesh);
+  }
   registerToolBenchmarks();
   registerCurveBenchmarks();
   registerMethods3dBenchmarks();

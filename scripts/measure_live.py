@@ -2,10 +2,10 @@
 """Measures the app live, as a user drives it: frame time while drawing and while tumbling, and
 input-to-ink latency, on a scene of your choice, under Xvfb and software OpenGL.
 
-Usage: scripts/measure_live.py [SCENE] [--skein build/release/cli/skein] [--hz 100]
+Usage: scripts/measure_live.py [SCENE] [--skein build/release/cli/skein] [--hz 100] [--right-away]
 
-It starts `skein SCENE` on an Xvfb of its own, waits for its window and for the scene to load,
-then moves the X server's pointer through XTest (as a mouse would; libXtst from Debian, loaded
+It starts `skein SCENE` on an Xvfb of its own, waits for the scene to open and (unless
+--right-away) for its background work (distance fields, ambient occlusion) to end, then moves the X server's pointer through XTest (as a mouse would; libXtst from Debian, loaded
 with ctypes): a 1.5 s stroke along an arc, then a 1.5 s tumble (right drag). It then asks the app
 to quit (SIGTERM: unsaved work stays in its journal, in a temporary folder) and prints the app's
 own figures (the log's "frame time while drawing", "while navigating", "otherwise" and "input to ink"
@@ -28,6 +28,8 @@ def main():
     parser.add_argument("--skein", default="build/release/cli/skein")
     parser.add_argument("--hz", type=float, default=100.0, help="pointer events a second")
     parser.add_argument("--load-timeout", type=float, default=300.0, help="seconds")
+    parser.add_argument("--right-away", action="store_true",
+                        help="draw as soon as the scene is open, not once its background work is done")
     args = parser.parse_args()
     skein = os.path.abspath(args.skein)
     scene = [os.path.abspath(args.scene)] if args.scene else []
@@ -67,10 +69,13 @@ def main():
             with open(log_path) as f:
                 return f.read()
 
+        # The document open (the window draws while it loads), then, unless --right-away, its
+        # background work done (distance fields, ambient occlusion): the figures of a scene at rest.
         t0 = time.time()
-        while "pointer:" not in log_text():
+        wanted = "opened " if args.right_away else "background work"
+        while wanted not in log_text():
             if app.poll() is not None or time.time() - t0 > args.load_timeout:
-                sys.exit("measure_live: the app did not open its window:\n" + log_text())
+                sys.exit("measure_live: the app did not open the scene:\n" + log_text())
             time.sleep(0.1)
         load_s = time.time() - t0
         time.sleep(2.0)  # the first frames
@@ -113,7 +118,11 @@ def main():
             app.kill()
         xvfb.terminate()
         xvfb.wait()
-    print("scene: %s (window after %.1f s)" % (args.scene or "the bundled default", load_s))
+    print("scene: %s (%s after %.1f s)" % (args.scene or "the bundled default",
+                                            "open" if args.right_away else "at rest", load_s))
+    for line in log_text().splitlines():
+        if line.startswith(("opened ", "background work", "busy frames", "scene drawn")):
+            print("  " + line)
     for line in log_text().splitlines():
         if line.startswith(("frame time", "input to ink", "pointer:")):
             print("  " + line)

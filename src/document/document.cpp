@@ -243,4 +243,16 @@ void Document::validate() const {
   }
 }
 
+double drawnPressure(const Curve& curve) {
+  double sum = 0.0;
+  std::size_t n = 0;
+  for (const DrawnStroke& s : curve.strokes) {
+    if (!s.stroke.points.empty()) {
+      sum += s.stroke.meanPressure();
+      ++n;
+    }
+  }
+  return n > 0 ? sum / static_cast<double>(n) : 1.0;
+}
+
 }  // namespace skein::document

@@ -49,4 +49,15 @@ std::vector<Vec2> Stroke::distinctPositions() const {
   return out;
 }
 
+double Stroke::meanPressure() const {
+  if (points.empty()) {
+    return 1.0;
+  }
+  double sum = 0.0;
+  for (const StrokePoint& p : points) {
+    sum += p.pressure;
+  }
+  return sum / static_cast<double>(points.size());
+}
+
 }  // namespace skein::document

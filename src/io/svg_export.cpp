@@ -60,11 +60,7 @@ double widthOf(const document::Curve& c, const SvgOptions& options) {
     if (s.stroke.points.empty()) {
       continue;
     }
-    double pressure = 0.0;
-    for (const document::StrokePoint& p : s.stroke.points) {
-      pressure += p.pressure;
-    }
-    pressure /= static_cast<double>(s.stroke.points.size());
+    const double pressure = s.stroke.meanPressure();
     const double pixel = s.camera.pixelSizeAt(s.camera.viewDepth(c.points.front()));
     sum += options.nominalWidthPx * pressure * pixel;
     ++n;

@@ -374,6 +374,7 @@ struct LineRun {
   GLint first = 0;
   GLsizei count = 0;
   GLenum mode = GL_LINE_STRIP;
+  float width = 1.0f;  // times the line width in force (a curve's drawn pressure)
 };
 
 // The per-frame geometry besides the cached meshes.
@@ -393,7 +394,8 @@ struct FrameGeometry {
 
   // Adds a polyline of Vec3 (world) or Vec2 (pixel, z = 0) points; a single point becomes a dot.
   template <typename Point>
-  void addLine(const std::vector<Point>& points, bool closed, std::vector<LineRun>& runs) {
+  void addLine(const std::vector<Point>& points, bool closed, std::vector<LineRun>& runs,
+               float width = 1.0f) {
     if (points.empty()) {
       return;
     }
@@ -412,10 +414,10 @@ struct FrameGeometry {
     if (points.size() == 1) {
       addVertex(points.front());
       arcs.push_back(0.0F);
-      runs.push_back({first, 2, GL_LINES});
+      runs.push_back({first, 2, GL_LINES, width});
     } else {
       runs.push_back({first, static_cast<GLsizei>(points.size()),
-                      closed ? GLenum{GL_LINE_LOOP} : GLenum{GL_LINE_STRIP}});
+                      closed ? GLenum{GL_LINE_LOOP} : GLenum{GL_LINE_STRIP}, width});
     }
   }
 
@@ -439,9 +441,19 @@ struct FrameGeometry {
   }
 };
 
-void drawRuns(const std::vector<LineRun>& runs) {
+// Draws the runs with the bound line program, each at `halfWidth` times its own width (set
+// through `lines`' "halfWidth" uniform only for runs of another width).
+void drawRuns(const std::vector<LineRun>& runs, const Program& lines, float halfWidth) {
+  float scaled = 1.0f;
   for (const LineRun& run : runs) {
+    if (run.width != scaled) {
+      scaled = run.width;
+      lines.set("halfWidth", halfWidth * scaled);
+    }
     glDrawArrays(run.mode, run.first, run.count);
+  }
+  if (scaled != 1.0f) {
+    lines.set("halfWidth", halfWidth);
   }
 }
 
@@ -468,22 +480,6 @@ view::Camera fitDepthRange(const view::Camera& camera, const geometry::BoundingB
 
 }  // namespace
 
-// The kept frame drawn back: one triangle over the viewport, sampling the kept colour.
-constexpr const char* kImageVertexShader = R"(#version 330 core
-out vec2 uv;
-void main() {
-  vec2 corner = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2));
-  uv = corner;
-  gl_Position = vec4(corner * 2.0 - 1.0, 0.0, 1.0);
-}
-)";
-constexpr const char* kImageFragmentShader = R"(#version 330 core
-in vec2 uv;
-uniform sampler2D image;
-out vec4 fragColor;
-void main() { fragColor = texture(image, uv); }
-)";
-
 struct Renderer::Impl {
   // GPU buffers of one scene mesh, valid while the mesh is alive.
   struct CachedMesh {
@@ -495,7 +491,6 @@ struct Renderer::Impl {
 
   Program meshProgram{"mesh", kMeshVertexShader, nullptr, kMeshFragmentShader};
   Program lineProgram{"line", kLineVertexShader, kLineGeometryShader, kLineFragmentShader};
-  Program imageProgram{"image", kImageVertexShader, nullptr, kImageFragmentShader};
   GeometryBuffer frameTriangles;
   GeometryBuffer frameLines;
   std::unordered_map<const mesh::TriangleMesh*, CachedMesh> meshCache;
@@ -718,14 +713,6 @@ struct Renderer::Impl {
     return true;
   }
 
-  // The kept frame (keepFrame): a single-sampled colour texture and its framebuffer.
-  GLuint keptFramebuffer = 0;
-  GLuint keptTexture = 0;
-  GLuint emptyVertexArray = 0;  // the image triangle reads no attributes
-  int keptWidth = 0;
-  int keptHeight = 0;
-  bool kept = false;
-
   Impl() = default;
   Impl(const Impl&) = delete;
   Impl& operator=(const Impl&) = delete;
@@ -733,9 +720,6 @@ struct Renderer::Impl {
     glDeleteFramebuffers(1, &scene.framebuffer);
     glDeleteRenderbuffers(1, &scene.colour);
     glDeleteRenderbuffers(1, &scene.depth);
-    glDeleteFramebuffers(1, &keptFramebuffer);
-    glDeleteTextures(1, &keptTexture);
-    glDeleteVertexArrays(1, &emptyVertexArray);
   }
 };
 
@@ -758,60 +742,27 @@ std::size_t Renderer::cachedMeshCount() const {
   return impl_->meshCache.size();
 }
 
-void Renderer::keepFrame(int width, int height) {
-  Impl& impl = *impl_;
-  if (width <= 0 || height <= 0) {
-    return;
-  }
-  GLint drawn = 0;
-  GLint read = 0;
-  glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &drawn);
-  glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &read);
-  if (impl.keptFramebuffer == 0 || impl.keptWidth != width || impl.keptHeight != height) {
-    if (impl.keptTexture == 0) {
-      glGenTextures(1, &impl.keptTexture);
-      glGenFramebuffers(1, &impl.keptFramebuffer);
-    }
-    glBindTexture(GL_TEXTURE_2D, impl.keptTexture);
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-    glBindTexture(GL_TEXTURE_2D, 0);
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, impl.keptFramebuffer);
-    glFramebufferTexture2D(GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D,
-                           impl.keptTexture, 0);
-    impl.keptWidth = width;
-    impl.keptHeight = height;
-  }
-  // From the framebuffer just drawn (multisampled or not: the blit resolves it).
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, static_cast<GLuint>(drawn));
-  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, impl.keptFramebuffer);
-  glBlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, static_cast<GLuint>(read));
-  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, static_cast<GLuint>(drawn));
-  impl.kept = glGetError() == GL_NO_ERROR;
-}
-
 bool Renderer::drawKept(const std::vector<std::vector<Vec2>>& strokes, const RenderStyle& style,
                         int width, int height) {
   Impl& impl = *impl_;
-  const bool kept = impl.kept && impl.keptWidth == width && impl.keptHeight == height;
+  GLint target = 0;
+  glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &target);
+  GLint samples = 0;
+  glGetIntegerv(GL_SAMPLES, &samples);
+  const Impl::KeptScene& k = impl.scene;
+  bool kept = k.valid && k.width == width && k.height == height && k.samples == samples;
   glViewport(0, 0, width, height);
   glDisable(GL_SCISSOR_TEST);
   glDisable(GL_DEPTH_TEST);
   glDisable(GL_BLEND);
   if (kept) {
-    if (impl.emptyVertexArray == 0) {
-      glGenVertexArrays(1, &impl.emptyVertexArray);
-    }
-    impl.imageProgram.use();
-    glActiveTexture(GL_TEXTURE0);
-    glBindTexture(GL_TEXTURE_2D, impl.keptTexture);
-    impl.imageProgram.setSampler("image", 0);
-    glBindVertexArray(impl.emptyVertexArray);
-    glDrawArrays(GL_TRIANGLES, 0, 3);
-    glBindTexture(GL_TEXTURE_2D, 0);
-  } else {
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, k.framebuffer);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, static_cast<GLuint>(target));
+    glBlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(target));
+    kept = glGetError() == GL_NO_ERROR;
+  }
+  if (!kept) {
     glClearColor(style.background[0], style.background[1], style.background[2], 1.0f);
     glClear(GL_COLOR_BUFFER_BIT);
   }
@@ -840,7 +791,7 @@ bool Renderer::drawKept(const std::vector<std::vector<Vec2>>& strokes, const Ren
     lines.set("dashPeriod", 0.0f);
     lines.set("color", style.strokeColor);
     impl.frameLines.upload(frame.lines, {}, GL_STREAM_DRAW, frame.arcs);
-    drawRuns(frame.strokes);
+    drawRuns(frame.strokes, lines, static_cast<float>(0.5 * style.curveWidth));
     glDisable(GL_BLEND);
     glBlendFunc(GL_ONE, GL_ZERO);
   }
@@ -968,7 +919,9 @@ SceneGeometry gatherScene(Renderer::Impl& impl, const document::Document& doc,
     if (style.showCurves) {
       for (const document::Curve& curve : layer.curves) {
         if (!hidden.contains(curve.id)) {
-          scene.frame.addLine(curve.points, curve.closed, scene.frame.curves);
+          // As wide as it was pressed (a mouse gives 1); a light pen's line stays visible.
+          const auto width = static_cast<float>(std::max(0.2, document::drawnPressure(curve)));
+          scene.frame.addLine(curve.points, curve.closed, scene.frame.curves, width);
         }
       }
     }
@@ -1052,6 +1005,7 @@ void drawScenePass(Renderer::Impl& impl, const SceneGeometry& scene, const PassC
   if (!scene.frame.lines.empty()) {
     const Program& lines = impl.lineProgram;
     useLines(lines, pass, camera, style);
+    const auto curveHalf = static_cast<float>(0.5 * style.curveWidth);
     impl.frameLines.upload(scene.frame.lines, {}, GL_STREAM_DRAW, scene.frame.arcs);
     if (style.hiddenCurveAlpha > 0.0f && !(scene.meshes.empty() && scene.standIns.empty()) &&
         !scene.frame.curves.empty()) {
@@ -1062,7 +1016,7 @@ void drawScenePass(Renderer::Impl& impl, const SceneGeometry& scene, const PassC
       glStencilFunc(GL_EQUAL, 0, kAllBits);
       glStencilOp(GL_KEEP, GL_KEEP, GL_INCR);
       lines.set("dashPeriod", style.hiddenCurveDash);
-      drawRuns(scene.frame.curves);
+      drawRuns(scene.frame.curves, lines, curveHalf);
       lines.set("dashPeriod", 0.0f);
       glDisable(GL_STENCIL_TEST);
       glStencilFunc(GL_ALWAYS, 0, kAllBits);
@@ -1070,7 +1024,7 @@ void drawScenePass(Renderer::Impl& impl, const SceneGeometry& scene, const PassC
     }
     glDepthFunc(GL_LEQUAL);
     lines.set("color", style.curveColor);
-    drawRuns(scene.frame.curves);
+    drawRuns(scene.frame.curves, lines, curveHalf);
   }
   endPass();
 }
@@ -1101,22 +1055,23 @@ void drawOverlayPass(Renderer::Impl& impl, const OverlayGeometry& overlay,
   if (!frame.lines.empty()) {
     const Program& lines = impl.lineProgram;
     useLines(lines, pass, camera, style);
+    const auto curveHalf = static_cast<float>(0.5 * style.curveWidth);
     impl.frameLines.upload(frame.lines, {}, GL_STREAM_DRAW, frame.arcs);
     glDepthFunc(GL_LEQUAL);
     if (!frame.guides.empty()) {
       lines.set("halfWidth", static_cast<float>(0.5 * style.guideWidth));
       const Color& g = style.guideColor;
       lines.set("color", Color{g[0], g[1], g[2], guideOpacity.value_or(g[3])});
-      drawRuns(frame.guides);
+      drawRuns(frame.guides, lines, static_cast<float>(0.5 * style.guideWidth));
       lines.set("halfWidth", static_cast<float>(0.5 * style.curveWidth));
     }
     for (const auto& [color, runs] : frame.tinted) {
       lines.set("color", color);
-      drawRuns(runs);
+      drawRuns(runs, lines, curveHalf);
     }
     glDisable(GL_DEPTH_TEST);
     lines.set("color", style.previewColor);
-    drawRuns(frame.previews);
+    drawRuns(frame.previews, lines, curveHalf);
     // Strokes: pixel coordinates (y down) straight to clip space.
     Eigen::Matrix4f pixelToClip = Eigen::Matrix4f::Zero();
     pixelToClip(0, 0) = 2.0f / static_cast<float>(camera.width);
@@ -1129,9 +1084,9 @@ void drawOverlayPass(Renderer::Impl& impl, const OverlayGeometry& overlay,
     lines.set("depthScale", 1.0f);
     lines.set("depthShift", 0.0f);
     lines.set("color", style.strokeColor);
-    drawRuns(frame.strokes);
+    drawRuns(frame.strokes, lines, curveHalf);
     lines.set("color", style.loopColor);
-    drawRuns(frame.loops);
+    drawRuns(frame.loops, lines, curveHalf);
   }
   endPass();
 }
@@ -1190,8 +1145,10 @@ void Renderer::drawCached(const document::Document& doc, std::uint64_t revision,
     }
     drawScenePass(impl, *scene, pass, camera, style);
     impl.scene.key = key;
-    impl.scene.key.occlusionUploads = impl.occlusionUploads;  // as drawn (gatherScene uploads)
-    impl.scene.key.occlusionReady = impl.occlusionReady();
+    // As drawn: gatherScene uploaded a ready occlusion, and one still pending was not drawn
+    // (its being ready later is a change).
+    impl.scene.key.occlusionUploads = impl.occlusionUploads;
+    impl.scene.key.occlusionReady = false;
     impl.scene.fitted = pass.fitted;
     impl.scene.bounds = sceneBounds;
     impl.scene.valid = true;
@@ -1212,12 +1169,20 @@ void Renderer::drawCached(const document::Document& doc, std::uint64_t revision,
   impl.dropExpiredMeshes();
 }
 
+void Renderer::forgetKeptScene() {
+  impl_->scene.valid = false;
+}
+
 std::size_t Renderer::sceneDraws() const {
   return impl_->sceneDraws;
 }
 
 void Renderer::setOcclusionInBackground(bool on) {
   impl_->occlusionInBackground = on;
+}
+
+bool Renderer::occlusionPending() const {
+  return impl_->occlusionJob.has_value();
 }
 
 void Renderer::setStandIns(std::size_t triangles) {

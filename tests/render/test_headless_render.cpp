@@ -263,6 +263,39 @@ TEST(HeadlessRender, CurveIsACapsuleOfItsWidthInPixels) {
   EXPECT_GT(capCorners, 4);
 }
 
+// A curve drawn with a pen is as wide as it was pressed (the mean pressure of its strokes): at
+// half pressure it covers about half the pixels of the same curve drawn with a mouse (pressure
+// 1, as wide as the style's width).
+TEST(HeadlessRender, ACurvesWidthIsItsDrawnPressure) {
+  const view::Camera camera = frontCamera();
+  RenderStyle style;
+  style.curveWidth = 12.0f;
+  const auto covered = [&](double pressure) {
+    document::Document doc;
+    doc.addLayer("base");
+    addCurve(doc, "c1", {{-1, 0, 0}, {1, 0, 0}});
+    document::DrawnStroke drawn;
+    drawn.camera = camera;
+    for (int i = 0; i < 5; ++i) {
+      drawn.stroke.points.push_back({Vec2(100.0 + 20 * i, 100.0), 16.0 * i, pressure});
+    }
+    doc.layers.front().curves.front().strokes.push_back(drawn);
+    const Image image = renderToImage(doc, camera, style);
+    int n = 0;
+    for (int y = 0; y < kHeight; ++y) {
+      for (int x = 0; x < kWidth; ++x) {
+        n += isCurveColour(image, x, y, style.curveColor) ? 1 : 0;
+      }
+    }
+    return n;
+  };
+  const int full = covered(1.0);
+  const int half = covered(0.5);
+  const double length = (camera.project({1, 0, 0}) - camera.project({-1, 0, 0})).norm();
+  EXPECT_NEAR(full, length * 12.0, 0.15 * length * 12.0);
+  EXPECT_NEAR(half, length * 6.0, 0.15 * length * 6.0);
+}
+
 TEST(HeadlessRender, CurveBehindTheSphereIsHiddenWhereItIsCovered) {
   const view::Camera camera = frontCamera();
   document::Document doc = sphereDocument(Vec3::Zero());
@@ -694,8 +727,9 @@ TEST(HeadlessRender, ABigMeshIsDrawnByItsDecimatedStandInOnceItIsReady) {
   EXPECT_EQ(foreground(context.read()).count, full);
 }
 
-// The kept frame is what drawKept shows, with the strokes given over it.
-TEST(HeadlessRender, AKeptFrameIsDrawnBackWithTheStrokesOverIt) {
+// The kept scene is what drawKept shows (the scene of the last drawCached, without its overlay),
+// with the strokes given over it; before any, the background.
+TEST(HeadlessRender, TheKeptSceneIsDrawnBackWithTheStrokesOverIt) {
   const view::Camera camera = frontCamera();
   HeadlessContext context(kWidth, kHeight);
   context.bind();
@@ -704,10 +738,12 @@ TEST(HeadlessRender, AKeptFrameIsDrawnBackWithTheStrokesOverIt) {
   EXPECT_EQ(foreground(context.read()).count, 0U);
   context.bind();
   const document::Document doc = sphereDocument(Vec3::Zero());
-  renderer.draw(doc, camera, {});
-  renderer.keepFrame(kWidth, kHeight);
+  renderer.drawCached(doc, 1, camera, {});
   const Image drawn = context.read();
   context.bind();
+  Overlay stroke;
+  stroke.strokes2d.push_back({{20, 180}, {300, 180}});
+  renderer.drawCached(doc, 1, camera, {}, stroke);  // the kept scene stays the scene alone
   renderer.draw(document::Document{}, camera, {});  // something else in between
   ASSERT_TRUE(renderer.drawKept({}, {}, kWidth, kHeight));
   const Image back = context.read();

@@ -37,6 +37,10 @@ struct Curve {
   bool operator==(const Curve&) const = default;
 };
 
+// The pressure a curve was drawn with, for its width (the renderer's and the SVG export's): the
+// mean over its strokes of their mean pressure, in [0, 1]; 1 for a curve with no strokes.
+double drawnPressure(const Curve& curve);
+
 // The rows x columns of a structured patch whose vertices are a row-major grid (a tessellated
 // Coons patch: vertex (i, j) is vertices[i * columns + j]); 0 x 0 = an unstructured mesh.
 struct PatchGrid {

@@ -31,6 +31,8 @@ struct Stroke {
 
   // The stroke's pixel positions with consecutive duplicates (closer than 1e-9 px) removed.
   std::vector<Vec2> distinctPositions() const;
+  // The mean pressure of its samples, in [0, 1]; 1 for a stroke with none (a mouse gives 1).
+  double meanPressure() const;
 };
 
 }  // namespace skein::document

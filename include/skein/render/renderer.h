@@ -72,6 +72,9 @@ class Renderer {
   // and the overlay, whatever the scene's size. Falls back to draw() where the copy is refused.
   void drawCached(const document::Document& doc, std::uint64_t revision, const view::Camera& camera,
                   const RenderStyle& style, const Overlay& overlay = {});
+  // Drops the kept scene (drawKept() then shows the background), e.g. when frames are drawn with
+  // draw() for a while and it would be stale.
+  void forgetKeptScene();
   // How many times drawCached() has drawn the scene (not copied it).
   std::size_t sceneDraws() const;
   // From now on, scene meshes of more than `triangles` triangles are drawn by a decimated
@@ -82,19 +85,19 @@ class Renderer {
   // True when stand-ins are wanted and one is ready (the next frames draw it).
   bool drawsStandIns() const;
 
-  // Keeps a copy of the colour of the bound draw framebuffer's (0, 0)-(width, height), just
-  // drawn: what drawKept() shows while the document cannot be read (it is being changed on
-  // another thread).
-  void keepFrame(int width, int height);
-  // Draws the kept frame over the (0, 0)-(width, height) viewport, or the style's background
-  // when none of that size was kept, and `strokes` (viewport pixels, y down) over it in the
-  // stroke colour: the strokes drawn meanwhile. True when the kept frame was drawn.
+  // Draws the scene drawCached() keeps (its last scene, without the overlay) into the bound
+  // framebuffer's (0, 0)-(width, height), or the style's background when none of that size and
+  // sample count is kept, and `strokes` (viewport pixels, y down) over it in the stroke colour:
+  // the frames while the document cannot be read (it is being changed on another thread) show
+  // the scene as it was and the strokes drawn meanwhile. True when the kept scene was drawn.
   bool drawKept(const std::vector<std::vector<Vec2>>& strokes, const RenderStyle& style, int width,
                 int height);
   // Ambient occlusion computed in the background (the app): the meshes are drawn without it
   // until it is ready, and drawCached() draws the scene again then. Off by default: draw()
   // waits for it (a picture to write).
   void setOcclusionInBackground(bool on);
+  // True while an ambient occlusion started for the scene last drawn is not yet uploaded.
+  bool occlusionPending() const;
 
   // Number of scene meshes that currently have GPU buffers.
   std::size_t cachedMeshCount() const;
