@@ -860,9 +860,10 @@ std::vector<std::vector<Vec2>> queuedStrokes(const std::vector<InputEvent>& queu
   return out;
 }
 
-// The frames drawn while the document is busy: the frame kept before the work began with the
-// strokes drawn since over it, and a progress bar in an ImGui context of its own (the app's may
-// be in the middle of its frame: a panel button started the work). The document is not read.
+// The frames drawn while the document is busy: the scene the renderer kept (Renderer::drawKept)
+// with the strokes drawn since over it, and a progress bar in an ImGui context of its own (the
+// app's may be in the middle of its frame: a panel button started the work). The document is not
+// read.
 class BusyFrames {
  public:
   BusyFrames(GLFWwindow* window, WindowState& state, render::Renderer& renderer,
@@ -952,7 +953,6 @@ class BusyFrames {
       std::this_thread::sleep_for(std::chrono::milliseconds(frameDelayMs_));
     }
   }
-  std::size_t frames() const { return frames_; }
   // One log line: the busy frames, the waits they filled and the longest time without a frame.
   void report(std::ostream& out) const {
     out << "busy frames: " << frames_ << " in " << waits_ << " waits";
@@ -1082,7 +1082,7 @@ int runApp(const AppOptions& options) {
       double fullSceneMs = 0.0;
       bool backgroundDone = false;  // logged once, when it is
       // The frames while work on the document outlasts a frame (DocumentController::submit):
-      // the window keeps drawing (the last frame, the strokes drawn meanwhile, a progress bar)
+      // the window keeps drawing (the kept scene, the strokes drawn meanwhile, a progress bar)
       // and its input is queued, in order, for afterwards.
       BusyFrames busyFrames(window, state, renderer, style, eventTimes.get(), options.frameDelayMs);
       std::unique_ptr<DocumentController> document;

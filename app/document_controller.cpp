@@ -304,7 +304,7 @@ void DocumentController::onWorker(const std::function<void()>& work, const std::
   const std::vector<cache::DerivedCache::FieldBuild> builds = session_->cache().fieldBuilds();
   const auto start = std::chrono::steady_clock::now();
   std::future<void> done = worker_.run(work);
-  const auto budget = std::chrono::duration<double, std::milli>(workBudgetMs_);
+  const auto budget = std::chrono::duration<double, std::milli>(kWorkBudgetMs);
   if (done.wait_for(budget) != std::future_status::ready) {
     busy_ = true;
     while (done.wait_for(std::chrono::milliseconds(16)) != std::future_status::ready) {

@@ -4,7 +4,7 @@
 // document is opened or saved under a new name, so a later change of folder cannot break them.
 //
 // Events are applied on a worker thread (worker.h). submit() waits for its event as a call would,
-// but once the work has taken longer than a frame (workBudgetMs) it calls the while-busy hook about
+// but once the work has taken longer than a frame (16 ms) it calls the while-busy hook about
 // every 16 ms until the work ends: the app draws a frame there (the scene as it was, a progress
 // bar, the strokes being drawn) and keeps the input events in order for afterwards. During the
 // hook the session belongs to the worker: session() must not be called (busy() says so).
@@ -64,8 +64,6 @@ class DocumentController {
   };
   // Called on the submitting thread while an event's work outlasts the budget (see the top).
   void setWhileBusy(std::function<void(const WorkProgress&)> hook) { whileBusy_ = std::move(hook); }
-  // How long submit() waits before it calls the hook (ms; default one 60 Hz frame).
-  void setWorkBudgetMs(double ms) { workBudgetMs_ = ms; }
   // True while the worker holds the session, inside the while-busy hook.
   bool busy() const { return busy_; }
   // Goes up whenever the document may have changed (an applied event, a recovery): a drawing of
@@ -136,7 +134,7 @@ class DocumentController {
   std::unique_ptr<session::Session> session_;
   Worker worker_;
   std::function<void(const WorkProgress&)> whileBusy_;
-  double workBudgetMs_ = 16.0;
+  static constexpr double kWorkBudgetMs = 16.0;  // waited before the hook: one 60 Hz frame
   bool busy_ = false;
   std::uint64_t changes_ = 0;
   std::unique_ptr<io::JournalWriter> journal_;

@@ -156,15 +156,11 @@ const scene::DistanceField& DerivedCache::distanceField(const document::Document
   }
   const std::string key = "cache.distance_field:" + meshId;
   const Dependencies deps{{}, false, false, {meshId}};
-  if (!wait_ && !entries_.contains(key)) {
-    if (const auto p = pending_.find(key);
-        p != pending_.end() &&
-        p->second.field.wait_for(std::chrono::seconds(0)) != std::future_status::ready) {
+  if (const auto p = pending_.find(key); p != pending_.end() && !entries_.contains(key)) {
+    if (!wait_ && p->second.field.wait_for(std::chrono::seconds(0)) != std::future_status::ready) {
       throw NotReady("the distance field of " + found->source + " is still being built");
     }
-  }
-  if (const auto p = pending_.find(key); p != pending_.end() && !entries_.contains(key)) {
-    // Built in the background: waited for, and kept as it is (a copy of this cache may share it).
+    // Built in the background: waited for, and kept as the build made it.
     std::shared_ptr<const void> built = p->second.field.get();
     pending_.erase(p);
     entries_.insert_or_assign(

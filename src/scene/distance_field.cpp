@@ -84,10 +84,10 @@ openvdb::FloatGrid::Ptr buildGrid(const std::vector<openvdb::Vec3s>& points,
   openvdb::util::NullInterrupter& base = interrupter;
   openvdb::FloatGrid::Ptr grid = openvdb::tools::meshToUnsignedDistanceField<openvdb::FloatGrid>(
       base, *xform, points, triangles, {}, static_cast<float>(band / voxel));
-  if (progress != nullptr && progress->cancelled()) {
-    throw Cancelled("distance field: the build was cancelled");
-  }
   if (progress != nullptr) {
+    if (progress->cancelled()) {
+      throw Cancelled("distance field: the build was cancelled");
+    }
     progress->set(hi);
   }
   return grid;

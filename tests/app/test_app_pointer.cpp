@@ -10,6 +10,7 @@
 #include "skein/tools/gestures/gesture_recognizer.h"
 #include "skein/types.h"
 
+#include "support/polyline_distance.h"
 #include "support/test_output.h"
 #include "support/xvfb.h"
 
@@ -26,7 +27,6 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
-#include <limits>
 #include <numbers>
 #include <optional>
 #include <string>
@@ -112,30 +112,88 @@ std::vector<skein::session::Event> journalled(const fs::path& journal, std::size
   return out;
 }
 
+// The app on an Xvfb of its own, driven through XTest: started in `dir` with `args`, its log in
+// dir/log.txt. Killed (SIGKILL) and reaped at the end unless quit() reaped it first.
+class DrivenApp {
+ public:
+  DrivenApp(const fs::path& dir, const std::vector<std::string>& args) : dir_(dir) {
+    if (!x_.display().empty()) {
+      pid_ = skein::testing::startAppIn(dir, x_.display(), args);
+      display_ = XOpenDisplay(x_.display().c_str());
+    }
+  }
+  ~DrivenApp() {
+    if (display_ != nullptr) {
+      XCloseDisplay(display_);
+    }
+    if (pid_ > 0) {
+      ::kill(pid_, SIGKILL);
+      ::waitpid(pid_, nullptr, 0);
+    }
+  }
+  DrivenApp(const DrivenApp&) = delete;
+  DrivenApp& operator=(const DrivenApp&) = delete;
+
+  // True when Xvfb, the app and the connection to the display all started.
+  bool started() const { return pid_ > 0 && display_ != nullptr; }
+  // Waits up to a minute for the app's window and its log's "pointer: " line (it listens to the
+  // pointer then), and finds where the window's client area is on the root; false when they did
+  // not come.
+  bool waitForWindow() {
+    const auto t0 = Clock::now();
+    while (msSince(t0) < 60'000 &&
+           (!(window_ = appWindow(display_)) || log().find("pointer: ") == std::string::npos)) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+    if (!window_) {
+      return false;
+    }
+    Window child = 0;
+    XTranslateCoordinates(display_, *window_, DefaultRootWindow(display_), 0, 0, &originX_,
+                          &originY_, &child);
+    return true;
+  }
+  // The pointer to (wx, wy) in window coordinates, at once.
+  void move(double wx, double wy) {
+    XTestFakeMotionEvent(display_, -1, originX_ + static_cast<int>(wx),
+                         originY_ + static_cast<int>(wy), 0);
+    XFlush(display_);
+  }
+  // SIGTERM (the app closes at its next frame, writing its figures), then up to two minutes for
+  // it to exit; true when it did (and was reaped).
+  bool quit() {
+    ::kill(pid_, SIGTERM);
+    const auto t0 = Clock::now();
+    while (msSince(t0) < 120'000) {
+      if (::waitpid(pid_, nullptr, WNOHANG) == pid_) {
+        pid_ = -1;
+        return true;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    }
+    return false;
+  }
+  Display* display() const { return display_; }
+  std::string log() const { return fileText(dir_ / "log.txt"); }
+
+ private:
+  fs::path dir_;
+  skein::testing::Xvfb x_;
+  pid_t pid_ = -1;
+  Display* display_ = nullptr;
+  std::optional<Window> window_;
+  int originX_ = 0;
+  int originY_ = 0;
+};
+
 TEST(AppPointer, AStrokeDrawnThroughTheWindowSystemKeepsEverySampleAtASlowFrameRate) {
   ASSERT_EQ(std::system("command -v Xvfb >/dev/null"), 0) << "Xvfb is missing";
   const fs::path dir = skein::testing::freshTestDir();
   std::ofstream(dir / "doc.json")
       << R"({"skein_session": 1, "layers": [{"name": "base", "meshes": [{"source": "builtin:sphere"}]}], "events": []})";
-  const skein::testing::Xvfb x;
-  ASSERT_FALSE(x.display().empty()) << "Xvfb did not start";
-  const pid_t app = skein::testing::startAppIn(
-      dir, x.display(), {"doc.json", "--frame-delay-ms", "200", "--on-quit", "keep"});
-  ASSERT_GT(app, 0);
-  struct Killer {
-    pid_t pid;
-    ~Killer() {
-      ::kill(pid, SIGKILL);
-      ::waitpid(pid, nullptr, 0);
-    }
-  } killer{app};
-
-  Display* display = XOpenDisplay(x.display().c_str());
-  ASSERT_NE(display, nullptr);
-  struct Closer {
-    Display* d;
-    ~Closer() { XCloseDisplay(d); }
-  } closer{display};
+  DrivenApp app(dir, {"doc.json", "--frame-delay-ms", "200", "--on-quit", "keep"});
+  ASSERT_TRUE(app.started()) << "Xvfb, the app or the display connection did not start";
+  Display* display = app.display();
   int event = 0;
   int error = 0;
   int major = 0;
@@ -143,34 +201,16 @@ TEST(AppPointer, AStrokeDrawnThroughTheWindowSystemKeepsEverySampleAtASlowFrameR
   ASSERT_TRUE(XTestQueryExtension(display, &event, &error, &major, &minor)) << "no XTest";
 
   // The window, and the app listening to its pointer (it says so in its log).
-  std::optional<Window> window;
-  const auto t0 = Clock::now();
-  while (msSince(t0) < 60'000 &&
-         (!(window = appWindow(display)) ||
-          fileText(dir / "log.txt").find("pointer: ") == std::string::npos)) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  }
-  ASSERT_TRUE(window) << "no app window in a minute: " << fileText(dir / "log.txt");
-  ASSERT_NE(fileText(dir / "log.txt").find("and the X server's time of it"), std::string::npos)
-      << fileText(dir / "log.txt");
+  ASSERT_TRUE(app.waitForWindow()) << "no app window in a minute: " << app.log();
+  ASSERT_NE(app.log().find("and the X server's time of it"), std::string::npos) << app.log();
   // The pen's pressure is listened for (XTest's pointer has none: every sample gets 1).
-  EXPECT_NE(fileText(dir / "log.txt").find("pen pressure: XInput 2."), std::string::npos)
-      << fileText(dir / "log.txt");
+  EXPECT_NE(app.log().find("pen pressure: XInput 2."), std::string::npos) << app.log();
   std::this_thread::sleep_for(std::chrono::milliseconds(500));
-  int originX = 0;
-  int originY = 0;
-  Window child = 0;
-  XTranslateCoordinates(display, *window, DefaultRootWindow(display), 0, 0, &originX, &originY,
-                        &child);
 
   // An arc of 120 distinct pixels over 1.2 s, right of the panel: a move every 10 ms (100 Hz;
   // 20 of them in each 200 ms frame).
   std::vector<Sent> sent;
-  const auto move = [&](double wx, double wy) {
-    XTestFakeMotionEvent(display, -1, originX + static_cast<int>(wx),
-                         originY + static_cast<int>(wy), 0);
-    XFlush(display);
-  };
+  const auto move = [&app](double wx, double wy) { app.move(wx, wy); };
   const auto arcAt = [](int i) {
     const double a = std::numbers::pi * (0.15 + 0.7 * i / 119.0);
     return Sent{std::round(950 - 450 * std::cos(a)), std::round(620 - 420 * std::sin(a)), 0};
@@ -368,45 +408,15 @@ TEST(AppPointer, OnABigSceneTheWindowKeepsDrawingWhileTheFieldBuildsAndTheStroke
   const fs::path dir = skein::testing::freshTestDir();
   std::ofstream(dir / "big.json") << R"({"skein_session": 1, "layers": [{"name": "base",
       "meshes": [{"source": "builtin:sphere", "resolution": 930}]}], "events": []})";
-  const skein::testing::Xvfb x;
-  ASSERT_FALSE(x.display().empty()) << "Xvfb did not start";
-  const pid_t app = skein::testing::startAppIn(dir, x.display(), {"big.json", "--on-quit", "keep"});
-  ASSERT_GT(app, 0);
-  struct Killer {
-    pid_t pid;
-    ~Killer() {
-      if (pid > 0) {
-        ::kill(pid, SIGKILL);
-        ::waitpid(pid, nullptr, 0);
-      }
-    }
-  } killer{app};
-  Display* display = XOpenDisplay(x.display().c_str());
-  ASSERT_NE(display, nullptr);
-  struct Closer {
-    Display* d;
-    ~Closer() { XCloseDisplay(d); }
-  } closer{display};
-  std::optional<Window> window;
-  const auto t0 = Clock::now();
-  while (msSince(t0) < 60'000 &&
-         (!(window = appWindow(display)) ||
-          fileText(dir / "log.txt").find("pointer: ") == std::string::npos)) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  }
-  ASSERT_TRUE(window) << "no app window in a minute: " << fileText(dir / "log.txt");
-  int originX = 0;
-  int originY = 0;
-  Window child = 0;
-  XTranslateCoordinates(display, *window, DefaultRootWindow(display), 0, 0, &originX, &originY,
-                        &child);
-  const auto move = [&](int wx, int wy) {
-    XTestFakeMotionEvent(display, -1, originX + wx, originY + wy, 0);
-    XFlush(display);
-  };
+  DrivenApp app(dir, {"big.json", "--on-quit", "keep"});
+  ASSERT_TRUE(app.started()) << "Xvfb, the app or the display connection did not start";
+  Display* display = app.display();
+  ASSERT_TRUE(app.waitForWindow()) << "no app window in a minute: " << app.log();
+  const auto move = [&app](int wx, int wy) { app.move(wx, wy); };
   // Once the scene is open (its journal is written then; the field builds for seconds after),
   // "]" twelve times: the choices after View plane are XY, YZ, ZX, Ink, Auto, Symmetric,
   // Two-view, three ortho planes, Skip, then the shell tool's Auto (checked in the journal).
+  const auto t0 = Clock::now();
   while (msSince(t0) < 120'000 && !fs::exists(dir / "big.json.journal.jsonl")) {
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
@@ -449,14 +459,8 @@ TEST(AppPointer, OnABigSceneTheWindowKeepsDrawingWhileTheFieldBuildsAndTheStroke
   for (std::size_t i = 0; i < sent.size(); ++i) {
     EXPECT_EQ(drawn[0].stroke.points[i].position, sent[i]) << i;
   }
-  ::kill(app, SIGTERM);  // closes at the next frame, writing its figures
-  int status = 0;
-  const auto t1 = Clock::now();
-  while (::waitpid(app, &status, WNOHANG) == 0 && msSince(t1) < 120'000) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(100));
-  }
-  killer.pid = -1;  // reaped (or given up on: the Xvfb goes with the test)
-  const std::string log = fileText(dir / "log.txt");
+  EXPECT_TRUE(app.quit()) << "the app did not exit in two minutes of SIGTERM";
+  const std::string log = app.log();
   // The stroke waited for the field: busy frames drew meanwhile, never far apart.
   const std::size_t at = log.find("busy frames: ");
   ASSERT_NE(at, std::string::npos) << log;
@@ -472,21 +476,12 @@ TEST(AppPointer, OnABigSceneTheWindowKeepsDrawingWhileTheFieldBuildsAndTheStroke
       skein::io::replaySessionFile(dir / "big.json.journal.jsonl");
   const skein::session::Session& s = *replayed;
   ASSERT_EQ(s.document().curveCount(), 1U);
-  const skein::document::Curve& curve = s.document().layers.back().curves.empty()
-                                            ? s.document().layers.front().curves.front()
-                                            : s.document().layers.back().curves.front();
+  const skein::document::Curve& curve = s.document().layers.front().curves.front();  // one layer
   EXPECT_EQ(curve.tool, "shell");
   double worst = 0.0;
   for (const skein::Vec3& p : curve.points) {
-    const skein::Vec3 q = s.camera().project(p);
-    double best = std::numeric_limits<double>::infinity();
-    for (std::size_t i = 1; i < sent.size(); ++i) {
-      const skein::Vec2 a = sent[i - 1];
-      const skein::Vec2 ab = sent[i] - a;
-      const double t = std::clamp((q.head<2>() - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
-      best = std::min(best, (q.head<2>() - (a + t * ab)).norm());
-    }
-    worst = std::max(worst, best);
+    const skein::Vec2 q = s.camera().project(p).head<2>();
+    worst = std::max(worst, skein::testing::distanceToPolyline<2>(q, sent));
   }
   EXPECT_LT(worst, 4.0) << "px from the stroke";
 }

@@ -337,10 +337,9 @@ int brightness(const Image& image, int x, int y) {
   return image.rgba[at] + image.rgba[at + 1] + image.rgba[at + 2];
 }
 
-TEST(HeadlessRender, AmbientOcclusionDarkensTheFloorBesideABallNotFarFromIt) {
-  // A ball resting on a slab: the floor beside the ball sees it over a good part of its
-  // hemisphere (open share ~0.8 at 0.1 from the contact circle's rim), the floor far away sees
-  // nothing. With ambient occlusion, only the first gets darker.
+// A ball of radius 0.5 resting on a 6 x 6 slab (its top at y = 0), and the camera that looks down
+// at them from the front.
+document::Document ballOnSlab() {
   document::Document doc;
   doc.addLayer("base").meshes.push_back(
       {"ball", "builtin:sphere",
@@ -349,8 +348,18 @@ TEST(HeadlessRender, AmbientOcclusionDarkensTheFloorBesideABallNotFarFromIt) {
                                        std::make_shared<const mesh::TriangleMesh>(
                                            mesh::box({Vec3(6, 0.2, 6), Vec3(0, -0.1, 0), 60})),
                                        0});
-  const view::Camera camera =
-      view::Camera::lookAt({0, 3, 4}, {0, 0.2, 0}, {0, 1, 0}, kFovDeg, kWidth, kHeight);
+  return doc;
+}
+view::Camera ballOnSlabCamera() {
+  return view::Camera::lookAt({0, 3, 4}, {0, 0.2, 0}, {0, 1, 0}, kFovDeg, kWidth, kHeight);
+}
+
+TEST(HeadlessRender, AmbientOcclusionDarkensTheFloorBesideABallNotFarFromIt) {
+  // A ball resting on a slab: the floor beside the ball sees it over a good part of its
+  // hemisphere (open share ~0.8 at 0.1 from the contact circle's rim), the floor far away sees
+  // nothing. With ambient occlusion, only the first gets darker.
+  const document::Document doc = ballOnSlab();
+  const view::Camera camera = ballOnSlabCamera();
   RenderStyle flat;
   flat.ambientOcclusion = 0.0f;
   const RenderStyle shaded;  // the default strength
@@ -372,16 +381,8 @@ TEST(HeadlessRender, AmbientOcclusionDarkensTheFloorBesideABallNotFarFromIt) {
 // Occlusion in the background: the first frames draw the meshes open (as with no occlusion), a
 // later one draws the scene again once it is ready, the very picture of the waited-for draw.
 TEST(HeadlessRender, OcclusionInTheBackgroundShowsOnceReadyAsTheWaitedForDraw) {
-  document::Document doc;
-  doc.addLayer("base").meshes.push_back(
-      {"ball", "builtin:sphere",
-       std::make_shared<const mesh::TriangleMesh>(mesh::sphere({0.5, Vec3(0, 0.5, 0), 64})), 0});
-  doc.layers.front().meshes.push_back({"slab", "builtin:box",
-                                       std::make_shared<const mesh::TriangleMesh>(
-                                           mesh::box({Vec3(6, 0.2, 6), Vec3(0, -0.1, 0), 60})),
-                                       0});
-  const view::Camera camera =
-      view::Camera::lookAt({0, 3, 4}, {0, 0.2, 0}, {0, 1, 0}, kFovDeg, kWidth, kHeight);
+  const document::Document doc = ballOnSlab();
+  const view::Camera camera = ballOnSlabCamera();
   RenderStyle flat;
   flat.ambientOcclusion = 0.0f;
   HeadlessContext context(kWidth, kHeight);

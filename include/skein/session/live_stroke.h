@@ -26,10 +26,8 @@ class LiveStroke {
 
   // Appends samples (see tools::StrokeOperation::extend); never throws for bad samples. It never
   // waits for a distance field still being built (cache::DerivedCache::NoWaiting): the preview
-  // then goes without that reading, and the stroke is applied afresh (incomplete()).
+  // then goes without that reading, and Session::apply makes the edit afresh.
   void extend(std::span<const document::StrokePoint> samples);
-  // True when the operation missed data not yet built while drawing: its work is not reused.
-  bool incomplete() const { return incomplete_; }
   // The tool's current preview.
   const tools::Preview& preview() const;
   // The stroke event so far (its points are the samples fed in).
@@ -51,7 +49,7 @@ class LiveStroke {
   const tools::Tool* tool_ = nullptr;     // the session's tool (lives as long as the session)
   std::uint64_t revision_ = 0;            // the session's revision when the stroke began
   cache::DerivedCache* cache_ = nullptr;  // the session's
-  bool incomplete_ = false;
+  bool incomplete_ = false;  // the operation missed a field not built yet: its work is not reused
 };
 
 }  // namespace skein::session
