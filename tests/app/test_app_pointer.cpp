@@ -359,15 +359,13 @@ TEST(AppPointer, AStrokeDrawnThroughTheWindowSystemKeepsEverySampleAtASlowFrameR
   // times they were sent, the samples' times are off by about one constant (how late the press
   // reached the server, on a loaded machine a few ms), and scatter around it by little.
   std::vector<double> offsets;
-  double longestGap = 0.0;
-  double longestSentGap = 0.0;  // the sender too can be descheduled on a loaded machine
+  std::size_t distinctTimes = 1;
   std::string table = "sample: sent ms, recorded ms\n";
   for (std::size_t i = 1; i < sent.size(); ++i) {
     offsets.push_back(got[i].timeMs - sent[i].ms);
-    longestGap = std::max(longestGap, got[i].timeMs - got[i - 1].timeMs);
-    longestSentGap = std::max(longestSentGap, sent[i].ms - sent[i - 1].ms);
-    table += std::to_string(i) + ": " + std::to_string(sent[i].ms) + ", " +
-             std::to_string(got[i].timeMs) + "\n";
+    distinctTimes += got[i].timeMs != got[i - 1].timeMs ? 1 : 0;
+    table.append(std::to_string(i)).append(": ").append(std::to_string(sent[i].ms));
+    table.append(", ").append(std::to_string(got[i].timeMs)).append("\n");
     EXPECT_GE(got[i].timeMs, got[i - 1].timeMs) << i;
   }
   const auto median = [](std::vector<double> v) {
@@ -379,14 +377,15 @@ TEST(AppPointer, AStrokeDrawnThroughTheWindowSystemKeepsEverySampleAtASlowFrameR
   for (const double d : offsets) {
     scatter.push_back(std::abs(d - offset));
   }
-  EXPECT_LE(std::abs(offset), 30.0) << "ms from the press's time to the samples' times\n" << table;
-  // A frame's time would put 20 samples at one time and jump 200 ms (a scatter of ~50 ms); the
-  // server's scatter by a few ms on a loaded machine.
+  // The bounds tell the two apart with room for a loaded machine, where the X server itself can
+  // be descheduled and then stamps the moves queued meanwhile with one time (CI runs two app
+  // tests side by side on two cores). A frame's time would be ~100 ms late on average, give the
+  // 120 samples about 7 distinct times, scatter them by ~50 ms around the median offset, and
+  // stamp the last sample up to 200 ms late.
+  EXPECT_LE(std::abs(offset), 60.0) << "ms from the press's time to the samples' times\n" << table;
+  EXPECT_GE(distinctTimes, sent.size() / 2) << "samples with a time of their own\n" << table;
   EXPECT_LE(median(scatter), 10.0) << "median scatter of the samples' times, ms\n" << table;
-  EXPECT_LT(longestGap, longestSentGap + 70.0)
-      << "ms between two samples sent at most " << longestSentGap << " ms apart\n"
-      << table;
-  EXPECT_NEAR(got.back().timeMs, sent.back().ms + offset, 40.0) << table;
+  EXPECT_NEAR(got.back().timeMs, sent.back().ms + offset, 100.0) << table;
 }
 
 // How long the window may go without a frame while work runs (the 100 ms). Under the
