@@ -173,6 +173,7 @@ void onMouseButton(GLFWwindow* w, int button, int action, int mods) {
   e.modifiers.space = glfwGetKey(w, GLFW_KEY_SPACE) == GLFW_PRESS;
   e.timeMs = t;
   e.pressure = event ? event->pressure : 1.0;
+  e.tilt = event ? Vec2(event->tiltX, event->tiltY) : Vec2::Zero();
   stateOf(w).queue.push_back(e);
 }
 
@@ -186,6 +187,7 @@ void onCursor(GLFWwindow* w, double x, double y) {
   const auto event = recorded(w, PointerEventTime::Kind::Motion, 0, x, y);
   e.timeMs = pointerTime(w, event);
   e.pressure = event ? event->pressure : 1.0;
+  e.tilt = event ? Vec2(event->tiltX, event->tiltY) : Vec2::Zero();
   s.queue.push_back(e);
 }
 

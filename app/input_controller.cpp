@@ -389,7 +389,7 @@ void InputController::appendLift(const InputEvent& e) {
   if (e.position == last.position && t - last.timeMs < kLiftWithMotionMs) {
     return;
   }
-  const document::StrokePoint lift{e.position, std::max(t, last.timeMs), e.pressure};
+  const document::StrokePoint lift{e.position, std::max(t, last.timeMs), e.pressure, e.tilt};
   live_->extend(std::span(&lift, 1));
 }
 
@@ -527,7 +527,7 @@ void InputController::handle(std::span<const InputEvent> events) {
       const InputEvent& e = events[i];
       lastInputMs_ = std::max(lastInputMs_, e.timeMs);
       last_ = e.position;
-      run.push_back({e.position, std::max(0.0, e.timeMs - strokeStartMs_), e.pressure});
+      run.push_back({e.position, std::max(0.0, e.timeMs - strokeStartMs_), e.pressure, e.tilt});
     }
     live_->extend(run);
   }
@@ -579,7 +579,7 @@ void InputController::handle(const InputEvent& e) {
           drag_ = Drag::None;  // the tool cannot start here; the status line says why
           break;
         }
-        const document::StrokePoint first{e.position, 0.0, e.pressure};
+        const document::StrokePoint first{e.position, 0.0, e.pressure, e.tilt};
         live_->extend(std::span(&first, 1));
       } else if (e.button == MouseButton::Middle ||
                  (e.button == MouseButton::Right && e.modifiers.shift)) {
@@ -596,7 +596,7 @@ void InputController::handle(const InputEvent& e) {
       last_ = e.position;
       if (drag_ == Drag::Stroke && live_) {
         const document::StrokePoint p{e.position, std::max(0.0, e.timeMs - strokeStartMs_),
-                                      e.pressure};
+                                      e.pressure, e.tilt};
         live_->extend(std::span(&p, 1));
       } else if (drag_ == Drag::Tumble) {
         camera_ = view::trackball(camera_, from, e.position);

@@ -23,8 +23,9 @@ struct InputEvent {
   double scroll = 0.0;  // Scroll: steps, positive = away from the user (zoom in)
   char key = 0;         // Key: a lower-case letter or digit
   Modifiers modifiers;
-  double timeMs = 0.0;    // a monotonic clock in milliseconds
-  double pressure = 1.0;  // MouseDown/Up/Move: the pen's, in [0, 1]; 1 for a mouse
+  double timeMs = 0.0;       // a monotonic clock in milliseconds
+  double pressure = 1.0;     // MouseDown/Up/Move: the pen's, in [0, 1]; 1 for a mouse
+  Vec2 tilt = Vec2::Zero();  // MouseDown/Up/Move: the pen's, in [-1, 1]; 0 for a mouse
 };
 
 }  // namespace skein::app

@@ -9,7 +9,7 @@
 #include <poll.h>
 #include <unistd.h>
 
-#include "pressure_track.h"
+#include "pen_track.h"
 
 #include <algorithm>
 #include <array>
@@ -18,6 +18,7 @@
 #include <limits>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <thread>
 #include <utility>
@@ -27,20 +28,42 @@ namespace skein::app {
 
 namespace {
 
-// The pressure valuator of one source device: its number and range.
-struct PressureAxis {
-  int number = -1;  // -1: the device reports no pressure
+// One valuator of a source device: its number and range.
+struct Axis {
+  int number = -1;  // -1: the device has no such valuator
   double min = 0.0;
   double max = 1.0;
 };
 
+// A source device's pen valuators, and what they last said (a raw event carries only the
+// valuators that changed).
+struct PenAxes {
+  Axis pressure;  // none: not a pen (a mouse); its events are not recorded
+  Axis tiltX;
+  Axis tiltY;
+  PenSample last;
+};
+
+// The value of `axis` in `raw`, when the event carries it.
+std::optional<double> valueOf(const XIRawEvent& raw, const Axis& axis) {
+  if (axis.number < 0 || axis.number >= raw.valuators.mask_len * 8 ||
+      XIMaskIsSet(raw.valuators.mask, axis.number) == 0) {
+    return std::nullopt;
+  }
+  int index = 0;  // the values are packed: one for each set bit below the axis
+  for (int k = 0; k < axis.number; ++k) {
+    index += XIMaskIsSet(raw.valuators.mask, k) != 0 ? 1 : 0;
+  }
+  return raw.raw_values[index];
+}
+
 // XInput 2's raw events of every device, on a connection and a thread of their own: the pen's
-// pressure by server time. Raw events go to the root window of whoever selects them, and take no
-// event from any other client (GLFW's core events stay GLFW's).
-class RawPressure {
+// pressure and tilt by server time. Raw events go to the root window of whoever selects them, and
+// take no event from any other client (GLFW's core events stay GLFW's).
+class RawPen {
  public:
   // Starts listening on `displayName`; on failure, running() is false and source() says why.
-  explicit RawPressure(const char* displayName) {
+  explicit RawPen(const char* displayName) {
     display_ = XOpenDisplay(displayName);
     if (display_ == nullptr) {
       why_ = "no second connection to the display";
@@ -56,6 +79,8 @@ class RawPressure {
       return;
     }
     pressureLabel_ = XInternAtom(display_, "Abs Pressure", False);
+    tiltXLabel_ = XInternAtom(display_, "Abs Tilt X", False);
+    tiltYLabel_ = XInternAtom(display_, "Abs Tilt Y", False);
     std::array<unsigned char, XIMaskLen(XI_LASTEVENT)> bits{};
     XISetMask(bits.data(), XI_RawMotion);
     XISetMask(bits.data(), XI_RawButtonPress);
@@ -70,7 +95,7 @@ class RawPressure {
     source_ = "XInput " + std::to_string(major) + "." + std::to_string(minor) + " raw events";
     thread_ = std::thread([this] { run(); });
   }
-  ~RawPressure() {
+  ~RawPen() {
     if (thread_.joinable()) {
       const char stop = 1;
       [[maybe_unused]] const ssize_t n = ::write(wake_[1], &stop, 1);
@@ -85,25 +110,25 @@ class RawPressure {
       XCloseDisplay(display_);
     }
   }
-  RawPressure(const RawPressure&) = delete;
-  RawPressure& operator=(const RawPressure&) = delete;
-  RawPressure(RawPressure&&) = delete;
-  RawPressure& operator=(RawPressure&&) = delete;
+  RawPen(const RawPen&) = delete;
+  RawPen& operator=(const RawPen&) = delete;
+  RawPen(RawPen&&) = delete;
+  RawPen& operator=(RawPen&&) = delete;
 
   bool running() const { return thread_.joinable(); }
   const std::string& source() const { return running() ? source_ : why_; }
-  // The pressure at server time `serverMs` (PressureTrack::at).
-  double at(double serverMs) {
+  // The pen at server time `serverMs` (PenTrack::at).
+  PenSample at(double serverMs) {
     const std::lock_guard lock(mutex_);
     return track_.at(serverMs);
   }
 
  private:
-  PressureAxis axisOf(int device) {
+  PenAxes& axesOf(int device) {
     if (const auto known = axes_.find(device); known != axes_.end()) {
       return known->second;
     }
-    PressureAxis axis;
+    PenAxes axes;
     int count = 0;
     XIDeviceInfo* info = XIQueryDevice(display_, device, &count);
     for (int d = 0; d < count; ++d) {
@@ -112,16 +137,19 @@ class RawPressure {
           continue;
         }
         const auto* v = reinterpret_cast<const XIValuatorClassInfo*>(info[d].classes[c]);
-        if (v->label == pressureLabel_ && v->max > v->min) {
-          axis = {v->number, v->min, v->max};
+        if (v->max <= v->min) {
+          continue;
         }
+        const Axis axis{v->number, v->min, v->max};
+        axes.pressure = v->label == pressureLabel_ ? axis : axes.pressure;
+        axes.tiltX = v->label == tiltXLabel_ ? axis : axes.tiltX;
+        axes.tiltY = v->label == tiltYLabel_ ? axis : axes.tiltY;
       }
     }
     if (info != nullptr) {
       XIFreeDeviceInfo(info);
     }
-    axes_[device] = axis;
-    return axis;
+    return axes_[device] = axes;
   }
 
   void handle(XEvent& event) {
@@ -130,16 +158,21 @@ class RawPressure {
       return;
     }
     const auto& raw = *static_cast<const XIRawEvent*>(event.xcookie.data);
-    const PressureAxis axis = axisOf(raw.sourceid);
-    if (axis.number >= 0 && axis.number < raw.valuators.mask_len * 8 &&
-        XIMaskIsSet(raw.valuators.mask, axis.number) != 0) {
-      int index = 0;  // the values are packed: one for each set bit below the axis
-      for (int k = 0; k < axis.number; ++k) {
-        index += XIMaskIsSet(raw.valuators.mask, k) != 0 ? 1 : 0;
+    PenAxes& axes = axesOf(raw.sourceid);
+    if (axes.pressure.number >= 0) {
+      // Pressure from 0 to 1 over its range; tilt from -1 to 1, its range's middle upright.
+      if (const auto v = valueOf(raw, axes.pressure)) {
+        axes.last.pressure = (*v - axes.pressure.min) / (axes.pressure.max - axes.pressure.min);
       }
-      const double p = (raw.raw_values[index] - axis.min) / (axis.max - axis.min);
+      const auto tilt = [&raw](const Axis& a, double& out) {
+        if (const auto v = valueOf(raw, a)) {
+          out = (2.0 * *v - a.min - a.max) / (a.max - a.min);
+        }
+      };
+      tilt(axes.tiltX, axes.last.tiltX);
+      tilt(axes.tiltY, axes.last.tiltY);
       const std::lock_guard lock(mutex_);
-      track_.add(static_cast<double>(raw.time), p);
+      track_.add(static_cast<double>(raw.time), axes.last);
     }
     XFreeEventData(display_, &event.xcookie);
   }
@@ -166,19 +199,21 @@ class RawPressure {
   Display* display_ = nullptr;
   int opcode_ = 0;
   Atom pressureLabel_ = 0;
+  Atom tiltXLabel_ = 0;
+  Atom tiltYLabel_ = 0;
   std::array<int, 2> wake_{-1, -1};  // a byte in the pipe stops the thread
   std::thread thread_;
   std::string source_;
   std::string why_;
-  std::map<int, PressureAxis> axes_;  // by source device; the thread's alone
+  std::map<int, PenAxes> axes_;  // by source device; the thread's alone
   std::mutex mutex_;
-  PressureTrack track_;  // guarded by mutex_
+  PenTrack track_;  // guarded by mutex_
 };
 
 }  // namespace
 
 struct X11EventTimes::Impl {
-  std::unique_ptr<RawPressure> pressure;
+  std::unique_ptr<RawPen> pen;
   Display* display = nullptr;
   Window window = 0;
   std::deque<PointerEventTime> queue;
@@ -249,7 +284,10 @@ struct X11EventTimes::Impl {
     for (auto& [t, serverMs] : found) {
       // Never before the event before (the offset's floor may drop between two scans).
       t.timeMs = std::max(lastMs, serverMs + offsetMs);
-      t.pressure = pressure->running() ? pressure->at(serverMs) : 1.0;
+      const PenSample sample = pen->running() ? pen->at(serverMs) : PenSample{};
+      t.pressure = sample.pressure;
+      t.tiltX = sample.tiltX;
+      t.tiltY = sample.tiltY;
       lastMs = t.timeMs;
       queue.push_back(t);
     }
@@ -280,7 +318,7 @@ std::unique_ptr<X11EventTimes> X11EventTimes::open(GLFWwindow* window, std::stri
   auto impl = std::make_unique<Impl>();
   impl->display = display;
   impl->window = glfwGetX11Window(window);
-  impl->pressure = std::make_unique<RawPressure>(DisplayString(display));
+  impl->pen = std::make_unique<RawPen>(DisplayString(display));
   return std::unique_ptr<X11EventTimes>(new X11EventTimes(std::move(impl)));
 }
 
@@ -289,7 +327,7 @@ X11EventTimes::X11EventTimes(std::unique_ptr<Impl> impl) : impl_(std::move(impl)
 X11EventTimes::~X11EventTimes() = default;
 
 const std::string& X11EventTimes::pressureSource() const {
-  return impl_->pressure->source();
+  return impl_->pen->source();
 }
 
 void X11EventTimes::scan() {

@@ -4,9 +4,9 @@
 // where the pointer is now and stamp the frame's time, so a slow frame bent every stroke. This
 // reads the window's queued pointer events from GLFW's own connection just before GLFW takes
 // them (leaving them in its queue), so that each callback can be given its event's position and
-// the server's time of it, and the pen's pressure: a thread of its own, on a connection of its
-// own, reads XInput 2's raw events (which carry a tablet's valuators and leave every other
-// client's events alone) into a PressureTrack. Xlib stays in x11_event_times.cpp.
+// the server's time of it, and the pen's pressure and tilt: a thread of its own, on a connection
+// of its own, reads XInput 2's raw events (which carry a tablet's valuators and leave every
+// other client's events alone) into a PenTrack. Xlib stays in x11_event_times.cpp.
 
 #include <deque>
 #include <memory>
@@ -27,6 +27,8 @@ struct PointerEventTime {
   double y = 0.0;
   double timeMs = 0.0;
   double pressure = 1.0;  // [0, 1]: the pen's, from XInput 2's raw events; 1 for a mouse
+  double tiltX = 0.0;     // [-1, 1] of the device's range, towards +x (right); 0 for a mouse
+  double tiltY = 0.0;     // the same towards +y (down)
 };
 
 class X11EventTimes {

@@ -31,6 +31,10 @@ void Stroke::validate(std::size_t minDistinct) const {
       throw InputError(where + ": expected pressure in [0, 1], found " +
                        std::to_string(p.pressure));
     }
+    if (!(p.tilt.cwiseAbs().maxCoeff() <= 1.0)) {
+      throw InputError(where + ": expected tilt in [-1, 1], found (" + std::to_string(p.tilt.x()) +
+                       ", " + std::to_string(p.tilt.y()) + ")");
+    }
   }
   if (distinctPositions().size() < minDistinct) {
     throw InputError("stroke: all " + std::to_string(points.size()) +

@@ -41,14 +41,18 @@ nlohmann::json meshToJson(const session::MeshSpec& spec) {
 }
 
 document::StrokePoint pointFromJson(const JsonReader& r) {
-  if (!r.value().is_array() || (r.value().size() != 2 && r.value().size() != 4)) {
-    r.fail("[x, y] or [x, y, t_ms, pressure]");
+  const std::size_t n = r.value().is_array() ? r.value().size() : 0;
+  if (n != 2 && n != 4 && n != 6) {
+    r.fail("[x, y], [x, y, t_ms, pressure] or [x, y, t_ms, pressure, tilt_x, tilt_y]");
   }
   document::StrokePoint p;
   p.position = {r.at(0).number(), r.at(1).number()};
-  if (r.value().size() == 4) {
+  if (n >= 4) {
     p.timeMs = r.at(2).number();
     p.pressure = r.at(3).number();
+  }
+  if (n == 6) {
+    p.tilt = {r.at(4).number(), r.at(5).number()};
   }
   return p;
 }
@@ -183,7 +187,12 @@ nlohmann::json eventToJson(const session::Event& event) {
           }
           nlohmann::json points = nlohmann::json::array();
           for (const document::StrokePoint& p : e.stroke.points) {
-            points.push_back({p.position.x(), p.position.y(), p.timeMs, p.pressure});
+            // The tilt only when the pen reported one (files without it stay as they were).
+            points.push_back(
+                p.tilt == Vec2::Zero()
+                    ? nlohmann::json{p.position.x(), p.position.y(), p.timeMs, p.pressure}
+                    : nlohmann::json{p.position.x(), p.position.y(), p.timeMs, p.pressure,
+                                     p.tilt.x(), p.tilt.y()});
           }
           j["points"] = std::move(points);
           j["modifiers"] = e.stroke.modifiers;

@@ -1,7 +1,7 @@
 # The app's logic, without a window.
 skein_add_test(test_app SOURCES test_input_controller.cpp test_document_controller.cpp
   test_document_worker.cpp
-  test_paper_mode.cpp test_axis_widget_view.cpp test_patch_command.cpp test_pressure_track.cpp
+  test_paper_mode.cpp test_axis_widget_view.cpp test_patch_command.cpp test_pen_track.cpp
   LIBS skein_app LABELS app)
 skein_add_test(test_input_script SOURCES test_input_script.cpp LIBS skein_app LABELS app)
 # The real app in a window: each run on an Xvfb server of its own (support/xvfb.h), so these run

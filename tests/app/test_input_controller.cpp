@@ -89,16 +89,18 @@ TEST_F(AppLogic, ALeftDragBecomesACurveOnTheViewPlaneThroughTheSceneCentre) {
 }
 
 // The events of a frame handed over together (the app does) give what they give one at a time:
-// the same stroke, sample for sample, with each sample's own time and pressure, and the same
-// camera events around it.
+// the same stroke, sample for sample, with each sample's own time, pressure and tilt, and the
+// same camera events around it.
 TEST_F(AppLogic, AFramesEventsTogetherGiveTheSameStrokeAsOneAtATime) {
   std::vector<InputEvent> frame;
   frame.push_back(mouse(InputEvent::Kind::MouseDown, {700, 600}, 1000));
   frame.back().pressure = 0.25;
+  frame.back().tilt = {0.5, -0.25};
   for (int i = 1; i <= 12; ++i) {
     frame.push_back(
         mouse(InputEvent::Kind::MouseMove, {700.0 + 15 * i, 600.0 - 4 * i}, 1000 + 9.0 * i));
     frame.back().pressure = 0.25 + 0.05 * i;
+    frame.back().tilt = {0.5 - 0.0625 * i, -0.25};
   }
   frame.push_back(mouse(InputEvent::Kind::MouseUp, {880, 552}, 1120));  // still moving
   // A tumble after it, in the same frame.
@@ -123,6 +125,7 @@ TEST_F(AppLogic, AFramesEventsTogetherGiveTheSameStrokeAsOneAtATime) {
   for (int i = 0; i <= 12; ++i) {
     EXPECT_EQ(stroke->stroke.points[i].timeMs, 9.0 * i) << i;
     EXPECT_DOUBLE_EQ(stroke->stroke.points[i].pressure, 0.25 + 0.05 * i) << i;
+    EXPECT_EQ(stroke->stroke.points[i].tilt, Vec2(0.5 - 0.0625 * i, -0.25)) << i;
   }
   EXPECT_TRUE(std::holds_alternative<session::CameraEvent>(together.back()));
 }

@@ -64,6 +64,27 @@ TEST(SessionJson, RoundTripsEventsExactly) {
   }
 }
 
+// A tablet's tilt is read and written with its sample; a sample without one is written as before
+// (four numbers), so files of pens without tilt, and of mice, do not change.
+TEST(SessionJson, TiltIsKeptWithItsSampleAndWrittenOnlyWhenThePenReportedOne) {
+  const nlohmann::json stroke = {
+      {"type", "stroke"},
+      {"tool", "ink"},
+      {"points", {{1, 2, 0, 0.5, 0.25, -0.5}, {3, 4, 8, 0.75}, {5, 6, 16, 1, 0, 0.125}}}};
+  const SessionFile f = parseSession(minimal(stroke), {});
+  const auto& points = std::get<session::StrokeEvent>(f.events.at(0)).stroke.points;
+  ASSERT_EQ(points.size(), 3U);
+  EXPECT_EQ(points[0].tilt, Vec2(0.25, -0.5));
+  EXPECT_EQ(points[1].tilt, Vec2::Zero());
+  EXPECT_EQ(points[2].tilt, Vec2(0.0, 0.125));
+  const nlohmann::json written = sessionToJson(f.scene, f.events);
+  const nlohmann::json& out = written.at("events").at(0).at("points");
+  EXPECT_EQ(out.at(0), nlohmann::json({1, 2, 0, 0.5, 0.25, -0.5}));
+  EXPECT_EQ(out.at(1), nlohmann::json({3, 4, 8, 0.75}));
+  EXPECT_EQ(out.at(2), nlohmann::json({5, 6, 16, 1, 0, 0.125}));
+  EXPECT_EQ(parseSession(nlohmann::json::parse(written.dump()), {}).events, f.events);
+}
+
 TEST(SessionJson, CameraRoundTripKeepsEveryBit) {
   view::Camera c =
       view::Camera::lookAt({0.1, 0.2 / 3.0, 5}, {1e-7, 0, 0}, {0, 1, 0}, 37.3, 999, 77);
@@ -106,6 +127,10 @@ TEST(SessionJson, ErrorsNameTheField) {
   EXPECT_NE(errorOf(minimal(bad)).find("pressure"), std::string::npos);
   bad["points"] = {{1, 2, 9, 1}, {3, 4, 5, 1}};
   EXPECT_NE(errorOf(minimal(bad)).find("backwards"), std::string::npos);
+  bad["points"] = {{1, 2, 0, 1, 0}, {3, 4, 5, 1}};  // a tilt needs both components
+  EXPECT_NE(errorOf(minimal(bad)).find("events[0].points[0]"), std::string::npos);
+  bad["points"] = {{1, 2, 0, 1, 0.5, -1.25}, {3, 4, 5, 1}};
+  EXPECT_NE(errorOf(minimal(bad)).find("tilt in [-1, 1]"), std::string::npos);
   bad["points"] = {{1, 2}, {1, 2}};
   EXPECT_NE(errorOf(minimal(bad)).find("same pixel"), std::string::npos);
   bad = stroke;
