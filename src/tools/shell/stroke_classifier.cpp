@@ -30,7 +30,15 @@ struct ViewCurve {
   Polyline3 world;
   std::vector<double> arc;  // cumulative pixel arc length
   bool closed = false;
+  Vec2 lo = Vec2::Zero();  // the pixels' bounding box: every point of the curve is inside
+  Vec2 hi = Vec2::Zero();
 };
+
+// The pixel distance from p to the curve's bounding box (0 inside): no point of the curve is
+// nearer.
+double boxDistance(const ViewCurve& curve, const Vec2& p) {
+  return (p - p.cwiseMax(curve.lo).cwiseMin(curve.hi)).norm();
+}
 
 // A point on a view curve: arc-length parameter and where it is (pixel and world).
 struct CurvePoint {
@@ -54,6 +62,11 @@ std::vector<ViewCurve> viewCurves(const ShellScene& scene) {
       if (run.pixels.size() >= 2) {
         run.arc = geometry::cumulativeArcLength(run.pixels);
         run.closed = whole && closed;
+        run.lo = run.hi = run.pixels.front();
+        for (const Vec2& q : run.pixels) {
+          run.lo = run.lo.cwiseMin(q);
+          run.hi = run.hi.cwiseMax(q);
+        }
         if (run.arc.back() > 0.0) {
           out.push_back(run);
         }
@@ -283,8 +296,29 @@ std::optional<ContourMatch> Classifier::matchPart(const Polyline2& stroke, bool 
                                        std::max<std::size_t>(options_.maxMatchSamples, 3));
   const Polyline2 samples = geometry::equispacedSamples(stroke, count);
   const double delta = options_.midpointFraction * scene_.camera.width;
+  const Vec2 strokeMid = samples[samples.size() / 2];
+  // The samples' RMS distance from their centroid. The fit's scale (|sum conj(p) q| / sum |p|^2,
+  // centred) is at most rms(q) / rms(p) (Cauchy-Schwarz), and rms(q) is at most the diagonal of
+  // the box holding every q: a curve whose box is that small gets a scale below 1 / maxMatchScale.
+  Vec2 centroid = Vec2::Zero();
+  for (const Vec2& q : samples) {
+    centroid += q;
+  }
+  centroid /= static_cast<double>(samples.size());
+  double spread = 0.0;
+  for (const Vec2& q : samples) {
+    spread += (q - centroid).squaredNorm();
+  }
+  const double strokeRms = std::sqrt(spread / static_cast<double>(samples.size()));
   std::optional<ContourMatch> best;
   for (const ViewCurve& curve : curves_) {
+    // A match needs the middle of the curve's segment within delta of the stroke's middle
+    // (matchCurve); the segment lies on the curve, inside its box. And it needs a scale of at
+    // least 1 / maxMatchScale (with a margin for rounding).
+    if (!(boxDistance(curve, strokeMid) < delta) ||
+        (curve.hi - curve.lo).norm() * options_.maxMatchScale < strokeRms * (1.0 - 1e-9)) {
+      continue;
+    }
     auto m = matchCurve(curve, stroke, samples, length, delta);
     if (m && (!best || m->midpointDistance < best->midpointDistance)) {
       best = std::move(m);
