@@ -2,7 +2,7 @@
 # In unity batches (src/CMakeLists.txt).
 skein_unity_sources(sources skein_bench bench_runner.cpp bare_embree.cpp tool_benchmarks.cpp
   curve_bench.cpp methods3d_bench.cpp skippy_bench.cpp shell_inference_bench.cpp shell_bench.cpp
-  ratio_gate.cpp frame_bench.cpp)
+  ratio_gate.cpp frame_bench.cpp engine_stroke_bench.cpp)
 add_library(skein_bench STATIC ${sources})
 target_compile_options(skein_bench PRIVATE ${SKEIN_WARNINGS})
 target_include_directories(skein_bench PUBLIC ${PROJECT_SOURCE_DIR})

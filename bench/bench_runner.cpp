@@ -3,6 +3,7 @@
 
 #include "bare_embree.h"
 #include "curve_bench.h"
+#include "engine_stroke_bench.h"
 #include "frame_bench.h"
 #include "methods3d_bench.h"
 #include "shell_bench.h"
@@ -12,6 +13,7 @@
 #include "skein/mesh/mesh_import.h"
 #include "skein/mesh/primitives.h"
 #include "skein/scene/ray_scene.h"
+#include "skein/session/scene_spec.h"
 #include "skein/view/framing.h"
 
 #include <benchmark/benchmark.h>
@@ -43,6 +45,12 @@ constexpr MeshCase kBuiltinSphere = {"sphere10K", nullptr};
 // A unit sphere of about 10,000 triangles, as many as the smallest benchmark mesh.
 mesh::TriangleMesh builtinSphere() {
   return mesh::sphere({1.0, Vec3::Zero(), 100});
+}
+
+// The case's mesh as a scene names it: its file's absolute path, or the built-in sphere.
+session::MeshSpec sceneMesh(const MeshCase& c, const std::filesystem::path& meshDir) {
+  return c.file != nullptr ? session::MeshSpec{std::filesystem::absolute(meshDir / c.file).string()}
+                           : session::MeshSpec{"builtin:sphere", {{"resolution", 100}}};
 }
 
 // A loaded mesh with its query structures and a fixed set of camera rays.
@@ -119,11 +127,9 @@ long peakRssKiB() {
   return -1;
 }
 
-}  // namespace
-
-int runBenchmarks(const BenchOptions& options) {
-  // The meshes to run on: all three for a full run (or an error); for a quick run, those present,
-  // or else a built-in sphere, so that the smoke run needs nothing downloaded.
+// The meshes to run on: all three for a full run (or an error); for a quick run, those present,
+// or else a built-in sphere, so that the smoke run needs nothing downloaded.
+std::vector<MeshCase> meshCases(const BenchOptions& options) {
   std::vector<MeshCase> cases;
   std::vector<std::string> missing;
   for (const MeshCase& c : kMeshes) {
@@ -150,7 +156,13 @@ int runBenchmarks(const BenchOptions& options) {
       cases.push_back(kBuiltinSphere);
     }
   }
+  return cases;
+}
 
+}  // namespace
+
+int runBenchmarks(const BenchOptions& options) {
+  const std::vector<MeshCase> cases = meshCases(options);
   const std::size_t rayCount = options.quick ? 20000 : 200000;
   // One device for the bare baseline, as RayScene keeps one for its lifetime.
   const std::unique_ptr<RTCDeviceTy, decltype(&rtcReleaseDevice)> device(rtcNewDevice(nullptr),
@@ -231,6 +243,9 @@ int runBenchmarks(const BenchOptions& options) {
 
   for (const MeshCase& c : cases) {
     registerFrameBenchmarks(c.label, fixtures.at(c.label).mesh);
+    for (const char* tool : {"auto", "shell"}) {
+      registerInkLatencyBenchmark(c.label, sceneMesh(c, options.meshDir), tool);
+    }
   }
   registerToolBenchmarks();
   registerCurveBenchmarks();
@@ -281,6 +296,23 @@ int runBenchmarks(const BenchOptions& options) {
               << (share >= 0.8 ? "" : "  BELOW TARGET") << '\n';
   }
   // Shares from a quick run's few, short repetitions are noise on a loaded machine.
+  return ok || options.quick ? 0 : 1;
+}
+
+int runStrokeBenchmarks(const BenchOptions& options) {
+  std::vector<EngineStrokeResult> strokes;
+  for (const MeshCase& c : meshCases(options)) {
+    const std::vector<EngineStrokeResult> more = runEngineStrokes(
+        c.label, sceneMesh(c, options.meshDir), options.quick ? 5 : 40, options.only);
+    strokes.insert(strokes.end(), more.begin(), more.end());
+  }
+  const bool ok = reportEngineStrokes(strokes);
+  // A quick run's five repetitions make no p95; it checks that every edit runs.
+  for (const EngineStrokeResult& r : strokes) {
+    if (!r.error.empty()) {
+      return 1;
+    }
+  }
   return ok || options.quick ? 0 : 1;
 }
 

@@ -1,6 +1,7 @@
 #include "skippy_bench.h"
 
 #include "gate_case.h"
+#include "quantile.h"
 
 #include "skein/error.h"
 #include "skein/mesh/decimate.h"
@@ -88,16 +89,6 @@ long peakRssKiB() {
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
   return usage.ru_maxrss;
-}
-
-// The value at fraction q of the sorted values (nearest rank); 0 for none.
-double quantile(std::vector<double> values, double q) {
-  if (values.empty()) {
-    return 0.0;
-  }
-  std::sort(values.begin(), values.end());
-  const auto rank = static_cast<std::size_t>(std::ceil(q * static_cast<double>(values.size())));
-  return values[std::clamp<std::size_t>(rank, 1, values.size()) - 1];
 }
 
 void writeOff(const mesh::TriangleMesh& m, const std::filesystem::path& path) {

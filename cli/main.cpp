@@ -31,7 +31,8 @@ constexpr const char* kUsage =
     "  skein render SESSION --out FILE.png [--width W --height H]\n"
     "  skein export SESSION --out FILE.{obj,ply,glb,step,stp,iges,igs,vtu}\n"
     "  skein export SESSION --out PAGE.svg [--page N]\n"
-    "  skein bench [rays|skippy|gate|all] [--meshes DIR] [--quick] [--json FILE] [--scene NAME]\n"
+    "  skein bench [rays|strokes|skippy|gate|all] [--meshes DIR] [--quick] [--json FILE] [--scene "
+    "NAME]\n"
     "              [--baseline FILE] [--write-baseline] [--only PREFIX]\n\n"
     "Each verb takes --help. Exit codes: 0 ok, 1 failure, 2 bad input.\n";
 
@@ -104,9 +105,10 @@ int benchVerb(const std::vector<std::string>& args) {
   skein::bench::BenchOptions o;
   std::string suite = "all";
   app.add_option("SUITE", suite,
-                 "rays (import, BVH, ray queries), skippy (Skippy's Table 1), gate (the ratios "
-                 "checked against bench/baseline.json) or all (default: the three)")
-      ->check(CLI::IsMember({"rays", "skippy", "gate", "all"}));
+                 "rays (import, BVH, ray queries, frames, input-to-ink latency), strokes (every "
+                 "engine's stroke on each mesh), skippy (Skippy's Table 1), gate (the ratios "
+                 "checked against bench/baseline.json) or all (default: the four)")
+      ->check(CLI::IsMember({"rays", "strokes", "skippy", "gate", "all"}));
   app.add_option(
       "--meshes", o.meshDir,
       "folder with the benchmark meshes (fetched there by scripts/fetch_bench_meshes.sh)");
@@ -119,13 +121,18 @@ int benchVerb(const std::vector<std::string>& args) {
                  "gate: the baseline ratios to check (default bench/baseline.json)");
   app.add_flag("--write-baseline", g.write,
                "gate: measure the ratios and write them to the baseline instead of checking");
-  app.add_option("--only", g.only, "gate: only the ratios whose names start with this");
+  app.add_option("--only", g.only,
+                 "gate, strokes: only the ratios or edits whose names start with this");
   if (auto code = parse(app, args)) {
     return *code;
   }
+  o.only = g.only;
   int rc = 0;
   if (suite == "rays" || suite == "all") {
     rc = skein::bench::runBenchmarks(o);
+  }
+  if (suite == "strokes" || suite == "all") {
+    rc = std::max(rc, skein::bench::runStrokeBenchmarks(o));
   }
   if (suite == "skippy" || suite == "all") {
     skein::bench::SkippyBenchOptions so;
