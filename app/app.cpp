@@ -987,14 +987,15 @@ std::unique_ptr<DocumentController> openWhileDrawing(const AppOptions& options,
                                                      BusyFrames& frames) {
   const std::string name =
       options.file ? options.file->filename().string() : std::string("the default scene");
+  Progress progress;
   std::future<std::unique_ptr<DocumentController>> opening =
-      std::async(std::launch::async, [&options] {
+      std::async(std::launch::async, [&options, &progress] {
         return std::make_unique<DocumentController>(
-            options.file, findDefaultScene("/proc/self/exe"), options.journal);
+            options.file, findDefaultScene("/proc/self/exe"), options.journal, &progress);
       });
   const double start = nowMs();
   while (opening.wait_for(std::chrono::milliseconds(16)) != std::future_status::ready) {
-    frames.draw({"Opening " + name, std::nullopt, nowMs() - start});
+    frames.draw({"Opening " + name, progress.fraction(), nowMs() - start});
   }
   return opening.get();
 }

@@ -201,7 +201,8 @@ DocumentController::WorkProgress workProgress(
 
 DocumentController::DocumentController(const std::optional<std::filesystem::path>& fileArg,
                                        const std::filesystem::path& defaultScene,
-                                       const std::optional<std::filesystem::path>& journal) {
+                                       const std::optional<std::filesystem::path>& journal,
+                                       Progress* progress) {
   std::optional<std::filesystem::path> file;
   if (fileArg) {
     file = absolutePath(*fileArg);
@@ -234,8 +235,12 @@ DocumentController::DocumentController(const std::optional<std::filesystem::path
   }
   const std::string name = file ? file->string() : defaultScene.string();
   try {
-    session_ = std::make_unique<session::Session>(loaded.scene, loaded.baseDir);
+    // The meshes the most of it; the events after them (a long session replays for a while).
+    const ProgressSpan opening{progress, 0.0, 1.0};
+    session_ = std::make_unique<session::Session>(
+        loaded.scene, loaded.baseDir, tools::ToolRegistry::builtin(), opening.part(0.0, 0.9));
     session_->applyAll(loaded.events);
+    opening.set(1.0);
   } catch (const InputError& e) {
     throw withContext(name, e);
   }

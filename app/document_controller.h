@@ -46,10 +46,12 @@ class DocumentController {
   // Opens a session (.json), a journal (.jsonl) or a mesh file, or the default scene when `file`
   // is empty (an untitled document, named untitled.skein.json, or untitled-2.skein.json, ... when
   // that exists). The journal goes to `journal`, or beside the document. Throws InputError when
-  // the file cannot be opened (the controller is then unusable).
+  // the file cannot be opened (the controller is then unusable). Reports how far the opening has
+  // got to `progress` (loading the meshes, then replaying the file's events), when given.
   DocumentController(const std::optional<std::filesystem::path>& file,
                      const std::filesystem::path& defaultScene,
-                     const std::optional<std::filesystem::path>& journal = std::nullopt);
+                     const std::optional<std::filesystem::path>& journal = std::nullopt,
+                     Progress* progress = nullptr);
 
   // Applies an event and journals it. A bad event is not applied: status() says why; returns
   // false. `live` is the app's operation for this stroke event (see Session::apply).

@@ -25,6 +25,26 @@ class Progress {
   std::atomic<bool> cancelled_{false};
 };
 
+// A stretch [from, to] of a Progress that one part of a longer computation reports into: its
+// fraction f in [0, 1] sets from + f (to - from). No progress: nothing is reported or cancelled.
+struct ProgressSpan {
+  Progress* progress = nullptr;
+  double from = 0.0;
+  double to = 1.0;
+
+  // Records that `fraction` of this part is done.
+  void set(double fraction) const {
+    if (progress != nullptr) {
+      progress->set(from + fraction * (to - from));
+    }
+  }
+  bool cancelled() const { return progress != nullptr && progress->cancelled(); }
+  // The stretch [a, b] of this one (fractions of it).
+  ProgressSpan part(double a, double b) const {
+    return {progress, from + a * (to - from), from + b * (to - from)};
+  }
+};
+
 // Thrown by a computation that stopped because its Progress was cancelled.
 class Cancelled : public Error {
  public:

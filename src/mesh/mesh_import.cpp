@@ -5,6 +5,7 @@
 #include "skein/file_access.h"
 #include "skein/mesh/mesh_file_check.h"
 
+#include <assimp/ProgressHandler.hpp>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 #include <assimp/Importer.hpp>
@@ -34,8 +35,32 @@ bool isMeshFile(const std::filesystem::path& path) {
   return std::find(kExtensions.begin(), kExtensions.end(), ext) != kExtensions.end();
 }
 
-TriangleMesh importMesh(const std::filesystem::path& path, std::vector<std::string>* warnings) {
+namespace {
+
+// Assimp's progress (reading, then its post-processing steps) into a ProgressSpan; asks assimp to
+// stop when the span's progress is cancelled.
+class ProgressAdapter : public Assimp::ProgressHandler {
+ public:
+  explicit ProgressAdapter(ProgressSpan span) : span_(span) {}
+  bool Update(float percentage) override {
+    if (percentage >= 0.0F) {
+      span_.set(static_cast<double>(percentage));
+    }
+    return !span_.cancelled();
+  }
+
+ private:
+  ProgressSpan span_;
+};
+
+}  // namespace
+
+TriangleMesh importMesh(const std::filesystem::path& path, std::vector<std::string>* warnings,
+                        ProgressSpan progress) {
   const std::string name = path.string();
+  if (progress.cancelled()) {
+    throw Cancelled(name + ": reading the mesh was cancelled");
+  }
   requireRegularFile(path, "mesh file");
   if (!isMeshFile(path)) {
     throw InputError(name + ": unsupported mesh format '" + lowerExtension(path) +
@@ -55,10 +80,13 @@ TriangleMesh importMesh(const std::filesystem::path& path, std::vector<std::stri
     } catch (const InputError& e) {
       throw withContext(name, e);
     }
+    progress.set(1.0);
     return mesh;
   }
 
   Assimp::Importer importer;
+  // The importer owns the handler it is given (and deletes it).
+  importer.SetProgressHandler(new ProgressAdapter(progress));
   // Keep positions only, so welding merges vertices that differ just in normals or UVs.
   importer.SetPropertyInteger(
       AI_CONFIG_PP_RVC_FLAGS,
@@ -71,6 +99,10 @@ TriangleMesh importMesh(const std::filesystem::path& path, std::vector<std::stri
                          aiProcess_JoinIdenticalVertices | aiProcess_PreTransformVertices |
                          aiProcess_SortByPType | aiProcess_ValidateDataStructure;
   const aiScene* scene = importer.ReadFile(name, flags);
+  // Assimp heeds its handler's answer in some steps only: cancelled is checked here too.
+  if (progress.cancelled()) {
+    throw Cancelled(name + ": reading the mesh was cancelled");
+  }
   if (scene == nullptr) {
     std::string signs;  // a truncated file often explains what assimp says
     for (const std::string& w : check.warnings) {
@@ -105,6 +137,7 @@ TriangleMesh importMesh(const std::filesystem::path& path, std::vector<std::stri
   } catch (const InputError& e) {
     throw withContext(name, e);
   }
+  progress.set(1.0);
   return mesh;
 }
 

@@ -150,9 +150,10 @@ std::vector<std::string> builtinPrimitiveNames() {
 }
 
 mesh::TriangleMesh loadMesh(const session::MeshSpec& spec, const std::filesystem::path& baseDir,
-                            std::vector<std::string>* warnings) {
-  mesh::TriangleMesh m = isBuiltin(spec) ? build(parseBuiltin(spec))
-                                         : mesh::importMesh(meshPath(spec, baseDir), warnings);
+                            std::vector<std::string>* warnings, ProgressSpan progress) {
+  mesh::TriangleMesh m = isBuiltin(spec)
+                             ? build(parseBuiltin(spec))
+                             : mesh::importMesh(meshPath(spec, baseDir), warnings, progress);
   if (spec.transform != Mat4::Identity()) {
     try {
       m = mesh::transformed(m, spec.transform);

@@ -14,7 +14,7 @@
 namespace skein::session {
 
 Session::Session(SceneSpec scene, std::filesystem::path baseDir,
-                 std::shared_ptr<const tools::ToolRegistry> tools)
+                 std::shared_ptr<const tools::ToolRegistry> tools, ProgressSpan progress)
     : scene_(std::move(scene)),
       baseDir_(std::move(baseDir)),
       tools_(std::move(tools)),
@@ -26,6 +26,11 @@ Session::Session(SceneSpec scene, std::filesystem::path baseDir,
   // their counts are checked as they load.
   session::requireSceneWithinTriangleBudget(scene_, baseDir_);
   std::uint64_t triangles = 0;
+  std::size_t meshCount = 0;
+  for (const LayerSpec& layerSpec : scene_.layers) {
+    meshCount += layerSpec.meshes.size();
+  }
+  std::size_t meshIndex = 0;  // of the mesh being loaded, over all layers
   for (std::size_t l = 0; l < scene_.layers.size(); ++l) {
     const LayerSpec& layerSpec = scene_.layers[l];
     const std::string layerPath = "layers[" + std::to_string(l) + "]";
@@ -43,11 +48,19 @@ Session::Session(SceneSpec scene, std::filesystem::path baseDir,
       document::SceneMesh sceneMesh;
       std::vector<std::string> fileWarnings;
       try {
-        *loaded = session::loadMesh(spec, baseDir_, &fileWarnings);
+        if (progress.cancelled()) {
+          throw Cancelled(where + ": loading the scene was cancelled");
+        }
+        // Each mesh an equal share: its file's read, then (the last tenth) its BVH.
+        const ProgressSpan share = progress.part(static_cast<double>(meshIndex) / meshCount,
+                                                 static_cast<double>(meshIndex + 1) / meshCount);
+        *loaded = session::loadMesh(spec, baseDir_, &fileWarnings, share.part(0.0, 0.9));
         triangles += loaded->triangles.size();
         session::requireWithinTriangleBudget(triangles);
         report = mesh::validateMesh(*loaded);
         sceneMesh.sceneObject = rayScene_->add(loaded);
+        share.set(1.0);
+        ++meshIndex;
       } catch (const InputError& e) {
         throw withContext(where, e);
       }
@@ -70,6 +83,7 @@ Session::Session(SceneSpec scene, std::filesystem::path baseDir,
     }
   }
   activeLayer_ = document_.layers.back().name;
+  progress.set(1.0);
 }
 
 LiveStroke::~LiveStroke() = default;

@@ -28,6 +28,22 @@ void expectPyramid(const TriangleMesh& m, const Vec3& offset) {
   EXPECT_LE((b.max - (Vec3(1, 1, 1) + offset)).norm(), 1e-6);
 }
 
+// A read reports its progress up to the whole, and a cancelled one stops with Cancelled (not an
+// InputError: nothing is wrong with the file).
+TEST(MeshImport, ReportsProgressAndStopsWhenCancelled) {
+  for (const char* name : {"pyramid.obj", "pyramid.off", "pyramid.ply", "pyramid.glb"}) {
+    SCOPED_TRACE(name);
+    Progress progress;
+    const Vec3 offset = std::string(name) == "pyramid.glb" ? Vec3(2, 0, 0) : Vec3::Zero();
+    expectPyramid(importMesh(kMeshes / name, nullptr, {&progress, 0.25, 0.75}), offset);
+    EXPECT_EQ(progress.fraction(), 0.75);  // the end of its span
+  }
+  Progress cancelled;
+  cancelled.cancel();
+  EXPECT_THROW(importMesh(kMeshes / "pyramid.ply", nullptr, {&cancelled}), Cancelled);
+  EXPECT_THROW(importMesh(kMeshes / "pyramid.obj", nullptr, {&cancelled}), Cancelled);
+}
+
 TEST(MeshImport, ReadsEverySupportedFormat) {
   for (const char* name : {"pyramid.obj", "pyramid.off", "pyramid.ply", "pyramid.stl"}) {
     SCOPED_TRACE(name);

@@ -58,6 +58,23 @@ Session replay(const std::vector<Event>& events) {
   return s;
 }
 
+// Loading a scene reports its progress, each mesh an equal share, up to 1; a cancelled load stops
+// with Cancelled.
+TEST(Session, LoadingReportsProgressAndStopsWhenCancelled) {
+  SceneSpec scene;
+  scene.layers.push_back({"base",
+                          {{"builtin:sphere", nlohmann::json::object(), Mat4::Identity()},
+                           {"builtin:torus", nlohmann::json::object(), Mat4::Identity()}}});
+  Progress progress;
+  const Session s(scene, {}, tools::ToolRegistry::builtin(), {&progress, 0.0, 0.5});
+  EXPECT_EQ(s.document().layers.front().meshes.size(), 2U);
+  EXPECT_EQ(progress.fraction(), 0.5);
+  Progress cancelled;
+  cancelled.cancel();
+  EXPECT_THROW(Session(scene, {}, tools::ToolRegistry::builtin(), {&cancelled}), Cancelled);
+  EXPECT_EQ(cancelled.fraction(), 0.0);  // stopped before the first mesh
+}
+
 TEST(Session, ReplayIsDeterministic) {
   const std::vector<Event> events = someEvents();
   const Session a = replay(events);

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "skein/mesh/triangle_mesh.h"
+#include "skein/progress.h"
 
 #include <filesystem>
 #include <string>
@@ -17,8 +18,11 @@ bool isMeshFile(const std::filesystem::path& path);
 // transforms applied, all meshes in the file merged and (except OFF) vertices welded. Throws
 // InputError naming the file when it is missing, not a regular file, unreadable, not a mesh,
 // refused by checkMeshFile(), or fails TriangleMesh::validate(). Signs of damage that still read
-// (a truncated OBJ) are appended to `warnings` as "<file>: ...", when given.
+// (a truncated OBJ) are appended to `warnings` as "<file>: ...", when given. Reports how far the
+// read has got to `progress` (assimp's reading and its post-processing steps; an OFF file at its
+// end), and throws Cancelled when it is cancelled (checked before and after the read, and within
+// it where assimp heeds its progress handler).
 TriangleMesh importMesh(const std::filesystem::path& path,
-                        std::vector<std::string>* warnings = nullptr);
+                        std::vector<std::string>* warnings = nullptr, ProgressSpan progress = {});
 
 }  // namespace skein::mesh

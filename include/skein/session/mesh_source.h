@@ -1,6 +1,7 @@
 #pragma once
 
 #include "skein/mesh/triangle_mesh.h"
+#include "skein/progress.h"
 #include "skein/session/scene_spec.h"
 
 #include <cstdint>
@@ -18,9 +19,11 @@ constexpr std::uint64_t kSceneTriangleBudget = 20'000'000;
 // Loads the mesh a MeshSpec names, in world space: a built-in primitive ("builtin:sphere", with
 // its parameters from spec.params) or a file (relative paths against baseDir), then applies the
 // transform. Throws InputError naming the parameter or the file. Warnings about a file that still
-// reads (mesh::importMesh) are appended to `warnings`, when given.
+// reads (mesh::importMesh) are appended to `warnings`, when given. A file's read reports to
+// `progress` (mesh::importMesh), and throws Cancelled when it is cancelled.
 mesh::TriangleMesh loadMesh(const session::MeshSpec& spec, const std::filesystem::path& baseDir,
-                            std::vector<std::string>* warnings = nullptr);
+                            std::vector<std::string>* warnings = nullptr,
+                            ProgressSpan progress = {});
 
 // The triangles a MeshSpec will have, as far as is known without building or importing it: exact
 // for a primitive, the count a PLY, OFF, STL or OBJ file declares (a lower bound), 0 when the

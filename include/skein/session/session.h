@@ -5,6 +5,7 @@
 #include "skein/cache/derived_cache.h"
 #include "skein/document/document.h"
 #include "skein/document/edit.h"
+#include "skein/progress.h"
 #include "skein/scene/ray_scene.h"
 #include "skein/session/event.h"
 #include "skein/session/live_stroke.h"
@@ -33,10 +34,13 @@ struct EventTiming {
 class Session {
  public:
   // Loads the scene's meshes (relative paths against baseDir) and builds their BVHs. Throws
-  // InputError naming the layer and mesh ("layers[0].meshes[1] (cup.obj): ...").
+  // InputError naming the layer and mesh ("layers[0].meshes[1] (cup.obj): ..."). Reports how far
+  // the loading has got to `progress` (each mesh an equal share), and throws Cancelled when it is
+  // cancelled.
   explicit Session(
       SceneSpec scene, std::filesystem::path baseDir = {},
-      std::shared_ptr<const tools::ToolRegistry> tools = tools::ToolRegistry::builtin());
+      std::shared_ptr<const tools::ToolRegistry> tools = tools::ToolRegistry::builtin(),
+      ProgressSpan progress = {});
 
   // Applies one event and records it. On InputError the session is unchanged and the event is
   // not recorded (strong guarantee). With `live` (from beginStroke, for this very stroke event,
