@@ -915,6 +915,12 @@ class BusyFrames {
       return;
     }
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    // A wait after frames of the app: what the window showed last is the picture of this wait
+    // (where the app drew its scene in full, no scene is kept).
+    if (newWait && appFrameShown_) {
+      renderer_.keepWindowPicture(fw, fh);
+      appFrameShown_ = false;
+    }
     const std::vector<std::vector<Vec2>> strokes = queuedStrokes(state_.queue);
     renderer_.drawKept(strokes, style_, fw, fh);
     ImGui::SetCurrentContext(own_);
@@ -955,6 +961,8 @@ class BusyFrames {
       std::this_thread::sleep_for(std::chrono::milliseconds(frameDelayMs_));
     }
   }
+  // Says that the app has presented a frame of its own (so the window shows the document).
+  void appFrameShown() { appFrameShown_ = true; }
   // One log line: the busy frames, the waits they filled and the longest time without a frame.
   void report(std::ostream& out) const {
     out << "busy frames: " << frames_ << " in " << waits_ << " waits";
@@ -979,6 +987,7 @@ class BusyFrames {
   double longestGapMs_ = 0.0;
   std::size_t waits_ = 0;
   std::size_t frames_ = 0;
+  bool appFrameShown_ = false;  // the app presented a frame since the last window picture
 };
 
 // Opens the document of `options` on a thread of its own (loading its meshes and building their
@@ -1262,6 +1271,7 @@ int runApp(const AppOptions& options) {
             render::writePng(render::readFramebuffer(fw, fh), *options.screenshot);
           }
           glfwSwapBuffers(window);
+          busyFrames.appFrameShown();
           if (!keepScene && !standIns) {
             fullSceneMs = nowMs() - drawStart;  // a full frame, drawn and shown
           }

@@ -675,6 +675,14 @@ struct Renderer::Impl {
     int height = 0;
     GLint samples = -1;
   } scene;
+  // What the window showed (keepWindowPicture): one sample a pixel, colour only.
+  struct WindowPicture {
+    bool valid = false;
+    GLuint framebuffer = 0;
+    GLuint colour = 0;
+    int width = 0;
+    int height = 0;
+  } picture;
   std::size_t sceneDraws = 0;
   bool sceneBroken = false;  // the kept scene cannot be copied to the target: never again
 
@@ -720,6 +728,8 @@ struct Renderer::Impl {
     glDeleteFramebuffers(1, &scene.framebuffer);
     glDeleteRenderbuffers(1, &scene.colour);
     glDeleteRenderbuffers(1, &scene.depth);
+    glDeleteFramebuffers(1, &picture.framebuffer);
+    glDeleteRenderbuffers(1, &picture.colour);
   }
 };
 
@@ -757,6 +767,14 @@ bool Renderer::drawKept(const std::vector<std::vector<Vec2>>& strokes, const Ren
   glDisable(GL_BLEND);
   if (kept) {
     glBindFramebuffer(GL_READ_FRAMEBUFFER, k.framebuffer);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, static_cast<GLuint>(target));
+    glBlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(target));
+    kept = glGetError() == GL_NO_ERROR;
+  }
+  const Impl::WindowPicture& picture = impl.picture;
+  if (!kept && picture.valid && picture.width == width && picture.height == height) {
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, picture.framebuffer);
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, static_cast<GLuint>(target));
     glBlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
     glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(target));
@@ -1171,6 +1189,45 @@ void Renderer::drawCached(const document::Document& doc, std::uint64_t revision,
 
 void Renderer::forgetKeptScene() {
   impl_->scene.valid = false;
+  impl_->picture.valid = false;
+}
+
+bool Renderer::keepWindowPicture(int width, int height) {
+  Impl::WindowPicture& p = impl_->picture;
+  p.valid = false;
+  if (width <= 0 || height <= 0) {
+    return false;
+  }
+  while (glGetError() != GL_NO_ERROR) {
+  }
+  if (p.framebuffer == 0 || p.width != width || p.height != height) {
+    if (p.framebuffer == 0) {
+      glGenFramebuffers(1, &p.framebuffer);
+      glGenRenderbuffers(1, &p.colour);
+    }
+    glBindRenderbuffer(GL_RENDERBUFFER, p.colour);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
+    glBindRenderbuffer(GL_RENDERBUFFER, 0);
+    glBindFramebuffer(GL_FRAMEBUFFER, p.framebuffer);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, p.colour);
+    p.width = width;
+    p.height = height;
+    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+      glBindFramebuffer(GL_FRAMEBUFFER, 0);
+      return false;
+    }
+  }
+  // The window's front buffer; a multisampled one is resolved by the copy.
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+  glReadBuffer(GL_FRONT);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, p.framebuffer);
+  glBlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glReadBuffer(GL_BACK);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  p.valid = glGetError() == GL_NO_ERROR;
+  while (glGetError() != GL_NO_ERROR) {  // no error left for the next check to find
+  }
+  return p.valid;
 }
 
 std::size_t Renderer::sceneDraws() const {

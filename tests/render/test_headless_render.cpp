@@ -756,6 +756,28 @@ TEST(HeadlessRender, TheKeptSceneIsDrawnBackWithTheStrokesOverIt) {
   EXPECT_TRUE(isMeshShade(stroked, kWidth / 2, kHeight / 2));
 }
 
+// A headless context has no window to copy: keepWindowPicture refuses and keeps nothing, and it
+// leaves no error behind (drawKept's copy of a kept scene, which checks for errors, still works).
+TEST(HeadlessRender, AWindowPictureIsRefusedWithoutAWindow) {
+  const view::Camera camera = frontCamera();
+  HeadlessContext context(kWidth, kHeight);
+  context.bind();
+  Renderer renderer;
+  EXPECT_FALSE(renderer.keepWindowPicture(kWidth, kHeight));
+  context.bind();
+  EXPECT_FALSE(renderer.drawKept({}, {}, kWidth, kHeight));  // the background
+  EXPECT_EQ(foreground(context.read()).count, 0U);
+  context.bind();
+  const document::Document doc = sphereDocument(Vec3::Zero());
+  renderer.drawCached(doc, 1, camera, {});
+  const Image drawn = context.read();
+  context.bind();
+  EXPECT_FALSE(renderer.keepWindowPicture(kWidth, kHeight));
+  context.bind();
+  ASSERT_TRUE(renderer.drawKept({}, {}, kWidth, kHeight));
+  EXPECT_EQ(context.read().rgba, drawn.rgba);
+}
+
 TEST(HeadlessRender, ContextsCanLiveSideBySide) {
   const view::Camera camera = frontCamera();
   const document::Document doc = sphereDocument(Vec3::Zero());

@@ -72,8 +72,8 @@ class Renderer {
   // and the overlay, whatever the scene's size. Falls back to draw() where the copy is refused.
   void drawCached(const document::Document& doc, std::uint64_t revision, const view::Camera& camera,
                   const RenderStyle& style, const Overlay& overlay = {});
-  // Drops the kept scene (drawKept() then shows the background), e.g. when frames are drawn with
-  // draw() for a while and it would be stale.
+  // Drops the kept scene and the window's picture (drawKept() then shows the background), e.g.
+  // when frames are drawn with draw() for a while and it would be stale.
   void forgetKeptScene();
   // How many times drawCached() has drawn the scene (not copied it).
   std::size_t sceneDraws() const;
@@ -86,12 +86,19 @@ class Renderer {
   bool drawsStandIns() const;
 
   // Draws the scene drawCached() keeps (its last scene, without the overlay) into the bound
-  // framebuffer's (0, 0)-(width, height), or the style's background when none of that size and
-  // sample count is kept, and `strokes` (viewport pixels, y down) over it in the stroke colour:
+  // framebuffer's (0, 0)-(width, height), else the window's picture (keepWindowPicture) of that
+  // size, else the style's background, and `strokes` (viewport pixels, y down) over it in the
+  // stroke colour:
   // the frames while the document cannot be read (it is being changed on another thread) show
   // the scene as it was and the strokes drawn meanwhile. True when the kept scene was drawn.
   bool drawKept(const std::vector<std::vector<Vec2>>& strokes, const RenderStyle& style, int width,
                 int height);
+  // Copies what the window shows (the default framebuffer's front buffer, the last frame
+  // presented) at (0, 0)-(width, height): drawKept() shows it when no scene is kept at that size,
+  // so that on a scene drawn in full each frame (none kept) the frames while the document is busy
+  // still show the scene as it was. False when the copy is refused (no window: a headless
+  // context), keeping nothing. Leaves framebuffer 0 bound.
+  bool keepWindowPicture(int width, int height);
   // Ambient occlusion computed in the background (the app): the meshes are drawn without it
   // until it is ready, and drawCached() draws the scene again then. Off by default: draw()
   // waits for it (a picture to write).
