@@ -112,8 +112,18 @@ bool closestCallback(RTCPointQueryFunctionArguments* args) {
   auto* q = static_cast<ClosestQuery*>(args->userPtr);
   const mesh::TriangleMesh& m = *(*q->objects)[args->geomID].mesh;
   const Vec3i& tri = m.triangles[args->primID];
-  const Vec3 c =
-      closestOnTriangle(q->p, m.vertices[tri[0]], m.vertices[tri[1]], m.vertices[tri[2]]);
+  const Vec3& a = m.vertices[tri[0]];
+  const Vec3& b = m.vertices[tri[1]];
+  const Vec3& v = m.vertices[tri[2]];
+  // The distance to the triangle's box is at most the distance to the triangle: a triangle whose
+  // box is farther than the best so far cannot be nearer (most of the triangles a query visits).
+  // The margin, far above rounding, keeps every triangle the exact test below would take.
+  const Vec3 lo = a.cwiseMin(b).cwiseMin(v);
+  const Vec3 hi = a.cwiseMax(b).cwiseMax(v);
+  if ((q->p - q->p.cwiseMax(lo).cwiseMin(hi)).squaredNorm() > q->best * q->best * (1.0 + 1e-9)) {
+    return false;
+  }
+  const Vec3 c = closestOnTriangle(q->p, a, b, v);
   const double d = (c - q->p).norm();
   if (d <= q->best) {
     q->best = d;
