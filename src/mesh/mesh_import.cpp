@@ -5,10 +5,10 @@
 #include "skein/file_access.h"
 #include "skein/mesh/mesh_file_check.h"
 
-#include <assimp/ProgressHandler.hpp>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 #include <assimp/Importer.hpp>
+#include <assimp/ProgressHandler.hpp>
 
 #include <algorithm>
 #include <array>

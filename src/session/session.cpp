@@ -52,8 +52,9 @@ Session::Session(SceneSpec scene, std::filesystem::path baseDir,
           throw Cancelled(where + ": loading the scene was cancelled");
         }
         // Each mesh an equal share: its file's read, then (the last tenth) its BVH.
-        const ProgressSpan share = progress.part(static_cast<double>(meshIndex) / meshCount,
-                                                 static_cast<double>(meshIndex + 1) / meshCount);
+        const auto count = static_cast<double>(meshCount);
+        const ProgressSpan share = progress.part(static_cast<double>(meshIndex) / count,
+                                                 static_cast<double>(meshIndex + 1) / count);
         *loaded = session::loadMesh(spec, baseDir_, &fileWarnings, share.part(0.0, 0.9));
         triangles += loaded->triangles.size();
         session::requireWithinTriangleBudget(triangles);
