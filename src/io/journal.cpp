@@ -1,6 +1,7 @@
 #include "skein/io/journal.h"
 
 #include "skein/error.h"
+#include "skein/io/text_file.h"
 
 #include <sstream>
 
@@ -40,8 +41,19 @@ void JournalWriter::append(const session::Event& event) {
 }
 
 bool looksLikeJournal(const std::string& text) {
+  // By structure: a journal's first line is a whole JSON object with a top-level
+  // "skein_journal" member; a session's first line is a part of one (a multi-line file) or an
+  // object without it (a one-line session may still name a layer "skein_journal").
   const std::string first = text.substr(0, text.find('\n'));
-  return first.find("\"skein_journal\"") != std::string::npos;
+  if (first.find("\"skein_journal\"") == std::string::npos) {
+    return false;  // the common case, without parsing
+  }
+  try {
+    const nlohmann::json header = parseJsonText(first, "journal header");
+    return header.is_object() && header.contains("skein_journal");
+  } catch (const InputError&) {
+    return false;  // not a whole JSON line: read as a session (whose errors then say why)
+  }
 }
 
 JournalContents parseJournal(const std::string& text, const std::filesystem::path& baseDir,
@@ -82,14 +94,23 @@ JournalContents parseJournal(const std::string& text, const std::filesystem::pat
         continue;
       }
       contents.session.events.push_back(eventFromJson(r, tools));
-    } catch (const InputError&) {
+    } catch (const InputError& e) {
       if (last && !endsWithNewline) {
         contents.droppedTail = true;  // cut short by a crash while writing
         contents.session.warnings.push_back(
             name + " was cut short (a crash while writing?) and was left out");
         break;
       }
-      throw;
+      // Damage in the middle: the events before it are the work to recover; the rest is kept in
+      // the file for inspection, not guessed at.
+      contents.damagedLine = lines[i].first;
+      contents.skippedLines = lines.size() - i;
+      contents.session.warnings.push_back(name + " is damaged (" + e.what() + "): the " +
+                                          std::to_string(contents.session.events.size()) +
+                                          " events before it were recovered; " + "it and the " +
+                                          std::to_string(contents.skippedLines - 1) +
+                                          " lines after it were skipped (they stay in the file)");
+      break;
     }
   }
   return contents;

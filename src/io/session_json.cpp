@@ -112,8 +112,14 @@ session::Event eventWithoutTimeFromJson(const JsonReader& r, const tools::ToolRe
 std::optional<std::string> legacyEventWarning(const JsonReader& r) {
   // Before command arguments were nested under "args", set_layer's layer name was written as
   // "name" and overwritten by the command name: such an event no longer says which layer.
-  if (r.value().is_object() && r.value().value("type", "") == "command" &&
-      r.value().value("name", "") == "set_layer" && !r.has("args") && !r.has("layer")) {
+  // Read without throwing: a "type" or "name" that is not a string is reported by the event's
+  // own parser, naming the field.
+  const auto stringAt = [&r](const char* key) {
+    const auto it = r.value().find(key);
+    return it != r.value().end() && it->is_string() ? it->get<std::string>() : std::string();
+  };
+  if (r.value().is_object() && stringAt("type") == "command" && stringAt("name") == "set_layer" &&
+      !r.has("args") && !r.has("layer")) {
     return r.path() +
            ": a set_layer command written by an older Skein lost its layer name; it "
            "was left out (strokes after it go to the layer active before it)";

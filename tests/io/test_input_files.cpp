@@ -45,11 +45,19 @@ TEST(InputFiles, DeeplyNestedJsonInAnyFieldIsAnInputErrorNamingTheFile) {
       << what;
 }
 
-TEST(InputFiles, DeeplyNestedJournalLinesAreErrorsNamingTheLine) {
+// A journal line nested too deep is damage (the events before it are kept, the warning names the
+// line); a file nested too deep is an error.
+TEST(InputFiles, DeeplyNestedJournalLinesAreDamageNamingTheLine) {
   const std::string deep = std::string(60000, '{') + std::string(60000, '}');
   const std::string header = R"({"skein_journal": 1, "layers": []})";
-  const std::string what = inputErrorOf([&] { parseJournal(header + "\n" + deep + "\n{}\n", {}); });
-  EXPECT_TRUE(contains(what, "journal line 2: JSON nesting is deeper than the limit")) << what;
+  const JournalContents c = parseJournal(header + "\n" + deep + "\n{}\n", {});
+  ASSERT_TRUE(c.damagedLine.has_value());
+  EXPECT_EQ(*c.damagedLine, 2U);
+  EXPECT_EQ(c.skippedLines, 2U);
+  ASSERT_EQ(c.session.warnings.size(), 1U);
+  EXPECT_TRUE(
+      contains(c.session.warnings[0], "journal line 2: JSON nesting is deeper than the limit"))
+      << c.session.warnings[0];
   EXPECT_TRUE(contains(inputErrorOf([&] { parseJsonText(deep, "x.json"); }), "x.json: JSON"));
   // A million levels overflow nlohmann's recursive dump() on an 8 MB stack even in a release
   // build; the scan refuses them before nlohmann sees them.

@@ -45,7 +45,29 @@ TEST(Journal, AJournalReplaysToTheSameModelAsTheSession) {
   EXPECT_EQ(fromJournal->document().curveCount(), 3U);
 }
 
-TEST(Journal, ACutShortLastLineIsDroppedOthersAreErrors) {
+// A journal is told by its structure (a first line that is a whole object with a top-level
+// "skein_journal" member), not by the word: a one-line session with a layer of that name is a
+// session, and a journal still reads as one.
+TEST(Journal, IsToldFromASessionByStructureNotByTheWord) {
+  const std::string session =
+      R"({"skein_session": 1, "layers": [{"name": "skein_journal", "meshes": []}], "events": []})";
+  EXPECT_FALSE(looksLikeJournal(session));
+  EXPECT_FALSE(looksLikeJournal("{\n  \"skein_journal\": 1,\n"));  // not a whole line
+  EXPECT_FALSE(looksLikeJournal(R"({"skein_session": 1})"));
+  const std::filesystem::path path = tempPath("skein_journal_layer.json");
+  std::ofstream(path) << session;
+  const SessionFile f = readSessionFile(path);
+  EXPECT_FALSE(f.fromJournal);
+  ASSERT_EQ(f.scene.layers.size(), 1U);
+  EXPECT_EQ(f.scene.layers[0].name, "skein_journal");
+  const SessionFile basic = readSessionFile(kSessionData / "plane_basic.json");
+  const std::filesystem::path journal = tempPath("real.journal.jsonl");
+  { JournalWriter w(journal, basic.scene, basic.events); }
+  EXPECT_TRUE(looksLikeJournal(readTextFile(journal)));
+  EXPECT_TRUE(readSessionFile(journal).fromJournal);
+}
+
+TEST(Journal, ACutShortLastLineIsDroppedAndDamageElsewhereEndsTheRecovery) {
   const SessionFile f = readSessionFile(kSessionData / "plane_basic.json");
   const std::filesystem::path path = tempPath("cut.jsonl");
   { JournalWriter w(path, f.scene, f.events); }
@@ -58,17 +80,35 @@ TEST(Journal, ACutShortLastLineIsDroppedOthersAreErrors) {
   EXPECT_NE(c.session.warnings[0].find("cut short"), std::string::npos);
   EXPECT_EQ(c.session.events.size(), f.events.size() - 1);
   EXPECT_FALSE(parseJournal(text, kSessionData).droppedTail);
-  // Damage in the middle is not a crash artefact: it is reported with its line.
-  // An empty line counts: the damaged event is on line 3 of the file.
-  const std::size_t second = text.find('\n') + 1;
-  std::string damaged = text;
-  damaged.insert(second, "\n#");
-  try {
-    parseJournal(damaged, kSessionData);
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("journal line 3"), std::string::npos) << e.what();
+  // Damage in the middle is not a crash artefact: the events before it are recovered, and the
+  // warning names its line (an empty line counts: the damage is on line 4 of the file) and what
+  // was skipped. Garbage, a NUL and a second header are damage alike.
+  std::vector<std::size_t> starts;  // where each line of the journal starts
+  for (std::size_t at = 0; at < text.size(); at = text.find('\n', at) + 1) {
+    starts.push_back(at);
   }
+  ASSERT_EQ(starts.size(), 1 + f.events.size());  // the header, then one line an event
+  ASSERT_GE(f.events.size(), 4U);
+  const std::string header = text.substr(0, starts[1]);
+  for (const std::string& bad :
+       {std::string("#garbage"), std::string("{\"type\": \"stro\0ke\"}", 19),
+        header.substr(0, header.size() - 1)}) {
+    std::string damaged = text;
+    damaged.insert(starts[2], "\n" + bad + "\n");  // after the header and the first event
+    const JournalContents d = parseJournal(damaged, kSessionData);
+    ASSERT_TRUE(d.damagedLine.has_value());
+    EXPECT_EQ(*d.damagedLine, 4U);
+    EXPECT_EQ(d.skippedLines, f.events.size());  // the damage and the events after it
+    ASSERT_EQ(d.session.events.size(), 1U);
+    EXPECT_EQ(d.session.events[0], f.events[0]);
+    ASSERT_EQ(d.session.warnings.size(), 1U);
+    EXPECT_NE(d.session.warnings[0].find("journal line 4 is damaged"), std::string::npos)
+        << d.session.warnings[0];
+    EXPECT_NE(d.session.warnings[0].find("the 1 events before it were recovered"),
+              std::string::npos)
+        << d.session.warnings[0];
+  }
+  EXPECT_FALSE(parseJournal(text, kSessionData).damagedLine.has_value());
   EXPECT_THROW(parseJournal("", kSessionData), InputError);
 }
 

@@ -133,6 +133,11 @@ TEST(SessionJson, ErrorsNameTheField) {
   EXPECT_NE(errorOf(minimal(bad)).find("tilt in [-1, 1]"), std::string::npos);
   bad["points"] = {{1, 2}, {1, 2}};
   EXPECT_NE(errorOf(minimal(bad)).find("same pixel"), std::string::npos);
+  // A "type" or a command's "name" that is not a string is an error naming it (no library
+  // exception).
+  EXPECT_NE(errorOf(minimal({{"type", 5}})).find("events[0].type"), std::string::npos);
+  EXPECT_NE(errorOf(minimal({{"type", "command"}, {"name", 7}})).find("events[0].name"),
+            std::string::npos);
   bad = stroke;
   bad.erase("tool");
   EXPECT_NE(errorOf(minimal(bad)).find("events[0].tool: missing"), std::string::npos);
