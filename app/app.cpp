@@ -1294,7 +1294,6 @@ int runApp(const AppOptions& options) {
         busyFrames.report(std::cout);
         std::cout << "scene drawn " << renderer.sceneDraws() << " times in " << frames
                   << " frames\n";
-
         doc.setWhileBusy({});  // the busy frames end with the renderer
         if (doc.dirty()) {     // closed without a prompt, or at --frames N
           if (state.unsavedOnQuit == UnsavedOnQuit::Save) {

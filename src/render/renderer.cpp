@@ -765,20 +765,18 @@ bool Renderer::drawKept(const std::vector<std::vector<Vec2>>& strokes, const Ren
   glDisable(GL_SCISSOR_TEST);
   glDisable(GL_DEPTH_TEST);
   glDisable(GL_BLEND);
-  if (kept) {
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, k.framebuffer);
+  // Copies `source`'s colour into the target; false when the copy is refused.
+  const auto copyFrom = [&](GLuint source) {
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, source);
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, static_cast<GLuint>(target));
     glBlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
     glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(target));
-    kept = glGetError() == GL_NO_ERROR;
-  }
+    return glGetError() == GL_NO_ERROR;
+  };
+  kept = kept && copyFrom(k.framebuffer);
   const Impl::WindowPicture& picture = impl.picture;
   if (!kept && picture.valid && picture.width == width && picture.height == height) {
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, picture.framebuffer);
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, static_cast<GLuint>(target));
-    glBlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-    glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(target));
-    kept = glGetError() == GL_NO_ERROR;
+    kept = copyFrom(picture.framebuffer);
   }
   if (!kept) {
     glClearColor(style.background[0], style.background[1], style.background[2], 1.0f);

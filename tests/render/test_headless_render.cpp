@@ -729,12 +729,16 @@ TEST(HeadlessRender, ABigMeshIsDrawnByItsDecimatedStandInOnceItIsReady) {
 }
 
 // The kept scene is what drawKept shows (the scene of the last drawCached, without its overlay),
-// with the strokes given over it; before any, the background.
+// with the strokes given over it; before any, the background. A headless context has no window
+// to copy: keepWindowPicture refuses and keeps nothing, and it leaves no error behind (drawKept's
+// copy of the kept scene, which checks for errors, still works).
 TEST(HeadlessRender, TheKeptSceneIsDrawnBackWithTheStrokesOverIt) {
   const view::Camera camera = frontCamera();
   HeadlessContext context(kWidth, kHeight);
   context.bind();
   Renderer renderer;
+  EXPECT_FALSE(renderer.keepWindowPicture(kWidth, kHeight));
+  context.bind();
   EXPECT_FALSE(renderer.drawKept({}, {}, kWidth, kHeight));  // nothing kept yet: background
   EXPECT_EQ(foreground(context.read()).count, 0U);
   context.bind();
@@ -746,6 +750,8 @@ TEST(HeadlessRender, TheKeptSceneIsDrawnBackWithTheStrokesOverIt) {
   stroke.strokes2d.push_back({{20, 180}, {300, 180}});
   renderer.drawCached(doc, 1, camera, {}, stroke);  // the kept scene stays the scene alone
   renderer.draw(document::Document{}, camera, {});  // something else in between
+  EXPECT_FALSE(renderer.keepWindowPicture(kWidth, kHeight));
+  context.bind();
   ASSERT_TRUE(renderer.drawKept({}, {}, kWidth, kHeight));
   const Image back = context.read();
   context.bind();
@@ -754,28 +760,6 @@ TEST(HeadlessRender, TheKeptSceneIsDrawnBackWithTheStrokesOverIt) {
   const Image stroked = context.read();
   EXPECT_TRUE(isCurveColour(stroked, 70, 20, RenderStyle{}.strokeColor));
   EXPECT_TRUE(isMeshShade(stroked, kWidth / 2, kHeight / 2));
-}
-
-// A headless context has no window to copy: keepWindowPicture refuses and keeps nothing, and it
-// leaves no error behind (drawKept's copy of a kept scene, which checks for errors, still works).
-TEST(HeadlessRender, AWindowPictureIsRefusedWithoutAWindow) {
-  const view::Camera camera = frontCamera();
-  HeadlessContext context(kWidth, kHeight);
-  context.bind();
-  Renderer renderer;
-  EXPECT_FALSE(renderer.keepWindowPicture(kWidth, kHeight));
-  context.bind();
-  EXPECT_FALSE(renderer.drawKept({}, {}, kWidth, kHeight));  // the background
-  EXPECT_EQ(foreground(context.read()).count, 0U);
-  context.bind();
-  const document::Document doc = sphereDocument(Vec3::Zero());
-  renderer.drawCached(doc, 1, camera, {});
-  const Image drawn = context.read();
-  context.bind();
-  EXPECT_FALSE(renderer.keepWindowPicture(kWidth, kHeight));
-  context.bind();
-  ASSERT_TRUE(renderer.drawKept({}, {}, kWidth, kHeight));
-  EXPECT_EQ(context.read().rgba, drawn.rgba);
 }
 
 TEST(HeadlessRender, ContextsCanLiveSideBySide) {

@@ -88,9 +88,9 @@ class Renderer {
   // Draws the scene drawCached() keeps (its last scene, without the overlay) into the bound
   // framebuffer's (0, 0)-(width, height), else the window's picture (keepWindowPicture) of that
   // size, else the style's background, and `strokes` (viewport pixels, y down) over it in the
-  // stroke colour:
-  // the frames while the document cannot be read (it is being changed on another thread) show
-  // the scene as it was and the strokes drawn meanwhile. True when the kept scene was drawn.
+  // stroke colour: the frames while the document cannot be read (it is being changed on another
+  // thread) show the scene as it was and the strokes drawn meanwhile. True when the kept scene
+  // (or the window's picture) was drawn.
   bool drawKept(const std::vector<std::vector<Vec2>>& strokes, const RenderStyle& style, int width,
                 int height);
   // Copies what the window shows (the default framebuffer's front buffer, the last frame
